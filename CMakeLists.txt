@@ -1,0 +1,28 @@
+# quatkit — one quaternion library: core/ (header-only C++17, the math),
+# wasm/ (Emscripten bindings + npm package), web/ (playground), tests/.
+cmake_minimum_required(VERSION 3.16)
+project(quatkit VERSION 0.1.0 DESCRIPTION "Quaternions and 3-D rotations, exact at the edges" LANGUAGES CXX)
+
+# Options default on only when quatkit is the top-level project, so a parent
+# that uses add_subdirectory gets the library target and nothing else.
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(QUATKIT_IS_TOP_LEVEL ON)
+else()
+  set(QUATKIT_IS_TOP_LEVEL OFF)
+endif()
+include(CMakeDependentOption)
+cmake_dependent_option(QUATKIT_BUILD_TESTS "Build the Catch2 suite and compile checks" ON "QUATKIT_IS_TOP_LEVEL;NOT EMSCRIPTEN" OFF)
+option(QUATKIT_INSTALL "Generate the install rules (headers, CMake package, pkg-config)" ${QUATKIT_IS_TOP_LEVEL})
+cmake_dependent_option(QUATKIT_BUILD_WASM "Build the WebAssembly module (wasm/)" ON "EMSCRIPTEN" OFF)
+option(QUATKIT_SANITIZE "Build the tests with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+
+add_subdirectory(core)
+
+if(QUATKIT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(QUATKIT_BUILD_WASM AND EXISTS "${PROJECT_SOURCE_DIR}/wasm/CMakeLists.txt")
+  add_subdirectory(wasm)
+endif()

@@ -1,0 +1,161 @@
+// quatkit/algebra.hpp — the reference sheet's section 3: addition, Hamilton
+// product, scaling, dot product, norm, identity, conjugate, inverse and
+// normalization; plus the comparisons of section 4 (q and −q are the same
+// rotation) and a canonical form.
+#pragma once
+
+#include <cmath>
+#include <limits>
+
+#include "quaternion.hpp"
+#include "result.hpp"
+
+namespace quatkit {
+
+template <class T> constexpr quaternion<T> operator+(const quaternion<T>& a, const quaternion<T>& b) noexcept {
+  return {a.w + b.w, a.x + b.x, a.y + b.y, a.z + b.z};
+}
+template <class T> constexpr quaternion<T> operator-(const quaternion<T>& a, const quaternion<T>& b) noexcept {
+  return {a.w - b.w, a.x - b.x, a.y - b.y, a.z - b.z};
+}
+/// −q: the same rotation as q (sheet, section 4), a different quaternion.
+template <class T> constexpr quaternion<T> operator-(const quaternion<T>& q) noexcept { return {-q.w, -q.x, -q.y, -q.z}; }
+/// (k)[s, v] = [ks, kv].
+template <class T> constexpr quaternion<T> operator*(T k, const quaternion<T>& q) noexcept { return {k * q.w, k * q.x, k * q.y, k * q.z}; }
+template <class T> constexpr quaternion<T> operator*(const quaternion<T>& q, T k) noexcept { return k * q; }
+/// q / k = [s/k, v/k]; k = 0 gives IEEE infinities (a division you asked for).
+template <class T> constexpr quaternion<T> operator/(const quaternion<T>& q, T k) noexcept { return {q.w / k, q.x / k, q.y / k, q.z / k}; }
+
+/// The Hamilton product [s₁, v₁][s₂, v₂] = [s₁s₂ − v₁·v₂, s₁v₂ + s₂v₁ + v₁×v₂].
+/// Not commutative.  As rotations, a * b applies b first, then a:
+/// Rot_a(Rot_b(v)) = Rot_{ab}(v).
+template <class T> constexpr quaternion<T> operator*(const quaternion<T>& a, const quaternion<T>& b) noexcept {
+  return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z,
+          a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
+          a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
+          a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
+}
+template <class T> constexpr quaternion<T>& operator+=(quaternion<T>& a, const quaternion<T>& b) noexcept { return a = a + b; }
+template <class T> constexpr quaternion<T>& operator-=(quaternion<T>& a, const quaternion<T>& b) noexcept { return a = a - b; }
+template <class T> constexpr quaternion<T>& operator*=(quaternion<T>& a, const quaternion<T>& b) noexcept { return a = a * b; }
+template <class T> constexpr quaternion<T>& operator*=(quaternion<T>& a, T k) noexcept { return a = a * k; }
+template <class T> constexpr quaternion<T>& operator/=(quaternion<T>& a, T k) noexcept { return a = a / k; }
+
+/// Composition of rotations, named: `compose(second, first)` = second * first,
+/// the rotation that applies `first`, then `second`.
+template <class T> constexpr quaternion<T> compose(const quaternion<T>& second, const quaternion<T>& first) noexcept {
+  return second * first;
+}
+
+/// [s₁, v₁]·[s₂, v₂] = s₁s₂ + v₁·v₂ (the 4-D dot product).
+template <class T> constexpr T dot(const quaternion<T>& a, const quaternion<T>& b) noexcept {
+  return a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z;
+}
+/// ‖q‖² = s² + x² + y² + z² (the *squared* norm; Boost.Math and numpy-quaternion call this `norm`).
+template <class T> constexpr T squared_norm(const quaternion<T>& q) noexcept { return dot(q, q); }
+
+/// ‖q‖ = √(s² + x² + y² + z²), correct over the whole finite range: no
+/// overflow for components near the largest finite value, no underflow for
+/// tiny ones.
+template <class T> T norm(const quaternion<T>& q) noexcept {
+  const T s2 = squared_norm(q);
+  if (std::isnormal(s2)) return std::sqrt(s2);
+  // Zero, subnormal or overflowing sum of squares: rescale by the largest magnitude.
+  if (!is_finite(q)) return std::sqrt(s2);  // NaN stays NaN; ±inf gives inf
+  const T m = std::fmax(std::fmax(std::fabs(q.w), std::fabs(q.x)), std::fmax(std::fabs(q.y), std::fabs(q.z)));
+  if (m == 0) return 0;
+  const quaternion<T> u = q / m;
+  return m * std::sqrt(squared_norm(u));
+}
+
+/// The conjugate [s, −v]; for a unit quaternion, also its inverse.
+template <class T> constexpr quaternion<T> conjugate(const quaternion<T>& q) noexcept { return {q.w, -q.x, -q.y, -q.z}; }
+
+namespace detail {
+// q / max|qᵢ| (q unchanged when it is zero): brings the sum of squares into
+// the normal range, so a denormal or huge q normalizes to full precision.
+template <class T> quaternion<T> rescaled(const quaternion<T>& q) noexcept {
+  const T m = std::fmax(std::fmax(std::fabs(q.w), std::fabs(q.x)), std::fmax(std::fabs(q.y), std::fabs(q.z)));
+  return m > 0 ? q / m : q;
+}
+}  // namespace detail
+
+/// q / ‖q‖, checked: errc::zero_norm for the zero quaternion (and for one so
+/// tiny that it is zero in every component), errc::non_finite for NaN/inf.
+template <class T> result<quaternion<T>> try_normalized(const quaternion<T>& q) noexcept {
+  if (!is_finite(q)) return error{errc::non_finite, "normalized: q has a NaN or infinite component"};
+  const quaternion<T> u = detail::rescaled(q);
+  const T s2 = squared_norm(u);
+  if (s2 == 0) return error{errc::zero_norm, "normalized: q is the zero quaternion"};
+  return u * (T(1) / std::sqrt(s2));
+}
+
+/// q / ‖q‖ (sheet: "Normalisation").  Precondition: q ≠ 0.  Fallback: the zero
+/// quaternion normalizes to the identity (finite, documented; use
+/// `try_normalized` to detect it).  NaN/inf components propagate.
+template <class T> quaternion<T> normalized(const quaternion<T>& q) noexcept {
+  const T s2 = squared_norm(q);
+  if (std::isnormal(s2)) return q * (T(1) / std::sqrt(s2));
+  if (!is_finite(q)) return q * s2;  // NaN/inf propagate as NaN
+  const quaternion<T> u = detail::rescaled(q);
+  const T u2 = squared_norm(u);
+  if (u2 == 0) return quaternion<T>::identity();
+  return u * (T(1) / std::sqrt(u2));
+}
+
+/// q⁻¹ = (1/‖q‖)² [s, −v], checked: errc::zero_norm for q = 0.
+template <class T> result<quaternion<T>> try_inverse(const quaternion<T>& q) noexcept {
+  if (!is_finite(q)) return error{errc::non_finite, "inverse: q has a NaN or infinite component"};
+  const quaternion<T> u = detail::rescaled(q);  // q = m u with max|uᵢ| = 1: no overflow of ‖q‖²
+  const T u2 = squared_norm(u);
+  if (u2 == 0) return error{errc::zero_norm, "inverse: q is the zero quaternion, which has no inverse"};
+  const T m = norm(q) / std::sqrt(u2);
+  return conjugate(u) / (u2 * m);
+}
+
+/// q⁻¹ = (1/‖q‖)² [s, −v] (sheet), so q q⁻¹ = q⁻¹ q = [1, (0, 0, 0)].
+/// Precondition: q ≠ 0.  Fallback: the inverse of zero is zero (finite,
+/// documented, as in Eigen).  For a unit quaternion `conjugate` is the same and cheaper.
+template <class T> quaternion<T> inverse(const quaternion<T>& q) noexcept {
+  const T s2 = squared_norm(q);
+  if (std::isnormal(s2)) return conjugate(q) * (T(1) / s2);
+  if (!is_finite(q)) return conjugate(q) * (T(1) / s2);
+  const quaternion<T> u = detail::rescaled(q);
+  const T u2 = squared_norm(u);
+  if (u2 == 0) return quaternion<T>::zero();
+  const T m = norm(q) / std::sqrt(u2);
+  return conjugate(u) / (u2 * m);
+}
+
+/// True when |‖q‖ − 1| ≤ tol.  The default tolerance suits values that went
+/// through a few dozen operations.  A non-unit q does not describe an
+/// isometry through the sheet's matrix M_q (sheet, note 8).
+template <class T> bool is_unit(const quaternion<T>& q, T tol = T(16) * std::numeric_limits<T>::epsilon()) noexcept {
+  return std::fabs(norm(q) - T(1)) <= tol;
+}
+
+/// Component-wise comparison within an absolute tolerance: max |aᵢ − bᵢ| ≤ tol.
+/// Does not treat q and −q as equal; see `same_rotation`.
+template <class T> bool approx_equal(const quaternion<T>& a, const quaternion<T>& b, T tol) noexcept {
+  return std::fabs(a.w - b.w) <= tol && std::fabs(a.x - b.x) <= tol && std::fabs(a.y - b.y) <= tol &&
+         std::fabs(a.z - b.z) <= tol;
+}
+
+/// True when a and b describe the same rotation (sheet, section 4: q and −q
+/// do): a ≈ b or a ≈ −b component-wise within tol.  Compare unit quaternions.
+template <class T> bool same_rotation(const quaternion<T>& a, const quaternion<T>& b, T tol) noexcept {
+  return approx_equal(a, b, tol) || approx_equal(a, -b, tol);
+}
+
+/// The one representative of {q, −q} with w > 0; when w = 0 (a 180° rotation),
+/// the first non-zero of x, y, z is made positive.  Signed zeros are cleared
+/// to +0, so two quaternions for the same rotation have bit-identical
+/// canonical forms.  Idempotent.
+template <class T> constexpr quaternion<T> canonical(const quaternion<T>& q) noexcept {
+  bool flip = q.w < 0;
+  if (q.w == 0) flip = q.x < 0 || (q.x == 0 && (q.y < 0 || (q.y == 0 && q.z < 0)));
+  const quaternion<T> r = flip ? -q : q;
+  return {r.w + T(0), r.x + T(0), r.y + T(0), r.z + T(0)};  // −0 + 0 = +0
+}
+
+}  // namespace quatkit

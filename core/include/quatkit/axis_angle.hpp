@@ -1,0 +1,63 @@
+// quatkit/axis_angle.hpp — rotation by an angle about an axis (sheet, section 5):
+// Rot_[θ, (x, y, z)] = [cos(θ/2), sin(θ/2) (x, y, z)].  Radians; right-hand rule.
+#pragma once
+
+#include <cmath>
+
+#include "algebra.hpp"
+#include "result.hpp"
+#include "vec3.hpp"
+
+namespace quatkit {
+
+/// An axis (unit vector) and an angle in radians, right-hand rule.
+template <class T>
+struct axis_angle {
+  vec3<T> axis{1, 0, 0};
+  T angle = 0;
+};
+
+/// The rotation by `angle` radians about `axis` (normalized here, so any
+/// non-zero length will do).  Checked: errc::zero_norm for a zero axis,
+/// errc::non_finite for NaN/inf input.
+template <class T> result<quaternion<T>> try_from_axis_angle(const vec3<T>& axis, T angle) noexcept {
+  if (!is_finite(axis) || !std::isfinite(angle))
+    return error{errc::non_finite, "from_axis_angle: axis or angle has a NaN or infinite component"};
+  const T n = norm(axis);
+  if (n == 0) return error{errc::zero_norm, "from_axis_angle: axis is the zero vector"};
+  const T h = angle / 2;
+  const T k = std::sin(h) / n;
+  return quaternion<T>{std::cos(h), k * axis.x, k * axis.y, k * axis.z};
+}
+
+/// The rotation by `angle` radians about `axis` (any non-zero length).
+/// Precondition: axis ≠ 0.  Fallback: a zero axis gives the identity.
+template <class T> quaternion<T> from_axis_angle(const vec3<T>& axis, T angle) noexcept {
+  const T n = norm(axis);
+  if (n == 0) return quaternion<T>::identity();
+  const T h = angle / 2;
+  const T k = std::sin(h) / n;
+  return {std::cos(h), k * axis.x, k * axis.y, k * axis.z};
+}
+
+/// Angle and unit axis of the rotation q (any non-zero q; the norm cancels).
+/// The angle is 2·atan2(‖v‖, |s|) ∈ [0, π] — atan2, not acos, so it stays
+/// accurate near 0 and needs no clamping; the axis is flipped with s so that
+/// q and −q give the same answer.  For the identity (angle 0) the axis is
+/// the conventional (1, 0, 0).  Zero q gives angle 0 about (1, 0, 0).
+template <class T> axis_angle<T> to_axis_angle(const quaternion<T>& q) noexcept {
+  const vec3<T> v = q.vector();
+  const T vn = norm(v);
+  if (vn == 0) return {};
+  const T sign = std::signbit(q.w) ? T(-1) : T(1);
+  return {(sign / vn) * v, 2 * std::atan2(vn, std::fabs(q.w))};
+}
+
+/// The rotation angle of q in [0, π]: 2·atan2(‖v‖, |s|).
+template <class T> T angle(const quaternion<T>& q) noexcept { return 2 * std::atan2(norm(q.vector()), std::fabs(q.w)); }
+
+/// Convenience for user interfaces: degrees → radians (the library itself is radians only).
+template <class T> constexpr T radians_from_degrees(T degrees) noexcept { return degrees * (T(3.14159265358979323846264338327950288L) / 180); }
+template <class T> constexpr T degrees_from_radians(T radians) noexcept { return radians * (180 / T(3.14159265358979323846264338327950288L)); }
+
+}  // namespace quatkit

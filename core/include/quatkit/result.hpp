@@ -1,0 +1,93 @@
+// quatkit/result.hpp — the library's single error policy.
+//
+// Every operation that can fail on valid-looking input (normalizing or
+// inverting a zero quaternion, a zero-length axis, non-finite input, a
+// malformed string) has a checked form named `try_*` that returns
+// `result<T>`: either a value or an `error` saying what went wrong.  Beside
+// it stands an unchecked fast form with a stated precondition; when that
+// precondition is violated with finite input, the unchecked form returns a
+// documented finite fallback (never NaN).  NaN or infinity passed to an
+// unchecked form propagates; the checked forms report `errc::non_finite`.
+#pragma once
+
+#include <cstddef>
+#include <stdexcept>
+#include <utility>
+
+namespace quatkit {
+
+/// What went wrong in a checked (`try_*`) operation.
+enum class errc {
+  zero_norm,        ///< a quaternion or vector of (numerically) zero length
+  non_finite,       ///< an input component is NaN or infinite
+  parallel_vectors, ///< two vectors that must span a plane are parallel
+  not_a_rotation,   ///< a matrix that is not (close to) a proper rotation
+  empty_input,      ///< a set that must not be empty is empty
+  parse_error,      ///< text that is not a quaternion in a supported notation
+  invalid_argument, ///< any other argument outside the function's domain
+};
+
+/// A short, stable English name for an error code ("zero_norm", ...).
+constexpr const char* to_string(errc code) noexcept {
+  switch (code) {
+    case errc::zero_norm: return "zero_norm";
+    case errc::non_finite: return "non_finite";
+    case errc::parallel_vectors: return "parallel_vectors";
+    case errc::not_a_rotation: return "not_a_rotation";
+    case errc::empty_input: return "empty_input";
+    case errc::parse_error: return "parse_error";
+    case errc::invalid_argument: return "invalid_argument";
+  }
+  return "unknown";
+}
+
+/// An error: a code, a human-readable message naming the argument and what is
+/// wrong (a string literal with static storage), and for parse errors the
+/// offset in the text where parsing stopped.
+struct error {
+  errc code;
+  const char* message;
+  std::size_t position = 0;
+};
+
+/// Thrown by `result<T>::value()` when the result holds an error.
+class bad_result_access : public std::logic_error {
+ public:
+  explicit bad_result_access(const error& e) : std::logic_error(e.message), error_(e) {}
+  const quatkit::error& error() const noexcept { return error_; }
+
+ private:
+  quatkit::error error_;
+};
+
+/// Either a value of type T or an `error`.  T must be default-constructible
+/// and trivially copyable (all quatkit value types are).
+template <class T>
+class result {
+ public:
+  constexpr result(const T& value) noexcept : value_(value), ok_(true) {}  // NOLINT: implicit by design
+  constexpr result(const quatkit::error& e) noexcept : value_(), error_(e), ok_(false) {}  // NOLINT
+
+  constexpr bool has_value() const noexcept { return ok_; }
+  constexpr explicit operator bool() const noexcept { return ok_; }
+
+  /// The value; throws `bad_result_access` if this holds an error.
+  constexpr const T& value() const {
+    if (!ok_) throw bad_result_access(error_);
+    return value_;
+  }
+  /// The value, or `fallback` if this holds an error.
+  constexpr T value_or(const T& fallback) const noexcept { return ok_ ? value_ : fallback; }
+  /// The value without checking; precondition: has_value().
+  constexpr const T& operator*() const noexcept { return value_; }
+  constexpr const T* operator->() const noexcept { return &value_; }
+  /// The error; precondition: !has_value().
+  constexpr const quatkit::error& error() const noexcept { return error_; }
+
+ private:
+  T value_;
+  quatkit::error error_{errc::invalid_argument, "", 0};
+  bool ok_;
+};
+
+}  // namespace quatkit

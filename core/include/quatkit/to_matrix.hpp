@@ -1,0 +1,61 @@
+// quatkit/to_matrix.hpp — quaternion → rotation matrix (sheet, section 6).
+#pragma once
+
+#include "matrix.hpp"
+#include "quaternion.hpp"
+
+namespace quatkit {
+
+/// The sheet's 3×3 matrix M_q for q = [s, (x, y, z)], exactly as written:
+///
+///     | 1 − 2y² − 2z²   2xy − 2sz       2xz + 2sy     |
+///     | 2xy + 2sz       1 − 2x² − 2z²   2yz − 2sx     |
+///     | 2xz − 2sy       2yz + 2sx       1 − 2x² − 2y² |
+///
+/// so that M_q v = q v q⁻¹ for unit q (active rotation of column vectors).
+/// Assumes a unit quaternion: for ‖q‖ ≠ 1 the result is not orthogonal and
+/// does not preserve distances (sheet, note 8; measure it with
+/// `orthogonality_error`).  Use `to_mat3_normalized` for a rotation matrix
+/// from any non-zero q.  Stored column-major (see matrix.hpp).
+template <class T> constexpr mat3<T> to_mat3(const quaternion<T>& q) noexcept {
+  const T s = q.w, x = q.x, y = q.y, z = q.z;
+  const T xx = x * x, yy = y * y, zz = z * z;
+  const T xy = x * y, xz = x * z, yz = y * z, sx = s * x, sy = s * y, sz = s * z;
+  return mat3<T>::from_rows(1 - 2 * (yy + zz), 2 * (xy - sz), 2 * (xz + sy),
+                            2 * (xy + sz), 1 - 2 * (xx + zz), 2 * (yz - sx),
+                            2 * (xz - sy), 2 * (yz + sx), 1 - 2 * (xx + yy));
+}
+
+/// The rotation matrix of q / ‖q‖ for any non-zero q, computed as
+/// M = I + 2/‖q‖² (…) without forming the normalized q.  Orthogonal with
+/// det 1 whatever the norm.  Precondition: q ≠ 0 (zero gives the identity).
+template <class T> constexpr mat3<T> to_mat3_normalized(const quaternion<T>& q) noexcept {
+  const T n2 = q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
+  if (!(n2 > 0)) return mat3<T>::identity();
+  const T k = 2 / n2;
+  const T s = q.w, x = q.x, y = q.y, z = q.z;
+  const T xx = x * x, yy = y * y, zz = z * z;
+  const T xy = x * y, xz = x * z, yz = y * z, sx = s * x, sy = s * y, sz = s * z;
+  return mat3<T>::from_rows(1 - k * (yy + zz), k * (xy - sz), k * (xz + sy),
+                            k * (xy + sz), 1 - k * (xx + zz), k * (yz - sx),
+                            k * (xz - sy), k * (yz + sx), 1 - k * (xx + yy));
+}
+
+/// The 4×4 homogeneous form of M_q (no translation), column-major.  Same
+/// assumption as `to_mat3`: unit q.
+template <class T> constexpr mat4<T> to_mat4(const quaternion<T>& q) noexcept {
+  const mat3<T> r = to_mat3(q);
+  return mat4<T>::from_column_major({r.m[0], r.m[1], r.m[2], 0, r.m[3], r.m[4], r.m[5], 0,
+                                     r.m[6], r.m[7], r.m[8], 0, 0, 0, 0, 1});
+}
+
+/// The 4×4 rigid transform "rotate by q, then translate by t", column-major.
+template <class T> constexpr mat4<T> to_mat4(const quaternion<T>& q, const vec3<T>& t) noexcept {
+  mat4<T> r = to_mat4(q);
+  r.m[12] = t.x;
+  r.m[13] = t.y;
+  r.m[14] = t.z;
+  return r;
+}
+
+}  // namespace quatkit

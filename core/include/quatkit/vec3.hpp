@@ -1,0 +1,55 @@
+// quatkit/vec3.hpp — a plain 3-D vector of scalar T (x, y, z), right-handed.
+#pragma once
+
+#include <cmath>
+#include <type_traits>
+
+namespace quatkit {
+
+/// A 3-D vector.  Plain aggregate: `vec3<double>{1, 2, 3}` is (x, y, z).
+template <class T>
+struct vec3 {
+  static_assert(std::is_floating_point<T>::value, "quatkit::vec3<T> needs a floating-point T");
+  using value_type = T;
+  T x = 0, y = 0, z = 0;
+
+  friend constexpr bool operator==(const vec3& a, const vec3& b) noexcept {
+    return a.x == b.x && a.y == b.y && a.z == b.z;
+  }
+  friend constexpr bool operator!=(const vec3& a, const vec3& b) noexcept { return !(a == b); }
+};
+
+using vec3f = vec3<float>;
+using vec3d = vec3<double>;
+static_assert(std::is_trivially_copyable<vec3d>::value, "vec3 must be trivially copyable");
+static_assert(sizeof(vec3f) == 3 * sizeof(float), "vec3 must be three packed scalars");
+
+template <class T> constexpr vec3<T> operator+(const vec3<T>& a, const vec3<T>& b) noexcept { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+template <class T> constexpr vec3<T> operator-(const vec3<T>& a, const vec3<T>& b) noexcept { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+template <class T> constexpr vec3<T> operator-(const vec3<T>& a) noexcept { return {-a.x, -a.y, -a.z}; }
+template <class T> constexpr vec3<T> operator*(T k, const vec3<T>& a) noexcept { return {k * a.x, k * a.y, k * a.z}; }
+template <class T> constexpr vec3<T> operator*(const vec3<T>& a, T k) noexcept { return {k * a.x, k * a.y, k * a.z}; }
+template <class T> constexpr vec3<T> operator/(const vec3<T>& a, T k) noexcept { return {a.x / k, a.y / k, a.z / k}; }
+
+/// Dot product a·b.
+template <class T> constexpr T dot(const vec3<T>& a, const vec3<T>& b) noexcept { return a.x * b.x + a.y * b.y + a.z * b.z; }
+/// Cross product a×b (right-handed: x × y = z).
+template <class T> constexpr vec3<T> cross(const vec3<T>& a, const vec3<T>& b) noexcept {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+/// Squared length ‖a‖².
+template <class T> constexpr T squared_norm(const vec3<T>& a) noexcept { return dot(a, a); }
+
+/// Length ‖a‖, without overflow or underflow for any finite a.
+template <class T> T norm(const vec3<T>& a) noexcept {
+  const T s2 = squared_norm(a);
+  if (std::isnormal(s2)) return std::sqrt(s2);
+  return std::hypot(a.x, a.y, a.z);  // zero, tiny or overflowing: hypot rescales
+}
+
+/// True when every component is finite.
+template <class T> bool is_finite(const vec3<T>& a) noexcept {
+  return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z);
+}
+
+}  // namespace quatkit

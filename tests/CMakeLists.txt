@@ -1,0 +1,19 @@
+# Native test suites: Catch2 (core/), header compile checks (compile/) and
+# consumer projects built against the library as a user would (cmake/).
+
+# Warnings are errors in our own targets only; consumers never inherit them.
+add_library(quatkit_warnings INTERFACE)
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(quatkit_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Werror
+    -ffp-contract=off)  # no fused multiply-add: native and wasm results agree
+endif()
+if(QUATKIT_SANITIZE)
+  target_compile_options(quatkit_warnings INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(quatkit_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+add_subdirectory(core)
+add_subdirectory(compile)
+if(NOT QUATKIT_SANITIZE)
+  add_subdirectory(cmake)
+endif()
