@@ -17,27 +17,23 @@ struct axis_angle {
   T angle = 0;
 };
 
+/// The rotation by `angle` radians about `axis` (any non-zero length).
+/// Precondition: axis ≠ 0.  Fallback: a zero axis gives the identity.
+template <class T> quaternion<T> from_axis_angle(const vec3<T>& axis, T angle) noexcept {
+  if (axis.x == 0 && axis.y == 0 && axis.z == 0) return quaternion<T>::identity();
+  const vec3<T> u = normalized(axis);
+  const T h = angle / 2;
+  return quaternion<T>::from_scalar_vector(std::cos(h), std::sin(h) * u);
+}
+
 /// The rotation by `angle` radians about `axis` (normalized here, so any
 /// non-zero length will do).  Checked: errc::zero_norm for a zero axis,
 /// errc::non_finite for NaN/inf input.
 template <class T> result<quaternion<T>> try_from_axis_angle(const vec3<T>& axis, T angle) noexcept {
   if (!is_finite(axis) || !std::isfinite(angle))
     return error{errc::non_finite, "from_axis_angle: axis or angle has a NaN or infinite component"};
-  const T n = norm(axis);
-  if (n == 0) return error{errc::zero_norm, "from_axis_angle: axis is the zero vector"};
-  const T h = angle / 2;
-  const T k = std::sin(h) / n;
-  return quaternion<T>{std::cos(h), k * axis.x, k * axis.y, k * axis.z};
-}
-
-/// The rotation by `angle` radians about `axis` (any non-zero length).
-/// Precondition: axis ≠ 0.  Fallback: a zero axis gives the identity.
-template <class T> quaternion<T> from_axis_angle(const vec3<T>& axis, T angle) noexcept {
-  const T n = norm(axis);
-  if (n == 0) return quaternion<T>::identity();
-  const T h = angle / 2;
-  const T k = std::sin(h) / n;
-  return {std::cos(h), k * axis.x, k * axis.y, k * axis.z};
+  if (axis.x == 0 && axis.y == 0 && axis.z == 0) return error{errc::zero_norm, "from_axis_angle: axis is the zero vector"};
+  return from_axis_angle(axis, angle);
 }
 
 /// Angle and unit axis of the rotation q (any non-zero q; the norm cancels).

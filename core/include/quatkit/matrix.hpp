@@ -110,7 +110,9 @@ template <class T> constexpr T determinant(const mat3<T>& a) noexcept {
 }
 
 /// How far M is from orthogonal: max |(MᵀM − I)ᵢⱼ| (0 for a rotation or a
-/// reflection).  A non-unit quaternion's M_q has error |‖q‖⁴ − 1| (sheet, note 8).
+/// reflection).  For a non-unit q the sheet's M_q = ‖q‖² R + (1 − ‖q‖²) I,
+/// with R the rotation of q/‖q‖: it is orthogonal only when R = I or ‖q‖ = 1
+/// (sheet, note 8), and this measures by how much it is not.
 template <class T> T orthogonality_error(const mat3<T>& a) noexcept {
   const mat3<T> g = transpose(a) * a;
   T e = 0;

@@ -13,8 +13,9 @@ namespace quatkit {
 ///     | 2xz − 2sy       2yz + 2sx       1 − 2x² − 2y² |
 ///
 /// so that M_q v = q v q⁻¹ for unit q (active rotation of column vectors).
-/// Assumes a unit quaternion: for ‖q‖ ≠ 1 the result is not orthogonal and
-/// does not preserve distances (sheet, note 8; measure it with
+/// Assumes a unit quaternion: for ‖q‖ ≠ 1 the result is
+/// ‖q‖² R + (1 − ‖q‖²) I (R the rotation of q/‖q‖), which is not orthogonal
+/// and does not preserve distances (sheet, note 8; measure it with
 /// `orthogonality_error`).  Use `to_mat3_normalized` for a rotation matrix
 /// from any non-zero q.  Stored column-major (see matrix.hpp).
 template <class T> constexpr mat3<T> to_mat3(const quaternion<T>& q) noexcept {

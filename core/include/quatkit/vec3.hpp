@@ -47,6 +47,16 @@ template <class T> T norm(const vec3<T>& a) noexcept {
   return std::hypot(a.x, a.y, a.z);  // zero, tiny or overflowing: hypot rescales
 }
 
+/// a / ‖a‖ for any finite non-zero a, denormal or huge (rescaled by the
+/// largest component first, so no precision is lost).  Precondition: a ≠ 0;
+/// fallback: the zero vector is returned unchanged.  NaN/inf propagate.
+template <class T> vec3<T> normalized(const vec3<T>& a) noexcept {
+  const T m = std::fmax(std::fabs(a.x), std::fmax(std::fabs(a.y), std::fabs(a.z)));
+  if (!(m > 0) || !std::isfinite(m)) return m == 0 ? a : a / norm(a);
+  const vec3<T> u = a / m;
+  return u / std::sqrt(squared_norm(u));
+}
+
 /// True when every component is finite.
 template <class T> bool is_finite(const vec3<T>& a) noexcept {
   return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z);

@@ -1,0 +1,47 @@
+// The native build: configures a CMake build tree once, then builds
+// incrementally.  Build trees live under build/, never in the sources.
+import { existsSync } from 'node:fs';
+import { spawnSync } from 'node:child_process';
+import { cpus } from 'node:os';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+export const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
+const jobs = String(Math.max(1, cpus().length));
+
+export function run(command, args, options = {}) {
+  console.log(`\n[quatkit] $ ${command} ${args.join(' ')}`);
+  const r = spawnSync(command, args, { stdio: 'inherit', cwd: root, ...options });
+  if (r.error) throw r.error;
+  return r.status ?? 1;
+}
+
+export function runOrExit(command, args, options) {
+  const status = run(command, args, options);
+  if (status !== 0) {
+    console.error(`[quatkit] failed (exit ${status}): ${command} ${args.join(' ')}`);
+    process.exit(status);
+  }
+}
+
+/** The native build trees that `npm test` builds and tests. */
+export const nativeBuilds = {
+  // g++, optimized, warnings as errors: the main suite, compile checks, consumers.
+  native: ['-DCMAKE_BUILD_TYPE=RelWithDebInfo', '-DCMAKE_CXX_COMPILER=g++'],
+  // clang++ with AddressSanitizer + UndefinedBehaviorSanitizer: the same suite.
+  sanitize: ['-DCMAKE_BUILD_TYPE=Debug', '-DCMAKE_CXX_COMPILER=clang++', '-DQUATKIT_SANITIZE=ON'],
+};
+
+/** Configures (first time only) and builds build/<name>. */
+export function buildNative(name) {
+  const dir = path.join('build', name);
+  if (!existsSync(path.join(root, dir, 'CMakeCache.txt'))) {
+    runOrExit('cmake', ['-S', '.', '-B', dir, ...nativeBuilds[name]]);
+  }
+  runOrExit('cmake', ['--build', dir, '--parallel', jobs]);
+  return dir;
+}
+
+export function testNative(dir) {
+  return run('ctest', ['--test-dir', dir, '--output-on-failure', '--parallel', jobs]);
+}
