@@ -1,4 +1,5 @@
 # The library: an INTERFACE target over the headers in include/quatkit/.
+include(GNUInstallDirs)
 add_library(quatkit INTERFACE)
 add_library(quatkit::quatkit ALIAS quatkit)
 target_include_directories(quatkit INTERFACE
@@ -7,7 +8,6 @@ target_include_directories(quatkit INTERFACE
 target_compile_features(quatkit INTERFACE cxx_std_17)
 
 if(QUATKIT_INSTALL)
-  include(GNUInstallDirs)
   include(CMakePackageConfigHelpers)
   set(quatkit_config_dir "${CMAKE_INSTALL_DATADIR}/cmake/quatkit")
 

@@ -28,6 +28,7 @@ template <class T> void use_everything() {
   sink = determinant(m) + orthogonality_error(transpose(m)) + T(is_rotation(m, T(1)));
   const mat4<T> m4 = to_mat4(q, r);
   sink = m4.linear().at(0, 0) + (m * r).x;
+  (void)sink;
 }
 
 }  // namespace

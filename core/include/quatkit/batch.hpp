@@ -1,0 +1,238 @@
+// quatkit/batch.hpp — kernels over contiguous arrays of quaternions, vectors
+// and matrices: what the WebAssembly package calls on typed arrays in the
+// wasm heap, and what the benchmarks against Eigen, GLM and gl-matrix time.
+//
+// Data layout.  Arrays are interleaved (array of structures): quaternion i
+// occupies elements [4i, 4i + 4), vector i [3i, 3i + 3), matrix i [9i, 9i + 9)
+// or [16i, 16i + 16).  The component order of the quaternions is a run-time
+// argument, `component_order::wxyz` (quatkit's own storage, Eigen's
+// coefficients constructor, scipy's `scalar_first=True`) or
+// `component_order::xyzw` (gl-matrix, three.js, glTF buffers, GLM's storage,
+// Eigen's `coeffs()`, scipy's default).  Matrices are column-major, as
+// `uniformMatrix3fv` / `uniformMatrix4fv`, gl-matrix and three.js's
+// `elements` store them: element m[3] of a mat3 is row 0, column 1.
+//
+// Semantics.  Each kernel applies a scalar quatkit function element by element
+// and gives the same results: bit for bit, since it performs the same
+// operations (all kernels today), so the batch and scalar APIs can be mixed
+// freely.  (Only a compiler that fuses a*b + c into an FMA in one place and
+// not the other breaks this, by an ulp or so: any build with FMA contraction
+// on, and GCC's vectorizer with FMA enabled even under -ffp-contract=off.)  The conventions are those of the scalar functions: Hamilton
+// product, right-handed axes, active rotations of column vectors.
+//
+// Unit quaternions are assumed by rotate_vectors (both forms), to_mat3 and
+// to_mat4 (the sheet's M_q, fast forms).  No assumption: multiply_pairs,
+// normalize, and slerp_pairs, which normalizes its inputs as `slerp` does.
+//
+// Common contract of every kernel:
+//   - n is the number of elements; n = 0 is a no-op, and then every pointer
+//     may be nullptr (nothing is read or written).
+//   - Pointers need only the alignment of T: a buffer offset by one scalar
+//     works (no SIMD alignment is assumed).
+//   - In place works: an output may be exactly the same array as an input of
+//     the same shape (out == a, out == b, vectors_out == vectors_in,
+//     out == in).  All inputs of element i are read into locals before
+//     element i is written.  Partially overlapping arrays, or an output that
+//     overlaps an input of another shape (the matrices and the quaternions,
+//     the vectors and the quaternions, the per-pair t), are not supported.
+//   - noexcept, no allocation, no exceptions.  NaN and infinite inputs
+//     propagate exactly as in the scalar function; an out-of-range
+//     `component_order` value leaves the outputs untouched.
+//
+// Implementation.  The layout is resolved once per call, outside the loop:
+// each kernel's loop body is instantiated for both orders (`detail::layout`)
+// and a switch picks one.  Loops are plain counted loops over plain arrays,
+// with no virtual calls and no per-element branch on the layout, so the
+// compiler can vectorize them and a later SIMD version can replace a body
+// without touching the interface.
+#pragma once
+
+#include <cstddef>
+
+#include "algebra.hpp"
+#include "matrix.hpp"
+#include "quaternion.hpp"
+#include "rotate.hpp"
+#include "slerp.hpp"
+#include "to_matrix.hpp"
+#include "vec3.hpp"
+
+namespace quatkit {
+
+/// The order of the four components of each quaternion in a batch array.
+enum class component_order {
+  wxyz,  ///< scalar first: quatkit's storage, scipy `scalar_first=True`
+  xyzw,  ///< scalar last: gl-matrix, three.js, glTF, GLM storage, scipy's default
+};
+
+namespace detail {
+
+/// Where each component sits in a group of four, for one component order.
+template <component_order O>
+struct layout {
+  static constexpr std::size_t iw = O == component_order::wxyz ? 0 : 3;
+  static constexpr std::size_t ix = O == component_order::wxyz ? 1 : 0;
+  static constexpr std::size_t iy = O == component_order::wxyz ? 2 : 1;
+  static constexpr std::size_t iz = O == component_order::wxyz ? 3 : 2;
+
+  template <class T> static constexpr quaternion<T> load(const T* p) noexcept {
+    return quaternion<T>::from_wxyz(p[iw], p[ix], p[iy], p[iz]);
+  }
+  template <class T> static constexpr void store(T* p, const quaternion<T>& q) noexcept {
+    p[iw] = q.w;
+    p[ix] = q.x;
+    p[iy] = q.y;
+    p[iz] = q.z;
+  }
+};
+
+/// Calls body(layout<O>{}) once, for the run-time order: the only branch on
+/// the layout, taken before the loop.  An out-of-range order does nothing.
+template <class Body> void with_layout(component_order order, Body&& body) noexcept {
+  switch (order) {
+    case component_order::wxyz: body(layout<component_order::wxyz>{}); return;
+    case component_order::xyzw: body(layout<component_order::xyzw>{}); return;
+  }
+}
+
+template <class T> constexpr vec3<T> load_vec3(const T* p) noexcept { return {p[0], p[1], p[2]}; }
+template <class T> constexpr void store_vec3(T* p, const vec3<T>& v) noexcept {
+  p[0] = v.x;
+  p[1] = v.y;
+  p[2] = v.z;
+}
+
+}  // namespace detail
+
+/// Rotates n vectors by one quaternion: vectors_out[i] = rotate(q, vectors_in[i]),
+/// v' = q v q⁻¹ in the fast form v + s t + u × t with t = 2 (u × v) (15
+/// multiplies per vector, see rotate.hpp).  Bit-identical to `rotate(q, v)`.
+/// Assumes ‖q‖ = 1 (for non-unit q this applies M_q, which scales and shears).
+/// Arrays: 3n scalars each, (x, y, z) per vector; vectors_out == vectors_in is allowed.
+template <class T>
+void rotate_vectors(const quaternion<T>& q, const T* vectors_in, T* vectors_out, std::size_t n) noexcept {
+  const quaternion<T> r = q;  // a local copy: no reload of q after each store to vectors_out (which could alias it)
+  for (std::size_t i = 0; i < n; ++i) {
+    const vec3<T> v = detail::load_vec3(vectors_in + 3 * i);
+    detail::store_vec3(vectors_out + 3 * i, quatkit::rotate(r, v));
+  }
+}
+
+/// Rotates vector i by quaternion i: vectors_out[i] = rotate(quats[i], vectors_in[i])
+/// (fast form, as above; bit-identical to `rotate`).  Assumes unit quaternions.
+/// quats: 4n scalars in `order`; vectors: 3n scalars each.  vectors_out ==
+/// vectors_in is allowed; vectors_out must not overlap quats.
+template <class T>
+void rotate_vectors(const T* quats, const T* vectors_in, T* vectors_out, std::size_t n, component_order order) noexcept {
+  detail::with_layout(order, [=](auto lay) noexcept {
+    using L = decltype(lay);
+    for (std::size_t i = 0; i < n; ++i) {
+      const quaternion<T> q = L::load(quats + 4 * i);
+      const vec3<T> v = detail::load_vec3(vectors_in + 3 * i);
+      detail::store_vec3(vectors_out + 3 * i, quatkit::rotate(q, v));
+    }
+  });
+}
+
+/// The Hamilton products out[i] = a[i] * b[i] (as rotations: b[i] first, then
+/// a[i]).  Bit-identical to `operator*`.  No unit assumption (the product of
+/// any quaternions).  4n scalars each, all in `order`; out may be a, b or
+/// both (a == b == out squares in place).
+template <class T>
+void multiply_pairs(const T* a, const T* b, T* out, std::size_t n, component_order order) noexcept {
+  detail::with_layout(order, [=](auto lay) noexcept {
+    using L = decltype(lay);
+    for (std::size_t i = 0; i < n; ++i) {
+      const quaternion<T> qa = L::load(a + 4 * i);
+      const quaternion<T> qb = L::load(b + 4 * i);
+      L::store(out + 4 * i, qa * qb);
+    }
+  });
+}
+
+/// out[i] = normalized(in[i]) = in[i] / ‖in[i]‖, bit-identical to
+/// `normalized`, including its handling of tiny and huge components and its
+/// fallback: the zero quaternion becomes the identity (in the array's order,
+/// so [0, 0, 0, 1] for xyzw).  A NaN/inf component gives a non-finite
+/// result, as in `normalized`.  No unit assumption.  4n scalars each, in `order`; out == in is allowed.
+template <class T>
+void normalize(const T* in, T* out, std::size_t n, component_order order) noexcept {
+  detail::with_layout(order, [=](auto lay) noexcept {
+    using L = decltype(lay);
+    for (std::size_t i = 0; i < n; ++i) L::store(out + 4 * i, quatkit::normalized(L::load(in + 4 * i)));
+  });
+}
+
+/// out[i] = slerp(a[i], b[i], t, arc::shortest), bit-identical to the scalar
+/// `slerp` (slerp.hpp; Shoemake 1985, with Kahan's atan2 angle): the shortest
+/// arc (b[i] or −b[i], whichever has dot(a[i], ·) ≥ 0, so the rotation swept
+/// is at most 180°), θ from atan2 (accurate at every angle),
+/// a series where θ is tiny, so identical, nearly identical and antipodal
+/// pairs are all handled; t outside [0, 1] extrapolates.  No unit
+/// assumption: like `slerp`, the inputs are normalized first and the results
+/// are unit quaternions (a zero input is taken as the identity).  NaN/inf
+/// propagates.  4n scalars each, all in `order`; out may be a or b.
+///
+/// The loop calls the scalar slerp per element for now; a vectorized body (a
+/// polynomial slerp) is planned and must keep these results to a few ulps.
+template <class T>
+void slerp_pairs(const T* a, const T* b, typename quaternion<T>::value_type t, T* out, std::size_t n,
+                 component_order order) noexcept {
+  detail::with_layout(order, [=](auto lay) noexcept {
+    using L = decltype(lay);
+    for (std::size_t i = 0; i < n; ++i) {
+      const quaternion<T> qa = L::load(a + 4 * i);
+      const quaternion<T> qb = L::load(b + 4 * i);
+      L::store(out + 4 * i, quatkit::slerp(qa, qb, t, arc::shortest));
+    }
+  });
+}
+
+/// out[i] = slerp(a[i], b[i], t[i], arc::shortest): as above with one
+/// parameter per pair (t: n scalars; t[i] = 0 gives normalized(a[i]) and
+/// t[i] = 1 the chosen end, bitwise).  out may be a or b; t must not overlap out.
+template <class T>
+void slerp_pairs(const T* a, const T* b, const T* t, T* out, std::size_t n, component_order order) noexcept {
+  detail::with_layout(order, [=](auto lay) noexcept {
+    using L = decltype(lay);
+    for (std::size_t i = 0; i < n; ++i) {
+      const quaternion<T> qa = L::load(a + 4 * i);
+      const quaternion<T> qb = L::load(b + 4 * i);
+      const T ti = t[i];
+      L::store(out + 4 * i, quatkit::slerp(qa, qb, ti, arc::shortest));
+    }
+  });
+}
+
+/// The sheet's matrix M_q of each quaternion, bit-identical to `to_mat3(q)`:
+/// mats_out[9i .. 9i + 9) is M_{quats[i]} in column-major order (m[3] is
+/// row 0, column 1), ready for `uniformMatrix3fv` or gl-matrix's mat3.
+/// Assumes unit quaternions (for ‖q‖ ≠ 1, M_q is not a rotation; sheet,
+/// note 8).  mats_out must not overlap quats.
+template <class T>
+void to_mat3(const T* quats, T* mats_out, std::size_t n, component_order order) noexcept {
+  detail::with_layout(order, [=](auto lay) noexcept {
+    using L = decltype(lay);
+    for (std::size_t i = 0; i < n; ++i) {
+      const mat3<T> m = quatkit::to_mat3(L::load(quats + 4 * i));
+      for (std::size_t k = 0; k < 9; ++k) mats_out[9 * i + k] = m.m[k];
+    }
+  });
+}
+
+/// The 4×4 homogeneous form of M_q (no translation: last row and column
+/// (0, 0, 0, 1)), column-major, bit-identical to `to_mat4(q)`; what gl-matrix's
+/// `mat4.fromQuat` and three.js's `makeRotationFromQuaternion` produce.
+/// Assumes unit quaternions.  mats_out: 16n scalars, must not overlap quats.
+template <class T>
+void to_mat4(const T* quats, T* mats_out, std::size_t n, component_order order) noexcept {
+  detail::with_layout(order, [=](auto lay) noexcept {
+    using L = decltype(lay);
+    for (std::size_t i = 0; i < n; ++i) {
+      const mat4<T> m = quatkit::to_mat4(L::load(quats + 4 * i));
+      for (std::size_t k = 0; k < 16; ++k) mats_out[16 * i + k] = m.m[k];
+    }
+  });
+}
+
+}  // namespace quatkit

@@ -1,0 +1,118 @@
+// quatkit/integrate.hpp — integrating a constant angular velocity exactly,
+// and its inverse (the constant angular velocity between two orientations).
+//
+// An orientation q maps body coordinates to world coordinates (active,
+// v_world = q v_body q⁻¹).  Its kinematics are q̇ = ½ q [0, ω_body] =
+// ½ [0, ω_world] q, with ω_world = rotate(q, ω_body).  For ω constant over
+// the step the solution is exact: q(t + dt) = q · exp(½ [0, ω dt]) (body)
+// or exp(½ [0, ω dt]) · q (world), with exp(½[0, r]) = from_rotation_vector(r).
+// Unlike first-order Euler steps (q += ½ q ω dt) this has no truncation
+// error and does not inflate the norm.
+#pragma once
+
+#include <cmath>
+
+#include "algebra.hpp"
+#include "quaternion.hpp"
+#include "result.hpp"
+#include "rotation_vector.hpp"
+#include "vec3.hpp"
+
+namespace quatkit {
+
+/// The frame an angular velocity ω is expressed in.
+enum class velocity_frame {
+  body,   ///< ω in the rotating body's own axes (what a gyroscope strapped to it measures)
+  world,  ///< ω in the fixed world axes
+};
+
+namespace detail {
+// ω·dt, or a zero vector when the product overflows (finite inputs only):
+// an angle beyond the largest finite value has no meaningful residue mod 2π.
+template <class T> vec3<T> integrate_step_vector(const vec3<T>& omega, T dt, bool& overflow) noexcept {
+  const vec3<T> r = dt * omega;
+  overflow = is_finite(omega) && std::isfinite(dt) && !is_finite(r);
+  return overflow ? vec3<T>{0, 0, 0} : r;
+}
+}  // namespace detail
+
+/// Advances the orientation q by a constant angular velocity `omega_body`
+/// (rad/s, in the body frame) over `dt` seconds, exactly:
+/// q · from_rotation_vector(ω dt).  Negative dt integrates backwards.
+/// The result is renormalized (one `normalized` per step) so rounding does
+/// not accumulate into norm drift over millions of steps; hence any non-zero
+/// q is accepted and the result is always unit (q/‖q‖ advanced).
+/// Fallbacks (finite input): q = 0 gives the identity (as `normalized`);
+/// an ω·dt that overflows is treated as no rotation.  NaN/inf propagate.
+template <class T> quaternion<T> integrate_body(const quaternion<T>& q, const vec3<T>& omega_body, T dt) noexcept {
+  bool overflow = false;
+  const vec3<T> r = detail::integrate_step_vector(omega_body, dt, overflow);
+  return normalized(q * from_rotation_vector(r));
+}
+
+/// Advances q by a constant angular velocity `omega_world` (rad/s, in the
+/// world frame) over `dt`: from_rotation_vector(ω dt) · q, renormalized.
+/// integrate_world(q, rotate(q, ω_b), dt) = integrate_body(q, ω_b, dt).
+/// Same fallbacks as `integrate_body`.
+template <class T> quaternion<T> integrate_world(const quaternion<T>& q, const vec3<T>& omega_world, T dt) noexcept {
+  bool overflow = false;
+  const vec3<T> r = detail::integrate_step_vector(omega_world, dt, overflow);
+  return normalized(from_rotation_vector(r) * q);
+}
+
+/// Either of the two, by frame.
+template <class T>
+quaternion<T> integrate(const quaternion<T>& q, const vec3<T>& omega, T dt, velocity_frame frame) noexcept {
+  return frame == velocity_frame::body ? integrate_body(q, omega, dt) : integrate_world(q, omega, dt);
+}
+
+/// Checked `integrate`: errc::non_finite for NaN/inf in q, ω or dt, or when
+/// ω·dt overflows; errc::zero_norm for q = 0.
+template <class T>
+result<quaternion<T>> try_integrate(const quaternion<T>& q, const vec3<T>& omega, T dt, velocity_frame frame) noexcept {
+  if (!is_finite(q)) return error{errc::non_finite, "integrate: `q` has a NaN or infinite component"};
+  if (!is_finite(omega)) return error{errc::non_finite, "integrate: `omega` has a NaN or infinite component"};
+  if (!std::isfinite(dt)) return error{errc::non_finite, "integrate: `dt` is NaN or infinite"};
+  if (q.w == 0 && q.x == 0 && q.y == 0 && q.z == 0) return error{errc::zero_norm, "integrate: `q` is the zero quaternion"};
+  if (!is_finite(dt * omega)) return error{errc::non_finite, "integrate: `omega` * `dt` overflows"};
+  return integrate(q, omega, dt, frame);
+}
+
+/// The constant angular velocity (rad/s) that takes q0 to q1 in `dt`
+/// seconds along the shortest path (rotation angle ≤ π), expressed in the
+/// given frame — the inverse of `integrate`:
+///   body:  ω = to_rotation_vector(q0⁻¹ q1) / dt,
+///   world: ω = to_rotation_vector(q1 q0⁻¹) / dt,
+/// so integrate(q0, angular_velocity(q0, q1, dt, f), dt, f) is q1 up to sign.
+/// The signs of q0 and q1 do not matter.  Any non-zero q0, q1: both are
+/// normalized first (so huge or tiny norms cannot overflow the product) and
+/// the conjugate serves as the inverse.  Accuracy: that of to_rotation_vector,
+/// divided by dt.  Precondition: dt ≠ 0, q0, q1 ≠ 0.  Fallbacks (finite
+/// input): dt = 0 gives ω = 0; a zero quaternion counts as the identity (as
+/// in `normalized`); a subnormal dt may overflow ω to infinity.  NaN/inf propagate.
+template <class T>
+vec3<T> angular_velocity(const quaternion<T>& q0, const quaternion<T>& q1, T dt, velocity_frame frame) noexcept {
+  if (dt == 0) return {0, 0, 0};
+  const quaternion<T> a = normalized(q0), b = normalized(q1);  // zero → identity: ω = 0 when both are zero
+  const quaternion<T> delta = frame == velocity_frame::body ? conjugate(a) * b : b * conjugate(a);
+  return to_rotation_vector(delta) / dt;
+}
+
+/// Checked `angular_velocity`: errc::non_finite for NaN/inf input,
+/// errc::zero_norm for a zero q0 or q1, errc::invalid_argument for dt = 0.
+template <class T>
+result<vec3<T>> try_angular_velocity(const quaternion<T>& q0, const quaternion<T>& q1, T dt, velocity_frame frame) noexcept {
+  if (!is_finite(q0)) return error{errc::non_finite, "angular_velocity: `q0` has a NaN or infinite component"};
+  if (!is_finite(q1)) return error{errc::non_finite, "angular_velocity: `q1` has a NaN or infinite component"};
+  if (!std::isfinite(dt)) return error{errc::non_finite, "angular_velocity: `dt` is NaN or infinite"};
+  if (q0.w == 0 && q0.x == 0 && q0.y == 0 && q0.z == 0)
+    return error{errc::zero_norm, "angular_velocity: `q0` is the zero quaternion"};
+  if (q1.w == 0 && q1.x == 0 && q1.y == 0 && q1.z == 0)
+    return error{errc::zero_norm, "angular_velocity: `q1` is the zero quaternion"};
+  if (dt == 0) return error{errc::invalid_argument, "angular_velocity: `dt` is zero"};
+  const vec3<T> omega = angular_velocity(q0, q1, dt, frame);
+  if (!is_finite(omega)) return error{errc::non_finite, "angular_velocity: the rotation / `dt` overflows"};
+  return omega;
+}
+
+}  // namespace quatkit

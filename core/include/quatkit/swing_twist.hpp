@@ -1,0 +1,74 @@
+// quatkit/swing_twist.hpp — swing–twist decomposition: q = swing · twist,
+// twist a rotation about a given axis, swing a rotation about an axis
+// perpendicular to it (joint limits, bone twist extraction).
+#pragma once
+
+#include <cmath>
+#include <limits>
+
+#include "algebra.hpp"
+#include "quaternion.hpp"
+#include "result.hpp"
+#include "vec3.hpp"
+
+namespace quatkit {
+
+/// q = swing * twist (twist applied first, about the decomposition axis).
+template <class T>
+struct swing_twist {
+  quaternion<T> swing;
+  quaternion<T> twist;
+};
+
+namespace detail {
+// v/‖v‖ with a rescale by the largest |component| (no overflow/underflow); 0 stays 0.
+template <class T> vec3<T> swing_twist_unit(const vec3<T>& v) noexcept {
+  const T m = std::fmax(std::fmax(std::fabs(v.x), std::fabs(v.y)), std::fabs(v.z));
+  if (m == 0) return v;
+  const vec3<T> s = v / m;
+  return s / std::sqrt(squared_norm(s));
+}
+}  // namespace detail
+
+/// Splits q into q = swing * twist, with twist a rotation about `axis` (any
+/// non-zero length; normalized here) and swing a rotation about an axis
+/// perpendicular to `axis`.
+/// Algorithm: project q onto the twist axis, p = [w, (v·â) â];
+/// twist = p/‖p‖ and swing = q · twist* (the closed form behind
+/// "swing–twist" in e.g. Dobrowolski 2015).  Then, exactly in real
+/// arithmetic, swing's vector part is ⊥ â and swing.w = ‖p‖ ≥ 0: the swing
+/// is the shortest rotation taking â to q(â), with angle ≤ π; the twist
+/// keeps q's sign, so swing * twist reproduces q itself, not −q.
+/// q need not be unit: twist is unit and swing carries ‖q‖.
+/// Degenerate case: when the projection vanishes, ‖p‖ ≤ 4 ulp · ‖q‖ (the swing
+/// is 180° to within rounding, and every twist fits), twist = identity and
+/// swing = q, documented.  The twist is ill-conditioned close to that case.
+/// Accuracy: recomposition and the perpendicularity of the swing to a few
+/// ulp.  Precondition: axis ≠ 0.  Fallback: a zero axis gives
+/// {swing = q, twist = identity}.  NaN/inf propagate as NaN.
+template <class T> swing_twist<T> decompose_swing_twist(const quaternion<T>& q, const vec3<T>& axis) noexcept {
+  const vec3<T> a = detail::swing_twist_unit(axis);
+  if (a.x == 0 && a.y == 0 && a.z == 0) return {q, quaternion<T>::identity()};
+  const T k = dot(q.vector(), a);
+  const quaternion<T> p = quaternion<T>::from_scalar_vector(q.w, k * a);
+  const T np = norm(p);
+  if (np <= 4 * std::numeric_limits<T>::epsilon() * norm(q)) return {q, quaternion<T>::identity()};  // false for NaN
+  const quaternion<T> twist = normalized(p);
+  return {q * conjugate(twist), twist};
+}
+
+/// Checked `decompose_swing_twist`: errc::non_finite for NaN/inf in q or
+/// axis, errc::zero_norm for a zero q or axis.  The degenerate 180° swing is
+/// not an error (twist = identity, as documented above).
+template <class T>
+result<swing_twist<T>> try_decompose_swing_twist(const quaternion<T>& q, const vec3<T>& axis) noexcept {
+  if (!is_finite(q)) return error{errc::non_finite, "decompose_swing_twist: `q` has a NaN or infinite component"};
+  if (!is_finite(axis)) return error{errc::non_finite, "decompose_swing_twist: `axis` has a NaN or infinite component"};
+  if (q.w == 0 && q.x == 0 && q.y == 0 && q.z == 0)
+    return error{errc::zero_norm, "decompose_swing_twist: `q` is the zero quaternion"};
+  if (axis.x == 0 && axis.y == 0 && axis.z == 0)
+    return error{errc::zero_norm, "decompose_swing_twist: `axis` is the zero vector"};
+  return decompose_swing_twist(q, axis);
+}
+
+}  // namespace quatkit

@@ -1,0 +1,658 @@
+// Batch kernels over contiguous arrays (batch.hpp): each kernel equals its
+// scalar function element by element, for every n in {0, 1, 2, 3, 7, 64,
+// 1000, 4097}, in both component orders, aligned or one scalar off, in place
+// or not; xyzw arrays hold exactly what gl-matrix and three.js would store.
+#include <quatkit/batch.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <type_traits>
+#include <vector>
+
+#include <quatkit/algebra.hpp>
+#include <quatkit/rotate.hpp>
+#include <quatkit/slerp.hpp>
+#include <quatkit/to_matrix.hpp>
+
+#include "catch.hpp"
+#include "random_inputs.hpp"
+
+using namespace quatkit;
+using quatkit_test::eps;
+
+namespace {
+
+constexpr std::size_t sizes[] = {0, 1, 2, 3, 7, 64, 1000, 4097};
+constexpr component_order orders[] = {component_order::wxyz, component_order::xyzw};
+constexpr std::size_t offsets[] = {0, 1};  // 1: one scalar into the buffer, not 16-byte aligned
+
+// The kernels perform the scalar functions' operations in the same order, so
+// the results must be the same bits: the suite is built with
+// -ffp-contract=off (tests/CMakeLists.txt), so no FMA contraction can make
+// the loop and the inlined scalar call round differently.  Exception: GCC's
+// vectorizer forms fused multiply-adds (vfmaddsub, vfmsubadd) even under
+// -ffp-contract=off when the target has FMA (seen with GCC 12, -O2 -mfma),
+// so an optimized GCC build for such a target is held to a tolerance instead.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__OPTIMIZE__) && \
+    (defined(__FP_FAST_FMA) || defined(__FP_FAST_FMAF))
+constexpr bool bit_exact = false;
+#else
+constexpr bool bit_exact = true;
+#endif
+
+template <class T> const char* type_name() { return std::is_same<T, float>::value ? "float" : "double"; }
+const char* order_name(component_order o) { return o == component_order::wxyz ? "wxyz" : "xyzw"; }
+
+// Packing written independently of batch.hpp: through the quaternion's own
+// to_wxyz / to_xyzw and from_wxyz / from_xyzw.
+template <class T> void pack(component_order o, const quaternion<T>& q, T* p) {
+  const std::array<T, 4> a = o == component_order::wxyz ? q.to_wxyz() : q.to_xyzw();
+  std::copy(a.begin(), a.end(), p);
+}
+template <class T> quaternion<T> unpack(component_order o, const T* p) {
+  return o == component_order::wxyz ? quaternion<T>::from_wxyz(p[0], p[1], p[2], p[3])
+                                    : quaternion<T>::from_xyzw(p[0], p[1], p[2], p[3]);
+}
+
+template <class T> bool same_bits(T a, T b) { return std::memcmp(&a, &b, sizeof(T)) == 0; }
+
+// A payload of `count` scalars, `offset` scalars past a 16-byte boundary,
+// between guard scalars that a kernel writing out of bounds would change.
+template <class T> class buffer {
+ public:
+  explicit buffer(std::size_t count, std::size_t offset = 0)
+      : storage_(guard + offset + count + guard, sentinel), offset_(offset), count_(count) {}
+  T* data() { return storage_.data() + guard + offset_; }
+  const T* data() const { return storage_.data() + guard + offset_; }
+  T& operator[](std::size_t i) { return data()[i]; }
+  const T& operator[](std::size_t i) const { return data()[i]; }
+  std::size_t size() const { return count_; }
+  bool guards_intact() const {
+    for (std::size_t i = 0; i < guard + offset_; ++i)
+      if (!same_bits(storage_[i], sentinel)) return false;
+    for (std::size_t i = guard + offset_ + count_; i < storage_.size(); ++i)
+      if (!same_bits(storage_[i], sentinel)) return false;
+    return true;
+  }
+  void copy_from(const buffer& other) { std::copy(other.data(), other.data() + count_, data()); }
+
+ private:
+  static constexpr std::size_t guard = 4;  // 4 scalars: the payload of offset 0 is 16-byte aligned
+  static constexpr T sentinel = T(-1234.5);
+  std::vector<T> storage_;
+  std::size_t offset_, count_;
+};
+
+// Same bits, or within tol where bit_exact is off.
+template <class T> bool matches(T got, T want, T tol) {
+  return bit_exact ? same_bits(got, want) : std::fabs(got - want) <= tol;
+}
+
+// Element-by-element comparison with the scalar reference: counts the
+// results that are not bit-identical (or, without bit_exact, farther than
+// tol), keeps the worst absolute difference.
+template <class T>
+struct comparison {
+  T tol;  // used only when !bit_exact: a few ulps of the largest intermediate
+  T worst = 0;
+  std::size_t mismatches = 0;
+  void operator()(T got, T want) {
+    const T d = std::fabs(got - want);
+    if (d > worst || d != d) worst = d;
+    if (!matches(got, want, tol)) ++mismatches;
+  }
+};
+
+template <class T> void print_accuracy(const char* what, T worst) {
+  std::printf("accuracy batch %s %s: %.3g\n", what, type_name<T>(), static_cast<double>(worst));
+}
+
+template <class T> buffer<T> random_quaternions(quatkit_test::rng& r, component_order o, std::size_t n, std::size_t offset,
+                                                bool unit) {
+  buffer<T> b(4 * n, offset);
+  for (std::size_t i = 0; i < n; ++i) pack(o, unit ? r.unit_quaternion<T>() : r.any_quaternion<T>(), b.data() + 4 * i);
+  return b;
+}
+template <class T> buffer<T> random_vectors(quatkit_test::rng& r, std::size_t n, std::size_t offset) {
+  buffer<T> b(3 * n, offset);
+  for (std::size_t i = 0; i < n; ++i) {
+    const vec3<T> v = r.vector<T>();
+    b[3 * i] = v.x;
+    b[3 * i + 1] = v.y;
+    b[3 * i + 2] = v.z;
+  }
+  return b;
+}
+template <class T> vec3<T> vec_at(const buffer<T>& b, std::size_t i) { return {b[3 * i], b[3 * i + 1], b[3 * i + 2]}; }
+
+template <class T> bool same_payload(const buffer<T>& a, const buffer<T>& b, T tol) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (!matches(a[i], b[i], tol)) return false;
+  return true;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------
+// Each kernel against its scalar function.
+
+TEMPLATE_TEST_CASE("rotate_vectors by one quaternion equals rotate(q, v) for each vector", "[batch]", float, double) {
+  using T = TestType;
+  quatkit_test::rng r(0xB47C4001);
+  comparison<T> cmp{eps<T>(64)};
+  for (std::size_t offset : offsets)
+    for (std::size_t n : sizes) {
+      CAPTURE(n, offset);
+      const quaternion<T> q = r.unit_quaternion<T>();
+      const buffer<T> in = random_vectors<T>(r, n, offset);
+      buffer<T> out(3 * n, 1 - offset);  // one of input and output is one scalar off
+      rotate_vectors(q, in.data(), out.data(), n);
+      const std::size_t before = cmp.mismatches;
+      for (std::size_t i = 0; i < n; ++i) {
+        const vec3<T> want = rotate(q, vec_at(in, i));
+        cmp(out[3 * i], want.x);
+        cmp(out[3 * i + 1], want.y);
+        cmp(out[3 * i + 2], want.z);
+      }
+      CHECK(cmp.mismatches == before);
+      CHECK(out.guards_intact());
+      // In place: vectors_out == vectors_in.
+      buffer<T> io(3 * n, offset);
+      io.copy_from(in);
+      rotate_vectors(q, io.data(), io.data(), n);
+      CHECK(same_payload(io, out, cmp.tol));
+      CHECK(io.guards_intact());
+    }
+  print_accuracy<T>("rotate_vectors_one_q", cmp.worst);
+}
+
+TEMPLATE_TEST_CASE("rotate_vectors with one quaternion per vector equals rotate(q_i, v_i)", "[batch]", float, double) {
+  using T = TestType;
+  quatkit_test::rng r(0xB47C4002);
+  comparison<T> cmp{eps<T>(64)};
+  for (component_order o : orders)
+    for (std::size_t offset : offsets)
+      for (std::size_t n : sizes) {
+        CAPTURE(order_name(o), n, offset);
+        const buffer<T> quats = random_quaternions<T>(r, o, n, offset, true);
+        const buffer<T> in = random_vectors<T>(r, n, 1 - offset);
+        buffer<T> out(3 * n, offset);
+        rotate_vectors(quats.data(), in.data(), out.data(), n, o);
+        const std::size_t before = cmp.mismatches;
+        for (std::size_t i = 0; i < n; ++i) {
+          const vec3<T> want = rotate(unpack(o, quats.data() + 4 * i), vec_at(in, i));
+          cmp(out[3 * i], want.x);
+          cmp(out[3 * i + 1], want.y);
+          cmp(out[3 * i + 2], want.z);
+        }
+        CHECK(cmp.mismatches == before);
+        CHECK(out.guards_intact());
+        buffer<T> io(3 * n, offset);
+        io.copy_from(in);
+        rotate_vectors(quats.data(), io.data(), io.data(), n, o);
+        CHECK(same_payload(io, out, cmp.tol));
+        CHECK(io.guards_intact());
+      }
+  print_accuracy<T>("rotate_vectors_per_q", cmp.worst);
+}
+
+TEMPLATE_TEST_CASE("multiply_pairs equals the Hamilton product a_i * b_i", "[batch]", float, double) {
+  using T = TestType;
+  quatkit_test::rng r(0xB47C4003);
+  comparison<T> cmp{eps<T>(32)};
+  for (component_order o : orders)
+    for (std::size_t offset : offsets)
+      for (std::size_t n : sizes) {
+        CAPTURE(order_name(o), n, offset);
+        const buffer<T> a = random_quaternions<T>(r, o, n, offset, false);
+        const buffer<T> b = random_quaternions<T>(r, o, n, 1 - offset, false);
+        buffer<T> out(4 * n, offset);
+        multiply_pairs(a.data(), b.data(), out.data(), n, o);
+        const std::size_t before = cmp.mismatches;
+        for (std::size_t i = 0; i < n; ++i) {
+          const quaternion<T> want = unpack(o, a.data() + 4 * i) * unpack(o, b.data() + 4 * i);
+          const quaternion<T> got = unpack(o, out.data() + 4 * i);
+          cmp(got.w, want.w);
+          cmp(got.x, want.x);
+          cmp(got.y, want.y);
+          cmp(got.z, want.z);
+        }
+        CHECK(cmp.mismatches == before);
+        CHECK(out.guards_intact());
+        // In place: out == a, out == b.
+        buffer<T> io(4 * n, offset);
+        io.copy_from(a);
+        multiply_pairs(io.data(), b.data(), io.data(), n, o);
+        CHECK(same_payload(io, out, cmp.tol));
+        io.copy_from(b);
+        multiply_pairs(a.data(), io.data(), io.data(), n, o);
+        CHECK(same_payload(io, out, cmp.tol));
+        CHECK(io.guards_intact());
+        // a == b == out: squares each element.
+        io.copy_from(a);
+        multiply_pairs(io.data(), io.data(), io.data(), n, o);
+        std::size_t bad = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+          const quaternion<T> qa = unpack(o, a.data() + 4 * i);
+          const quaternion<T> sq = qa * qa;
+          const quaternion<T> got = unpack(o, io.data() + 4 * i);
+          if (!(matches(got.w, sq.w, cmp.tol) && matches(got.x, sq.x, cmp.tol) && matches(got.y, sq.y, cmp.tol) &&
+                matches(got.z, sq.z, cmp.tol)))
+            ++bad;
+        }
+        CHECK(bad == 0);
+      }
+  print_accuracy<T>("multiply_pairs", cmp.worst);
+}
+
+TEMPLATE_TEST_CASE("normalize equals normalized(q_i)", "[batch]", float, double) {
+  using T = TestType;
+  quatkit_test::rng r(0xB47C4004);
+  comparison<T> cmp{eps<T>(4)};
+  for (component_order o : orders)
+    for (std::size_t offset : offsets)
+      for (std::size_t n : sizes) {
+        CAPTURE(order_name(o), n, offset);
+        buffer<T> in = random_quaternions<T>(r, o, n, offset, false);
+        if (n >= 7) {  // the scalar function's special paths, inside a batch
+          pack(o, quaternion<T>::zero(), in.data() + 4 * 1);
+          pack(o, quaternion<T>::from_wxyz(0, std::numeric_limits<T>::denorm_min(), 0, 0), in.data() + 4 * 3);
+          const T big = std::numeric_limits<T>::max() / 2;
+          pack(o, quaternion<T>::from_wxyz(big, -big, big, big), in.data() + 4 * 5);
+          pack(o, quaternion<T>::from_wxyz(-T(0), T(0.5), -T(0), T(0)), in.data() + 4 * 6);  // signed zeros survive
+        }
+        buffer<T> out(4 * n, 1 - offset);
+        normalize(in.data(), out.data(), n, o);
+        const std::size_t before = cmp.mismatches;
+        T worst_norm = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+          const quaternion<T> want = normalized(unpack(o, in.data() + 4 * i));
+          const quaternion<T> got = unpack(o, out.data() + 4 * i);
+          cmp(got.w, want.w);
+          cmp(got.x, want.x);
+          cmp(got.y, want.y);
+          cmp(got.z, want.z);
+          worst_norm = std::max(worst_norm, std::fabs(norm(got) - 1));
+        }
+        CHECK(cmp.mismatches == before);
+        CHECK(worst_norm <= eps<T>(2));  // independent: every result is a unit quaternion
+        if (n >= 7) CHECK(unpack(o, out.data() + 4) == quaternion<T>::identity());
+        CHECK(out.guards_intact());
+        buffer<T> io(4 * n, offset);
+        io.copy_from(in);
+        normalize(io.data(), io.data(), n, o);
+        CHECK(same_payload(io, out, cmp.tol));
+        CHECK(io.guards_intact());
+      }
+  print_accuracy<T>("normalize", cmp.worst);
+}
+
+TEMPLATE_TEST_CASE("to_mat3 and to_mat4 equal the scalar M_q, column-major", "[batch]", float, double) {
+  using T = TestType;
+  quatkit_test::rng r(0xB47C4005);
+  comparison<T> cmp{eps<T>(8)};
+  for (component_order o : orders)
+    for (std::size_t offset : offsets)
+      for (std::size_t n : sizes) {
+        CAPTURE(order_name(o), n, offset);
+        const buffer<T> quats = random_quaternions<T>(r, o, n, offset, true);
+        buffer<T> m3(9 * n, 1 - offset), m4(16 * n, offset);
+        to_mat3(quats.data(), m3.data(), n, o);
+        to_mat4(quats.data(), m4.data(), n, o);
+        const std::size_t before = cmp.mismatches;
+        for (std::size_t i = 0; i < n; ++i) {
+          const quaternion<T> q = unpack(o, quats.data() + 4 * i);
+          const mat3<T> want3 = to_mat3(q);
+          const mat4<T> want4 = to_mat4(q);
+          for (std::size_t k = 0; k < 9; ++k) cmp(m3[9 * i + k], want3.m[k]);
+          for (std::size_t k = 0; k < 16; ++k) cmp(m4[16 * i + k], want4.m[k]);
+        }
+        CHECK(cmp.mismatches == before);
+        CHECK(m3.guards_intact());
+        CHECK(m4.guards_intact());
+      }
+  print_accuracy<T>("to_mat3_to_mat4", cmp.worst);
+}
+
+TEMPLATE_TEST_CASE("slerp_pairs equals slerp(a_i, b_i, t, arc::shortest), one t or one per pair", "[batch]", float,
+                   double) {
+  using T = TestType;
+  quatkit_test::rng r(0xB47C4008);
+  comparison<T> cmp{eps<T>(8)};
+  const T shared_ts[] = {T(0.5), T(0.3), 0, 1, T(-0.25), T(1.5), T(0.999), T(1e-3)};
+  std::size_t which_t = 0;
+  for (component_order o : orders)
+    for (std::size_t offset : offsets)
+      for (std::size_t n : sizes) {
+        CAPTURE(order_name(o), n, offset);
+        // Unit pairs of either sign (so half take the −b arc), and a few non-unit ones.
+        buffer<T> a = random_quaternions<T>(r, o, n, offset, true);
+        const buffer<T> b = random_quaternions<T>(r, o, n, 1 - offset, true);
+        for (std::size_t i = 0; i < n; i += 5) pack(o, T(3) * unpack(o, a.data() + 4 * i), a.data() + 4 * i);
+        buffer<T> ts(n, 1);
+        for (std::size_t i = 0; i < n; ++i) ts[i] = i % 7 == 0 ? T(i % 2) : static_cast<T>(r.uniform(-0.25, 1.25));
+        const T t = shared_ts[(which_t + which_t / 8) % 8];  // each n meets 4 different t
+        ++which_t;
+        CAPTURE(t);
+
+        buffer<T> out(4 * n, offset), out_each(4 * n, 1 - offset);
+        slerp_pairs(a.data(), b.data(), t, out.data(), n, o);
+        slerp_pairs(a.data(), b.data(), ts.data(), out_each.data(), n, o);
+        const std::size_t before = cmp.mismatches;
+        for (std::size_t i = 0; i < n; ++i) {
+          const quaternion<T> qa = unpack(o, a.data() + 4 * i), qb = unpack(o, b.data() + 4 * i);
+          const quaternion<T> want = slerp(qa, qb, t, arc::shortest), want_each = slerp(qa, qb, ts[i], arc::shortest);
+          const quaternion<T> got = unpack(o, out.data() + 4 * i), got_each = unpack(o, out_each.data() + 4 * i);
+          cmp(got.w, want.w);
+          cmp(got.x, want.x);
+          cmp(got.y, want.y);
+          cmp(got.z, want.z);
+          cmp(got_each.w, want_each.w);
+          cmp(got_each.x, want_each.x);
+          cmp(got_each.y, want_each.y);
+          cmp(got_each.z, want_each.z);
+        }
+        CHECK(cmp.mismatches == before);
+        CHECK(out.guards_intact());
+        CHECK(out_each.guards_intact());
+        CHECK(ts.guards_intact());
+        // In place: out == a, out == b, for both forms.
+        buffer<T> io(4 * n, offset);
+        io.copy_from(a);
+        slerp_pairs(io.data(), b.data(), t, io.data(), n, o);
+        CHECK(same_payload(io, out, cmp.tol));
+        io.copy_from(b);
+        slerp_pairs(a.data(), io.data(), t, io.data(), n, o);
+        CHECK(same_payload(io, out, cmp.tol));
+        io.copy_from(a);
+        slerp_pairs(io.data(), b.data(), ts.data(), io.data(), n, o);
+        CHECK(same_payload(io, out_each, cmp.tol));
+        io.copy_from(b);
+        slerp_pairs(a.data(), io.data(), ts.data(), io.data(), n, o);
+        CHECK(same_payload(io, out_each, cmp.tol));
+        CHECK(io.guards_intact());
+      }
+  print_accuracy<T>("slerp_pairs", cmp.worst);
+}
+
+// ---------------------------------------------------------------------------
+// Independent checks: hand-computed arrays, layouts, edge cases.
+
+TEMPLATE_TEST_CASE("xyzw arrays hold what gl-matrix and three.js store", "[batch]", float, double) {
+  using T = TestType;
+  const component_order xyzw = component_order::xyzw;
+  const T h = std::sqrt(T(0.5));  // cos 45° = sin 45°
+  // gl-matrix quat.setAxisAngle(q, [0, 0, 1], π/2): [x, y, z, w] = [0, 0, sin 45°, cos 45°].
+  const T rz90[4] = {0, 0, h, h};
+  const T identity[4] = {0, 0, 0, 1};
+
+  SECTION("90° about z takes x to y, y to −x and leaves z") {
+    const T in[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+    const T want[9] = {0, 1, 0, -1, 0, 0, 0, 0, 1};
+    T out[9];
+    rotate_vectors(quaternion<T>::from_xyzw(rz90[0], rz90[1], rz90[2], rz90[3]), in, out, 3);
+    for (int k = 0; k < 9; ++k) CHECK(std::fabs(out[k] - want[k]) <= eps<T>(2));
+    const T quats[12] = {0, 0, h, h, 0, 0, h, h, 0, 0, 0, 1};  // rz90, rz90, identity
+    const T in2[9] = {1, 0, 0, 0, 1, 0, 4, 5, 6};
+    const T want2[9] = {0, 1, 0, -1, 0, 0, 4, 5, 6};
+    rotate_vectors(quats, in2, out, 3, xyzw);
+    for (int k = 0; k < 9; ++k) CHECK(std::fabs(out[k] - want2[k]) <= eps<T>(2));
+    CHECK(out[6] == 4);  // the identity changes nothing, exactly
+    CHECK(out[7] == 5);
+    CHECK(out[8] == 6);
+  }
+  SECTION("the identity is [0, 0, 0, 1] and i j = k") {
+    const T a[12] = {0, 0, 0, 1, 1, 0, 0, 0, 2, 3, 4, 1};  // identity, i, (1, 2, 3, 4) in wxyz
+    const T b[12] = {0, 0, h, h, 0, 1, 0, 0, 6, 7, 8, 5};  // rz90, j, (5, 6, 7, 8) in wxyz
+    const T want[12] = {0, 0, h, h, 0, 0, 1, 0, 12, 30, 24, -60};
+    T out[12];
+    multiply_pairs(a, b, out, 3, xyzw);
+    for (int k = 0; k < 12; ++k) CHECK(out[k] == want[k]);
+    // The same pairs in wxyz give the same products in wxyz.
+    const T aw[12] = {1, 0, 0, 0, 0, 1, 0, 0, 1, 2, 3, 4};
+    const T bw[12] = {h, 0, 0, h, 0, 0, 1, 0, 5, 6, 7, 8};
+    const T ww[12] = {h, 0, 0, h, 0, 0, 0, 1, -60, 12, 30, 24};
+    multiply_pairs(aw, bw, out, 3, component_order::wxyz);
+    for (int k = 0; k < 12; ++k) CHECK(out[k] == ww[k]);
+  }
+  SECTION("normalize: zero becomes [0, 0, 0, 1], scaled quaternions become unit") {
+    const T in[12] = {0, 0, 0, 0, 0, 0, 0, 2, 0, 3, 0, 4};
+    const T want[12] = {0, 0, 0, 1, 0, 0, 0, 1, 0, T(0.6), 0, T(0.8)};
+    T out[12];
+    normalize(in, out, 3, xyzw);
+    for (int k = 0; k < 12; ++k) CHECK(std::fabs(out[k] - want[k]) <= eps<T>(1));
+    CHECK(out[3] == 1);
+    normalize(in, out, 3, component_order::wxyz);  // wxyz: zero becomes [1, 0, 0, 0]
+    CHECK(out[0] == 1);
+    CHECK(out[1] == 0);
+    CHECK(out[2] == 0);
+    CHECK(out[3] == 0);
+    CHECK(out[7] == 1);  // (w, x, y, z) = (0, 0, 0, 2) → k
+  }
+  SECTION("slerp from the identity to 90° about z, halfway, is 45° about z") {
+    const T a[8] = {0, 0, 0, 1, 0, 0, 0, 1};
+    const T b[8] = {0, 0, h, h, 0, 0, -h, -h};  // the second pair: −rz90, the same rotation
+    const T s = std::sin(T(3.14159265358979323846) / 8), c = std::cos(T(3.14159265358979323846) / 8);
+    const T want[8] = {0, 0, s, c, 0, 0, s, c};
+    T out[8];
+    slerp_pairs(a, b, T(0.5), out, 2, xyzw);
+    for (int k = 0; k < 8; ++k) CHECK(std::fabs(out[k] - want[k]) <= eps<T>(2));
+    const T ts[2] = {0, 1};  // the ends: the identity, and rz90 (the short way: +rz90)
+    const T ends[8] = {0, 0, 0, 1, 0, 0, h, h};
+    slerp_pairs(a, b, ts, out, 2, xyzw);
+    for (int k = 0; k < 8; ++k) CHECK(std::fabs(out[k] - ends[k]) <= eps<T>(1));
+  }
+  SECTION("one scalar into a buffer (not 16-byte aligned) works") {
+    std::vector<T> storage(1 + 12 + 1 + 9, T(-1));
+    T* q = storage.data() + 1;  // quaternions at element 1
+    T* v = q + 12 + 1;          // vectors at an odd offset too
+    const T quats[12] = {0, 0, h, h, 0, 0, 0, 1, 1, 0, 0, 0};  // rz90, identity, 180° about x
+    std::copy(quats, quats + 12, q);
+    const T vs[9] = {1, 0, 0, 1, 2, 3, 0, 1, 0};
+    std::copy(vs, vs + 9, v);
+    rotate_vectors(q, v, v, 3, xyzw);
+    const T want[9] = {0, 1, 0, 1, 2, 3, 0, -1, 0};
+    for (int k = 0; k < 9; ++k) CHECK(std::fabs(v[k] - want[k]) <= eps<T>(2));
+    normalize(q, q, 3, xyzw);
+    for (int k = 0; k < 12; ++k) CHECK(std::fabs(q[k] - quats[k]) <= eps<T>(1));
+    CHECK(storage[0] == T(-1));
+    CHECK(storage[13] == T(-1));
+  }
+  SECTION("to_mat3 / to_mat4 as gl-matrix mat3.fromQuat / mat4.fromQuat") {
+    T q[8];
+    std::copy(rz90, rz90 + 4, q);
+    std::copy(identity, identity + 4, q + 4);
+    // Rz(90°) = [[0, −1, 0], [1, 0, 0], [0, 0, 1]], stored column by column.
+    const T want3[18] = {0, 1, 0, -1, 0, 0, 0, 0, 1, 1, 0, 0, 0, 1, 0, 0, 0, 1};
+    const T want4[32] = {0, 1, 0, 0, -1, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1,
+                         1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+    T m3[18], m4[32];
+    to_mat3(q, m3, 2, xyzw);
+    to_mat4(q, m4, 2, xyzw);
+    for (int k = 0; k < 18; ++k) CHECK(std::fabs(m3[k] - want3[k]) <= eps<T>(2));
+    for (int k = 0; k < 32; ++k) CHECK(std::fabs(m4[k] - want4[k]) <= eps<T>(2));
+    for (int k = 9; k < 18; ++k) CHECK(m3[k] == want3[k]);  // the identity's matrix is exact
+    for (int k = 16; k < 32; ++k) CHECK(m4[k] == want4[k]);
+  }
+}
+
+TEMPLATE_TEST_CASE("to_mat3 is column-major: m[3] is row 0, column 1", "[batch]", float, double) {
+  using T = TestType;
+  quatkit_test::rng r(0xB47C4006);
+  std::vector<T> quats(4 * 1000), m(9 * 1000);
+  for (std::size_t i = 0; i < 1000; ++i) pack(component_order::xyzw, r.unit_quaternion<T>(), quats.data() + 4 * i);
+  to_mat3(quats.data(), m.data(), 1000, component_order::xyzw);
+  T worst = 0;
+  for (std::size_t i = 0; i < 1000; ++i) {
+    // The sheet's M_q written out here, row by row, from the xyzw components.
+    const T x = quats[4 * i], y = quats[4 * i + 1], z = quats[4 * i + 2], s = quats[4 * i + 3];
+    const T rows[3][3] = {{1 - 2 * y * y - 2 * z * z, 2 * x * y - 2 * s * z, 2 * x * z + 2 * s * y},
+                          {2 * x * y + 2 * s * z, 1 - 2 * x * x - 2 * z * z, 2 * y * z - 2 * s * x},
+                          {2 * x * z - 2 * s * y, 2 * y * z + 2 * s * x, 1 - 2 * x * x - 2 * y * y}};
+    for (std::size_t row = 0; row < 3; ++row)
+      for (std::size_t col = 0; col < 3; ++col) worst = std::max(worst, std::fabs(m[9 * i + col * 3 + row] - rows[row][col]));
+  }
+  CHECK(worst <= eps<T>(4));
+  // Row 0, column 1 of a 90° rotation about z is −1, and it sits in m[3].
+  const T h = std::sqrt(T(0.5));
+  const T rz90[4] = {0, 0, h, h};
+  T m1[9];
+  to_mat3(rz90, m1, 1, component_order::xyzw);
+  CHECK(std::fabs(m1[3] - T(-1)) <= eps<T>(2));
+  CHECK(std::fabs(m1[1] - T(1)) <= eps<T>(2));
+}
+
+TEMPLATE_TEST_CASE("batch kernels agree with each other and with the matrix", "[batch]", float, double) {
+  using T = TestType;
+  quatkit_test::rng r(0xB47C4007);
+  constexpr std::size_t n = 1000;
+  const component_order o = component_order::xyzw;
+  const buffer<T> a = random_quaternions<T>(r, o, n, 1, true), b = random_quaternions<T>(r, o, n, 0, true);
+  const buffer<T> v = random_vectors<T>(r, n, 1);
+  buffer<T> ab(4 * n), m(9 * n), rv(3 * n), rb(3 * n), rab(3 * n);
+  multiply_pairs(a.data(), b.data(), ab.data(), n, o);
+  to_mat3(a.data(), m.data(), n, o);
+  rotate_vectors(a.data(), v.data(), rv.data(), n, o);
+  rotate_vectors(b.data(), v.data(), rb.data(), n, o);
+  rotate_vectors(a.data(), rb.data(), rb.data(), n, o);  // a(b v), in place
+  rotate_vectors(ab.data(), v.data(), rab.data(), n, o);  // (ab) v
+  T worst_matrix = 0, worst_compose = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t row = 0; row < 3; ++row) {
+      // M_q v, with the matrix read column-major.
+      T mv = 0;
+      for (std::size_t col = 0; col < 3; ++col) mv += m[9 * i + col * 3 + row] * v[3 * i + col];
+      worst_matrix = std::max(worst_matrix, std::fabs(rv[3 * i + row] - mv));
+      worst_compose = std::max(worst_compose, std::fabs(rab[3 * i + row] - rb[3 * i + row]));
+    }
+  CHECK(worst_matrix <= eps<T>(64));  // |v| ≤ 10√3
+  CHECK(worst_compose <= eps<T>(128));
+  print_accuracy<T>("rotate_vectors_vs_matrix", worst_matrix);
+}
+
+TEMPLATE_TEST_CASE("slerp_pairs: antipodal, identical and tiny-angle pairs give unit results on the short arc", "[batch]",
+                   float, double) {
+  using T = TestType;
+  using Q = quaternion<T>;
+  quatkit_test::rng r(0xB47C4009);
+  // Independent reference: for b = a·[cos(δ/2), sin(δ/2) u] with δ ≤ π (so the
+  // short arc is b itself), slerp(a, b, t) = a·[cos(tδ/2), sin(tδ/2) u].
+  const double deltas[] = {0, 1e-12, 1e-9, 1e-6, 1e-3, 0.5, 2, 3.14};
+  constexpr std::size_t per_delta = 128;
+  constexpr std::size_t n = per_delta * 8 + 2 * 64;
+  T worst_all = 0;
+  for (component_order o : orders) {
+    CAPTURE(order_name(o));
+    buffer<T> a(4 * n, 1), b(4 * n, 1), ts(n, 1), want(4 * n);
+    std::size_t i = 0;
+    for (double delta : deltas)
+      for (std::size_t k = 0; k < per_delta; ++k, ++i) {
+        const Q qa = r.unit_quaternion<T>();
+        const vec3<T> u = r.unit_vector<T>();
+        const double t = r.uniform(0, 1);
+        const Q step = Q::from_scalar_vector(static_cast<T>(std::cos(delta / 2)), static_cast<T>(std::sin(delta / 2)) * u);
+        const Q part = Q::from_scalar_vector(static_cast<T>(std::cos(t * delta / 2)), static_cast<T>(std::sin(t * delta / 2)) * u);
+        const Q qb = k % 3 == 0 ? -(qa * step) : qa * step;  // −b: the same rotation, the short arc is still +b
+        pack(o, qa, a.data() + 4 * i);
+        pack(o, qb, b.data() + 4 * i);
+        ts[i] = static_cast<T>(t);
+        pack(o, qa * part, want.data() + 4 * i);
+      }
+    // Exactly identical (b = a) and exactly antipodal (b = −a) pairs: the same
+    // rotation, so the shortest path stays at a for every t.
+    for (std::size_t k = 0; k < 64; ++k, i += 2) {
+      const Q qa = r.unit_quaternion<T>();
+      const T t = static_cast<T>(r.uniform(-0.5, 1.5));
+      pack(o, qa, a.data() + 4 * i);
+      pack(o, qa, b.data() + 4 * i);
+      pack(o, qa, a.data() + 4 * (i + 1));
+      pack(o, -qa, b.data() + 4 * (i + 1));
+      ts[i] = ts[i + 1] = t;
+      pack(o, qa, want.data() + 4 * i);
+      pack(o, qa, want.data() + 4 * (i + 1));
+    }
+    REQUIRE(i == n);
+    buffer<T> out(4 * n, 0);
+    slerp_pairs(a.data(), b.data(), ts.data(), out.data(), n, o);
+    T worst_norm = 0, worst_ref = 0;
+    bool finite = true;
+    for (std::size_t j = 0; j < n; ++j) {
+      const Q got = unpack(o, out.data() + 4 * j), ref = unpack(o, want.data() + 4 * j);
+      finite = finite && is_finite(got);
+      worst_norm = std::max(worst_norm, std::fabs(norm(got) - 1));
+      // Up to sign: for exactly antipodal inputs slerp may land on −a (the same rotation).
+      const T d = std::min(std::fabs(got.w - ref.w) + std::fabs(got.x - ref.x) + std::fabs(got.y - ref.y) + std::fabs(got.z - ref.z),
+                           std::fabs(got.w + ref.w) + std::fabs(got.x + ref.x) + std::fabs(got.y + ref.y) + std::fabs(got.z + ref.z));
+      worst_ref = std::max(worst_ref, d);
+    }
+    CHECK(finite);
+    CHECK(worst_norm <= eps<T>(2));
+    CHECK(worst_ref <= eps<T>(8));
+    // Same through the one-t form, at t = ½.
+    slerp_pairs(a.data(), a.data() + 4, T(0.5), out.data(), n - 1, o);
+    bool unit = true;
+    for (std::size_t j = 0; j + 1 < n; ++j) unit = unit && std::fabs(norm(unpack(o, out.data() + 4 * j)) - 1) <= eps<T>(2);
+    CHECK(unit);
+    worst_all = std::max(worst_all, worst_ref);
+  }
+  print_accuracy<T>("slerp_pairs_vs_closed_form", worst_all);
+}
+
+TEMPLATE_TEST_CASE("n = 0 is a no-op and accepts nullptr", "[batch]", float, double) {
+  using T = TestType;
+  const T* cnull = nullptr;
+  T* null = nullptr;
+  for (component_order o : orders) {
+    rotate_vectors(quaternion<T>::identity(), cnull, null, 0);
+    rotate_vectors(cnull, cnull, null, 0, o);
+    multiply_pairs(cnull, cnull, null, 0, o);
+    normalize(cnull, null, 0, o);
+    to_mat3(cnull, null, 0, o);
+    to_mat4(cnull, null, 0, o);
+    slerp_pairs(cnull, cnull, T(0.5), null, 0, o);
+    slerp_pairs(cnull, cnull, cnull, null, 0, o);
+    // With real buffers, nothing is written.
+    buffer<T> in(16, 1), out(16, 1);
+    for (std::size_t k = 0; k < 16; ++k) in[k] = out[k] = T(7);
+    rotate_vectors(quaternion<T>::identity(), in.data(), out.data(), 0);
+    rotate_vectors(in.data(), in.data(), out.data(), 0, o);
+    multiply_pairs(in.data(), in.data(), out.data(), 0, o);
+    normalize(in.data(), out.data(), 0, o);
+    to_mat3(in.data(), out.data(), 0, o);
+    to_mat4(in.data(), out.data(), 0, o);
+    slerp_pairs(in.data(), in.data(), T(0.5), out.data(), 0, o);
+    slerp_pairs(in.data(), in.data(), in.data(), out.data(), 0, o);
+    bool untouched = out.guards_intact();
+    for (std::size_t k = 0; k < 16; ++k) untouched = untouched && out[k] == T(7);
+    CHECK(untouched);
+  }
+}
+
+TEMPLATE_TEST_CASE("NaN and infinity propagate as in the scalar functions", "[batch]", float, double) {
+  using T = TestType;
+  const T nan = std::numeric_limits<T>::quiet_NaN(), inf = std::numeric_limits<T>::infinity();
+  for (component_order o : orders) {
+    CAPTURE(order_name(o));
+    T q[8], out[8];
+    pack(o, quaternion<T>::from_wxyz(nan, 0, 0, 0), q);
+    pack(o, quaternion<T>::from_wxyz(1, inf, 0, 0), q + 4);
+    normalize(q, out, 2, o);
+    for (int k = 0; k < 2; ++k) {
+      const quaternion<T> got = unpack(o, out + 4 * k), want = normalized(unpack(o, q + 4 * k));
+      CHECK(!is_finite(got));
+      const std::array<T, 4> g = got.to_wxyz(), w = want.to_wxyz();
+      for (int c = 0; c < 4; ++c) CHECK((g[c] == w[c] || (std::isnan(g[c]) && std::isnan(w[c]))));
+    }
+    CHECK(std::isnan(out[0]));  // NaN in, NaN out: never a finite value
+    const T v[6] = {1, 2, 3, 1, 2, 3};
+    T rv[6];
+    rotate_vectors(q, v, rv, 2, o);
+    CHECK(std::isnan(rv[0]));
+    CHECK(!is_finite(vec3<T>{rv[3], rv[4], rv[5]}));
+  }
+}
