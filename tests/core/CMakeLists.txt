@@ -29,9 +29,6 @@ set(quatkit_core_test_areas
   batch
 )
 foreach(area IN LISTS quatkit_core_test_areas)
-  if(NOT EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/test_${area}.cpp")  # TEMPORARY during parallel development
-    continue()
-  endif()
   add_executable(test_${area} test_${area}.cpp)
   target_link_libraries(test_${area} PRIVATE quatkit_catch_main)
   add_test(NAME core.${area} COMMAND test_${area})

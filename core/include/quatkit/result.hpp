@@ -42,8 +42,9 @@ constexpr const char* to_string(errc code) noexcept {
 }
 
 /// An error: a code, a human-readable message naming the argument and what is
-/// wrong (a string literal with static storage), and for parse errors the
-/// offset in the text where parsing stopped.
+/// wrong (a string literal with static storage), and a position: for parse
+/// errors the byte offset in the text where parsing stopped, for functions
+/// over arrays (mean, align) the index of the offending element, else 0.
 struct error {
   errc code;
   const char* message;
