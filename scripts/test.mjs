@@ -1,17 +1,23 @@
 // `npm test`: installs what is missing, builds everything, runs every suite.
 //   1. native (g++): Catch2 suite, header compile checks (C++17/20), CMake consumers
 //   2. sanitize (clang++): the Catch2 suite under ASan + UBSan
-// Later layers (wasm package, playground) add their suites here.
-import { ensureSystemPackages, nativePackages } from './system-packages.mjs';
-import { buildNative, testNative } from './native.mjs';
+//   3. wasm (Emscripten): the npm package in dist/, its node:test suites (tests/wasm/)
+import { ensureSystemPackages, nativePackages, wasmPackages } from './system-packages.mjs';
+import { ensureNpmDependencies } from './npm-dependencies.mjs';
+import { buildNative, testNative, run } from './native.mjs';
+import { buildWasm } from './wasm.mjs';
 
-ensureSystemPackages(nativePackages, 'the native build and tests');
+ensureSystemPackages([...nativePackages, ...wasmPackages], 'the native and WebAssembly builds and their tests');
+ensureNpmDependencies();
 
 const failures = [];
 for (const name of ['native', 'sanitize']) {
   const dir = buildNative(name);
   if (testNative(dir) !== 0) failures.push(name);
 }
+
+buildWasm();
+if (run('node', ['--test', '--test-reporter=spec', 'tests/wasm/']) !== 0) failures.push('wasm');
 
 if (failures.length > 0) {
   console.error(`\n[quatkit] FAILED suites: ${failures.join(', ')}`);

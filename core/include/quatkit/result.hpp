@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdlib>
 #include <stdexcept>
 #include <utility>
 
@@ -72,9 +73,14 @@ class result {
   constexpr bool has_value() const noexcept { return ok_; }
   constexpr explicit operator bool() const noexcept { return ok_; }
 
-  /// The value; throws `bad_result_access` if this holds an error.
+  /// The value; throws `bad_result_access` if this holds an error (aborts
+  /// when compiled without exceptions — check has_value() first there).
   constexpr const T& value() const {
+#if defined(__cpp_exceptions) || defined(__EXCEPTIONS)
     if (!ok_) throw bad_result_access(error_);
+#else
+    if (!ok_) std::abort();
+#endif
     return value_;
   }
   /// The value, or `fallback` if this holds an error.

@@ -1,0 +1,47 @@
+// Finds, fetches and instantiates the right WebAssembly build: the SIMD one
+// when the engine validates SIMD instructions, the scalar one otherwise.
+// The module is handed its bytes (`wasmBinary`), so Emscripten's own file
+// loading — fetch() on a path in Node, __dirname — is never reached.
+
+// A minimal module using one v128 instruction: (func (result v128) i32.const 0 i32x4.splat)
+const simdProbe = new Uint8Array([
+  0, 97, 115, 109, 1, 0, 0, 0, 1, 5, 1, 96, 0, 1, 123, 3, 2, 1, 0, 10, 10, 1, 8, 0, 65, 0, 253, 15, 253, 98, 11,
+]);
+
+/** True when this engine runs WebAssembly SIMD (checked once). */
+export const simdSupported = (() => {
+  try {
+    return WebAssembly.validate(simdProbe);
+  } catch {
+    return false;
+  }
+})();
+
+async function readBytes(url) {
+  if (url.protocol === 'file:') {
+    // Node: fetch() cannot read file: URLs. The specifier is a variable so
+    // that browser bundlers never try to resolve a Node built-in.
+    const fsModule = 'node:fs/promises';
+    const { readFile } = await import(/* @vite-ignore */ fsModule);
+    return readFile(url);
+  }
+  const response = await fetch(url);
+  if (!response.ok) throw new Error(`quatkit: could not load ${url}: HTTP ${response.status}`);
+  return new Uint8Array(await response.arrayBuffer());
+}
+
+/**
+ * Loads the Emscripten module.
+ * @param {{ simd?: boolean, wasmBinary?: Uint8Array }} options force a build, or hand the bytes yourself
+ */
+export async function loadModule(options = {}) {
+  const simd = options.simd ?? simdSupported;
+  const glue = simd ? await import('./quatkit_simd.mjs') : await import('./quatkit_scalar.mjs');
+  const wasmBinary =
+    options.wasmBinary ??
+    (await readBytes(
+      simd ? new URL('./quatkit_simd.wasm', import.meta.url) : new URL('./quatkit_scalar.wasm', import.meta.url),
+    ));
+  const module = await glue.default({ wasmBinary });
+  return { module, simd };
+}
