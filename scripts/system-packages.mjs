@@ -34,3 +34,6 @@ export const nativePackages = ['cmake', 'make', 'g++', 'clang', 'libclang-rt-14-
 
 /** Debian packages for the WebAssembly build (Emscripten 3.1.6 with clang 14 on Debian 12). */
 export const wasmPackages = ['emscripten'];
+
+/** Debian packages for the browser tests (playwright-core drives Debian's Chromium). */
+export const browserPackages = ['chromium'];
