@@ -2,12 +2,12 @@
 //   1. native (g++): Catch2 suite, header compile checks (C++17/20), CMake consumers
 //   2. sanitize (clang++): the Catch2 suite under ASan + UBSan
 //   3. wasm (Emscripten): the npm package in dist/, its node:test suites (tests/wasm/)
-import { ensureSystemPackages, nativePackages, wasmPackages } from './system-packages.mjs';
+import { ensureSystemPackages, nativePackages, wasmPackages, browserPackages } from './system-packages.mjs';
 import { ensureNpmDependencies } from './npm-dependencies.mjs';
 import { buildNative, testNative, run } from './native.mjs';
 import { buildWasm } from './wasm.mjs';
 
-ensureSystemPackages([...nativePackages, ...wasmPackages], 'the native and WebAssembly builds and their tests');
+ensureSystemPackages([...nativePackages, ...wasmPackages, ...browserPackages], 'the native, WebAssembly and browser builds and tests');
 ensureNpmDependencies();
 
 const failures = [];

@@ -4,8 +4,12 @@
 # Warnings are errors in our own targets only; consumers never inherit them.
 add_library(quatkit_warnings INTERFACE)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  # -ffp-contract=off: no fused multiply-add contraction, so native and wasm
+  # results agree.  GCC's vectorizer may still emit fused multiply-adds (e.g.
+  # vfmaddsub) when FMA is enabled by -march (e.g. -march=native), so exact
+  # native <-> wasm agreement is only claimed for the default x86-64 target.
   target_compile_options(quatkit_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Werror
-    -ffp-contract=off)  # no fused multiply-add: native and wasm results agree
+    -ffp-contract=off)
 endif()
 if(QUATKIT_SANITIZE)
   target_compile_options(quatkit_warnings INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)

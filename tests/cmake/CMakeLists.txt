@@ -10,7 +10,7 @@
 set(readme "${PROJECT_SOURCE_DIR}/README.md")
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${readme}")
 file(READ "${readme}" readme_text)
-string(REGEX MATCH "<!-- example: readme.cpp -->[ \t\r\n]*```cpp\n(.*)\n```\n<!-- end example -->" _ "${readme_text}")
+string(REGEX MATCH "<!-- example: readme.cpp -->[ \t\r\n]*```cpp\n([^`]*)\n```\n<!-- end example -->" _ "${readme_text}")
 if(NOT CMAKE_MATCH_1)
   message(FATAL_ERROR "README.md has no block between <!-- example: readme.cpp --> and <!-- end example -->")
 endif()

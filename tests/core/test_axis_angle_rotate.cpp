@@ -9,21 +9,24 @@
 #include <limits>
 
 #include "catch.hpp"
+#include "closeness.hpp"
 #include "random_inputs.hpp"
+#include "reference.hpp"
 
 using namespace quatkit;
 using quatkit_test::eps;
+using quatkit_test::ld;
+using quatkit_test::pi;
+using quatkit_test::type_name;
 
 namespace {
-template <class T> constexpr T pi = T(3.14159265358979323846264338327950288L);
 template <class T> bool near(const vec3<T>& a, const vec3<T>& b, T tol) {
   return std::fabs(a.x - b.x) <= tol && std::fabs(a.y - b.y) <= tol && std::fabs(a.z - b.z) <= tol;
 }
 // v' = q v q⁻¹ with the sheet's own operations, in long double, as the reference.
 template <class T> vec3<long double> sandwich_reference(const quaternion<T>& q, const vec3<T>& v) {
-  using L = long double;
-  const quaternion<L> ql = quaternion<L>::from_wxyz(q.w, q.x, q.y, q.z);
-  const quaternion<L> r = ql * quaternion<L>::pure({L(v.x), L(v.y), L(v.z)}) * inverse(ql);
+  const quaternion<long double> ql = ld(q);
+  const quaternion<long double> r = ql * quaternion<long double>::pure(ld(v)) * inverse(ql);
   return r.vector();
 }
 }  // namespace
@@ -76,7 +79,7 @@ TEMPLATE_TEST_CASE("to_axis_angle inverts from_axis_angle, atan2-accurate at the
     worst_angle = std::fmax(worst_angle, std::fabs(double(aa.angle) - double(theta)) / double(theta));
     worst_axis = std::fmax(worst_axis, double(norm(aa.axis - axis)));
   }
-  std::printf("accuracy axis_angle round-trip angle(rel)/axis %s: %.3g / %.3g\n", sizeof(T) == 4 ? "float" : "double",
+  std::printf("accuracy axis_angle round-trip angle(rel)/axis %s: %.3g / %.3g\n", type_name<T>(),
               worst_angle, worst_axis);
   CHECK(worst_angle <= 8 * eps<T>());
   CHECK(worst_axis <= 64 * eps<T>());
@@ -134,7 +137,7 @@ TEMPLATE_TEST_CASE("rotate: v' = q v q⁻¹, right-handed and active", "[rotate]
     CHECK(near(rotate_sandwich(q, v), r, eps<T>(32) * norm(v)));
     CHECK(near(rotate(-q, v), r, eps<T>(8) * norm(v)));  // sheet §4: −q rotates alike
   }
-  std::printf("accuracy rotate relative-error %s: %.3g\n", sizeof(T) == 4 ? "float" : "double", worst);
+  std::printf("accuracy rotate relative-error %s: %.3g\n", type_name<T>(), worst);
   CHECK(worst <= 8 * eps<T>());
 }
 

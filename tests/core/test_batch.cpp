@@ -19,10 +19,12 @@
 #include <quatkit/to_matrix.hpp>
 
 #include "catch.hpp"
+#include "closeness.hpp"
 #include "random_inputs.hpp"
 
 using namespace quatkit;
 using quatkit_test::eps;
+using quatkit_test::type_name;
 
 namespace {
 
@@ -44,7 +46,6 @@ constexpr bool bit_exact = false;
 constexpr bool bit_exact = true;
 #endif
 
-template <class T> const char* type_name() { return std::is_same<T, float>::value ? "float" : "double"; }
 const char* order_name(component_order o) { return o == component_order::wxyz ? "wxyz" : "xyzw"; }
 
 // Packing written independently of batch.hpp: through the quaternion's own

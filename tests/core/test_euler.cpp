@@ -16,17 +16,17 @@
 #include <string>
 
 #include "catch.hpp"
+#include "closeness.hpp"
 #include "random_inputs.hpp"
+#include "reference.hpp"
 
 using namespace quatkit;
 using quatkit_test::eps;
+using quatkit_test::pi_ld;
+using quatkit_test::sign_free_distance;
+using quatkit_test::type_name;
 
 namespace {
-
-constexpr long double pi_l = 3.14159265358979323846264338327950288L;
-
-const char* type_name(float) { return "float"; }
-const char* type_name(double) { return "double"; }
 
 // The sequence's axes as indices 0, 1, 2, read back from the string notation
 // (so the tests do not reuse the header's table).
@@ -45,8 +45,8 @@ template <class T> vec3<T> basis(int axis) {
 
 // The singular middle angles: ±π/2 for Tait–Bryan, 0 and π for proper Euler.
 std::array<long double, 2> singular_middles(euler_convention c) {
-  if (is_proper_euler(c.axes)) return {0.0L, pi_l};
-  return {-pi_l / 2, pi_l / 2};
+  if (is_proper_euler(c.axes)) return {0.0L, pi_ld};
+  return {-pi_ld / 2, pi_ld / 2};
 }
 
 // Distance of a middle angle from the nearest singular value.
@@ -57,23 +57,12 @@ long double gimbal_distance(euler_convention c, long double middle) {
 
 // |a − b| modulo 2π (so π and −π are the same angle).
 long double angle_diff(long double a, long double b) {
-  long double d = std::fmod(std::fabs(a - b), 2 * pi_l);
-  return std::min(d, 2 * pi_l - d);
-}
-
-// Largest component difference between two quaternions taken as rotations (min over the sign).
-template <class T> long double rotation_diff(const quaternion<T>& a, const quaternion<T>& b) {
-  long double plus = 0, minus = 0;
-  const std::array<T, 4> x = a.to_wxyz(), y = b.to_wxyz();
-  for (int n = 0; n < 4; ++n) {
-    plus = std::max(plus, std::fabs(static_cast<long double>(x[n]) - y[n]));
-    minus = std::max(minus, std::fabs(static_cast<long double>(x[n]) + y[n]));
-  }
-  return std::min(plus, minus);
+  long double d = std::fmod(std::fabs(a - b), 2 * pi_ld);
+  return std::min(d, 2 * pi_ld - d);
 }
 
 template <class T> bool in_range(const euler_angles<T>& e, euler_convention c) {
-  const T pi = T(pi_l);
+  const T pi = T(pi_ld);
   const bool outer = e.angles[0] >= -pi && e.angles[0] <= pi && e.angles[2] >= -pi && e.angles[2] <= pi;
   const bool middle = is_proper_euler(c.axes) ? (e.angles[1] >= 0 && e.angles[1] <= pi)
                                               : (e.angles[1] >= -pi / 2 && e.angles[1] <= pi / 2);
@@ -82,7 +71,7 @@ template <class T> bool in_range(const euler_angles<T>& e, euler_convention c) {
 
 // Random angles inside scipy's output ranges.
 template <class T> std::array<T, 3> random_angles(quatkit_test::rng& g, euler_convention c) {
-  const double p = static_cast<double>(pi_l);
+  const double p = static_cast<double>(pi_ld);
   const double m = is_proper_euler(c.axes) ? g.uniform(0, p) : g.uniform(-p / 2, p / 2);
   return {static_cast<T>(g.uniform(-p, p)), static_cast<T>(m), static_cast<T>(g.uniform(-p, p))};
 }
@@ -238,8 +227,8 @@ TEMPLATE_TEST_CASE("from_euler is the product of elementary rotations in the doc
       }
     }
   }
-  std::printf("accuracy euler from_euler_vs_product %s: %.3g\n", type_name(T{}), static_cast<double>(worst_product));
-  std::printf("accuracy euler from_euler_vs_matrix %s: %.3g\n", type_name(T{}), static_cast<double>(worst_matrix));
+  std::printf("accuracy euler from_euler_vs_product %s: %.3g\n", type_name<T>(), static_cast<double>(worst_product));
+  std::printf("accuracy euler from_euler_vs_matrix %s: %.3g\n", type_name<T>(), static_cast<double>(worst_matrix));
 }
 
 TEMPLATE_TEST_CASE("intrinsic \"IJK\" (a, b, c) is extrinsic \"kji\" (c, b, a)", "[euler]", float, double) {
@@ -285,7 +274,7 @@ TEMPLATE_TEST_CASE("round trip angles → q → angles → q on random angles, e
       const euler_angles<T> e = to_euler(q, c);
       CHECK(in_range(e, c));
       const Q back = from_euler(e.angles, c);
-      const long double dr = rotation_diff(q, back);
+      const long double dr = sign_free_distance(q, back);
       worst_rotation = std::max(worst_rotation, dr);
       if (dr > eps<T>(4)) CHECK(dr <= eps<T>(4));
       // the angles themselves, where they are determined: away from gimbal
@@ -300,8 +289,8 @@ TEMPLATE_TEST_CASE("round trip angles → q → angles → q on random angles, e
       }
     }
   }
-  std::printf("accuracy euler round_trip_angles %s: %.3g\n", type_name(T{}), static_cast<double>(worst_angles));
-  std::printf("accuracy euler round_trip_rotation %s: %.3g\n", type_name(T{}), static_cast<double>(worst_rotation));
+  std::printf("accuracy euler round_trip_angles %s: %.3g\n", type_name<T>(), static_cast<double>(worst_angles));
+  std::printf("accuracy euler round_trip_rotation %s: %.3g\n", type_name<T>(), static_cast<double>(worst_rotation));
 }
 
 TEMPLATE_TEST_CASE("random unit quaternions: angles in scipy's ranges, rotation reproduced", "[euler]", float, double) {
@@ -315,7 +304,7 @@ TEMPLATE_TEST_CASE("random unit quaternions: angles in scipy's ranges, rotation 
       const Q q = g.unit_quaternion<T>();
       const euler_angles<T> e = to_euler(q, c);
       CHECK(in_range(e, c));
-      const long double dr = rotation_diff(q, from_euler(e.angles, c));
+      const long double dr = sign_free_distance(q, from_euler(e.angles, c));
       worst = std::max(worst, dr);
       if (dr > eps<T>(4)) CHECK(dr <= eps<T>(4));
       // and against the definition, independently of from_euler
@@ -327,7 +316,7 @@ TEMPLATE_TEST_CASE("random unit quaternions: angles in scipy's ranges, rotation 
       }
     }
   }
-  std::printf("accuracy euler quat_round_trip_rotation %s: %.3g\n", type_name(T{}), static_cast<double>(worst));
+  std::printf("accuracy euler quat_round_trip_rotation %s: %.3g\n", type_name<T>(), static_cast<double>(worst));
 }
 
 TEMPLATE_TEST_CASE("named rotations: identity, 180° about each axis and an oblique one, 1e-9 rad", "[euler][edge]",
@@ -355,7 +344,7 @@ TEMPLATE_TEST_CASE("named rotations: identity, 180° about each axis and an obli
       // costs up to the middle angle's distance δ from its singular value (the
       // 1e-9 rad rotations about an axis across the sequence's first axis are such a case).
       const long double delta = e.gimbal_lock ? gimbal_distance(c, e.angles[1]) : 0;
-      CHECK(rotation_diff(q, from_euler(e.angles, c)) <= eps<T>(4) + delta);
+      CHECK(sign_free_distance(q, from_euler(e.angles, c)) <= eps<T>(4) + delta);
     }
     // the identity: all angles zero; for proper Euler sequences that is gimbal lock (middle angle 0)
     const euler_angles<T> id = to_euler(Q::identity(), c);
@@ -385,7 +374,7 @@ TEMPLATE_TEST_CASE("gimbal lock in every sequence: flag set, third angle zeroed,
       for (int m = 0; m < 3; ++m) {
         INFO("convention " << to_string(c) << ", middle angle " << static_cast<double>(middles[m]));
         for (int n = 0; n < 300; ++n) {
-          const double p = static_cast<double>(pi_l);
+          const double p = static_cast<double>(pi_ld);
           const std::array<T, 3> a{static_cast<T>(g.uniform(-p, p)), static_cast<T>(middles[m]),
                                    static_cast<T>(g.uniform(-p, p))};
           const Q q = from_euler(a, c);
@@ -398,7 +387,7 @@ TEMPLATE_TEST_CASE("gimbal lock in every sequence: flag set, third angle zeroed,
           // The rotation is reproduced: to rounding when the middle angle is
           // exactly singular; within the 1e-9 offset otherwise (only the outer
           // angles' sum or difference is kept, as in scipy).
-          const long double dr = rotation_diff(q, from_euler(e.angles, c));
+          const long double dr = sign_free_distance(q, from_euler(e.angles, c));
           const long double offset = std::fabs(static_cast<long double>(a[1]) - sing[which]);
           if (m == 0) worst_exact = std::max(worst_exact, dr);
           else worst_near = std::max(worst_near, dr);
@@ -420,8 +409,8 @@ TEMPLATE_TEST_CASE("gimbal lock in every sequence: flag set, third angle zeroed,
       CHECK(to_euler(from_euler(b, c), c).gimbal_lock);
     }
   }
-  std::printf("accuracy euler gimbal_exact_rotation %s: %.3g\n", type_name(T{}), static_cast<double>(worst_exact));
-  std::printf("accuracy euler gimbal_1e-9_rotation %s: %.3g\n", type_name(T{}), static_cast<double>(worst_near));
+  std::printf("accuracy euler gimbal_exact_rotation %s: %.3g\n", type_name<T>(), static_cast<double>(worst_exact));
+  std::printf("accuracy euler gimbal_1e-9_rotation %s: %.3g\n", type_name<T>(), static_cast<double>(worst_near));
 }
 
 // ---------------------------------------------------------------------------
@@ -450,7 +439,7 @@ TEMPLATE_TEST_CASE("hand-derived scipy reference values", "[euler]", float, doub
   //    extrinsic "zxz" (0.3, π, 0.5): Rz(0.5) Rx(π) Rz(0.3) = Rx(π) Rz(−0.2) = "zxz" (−0.2, π, 0).
   using T = TestType;
   using Q = quaternion<T>;
-  const T h = T(pi_l / 2), pi = T(pi_l), half = T(0.5);
+  const T h = T(pi_ld / 2), pi = T(pi_ld), half = T(0.5);
   const Q q120 = Q::from_wxyz(half, half, half, half);
   struct ref {
     const char* seq;
@@ -537,7 +526,7 @@ TEMPLATE_TEST_CASE("the norm does not matter: non-unit q gives the angles of q/�
         worst = std::max(worst, d);
         if (d > eps<T>(16)) CHECK(d <= eps<T>(16));
       }
-      const long double dr = rotation_diff(normalized(q), from_euler(eq.angles, c));
+      const long double dr = sign_free_distance(normalized(q), from_euler(eq.angles, c));
       if (dr > eps<T>(8)) CHECK(dr <= eps<T>(8));
     }
     // components near overflow and in the subnormal range
@@ -550,7 +539,7 @@ TEMPLATE_TEST_CASE("the norm does not matter: non-unit q gives the angles of q/�
       for (int j = 0; j < 3; ++j) CHECK(angle_diff(e->angles[j], eu.angles[j]) <= eps<T>(16));
     }
   }
-  std::printf("accuracy euler non_unit_angles %s: %.3g\n", type_name(T{}), static_cast<double>(worst));
+  std::printf("accuracy euler non_unit_angles %s: %.3g\n", type_name<T>(), static_cast<double>(worst));
 }
 
 TEMPLATE_TEST_CASE("non-finite and zero input: checked forms report, unchecked forms propagate or fall back",

@@ -11,21 +11,20 @@
 #include <type_traits>
 
 #include "catch.hpp"
+#include "closeness.hpp"
 #include "random_inputs.hpp"
+#include "reference.hpp"
 
 using namespace quatkit;
+using quatkit_test::dist;
 using quatkit_test::eps;
+using quatkit_test::has_nan;
+using quatkit_test::ld;
+using quatkit_test::LD;
+using quatkit_test::pi_ld;
+using quatkit_test::type_name;
 
 namespace {
-
-using LD = long double;
-const LD pi_ld = 3.14159265358979323846264338327950288L;
-
-template <class T> const char* type_name() { return sizeof(T) == sizeof(float) ? "float" : "double"; }
-
-template <class T> quaternion<LD> ld(const quaternion<T>& q) { return quaternion<LD>::from_wxyz(q.w, q.x, q.y, q.z); }
-LD dist(const quaternion<LD>& a, const quaternion<LD>& b) { return std::sqrt(squared_norm(a - b)); }
-template <class T> LD dist(const quaternion<T>& a, const quaternion<LD>& b) { return dist(ld(a), b); }
 
 // exp by its defining power series, in long double (‖q‖ ≤ 4: 60 terms are plenty).
 quaternion<LD> exp_series(const quaternion<LD>& q) {
@@ -45,14 +44,10 @@ quaternion<LD> log_ld(const quaternion<LD>& q) {
   return {std::log(n), k * q.x, k * q.y, k * q.z};
 }
 
-// A unit oblique axis (1, 2, 3)/√14.
-template <class T> vec3<T> oblique_axis() {
+// A unit oblique axis (1, 2, 3)/√14 (reference.hpp's oblique_axis is (1, −2, 3)/√14).
+template <class T> vec3<T> axis_123() {
   const T n = std::sqrt(T(14));
   return {T(1) / n, T(2) / n, T(3) / n};
-}
-
-template <class T> bool has_nan(const quaternion<T>& q) {
-  return std::isnan(q.w) || std::isnan(q.x) || std::isnan(q.y) || std::isnan(q.z);
 }
 
 }  // namespace
@@ -172,7 +167,7 @@ TEMPLATE_TEST_CASE("exp and log at small angles: 1e-9 rad and far below", "[exp_
   CHECK(worst_exp <= eps<T>(2));
   CHECK(worst_log <= eps<T>(2));
   // Named: 1e-9 rad and 1e-300 rad (float: 1e-30) about an oblique axis
-  const vec3<T> u = oblique_axis<T>();
+  const vec3<T> u = axis_123<T>();
   for (const T th : {T(1e-9), std::is_same<T, float>::value ? T(1e-30) : T(1e-300)}) {
     const Q e = exp(Q::pure(th * u));
     CHECK(e.w == 1);

@@ -14,27 +14,22 @@
 #include <string>
 
 #include "catch.hpp"
+#include "closeness.hpp"
 #include "random_inputs.hpp"
+#include "reference.hpp"
 
 using namespace quatkit;
 using quatkit_test::eps;
+using quatkit_test::LD;
+using quatkit_test::mat3_ld;
+using quatkit_test::matrix_ld;
+using quatkit_test::max_abs_diff;
+using quatkit_test::polar;
+using quatkit_test::sign_free_distance;
+using quatkit_test::to_ld;
+using quatkit_test::type_name;
 
 namespace {
-
-using LD = long double;
-
-template <class T> const char* type_name() { return sizeof(T) == sizeof(float) ? "float" : "double"; }
-
-// Max component difference between a and ±b (the closer sign), in long double.
-template <class T> LD qdist(const quaternion<T>& a, const quaternion<T>& b) {
-  LD dp = 0, dm = 0;
-  const T pa[4] = {a.w, a.x, a.y, a.z}, pb[4] = {b.w, b.x, b.y, b.z};
-  for (int i = 0; i < 4; ++i) {
-    dp = std::fmax(dp, std::fabs(LD(pa[i]) - LD(pb[i])));
-    dm = std::fmax(dm, std::fabs(LD(pa[i]) + LD(pb[i])));
-  }
-  return std::fmin(dp, dm);
-}
 
 template <class T> int largest_component(const quaternion<T>& q) {
   const T c[4] = {std::fabs(q.w), std::fabs(q.x), std::fabs(q.y), std::fabs(q.z)};
@@ -67,59 +62,9 @@ template <class T> quaternion<T> rotation(LD ax, LD ay, LD az, LD angle) {
                                   static_cast<T>(s * az));
 }
 
-// ---- an independent reference: the polar factor by Newton's iteration ----
-struct m3 {
-  LD a[3][3];  // a[row][col]
-};
-template <class T> m3 to_ld(const mat3<T>& m) {
-  m3 r{};
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) r.a[i][j] = m.at(i, j);
-  return r;
-}
-LD det(const m3& m) {
-  return m.a[0][0] * (m.a[1][1] * m.a[2][2] - m.a[1][2] * m.a[2][1]) - m.a[0][1] * (m.a[1][0] * m.a[2][2] - m.a[1][2] * m.a[2][0]) +
-         m.a[0][2] * (m.a[1][0] * m.a[2][1] - m.a[1][1] * m.a[2][0]);
-}
-// R_{k+1} = (R_k + R_k^{-T}) / 2 converges quadratically to the orthogonal
-// polar factor of a non-singular matrix (Higham, Functions of Matrices §8.3).
-m3 polar(m3 r) {
-  for (int it = 0; it < 200; ++it) {
-    const LD d = det(r);
-    m3 cof{};  // cofactor matrix = det · R^{-T}
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) {
-        const int i1 = (i + 1) % 3, i2 = (i + 2) % 3, j1 = (j + 1) % 3, j2 = (j + 2) % 3;
-        cof.a[i][j] = r.a[i1][j1] * r.a[i2][j2] - r.a[i1][j2] * r.a[i2][j1];
-      }
-    LD change = 0;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) {
-        const LD next = (r.a[i][j] + cof.a[i][j] / d) / 2;
-        change = std::fmax(change, std::fabs(next - r.a[i][j]));
-        r.a[i][j] = next;
-      }
-    if (change < 1e-18L) break;
-  }
-  return r;
-}
-// The sheet's M_q in long double from a quaternion (normalized in long double).
-template <class T> m3 matrix_ld(const quaternion<T>& q) {
-  const LD n = std::sqrt(LD(q.w) * q.w + LD(q.x) * q.x + LD(q.y) * q.y + LD(q.z) * q.z);
-  const LD s = q.w / n, x = q.x / n, y = q.y / n, z = q.z / n;
-  return m3{{{1 - 2 * (y * y + z * z), 2 * (x * y - s * z), 2 * (x * z + s * y)},
-             {2 * (x * y + s * z), 1 - 2 * (x * x + z * z), 2 * (y * z - s * x)},
-             {2 * (x * z - s * y), 2 * (y * z + s * x), 1 - 2 * (x * x + y * y)}}};
-}
-LD max_diff(const m3& a, const m3& b) {
-  LD e = 0;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) e = std::fmax(e, std::fabs(a.a[i][j] - b.a[i][j]));
-  return e;
-}
-// ‖M − R(q)‖_F², long double.
-template <class T> LD frobenius_distance2(const m3& m, const quaternion<T>& q) {
-  const m3 r = matrix_ld(q);
+// ‖M − R(q)‖_F², long double (R(q) and the polar factor: reference.hpp).
+template <class T> LD frobenius_distance2(const mat3_ld& m, const quaternion<T>& q) {
+  const mat3_ld r = matrix_ld(q);
   LD e = 0;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) e += (m.a[i][j] - r.a[i][j]) * (m.a[i][j] - r.a[i][j]);
@@ -135,7 +80,7 @@ TEMPLATE_TEST_CASE("from_mat3 inverts to_mat3 on random unit quaternions", "[fro
   for (int i = 0; i < quatkit_test::property_cases; ++i) {
     const quaternion<T> q = g.unit_quaternion<T>();
     const quaternion<T> p = from_mat3(to_mat3(q));
-    worst = std::fmax(worst, qdist(p, q));
+    worst = std::fmax(worst, sign_free_distance(p, q));
     CHECK(canonical(p) == p);  // canonical form, bit for bit
     CHECK(p.w >= 0);
     CHECK(is_unit(p, eps<T>(2)));
@@ -155,9 +100,9 @@ TEMPLATE_TEST_CASE("from_mat3 at named angles: 0, 1e-9 rad, 90°, near and at 18
       const quaternion<T> q = rotation<T>(a[0], a[1], a[2], angle);
       const quaternion<T> p = from_mat3(to_mat3(q));
       INFO("axis (" << double(a[0]) << ", " << double(a[1]) << ", " << double(a[2]) << "), angle " << double(angle));
-      CHECK(qdist(p, q) <= eps<T>(2));
+      CHECK(sign_free_distance(p, q) <= eps<T>(2));
       CHECK(p.w >= 0);
-      worst = std::fmax(worst, qdist(p, q));
+      worst = std::fmax(worst, sign_free_distance(p, q));
     }
   std::printf("accuracy from_matrix from_mat3-named-angles %s: %.3g\n", type_name<T>(), double(worst));
 
@@ -171,7 +116,7 @@ TEMPLATE_TEST_CASE("from_mat3 at named angles: 0, 1e-9 rad, 90°, near and at 18
   const T h = T(0.6), k = T(0.8);
   const Q oblique = Q::from_wxyz(0, 0, -h, k);  // 180° about (0, −0.6, 0.8)
   const Q p = from_mat3(to_mat3(oblique));
-  CHECK(qdist(p, oblique) <= eps<T>(2));
+  CHECK(sign_free_distance(p, oblique) <= eps<T>(2));
   CHECK(p.w == 0);
   CHECK(p.y > 0);
   CHECK(from_mat3(mat3<T>::identity()) == Q::identity());
@@ -203,7 +148,7 @@ TEMPLATE_TEST_CASE("from_mat3 exercises each of the four branches", "[from_matri
       REQUIRE(largest_candidate(m) == branch);  // 4qᵢ² = s + 2·candidate − tr: same order
       const quaternion<T> p = from_mat3(m);
       CHECK(largest_component(p) == branch);
-      worst = std::fmax(worst, qdist(p, q));
+      worst = std::fmax(worst, sign_free_distance(p, q));
     }
     std::printf("accuracy from_matrix from_mat3-branch-%d %s: %.3g\n", branch, type_name<T>(), double(worst));
     CHECK(worst <= eps<T>(3));
@@ -211,7 +156,7 @@ TEMPLATE_TEST_CASE("from_mat3 exercises each of the four branches", "[from_matri
   // All four candidates tie (120° about (1,1,1)): the trace branch, still exact.
   const quaternion<T> q = quaternion<T>::from_wxyz(0.5, 0.5, 0.5, 0.5);
   CHECK(largest_candidate(to_mat3(q)) == 0);
-  CHECK(qdist(from_mat3(to_mat3(q)), q) <= eps<T>(1));
+  CHECK(sign_free_distance(from_mat3(to_mat3(q)), q) <= eps<T>(1));
 }
 
 TEMPLATE_TEST_CASE("from_mat3 removes a uniform positive scale", "[from_matrix]", float, double) {
@@ -230,7 +175,7 @@ TEMPLATE_TEST_CASE("from_mat3 removes a uniform positive scale", "[from_matrix]"
     CHECK(from_mat3(scaled(r, big)) == p);
     // Other scales: the same rotation to rounding.
     const T ks[] = {T(3), T(1e-3), T(7.25), small};
-    for (const T k : ks) worst = std::fmax(worst, qdist(from_mat3(scaled(r, k)), q));
+    for (const T k : ks) worst = std::fmax(worst, sign_free_distance(from_mat3(scaled(r, k)), q));
   }
   std::printf("accuracy from_matrix from_mat3-scaled %s: %.3g\n", type_name<T>(), double(worst));
   CHECK(worst <= eps<T>(4));
@@ -248,7 +193,7 @@ TEMPLATE_TEST_CASE("from_mat3 on non-rotations: finite unit output, documented m
     CHECK(p.w >= 0);
     // Largest-of-four is not the nearest rotation: the orthogonalized form is never farther.
     if (determinant(m) > T(0.05)) {
-      const m3 ml = to_ld(m);
+      const mat3_ld ml = to_ld(m);
       CHECK(frobenius_distance2(ml, from_mat3_orthogonalized(m)) <= frobenius_distance2(ml, p) * (1 + eps<T>(8)));
     }
   }
@@ -261,7 +206,7 @@ TEMPLATE_TEST_CASE("from_mat3 on non-rotations: finite unit output, documented m
   const mat3<T> shear = mat3<T>::from_rows(1, T(0.5), 0, 0, 1, 0, 0, 0, 1);
   const quaternion<T> ps = from_mat3(shear), po = from_mat3_orthogonalized(shear);
   CHECK(is_unit(ps, eps<T>(2)));
-  CHECK(qdist(ps, po) > T(1e-4));  // 6e-4 here
+  CHECK(sign_free_distance(ps, po) > T(1e-4));  // 6e-4 here
 }
 
 TEMPLATE_TEST_CASE("try_from_mat3 accepts rotations and rejects reflections, shears, scale, NaN", "[from_matrix][edge]", float, double) {
@@ -335,7 +280,7 @@ TEMPLATE_TEST_CASE("from_mat3_orthogonalized is exact for rotations", "[from_mat
   for (int i = 0; i < quatkit_test::property_cases; ++i) {
     const quaternion<T> q = g.unit_quaternion<T>();
     const quaternion<T> p = from_mat3_orthogonalized(to_mat3(q));
-    worst = std::fmax(worst, qdist(p, q));
+    worst = std::fmax(worst, sign_free_distance(p, q));
     CHECK(canonical(p) == p);
   }
   const LD pi = 3.14159265358979323846264338327950288L;
@@ -344,7 +289,7 @@ TEMPLATE_TEST_CASE("from_mat3_orthogonalized is exact for rotations", "[from_mat
   for (const auto& a : axes)
     for (const LD angle : angles) {
       const quaternion<T> q = rotation<T>(a[0], a[1], a[2], angle);
-      worst = std::fmax(worst, qdist(from_mat3_orthogonalized(to_mat3(q)), q));
+      worst = std::fmax(worst, sign_free_distance(from_mat3_orthogonalized(to_mat3(q)), q));
     }
   std::printf("accuracy from_matrix orthogonalized-rotation %s: %.3g\n", type_name<T>(), double(worst));
   CHECK(worst <= eps<T>(4));
@@ -362,12 +307,12 @@ TEMPLATE_TEST_CASE("from_mat3_orthogonalized gives the nearest rotation (polar f
       for (auto& e : m.m) e += static_cast<T>(sigma * g.normal());
       if (i % 3 == 1) m = scaled(m, static_cast<T>(g.uniform(0.01, 100)));  // scale does not matter
       if (!(determinant(m) > 0)) continue;
-      const m3 ml = to_ld(m);
-      const m3 ref = polar(ml);
+      const mat3_ld ml = to_ld(m);
+      const mat3_ld ref = polar(ml);
       // how well determined the answer is: a large condition makes it sensitive
       const quaternion<T> p = from_mat3_orthogonalized(m);
       CHECK(p.w >= 0);
-      const LD e = max_diff(matrix_ld(p), ref);
+      const LD e = max_abs_diff(matrix_ld(p), ref);
       worst = std::fmax(worst, e);
       ++used;
       // and it is a minimum of ‖M − R‖_F: random nearby rotations are farther
@@ -390,7 +335,7 @@ TEMPLATE_TEST_CASE("from_mat3_orthogonalized: special inputs and errors", "[from
   CHECK(approx_equal(from_mat3_orthogonalized(mat3<T>::from_rows(3, 0, 0, 0, 2, 0, 0, 0, -1)), Q::identity(), eps<T>(2)));
   // A sheared rotation: same as the polar factor (checked above), and not the largest-of-four answer.
   const mat3<T> r = to_mat3(rotation<T>(1, 2, 3, 2.5L));
-  CHECK(qdist(from_mat3_orthogonalized(scaled(r, T(5))), from_mat3(r)) <= eps<T>(4));
+  CHECK(sign_free_distance(from_mat3_orthogonalized(scaled(r, T(5))), from_mat3(r)) <= eps<T>(4));
   // Rank one, M = u vᵀ: not unique; the answer is a nearest rotation, so it maps v̂ to û.
   const vec3<T> u{T(0.6), 0, T(0.8)}, v{0, 1, 0};
   mat3<T> uv;
@@ -416,6 +361,6 @@ TEMPLATE_TEST_CASE("from_mat3_orthogonalized: special inputs and errors", "[from
   CHECK(try_from_mat3_orthogonalized(r).value() == from_mat3_orthogonalized(r));
   // Huge and tiny entries: no overflow, no underflow.
   const T big = std::numeric_limits<T>::max() / 8, tiny = std::numeric_limits<T>::min() * 8;
-  CHECK(qdist(from_mat3_orthogonalized(scaled(r, big)), from_mat3(r)) <= eps<T>(4));
-  CHECK(qdist(from_mat3_orthogonalized(scaled(r, tiny)), from_mat3(r)) <= eps<T>(4));
+  CHECK(sign_free_distance(from_mat3_orthogonalized(scaled(r, big)), from_mat3(r)) <= eps<T>(4));
+  CHECK(sign_free_distance(from_mat3_orthogonalized(scaled(r, tiny)), from_mat3(r)) <= eps<T>(4));
 }

@@ -17,22 +17,22 @@
 #include <string>
 
 #include "catch.hpp"
+#include "closeness.hpp"
 #include "random_inputs.hpp"
+#include "reference.hpp"
 
 using namespace quatkit;
 using quatkit_test::eps;
+using quatkit_test::ld;
+using quatkit_test::LD;
+using quatkit_test::norm_ld;
+using quatkit_test::oblique_axis;
+using quatkit_test::pi_ld;
+using quatkit_test::sign_free_distance;
+using quatkit_test::type_name;
+using quatkit_test::unit_ld;
 
 namespace {
-
-using LD = long double;
-constexpr LD pi_ld = 3.141592653589793238462643383279502884L;
-
-template <class T> const char* type_name() { return sizeof(T) == sizeof(float) ? "float" : "double"; }
-
-template <class T> vec3<LD> ld(const vec3<T>& v) { return {v.x, v.y, v.z}; }
-template <class T> quaternion<LD> ld(const quaternion<T>& q) { return quaternion<LD>::from_wxyz(q.w, q.x, q.y, q.z); }
-vec3<LD> unit_ld(const vec3<LD>& v) { return v / std::sqrt(squared_norm(v)); }
-LD norm_ld(const vec3<LD>& v) { return std::sqrt(squared_norm(v)); }
 
 // The rotation angle of a⁻¹b in long double (sign-free): 2·atan2(‖v‖, |w|) of a* b.
 template <class T> LD ref_angular_distance(const quaternion<T>& a, const quaternion<T>& b) {
@@ -45,19 +45,6 @@ template <class T> LD ref_angular_distance(const quaternion<T>& a, const quatern
 template <class T> LD ref_vector_angle(const vec3<T>& a, const vec3<T>& b) {
   const vec3<LD> x = ld(a), y = ld(b);
   return std::atan2(norm_ld(cross(x, y)), dot(x, y));
-}
-
-template <class T> vec3<T> oblique() {
-  const T k = T(1) / std::sqrt(T(14));
-  return {k * 1, k * -2, k * 3};
-}
-
-// Distance of two quaternions, up to sign.
-template <class A, class B> LD qdist(const quaternion<A>& a, const quaternion<B>& b) {
-  auto d = [&](LD s) {
-    return std::max({std::fabs(a.w - s * b.w), std::fabs(a.x - s * b.x), std::fabs(a.y - s * b.y), std::fabs(a.z - s * b.z)});
-  };
-  return std::min(d(1), d(-1));
 }
 
 }  // namespace
@@ -77,7 +64,7 @@ TEMPLATE_TEST_CASE("angular_distance: named cases", "[geometry][angular_distance
   CHECK(angular_distance(id, Q::from_wxyz(0, 1, 0, 0)) == Approx(pi).epsilon(eps<T>(2)));
   CHECK(angular_distance(id, Q::from_wxyz(0, 0, 1, 0)) == Approx(pi).epsilon(eps<T>(2)));
   CHECK(angular_distance(id, Q::from_wxyz(0, 0, 0, -1)) == Approx(pi).epsilon(eps<T>(2)));
-  CHECK(angular_distance(id, Q::pure(oblique<T>())) == Approx(pi).epsilon(eps<T>(2)));
+  CHECK(angular_distance(id, Q::pure(oblique_axis<T>())) == Approx(pi).epsilon(eps<T>(2)));
   CHECK(angular_distance(Q::from_wxyz(0, 1, 0, 0), Q::from_wxyz(0, 0, 1, 0)) == Approx(pi).epsilon(eps<T>(2)));
   // 90° and 120°
   CHECK(angular_distance(id, from_axis_angle(vec3<T>{0, 0, 1}, pi / 2)) == Approx(pi / 2).epsilon(eps<T>(4)));
@@ -87,11 +74,11 @@ TEMPLATE_TEST_CASE("angular_distance: named cases", "[geometry][angular_distance
   CHECK(angular_distance(id, tiny) == Approx(T(1e-9)).epsilon(eps<T>(4)));
   CHECK(angular_distance(tiny, id) == Approx(T(1e-9)).epsilon(eps<T>(4)));
   CHECK(angular_distance(-tiny, id) == Approx(T(1e-9)).epsilon(eps<T>(4)));
-  const Q tiny_oblique = from_axis_angle(oblique<T>(), T(1e-9));
+  const Q tiny_oblique = from_axis_angle(oblique_axis<T>(), T(1e-9));
   CHECK(angular_distance(id, tiny_oblique) == Approx(T(1e-9)).epsilon(eps<T>(4)));
   // π − 1e-9 (double) / the largest T below π (float)
   const T near_pi = std::is_same<T, double>::value ? T(pi_ld - 1e-9L) : std::nextafter(pi, T(0));
-  const Q far = from_axis_angle(oblique<T>(), near_pi);
+  const Q far = from_axis_angle(oblique_axis<T>(), near_pi);
   CHECK(static_cast<LD>(angular_distance(id, far)) == Approx(ref_angular_distance(id, far)).margin(eps<T>(4)));
   // any non-zero norms
   CHECK(angular_distance(T(7) * id, T(0.001) * Q::from_wxyz(0, 0, 1, 0)) == Approx(pi).epsilon(eps<T>(2)));
@@ -184,7 +171,7 @@ TEMPLATE_TEST_CASE("from_two_vectors: random pairs, any lengths", "[geometry][fr
     // ε in the inputs tilts it by ε/sin θ — so the bound grows towards
     // anti-parallel (the residual above stays at a few ulp regardless).
     const LD theta = ref_vector_angle(a, b);
-    CHECK(qdist(q, from_axis_angle(cross(ld(a), ld(b)), theta)) <= eps<T>(4) * (1 + 1 / std::cos(theta / 2)));
+    CHECK(sign_free_distance(q, from_axis_angle(cross(ld(a), ld(b)), theta)) <= eps<T>(4) * (1 + 1 / std::cos(theta / 2)));
     // δ ∈ [1e-9, 1e-3] rad from anti-parallel and from parallel
     const vec3<T> n = g.unit_vector<T>();
     const vec3<LD> nl = ld(n);
@@ -228,7 +215,7 @@ TEMPLATE_TEST_CASE("from_two_vectors: parallel, anti-parallel, 1e-9 from either"
     const vec3<LD> u = unit_ld(ld(f));
     const vec3<LD> axis = unit_ld(vec3<LD>{1, 0, 0} - u.x * u);
     CHECK(q.w == 0);
-    CHECK(qdist(q, quaternion<LD>::pure(axis)) <= eps<T>(4));
+    CHECK(sign_free_distance(q, quaternion<LD>::pure(axis)) <= eps<T>(4));
     CHECK(norm_ld(rotate_sandwich(ld(q), u) + u) <= eps<T>(4));
   }
   // 1e-9 rad from anti-parallel, exact inputs: [cos, sin] of (π − 1e-9)/2 about +z, to full precision
@@ -249,12 +236,12 @@ TEMPLATE_TEST_CASE("from_two_vectors: parallel, anti-parallel, 1e-9 from either"
   CHECK(qp.w == 1);
   CHECK(qp.z == Approx(tiny / 2).epsilon(eps<T>(4)));
   // 90° exactly
-  CHECK(qdist(from_two_vectors(vec3<T>{1, 0, 0}, vec3<T>{0, 1, 0}),
+  CHECK(sign_free_distance(from_two_vectors(vec3<T>{1, 0, 0}, vec3<T>{0, 1, 0}),
               from_axis_angle(vec3<T>{0, 0, 1}, static_cast<T>(pi_ld / 2))) <= eps<T>(2));
   // huge and subnormal lengths give the same rotation as unit ones
   const T big = std::numeric_limits<T>::max() / 4, sub = std::numeric_limits<T>::denorm_min() * 64;
   const Q ref = from_two_vectors(vec3<T>{1, 2, 0}, vec3<T>{0, -1, 3});
-  CHECK(qdist(from_two_vectors(vec3<T>{big, 2 * big, 0}, vec3<T>{0, -sub, 3 * sub}), ref) <= eps<T>(4));
+  CHECK(sign_free_distance(from_two_vectors(vec3<T>{big, 2 * big, 0}, vec3<T>{0, -sub, 3 * sub}), ref) <= eps<T>(4));
 }
 
 TEMPLATE_TEST_CASE("from_two_vectors: fallbacks and checked form", "[geometry][from_two_vectors][edge]", float, double) {
@@ -305,7 +292,7 @@ TEMPLATE_TEST_CASE("look_rotation: −Z to forward, +Y to up's orthogonal part (
                       norm_ld(rotate_sandwich(ld(p), vec3<LD>{0, 1, 0}) - up_ortho),
                       norm_ld(rotate_sandwich(ld(p), vec3<LD>{1, 0, 0}) + right)});
     // the two conventions differ by a half turn about local Y
-    CHECK(qdist(p, q * quaternion<T>::from_wxyz(0, 0, 1, 0)) <= eps<T>(8));
+    CHECK(sign_free_distance(p, q * quaternion<T>::from_wxyz(0, 0, 1, 0)) <= eps<T>(8));
   }
   CHECK(worst <= eps<T>(8));
   std::printf("accuracy geometry look_rotation_axes %s: %.3g\n", type_name<T>(), static_cast<double>(worst));
@@ -316,19 +303,19 @@ TEMPLATE_TEST_CASE("look_rotation: named cases and degenerate input", "[geometry
   using Q = quaternion<T>;
   const T pi = static_cast<T>(pi_ld);
   const vec3<T> X{1, 0, 0}, Y{0, 1, 0}, Z{0, 0, 1};
-  CHECK(qdist(look_rotation(-Z, Y), Q::identity()) <= eps<T>(1));  // the default camera
-  CHECK(qdist(look_rotation(Z, Y, look_forward::positive_z), Q::identity()) <= eps<T>(1));
-  CHECK(qdist(look_rotation(X, Y), from_axis_angle(Y, -pi / 2)) <= eps<T>(2));  // turn right
-  CHECK(qdist(look_rotation(Z, Y), from_axis_angle(Y, pi)) <= eps<T>(2));       // turn around
-  CHECK(qdist(look_rotation(T(5) * (-Z), T(0.1) * (Y + Z)), Q::identity()) <= eps<T>(2));  // lengths, non-⊥ up
+  CHECK(sign_free_distance(look_rotation(-Z, Y), Q::identity()) <= eps<T>(1));  // the default camera
+  CHECK(sign_free_distance(look_rotation(Z, Y, look_forward::positive_z), Q::identity()) <= eps<T>(1));
+  CHECK(sign_free_distance(look_rotation(X, Y), from_axis_angle(Y, -pi / 2)) <= eps<T>(2));  // turn right
+  CHECK(sign_free_distance(look_rotation(Z, Y), from_axis_angle(Y, pi)) <= eps<T>(2));       // turn around
+  CHECK(sign_free_distance(look_rotation(T(5) * (-Z), T(0.1) * (Y + Z)), Q::identity()) <= eps<T>(2));  // lengths, non-⊥ up
   // degenerate: up parallel to forward, or zero → the least-aligned basis axis as up
   const Q down = look_rotation(-Y, Y);
-  CHECK(qdist(down, look_rotation(-Y, X)) <= eps<T>(2));  // looking along ±Y: up becomes +X
+  CHECK(sign_free_distance(down, look_rotation(-Y, X)) <= eps<T>(2));  // looking along ±Y: up becomes +X
   CHECK(norm(rotate(down, -Z) + Y) <= eps<T>(4));
   CHECK(norm(rotate(down, Y) - X) <= eps<T>(4));
-  CHECK(qdist(look_rotation(X, -X), look_rotation(X, Y)) <= eps<T>(2));   // along ±X: +Y
-  CHECK(qdist(look_rotation(Z, Z), look_rotation(Z, X)) <= eps<T>(2));    // along ±Z: +X
-  CHECK(qdist(look_rotation(X, vec3<T>{0, 0, 0}), look_rotation(X, Y)) <= eps<T>(2));
+  CHECK(sign_free_distance(look_rotation(X, -X), look_rotation(X, Y)) <= eps<T>(2));   // along ±X: +Y
+  CHECK(sign_free_distance(look_rotation(Z, Z), look_rotation(Z, X)) <= eps<T>(2));    // along ±Z: +X
+  CHECK(sign_free_distance(look_rotation(X, vec3<T>{0, 0, 0}), look_rotation(X, Y)) <= eps<T>(2));
   const vec3<T> f{1, 2, 3};
   CHECK(is_unit(look_rotation(f, T(-2) * f), eps<T>(4)));
   CHECK(look_rotation(vec3<T>{0, 0, 0}, Y) == Q::identity());
@@ -376,7 +363,7 @@ TEMPLATE_TEST_CASE("swing–twist: q = swing · twist, twist about the axis, swi
     CHECK(is_unit(st.swing, eps<T>(4)));
     CHECK(is_unit(st.twist, eps<T>(4)));
     // independent: the swing is the minimal rotation taking the axis to q(axis)
-    CHECK(qdist(st.swing, from_two_vectors(axis, rotate(q, axis))) <= eps<T>(64));
+    CHECK(sign_free_distance(st.swing, from_two_vectors(axis, rotate(q, axis))) <= eps<T>(64));
     // sign: −q has the same swing and the negated twist
     const swing_twist<T> neg = decompose_swing_twist(-q, axis);
     CHECK(neg.swing == st.swing);
@@ -402,10 +389,10 @@ TEMPLATE_TEST_CASE("swing–twist: pure twists, pure swings, the 180° swing, ed
     // q about the axis: swing = identity, twist = q
     const Q about = from_axis_angle(axis, static_cast<T>(g.uniform(-3.1, 3.1)));
     const swing_twist<T> s1 = decompose_swing_twist(about, T(2) * axis);
-    CHECK(qdist(s1.swing, Q::identity()) <= eps<T>(4));
-    CHECK(qdist(s1.twist, about) <= eps<T>(4));
+    CHECK(sign_free_distance(s1.swing, Q::identity()) <= eps<T>(4));
+    CHECK(sign_free_distance(s1.twist, about) <= eps<T>(4));
     // q about a perpendicular axis: twist = identity, swing = q (angles up to and including π)
-    const vec3<T> perp = detail::two_vectors_unit(cross(axis, g.unit_vector<T>()));
+    const vec3<T> perp = normalized(cross(axis, g.unit_vector<T>()));
     const T beta = i % 10 == 0 ? pi : static_cast<T>(g.uniform(-3.1, 3.1));
     const Q across = from_axis_angle(perp, beta);
     const swing_twist<T> s2 = decompose_swing_twist(across, axis);
@@ -416,8 +403,8 @@ TEMPLATE_TEST_CASE("swing–twist: pure twists, pure swings, the 180° swing, ed
       // perp ⊥ axis only to rounding (~ulp); the twist amplifies that by
       // 1/|w| as the swing approaches 180° (ill-conditioned there)
       const T tol = eps<T>(4) / std::fabs(across.w);
-      CHECK(qdist(s2.twist, Q::identity()) <= tol);
-      CHECK(qdist(s2.swing, across) <= tol);
+      CHECK(sign_free_distance(s2.twist, Q::identity()) <= tol);
+      CHECK(sign_free_distance(s2.swing, across) <= tol);
     }
   }
   // the degenerate 180° swing: twist = identity, swing = q, exactly
@@ -425,7 +412,7 @@ TEMPLATE_TEST_CASE("swing–twist: pure twists, pure swings, the 180° swing, ed
   const swing_twist<T> d = decompose_swing_twist(half, vec3<T>{0, 0, 1});
   CHECK(d.twist == Q::identity());
   CHECK(d.swing == half);
-  const Q half_oblique = Q::pure(detail::two_vectors_unit(vec3<T>{1, -1, 0}));
+  const Q half_oblique = Q::pure(normalized(vec3<T>{1, -1, 0}));
   CHECK(decompose_swing_twist(half_oblique, vec3<T>{1, 1, 5}).twist == Q::identity());
   // a 180° swing composed with a twist cannot be told apart from other twists: still twist = identity
   const Q mixed = half * from_axis_angle(vec3<T>{0, 0, 1}, T(0.7));

@@ -12,32 +12,26 @@
 #include <string>
 
 #include "catch.hpp"
+#include "closeness.hpp"
 #include "random_inputs.hpp"
+#include "reference.hpp"
 
 using namespace quatkit;
 using quatkit_test::eps;
+using quatkit_test::ld;
+using quatkit_test::LD;
+using quatkit_test::sign_free_distance;
+using quatkit_test::type_name;
 
 namespace {
-
-using LD = long double;
-
-template <class T> const char* type_name() { return sizeof(T) == sizeof(float) ? "float" : "double"; }
-
-// max |aᵢ − bᵢ| up to the sign of b (a, b the same rotation ⇔ small).
-template <class A, class B> LD sign_free_distance(const quaternion<A>& a, const quaternion<B>& b) {
-  auto d = [&](LD s) {
-    return std::max({std::fabs(a.w - s * b.w), std::fabs(a.x - s * b.x), std::fabs(a.y - s * b.y), std::fabs(a.z - s * b.z)});
-  };
-  return std::min(d(1), d(-1));
-}
 
 // First-order (explicit Euler) integration of q̇ = ½ q [0, ω] (body) or
 // ½ [0, ω] q (world) in long double, n steps over `duration`, no
 // renormalization: converges to the exact solution as O(1/n).
 template <class T>
 quaternion<LD> euler_reference(const quaternion<T>& q0, const vec3<T>& omega, LD duration, long n, velocity_frame frame) {
-  quaternion<LD> q = quaternion<LD>::from_wxyz(q0.w, q0.x, q0.y, q0.z);
-  const quaternion<LD> w = quaternion<LD>::pure({omega.x, omega.y, omega.z});
+  quaternion<LD> q = ld(q0);
+  const quaternion<LD> w = quaternion<LD>::pure(ld(omega));
   const LD half_h = duration / static_cast<LD>(n) / 2;
   for (long i = 0; i < n; ++i) {
     const quaternion<LD> qdot = frame == velocity_frame::body ? q * w : w * q;
@@ -142,7 +136,7 @@ TEMPLATE_TEST_CASE("1e6 steps: the norm stays 1, the orientation matches one exa
   const quaternion<LD> ld_step = from_rotation_vector(
       vec3<LD>{static_cast<LD>(dt) * omega.x, static_cast<LD>(dt) * omega.y, static_cast<LD>(dt) * omega.z} *
       static_cast<LD>(n));
-  const quaternion<LD> ref = quaternion<LD>::from_wxyz(q0.w, q0.x, q0.y, q0.z) * ld_step;
+  const quaternion<LD> ref = ld(q0) * ld_step;
   const LD accumulated = sign_free_distance(q, ref);
   CHECK(drift <= eps<T>(2));
   // rounding accumulates over 1e6 steps (a random walk in double; a bias in

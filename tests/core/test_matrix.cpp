@@ -10,18 +10,13 @@
 #include <limits>
 
 #include "catch.hpp"
+#include "closeness.hpp"
 #include "random_inputs.hpp"
 
 using namespace quatkit;
 using quatkit_test::eps;
-
-namespace {
-template <class T> T max_abs_diff(const mat3<T>& a, const mat3<T>& b) {
-  T e = 0;
-  for (std::size_t i = 0; i < 9; ++i) e = std::fmax(e, std::fabs(a.m[i] - b.m[i]));
-  return e;
-}
-}  // namespace
+using quatkit_test::max_abs_diff;
+using quatkit_test::type_name;
 
 TEMPLATE_TEST_CASE("mat3 layout is column-major, indexed by at(row, col)", "[matrix]", float, double) {
   using M = mat3<TestType>;
@@ -79,7 +74,7 @@ TEMPLATE_TEST_CASE("unit q: M_q is a rotation, M_q v = q v q⁻¹, M(pq) = M(p) 
     const vec3<T> a = m * v, b = rotate(q, v);
     CHECK(norm(a - b) <= eps<T>(32) * norm(v));
   }
-  std::printf("accuracy to_mat3 orthogonality/det %s: %.3g / %.3g\n", sizeof(T) == 4 ? "float" : "double", worst_orth,
+  std::printf("accuracy to_mat3 orthogonality/det %s: %.3g / %.3g\n", type_name<T>(), worst_orth,
               worst_det);
 }
 

@@ -19,26 +19,22 @@
 #include <vector>
 
 #include "catch.hpp"
+#include "closeness.hpp"
 #include "random_inputs.hpp"
+#include "reference.hpp"
 
 using namespace quatkit;
+using quatkit_test::det;
 using quatkit_test::eps;
+using quatkit_test::LD;
+using quatkit_test::mat3_ld;
+using quatkit_test::matrix_ld;
+using quatkit_test::max_abs_diff;
+using quatkit_test::polar;
+using quatkit_test::sign_free_distance;
+using quatkit_test::type_name;
 
 namespace {
-
-using LD = long double;
-
-template <class T> const char* type_name() { return sizeof(T) == sizeof(float) ? "float" : "double"; }
-
-template <class T> LD qdist(const quaternion<T>& a, const quaternion<T>& b) {
-  LD dp = 0, dm = 0;
-  const T pa[4] = {a.w, a.x, a.y, a.z}, pb[4] = {b.w, b.x, b.y, b.z};
-  for (int i = 0; i < 4; ++i) {
-    dp = std::fmax(dp, std::fabs(LD(pa[i]) - LD(pb[i])));
-    dm = std::fmax(dm, std::fabs(LD(pa[i]) + LD(pb[i])));
-  }
-  return std::fmin(dp, dm);
-}
 
 // Angle in radians between the rotations a and b (unit), long double.
 template <class T> LD rotation_angle_between(const quaternion<T>& a, const quaternion<T>& b) {
@@ -90,50 +86,10 @@ std::array<LD, 4> power_iteration(const std::array<LD, 16>& a) {
   return v;
 }
 
-// ---- long-double polar factor (Newton), as in test_from_matrix.cpp ----
-struct m3 {
-  LD a[3][3];
-};
-LD det(const m3& m) {
-  return m.a[0][0] * (m.a[1][1] * m.a[2][2] - m.a[1][2] * m.a[2][1]) - m.a[0][1] * (m.a[1][0] * m.a[2][2] - m.a[1][2] * m.a[2][0]) +
-         m.a[0][2] * (m.a[1][0] * m.a[2][1] - m.a[1][1] * m.a[2][0]);
-}
-m3 polar(m3 r) {
-  for (int it = 0; it < 200; ++it) {
-    const LD d = det(r);
-    m3 cof{};
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) {
-        const int i1 = (i + 1) % 3, i2 = (i + 2) % 3, j1 = (j + 1) % 3, j2 = (j + 2) % 3;
-        cof.a[i][j] = r.a[i1][j1] * r.a[i2][j2] - r.a[i1][j2] * r.a[i2][j1];
-      }
-    LD change = 0;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) {
-        const LD next = (r.a[i][j] + cof.a[i][j] / d) / 2;
-        change = std::fmax(change, std::fabs(next - r.a[i][j]));
-        r.a[i][j] = next;
-      }
-    if (change < 1e-18L) break;
-  }
-  return r;
-}
-template <class T> m3 matrix_ld(const quaternion<T>& q) {
-  const LD n = std::sqrt(LD(q.w) * q.w + LD(q.x) * q.x + LD(q.y) * q.y + LD(q.z) * q.z);
-  const LD s = q.w / n, x = q.x / n, y = q.y / n, z = q.z / n;
-  return m3{{{1 - 2 * (y * y + z * z), 2 * (x * y - s * z), 2 * (x * z + s * y)},
-             {2 * (x * y + s * z), 1 - 2 * (x * x + z * z), 2 * (y * z - s * x)},
-             {2 * (x * z - s * y), 2 * (y * z + s * x), 1 - 2 * (x * x + y * y)}}};
-}
-LD max_diff(const m3& a, const m3& b) {
-  LD e = 0;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) e = std::fmax(e, std::fabs(a.a[i][j] - b.a[i][j]));
-  return e;
-}
+// ---- long-double matrices (mat3_ld, polar, matrix_ld: reference.hpp) ----
 // B = Σ wᵢ toᵢ fromᵢᵀ in long double.
-template <class T> m3 attitude_profile(const std::vector<vec3<T>>& from, const std::vector<vec3<T>>& to, const std::vector<T>& w) {
-  m3 b{};
+template <class T> mat3_ld attitude_profile(const std::vector<vec3<T>>& from, const std::vector<vec3<T>>& to, const std::vector<T>& w) {
+  mat3_ld b{};
   for (std::size_t i = 0; i < from.size(); ++i) {
     const LD f[3] = {from[i].x, from[i].y, from[i].z}, t[3] = {to[i].x, to[i].y, to[i].z};
     const LD wi = w.empty() ? LD(1) : LD(w[i]);
@@ -144,7 +100,7 @@ template <class T> m3 attitude_profile(const std::vector<vec3<T>>& from, const s
 }
 // Wahba's cost Σ wᵢ ‖toᵢ − R(q) fromᵢ‖² in long double.
 template <class T> LD wahba_cost(const quaternion<T>& q, const std::vector<vec3<T>>& from, const std::vector<vec3<T>>& to, const std::vector<T>& w) {
-  const m3 r = matrix_ld(q);
+  const mat3_ld r = matrix_ld(q);
   LD cost = 0;
   for (std::size_t i = 0; i < from.size(); ++i) {
     const LD f[3] = {from[i].x, from[i].y, from[i].z}, t[3] = {to[i].x, to[i].y, to[i].z};
@@ -158,13 +114,13 @@ template <class T> LD wahba_cost(const quaternion<T>& q, const std::vector<vec3<
 }
 
 // Eigenvalues (decreasing) of a symmetric 3×3 matrix, closed form (Smith 1961), long double.
-std::array<LD, 3> sym3_eigenvalues(const m3& a) {
+std::array<LD, 3> sym3_eigenvalues(const mat3_ld& a) {
   const LD p1 = a.a[0][1] * a.a[0][1] + a.a[0][2] * a.a[0][2] + a.a[1][2] * a.a[1][2];
   const LD q = (a.a[0][0] + a.a[1][1] + a.a[2][2]) / 3;
   const LD p2 = (a.a[0][0] - q) * (a.a[0][0] - q) + (a.a[1][1] - q) * (a.a[1][1] - q) + (a.a[2][2] - q) * (a.a[2][2] - q) + 2 * p1;
   const LD p = std::sqrt(p2 / 6);
   if (p == 0) return {q, q, q};
-  m3 b = a;
+  mat3_ld b = a;
   for (int i = 0; i < 3; ++i) b.a[i][i] -= q;
   for (auto& row : b.a)
     for (LD& x : row) x /= p;
@@ -177,8 +133,8 @@ std::array<LD, 3> sym3_eigenvalues(const m3& a) {
 
 // σ₁ / (σ₂ + σ₃) for B with det B > 0 and polar factor R: the singular values
 // are the eigenvalues of the symmetric factor P = RᵀB.  K's gap is 2(σ₂ + σ₃).
-LD condition_of(const m3& b, const m3& r) {
-  m3 p{};
+LD condition_of(const mat3_ld& b, const mat3_ld& r) {
+  mat3_ld p{};
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
       for (int k = 0; k < 3; ++k) p.a[i][j] += r.a[k][i] * b.a[k][j];
@@ -334,7 +290,7 @@ TEMPLATE_TEST_CASE("mean of one quaternion is itself, normalized and canonical",
     const quaternion<T> q = g.unit_quaternion<T>();
     const quaternion<T> scaled_q = static_cast<T>(g.uniform(0.1, 10)) * q;  // non-unit: normalized first
     const quaternion<T> m = mean(&scaled_q, nullptr, 1);
-    worst = std::fmax(worst, qdist(m, q));
+    worst = std::fmax(worst, sign_free_distance(m, q));
     CHECK(m.w >= 0);
     CHECK(canonical(m) == m);
   }
@@ -348,7 +304,7 @@ TEMPLATE_TEST_CASE("mean ignores the sign of its inputs (q and −q count alike)
   for (int i = 0; i < 1000; ++i) {
     const quaternion<T> q = g.unit_quaternion<T>();
     const std::vector<quaternion<T>> copies{q, -q, q, -q, -q};
-    CHECK(qdist(mean(copies), q) <= eps<T>(2));
+    CHECK(sign_free_distance(mean(copies), q) <= eps<T>(2));
     // random sets with random sign flips: bit-identical (q qᵀ = (−q)(−q)ᵀ exactly)
     std::vector<quaternion<T>> set, flipped;
     std::vector<T> w;
@@ -424,7 +380,7 @@ TEMPLATE_TEST_CASE("mean of a noisy cluster is near its centre and near the norm
     const quaternion<T> m = mean(q);
     worst_centre = std::fmax(worst_centre, rotation_angle_between(m, q0));
     const quaternion<LD> ns = normalized(sum);
-    worst_sum = std::fmax(worst_sum, qdist(m, quaternion<T>{T(ns.w), T(ns.x), T(ns.y), T(ns.z)}));
+    worst_sum = std::fmax(worst_sum, sign_free_distance(m, quaternion<T>{T(ns.w), T(ns.x), T(ns.y), T(ns.z)}));
   }
   std::printf("accuracy mean_align mean-vs-normalized-sum(sigma=1e-3) %s: %.3g\n", type_name<T>(), double(worst_sum));
   CHECK(worst_centre <= 1e-3);  // the centre is known only to the cluster's own spread, ≈ σ·√(3/50)
@@ -448,14 +404,14 @@ TEMPLATE_TEST_CASE("weighted mean of two rotations about one axis: closed form",
     const LD ang = a + 2 * psi;
     const quaternion<T> expected = from_axis_angle(axis, static_cast<T>(ang));
     const quaternion<T> got = mean(q, w, 2);
-    worst = std::fmax(worst, qdist(got, expected));
+    worst = std::fmax(worst, sign_free_distance(got, expected));
   }
   std::printf("accuracy mean_align mean-two-closed-form %s: %.3g\n", type_name<T>(), double(worst));
   CHECK(worst <= eps<T>(16));
   // Equal weights: the slerp midpoint, exactly the normalized sum.
   const quaternion<T> p = from_axis_angle(vec3<T>{0, 0, 1}, T(0.2)), r = from_axis_angle(vec3<T>{0, 0, 1}, T(1.0));
   const quaternion<T> pr[2] = {p, r};
-  CHECK(qdist(mean(pr, nullptr, 2), from_axis_angle(vec3<T>{0, 0, 1}, T(0.6))) <= eps<T>(4));
+  CHECK(sign_free_distance(mean(pr, nullptr, 2), from_axis_angle(vec3<T>{0, 0, 1}, T(0.6))) <= eps<T>(4));
 }
 
 TEMPLATE_TEST_CASE("mean weights: integer weights = duplicates, zero weight = absent", "[mean]", float, double) {
@@ -466,14 +422,14 @@ TEMPLATE_TEST_CASE("mean weights: integer weights = duplicates, zero weight = ab
     const std::vector<quaternion<T>> q{a, b, c};
     const std::vector<T> w{2, 1, 3};
     const std::vector<quaternion<T>> dup{a, a, b, c, c, c};
-    CHECK(qdist(mean(q, w), mean(dup)) <= eps<T>(64));  // not bitwise: different summation
+    CHECK(sign_free_distance(mean(q, w), mean(dup)) <= eps<T>(64));  // not bitwise: different summation
     // a zero weight skips the element entirely (the largest weight unchanged): bit-identical
     const std::vector<quaternion<T>> q4{a, g.unit_quaternion<T>(), b, c};
     const std::vector<T> w4{2, 0, 1, 3};
     CHECK(mean(q4, w4) == mean(q, w));
     // scaling all weights changes nothing beyond rounding
     const std::vector<T> wbig{T(2e30), T(1e30), T(3e30)};
-    CHECK(qdist(mean(q, wbig), mean(q, w)) <= eps<T>(4));
+    CHECK(sign_free_distance(mean(q, wbig), mean(q, w)) <= eps<T>(4));
   }
 }
 
@@ -553,7 +509,7 @@ TEMPLATE_TEST_CASE("align_vectors recovers a rotation exactly from noise-free da
     CHECK(q.w >= 0);
     // How well the data pins the rotation down: B = R F with F = Σ wᵢ fᵢfᵢᵀ, whose
     // eigenvalues are B's singular values; K's gap is 2(σ₂ + σ₃).
-    m3 f{};
+    mat3_ld f{};
     for (int k = 0; k < n; ++k) {
       const LD v[3] = {from[k].x, from[k].y, from[k].z};
       const LD wk = i % 2 ? LD(1) : LD(w[k]);
@@ -562,7 +518,7 @@ TEMPLATE_TEST_CASE("align_vectors recovers a rotation exactly from noise-free da
     }
     const std::array<LD, 3> sigma = sym3_eigenvalues(f);
     const LD condition = sigma[0] / (sigma[1] + sigma[2]);
-    const LD e = qdist(q, q0);
+    const LD e = sign_free_distance(q, q0);
     worst = std::fmax(worst, e / std::fmax(LD(1), condition));
     if (condition < 4) worst_scaled = std::fmax(worst_scaled, e);
   }
@@ -590,11 +546,11 @@ TEMPLATE_TEST_CASE("align_vectors with noise: the polar factor of B, and a minim
     }
     const quaternion<T> q = align_vectors(from, to, w);
     // independent: the rotation nearest to B (long double Newton polar iteration)
-    const m3 b = attitude_profile(from, to, w);
+    const mat3_ld b = attitude_profile(from, to, w);
     if (det(b) > 0) {  // otherwise the polar factor is a reflection; the answer is U diag(1, 1, −1) Vᵀ
-      const m3 ref = polar(b);
+      const mat3_ld ref = polar(b);
       // error relative to what the data allows: ε·σ₁/(σ₂ + σ₃)
-      worst_polar = std::fmax(worst_polar, max_diff(matrix_ld(q), ref) / std::fmax(LD(1), condition_of(b, ref)));
+      worst_polar = std::fmax(worst_polar, max_abs_diff(matrix_ld(q), ref) / std::fmax(LD(1), condition_of(b, ref)));
       ++used;
     }
     // brute force: the truth and random nudges of the answer cost at least as much
@@ -633,7 +589,7 @@ TEMPLATE_TEST_CASE("align_vectors on one pair: the shortest arc", "[align][edge]
     const quaternion<T> q = align_vectors(&a, &b, nullptr, 1);
     // rotate(q, â) = b̂
     const LD na = std::sqrt(LD(a.x) * a.x + LD(a.y) * a.y + LD(a.z) * a.z), nb = std::sqrt(LD(b.x) * b.x + LD(b.y) * b.y + LD(b.z) * b.z);
-    const m3 r = matrix_ld(q);
+    const mat3_ld r = matrix_ld(q);
     const LD ah[3] = {a.x / na, a.y / na, a.z / na}, bh[3] = {b.x / nb, b.y / nb, b.z / nb};
     for (int k = 0; k < 3; ++k) worst = std::fmax(worst, std::fabs(r.a[k][0] * ah[0] + r.a[k][1] * ah[1] + r.a[k][2] * ah[2] - bh[k]));
     // shortest: the angle is the angle between a and b, and the axis is along a × b
@@ -666,13 +622,13 @@ TEMPLATE_TEST_CASE("align_vectors on parallel sets and cancelling pairs", "[alig
   const quaternion<T> single = align_vectors(&u, &v, nullptr, 1);
   // all parallel: only u → v is determined; the shortest arc, as for one pair
   const std::vector<V> from{u, T(2) * u, -u}, to{v, T(3) * v, T(-2) * v};
-  CHECK(qdist(align_vectors(from, to), single) <= eps<T>(4));
+  CHECK(sign_free_distance(align_vectors(from, to), single) <= eps<T>(4));
   // mixed signs: net B = (1 − 3)·v uᵀ, so −u → v
   const std::vector<V> f2{u, T(-3) * u}, t2{v, v};
   const quaternion<T> q2 = align_vectors(f2, t2);
   const V r2 = rotate(q2, -u);
   CHECK(std::fabs(r2.y - 1) <= eps<T>(4));
-  CHECK(qdist(q2, align_vectors(std::vector<V>{-u}, std::vector<V>{v})) <= eps<T>(4));
+  CHECK(sign_free_distance(q2, align_vectors(std::vector<V>{-u}, std::vector<V>{v})) <= eps<T>(4));
   // cancelling: u → v and −u → v, equal weights: every rotation costs the same; identity
   CHECK(align_vectors(std::vector<V>{u, -u}, std::vector<V>{v, v}) == quaternion<T>::identity());
   REQUIRE(try_align_vectors(std::vector<V>{u, -u}, std::vector<V>{v, v}).has_value());
@@ -691,16 +647,16 @@ TEMPLATE_TEST_CASE("align_vectors weights, zero vectors, scale", "[align]", floa
       to.push_back(rotate(k < 3 ? q0 : q1, from.back()));
     }
     const std::vector<T> only_first{1, 1, 1, 0};
-    CHECK(qdist(align_vectors(from, to, only_first), q0) <= eps<T>(16));
+    CHECK(sign_free_distance(align_vectors(from, to, only_first), q0) <= eps<T>(16));
     CHECK(align_vectors(from, to, only_first) ==
           align_vectors(std::vector<V>(from.begin(), from.begin() + 3), std::vector<V>(to.begin(), to.begin() + 3)));
     // a general weighting matches the long-double polar factor of the weighted B
     const std::vector<T> w{T(0.2), T(3), T(1), T(0.7)};
-    const m3 bw = attitude_profile(from, to, w);
+    const mat3_ld bw = attitude_profile(from, to, w);
     const quaternion<T> qw = align_vectors(from, to, w);
     if (det(bw) > 0) {
-      const m3 ref = polar(bw);
-      CHECK(max_diff(matrix_ld(qw), ref) <= eps<T>(8) * std::fmax(LD(1), condition_of(bw, ref)));
+      const mat3_ld ref = polar(bw);
+      CHECK(max_abs_diff(matrix_ld(qw), ref) <= eps<T>(8) * std::fmax(LD(1), condition_of(bw, ref)));
     }
     // det B < 0 happens often here; the answer is then not the polar factor, but still
     // the maximum of qᵀKq on the sphere — and every local maximum of that quadratic

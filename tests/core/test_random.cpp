@@ -13,16 +13,17 @@
 #include <vector>
 
 #include "catch.hpp"
+#include "closeness.hpp"
 #include "random_inputs.hpp"
+#include "reference.hpp"
 
 using namespace quatkit;
 using quatkit_test::eps;
+using quatkit_test::type_name;
 
 namespace {
 
-template <class T> const char* type_name() { return sizeof(T) == sizeof(float) ? "float" : "double"; }
-
-constexpr double pi = 3.141592653589793;
+constexpr double pi = quatkit_test::pi<double>;
 constexpr int samples = 200000;
 
 // Kolmogorov–Smirnov statistic √N·D of the sample x against the CDF F.

@@ -11,39 +11,35 @@
 #include <string>
 
 #include "catch.hpp"
+#include "closeness.hpp"
 #include "random_inputs.hpp"
+#include "reference.hpp"
 
 using namespace quatkit;
 using quatkit_test::eps;
+using quatkit_test::ld;
+using quatkit_test::LD;
+using quatkit_test::norm_ld;
+using quatkit_test::oblique_axis;
+using quatkit_test::pi_ld;
+using quatkit_test::sign_free_distance;
+using quatkit_test::type_name;
 
 namespace {
-
-using LD = long double;
-constexpr LD pi_ld = 3.141592653589793238462643383279502884L;
-
-template <class T> const char* type_name() { return sizeof(T) == sizeof(float) ? "float" : "double"; }
-
-struct ld4 {
-  LD w, x, y, z;
-};
-struct ld3 {
-  LD x, y, z;
-};
-LD norm3(const ld3& a) { return std::sqrt(a.x * a.x + a.y * a.y + a.z * a.z); }
 
 // Reference exp map in long double: [cos(θ/2), sin(θ/2) r/θ].  For huge r
 // pass the angle `theta` explicitly: the documented result is the rotation by
 // the rounded fl(‖r‖), and one ulp of a huge θ is many turns.
-template <class T> ld4 ref_from_rotvec(const vec3<T>& r, LD theta = -1) {
-  const ld3 a{r.x, r.y, r.z};
-  if (theta < 0) theta = norm3(a);
+template <class T> quaternion<LD> ref_from_rotvec(const vec3<T>& r, LD theta = -1) {
+  const vec3<LD> a = ld(r);
+  if (theta < 0) theta = norm_ld(a);
   if (theta == 0) return {1, 0, 0, 0};
   const LD k = std::sin(theta / 2) / theta;
   return {std::cos(theta / 2), k * a.x, k * a.y, k * a.z};
 }
 
 // Reference log map in long double, w ≥ 0 representative.
-template <class T> ld3 ref_to_rotvec(const quaternion<T>& q) {
+template <class T> vec3<LD> ref_to_rotvec(const quaternion<T>& q) {
   LD w = q.w, x = q.x, y = q.y, z = q.z;
   const LD n = std::sqrt(w * w + x * x + y * y + z * z);
   w /= n, x /= n, y /= n, z /= n;
@@ -58,12 +54,12 @@ template <class T> ld3 ref_to_rotvec(const quaternion<T>& q) {
 // `ref` (any length): the reference is first wrapped into ‖·‖ ≤ π; at
 // θ ≈ π both representatives θn̂ and (θ − 2π)n̂ are accepted (they are the
 // same rotation and rounding decides between them).  Relative to max(‖ref‖, tiny).
-template <class T> LD rotvec_error(const vec3<T>& got, ld3 ref) {
-  LD theta = norm3(ref);
-  const ld3 g{got.x, got.y, got.z};
-  auto dist = [&](const ld3& a) { return norm3({g.x - a.x, g.y - a.y, g.z - a.z}); };
-  if (theta == 0) return norm3(g);
-  const ld3 unit{ref.x / theta, ref.y / theta, ref.z / theta};
+template <class T> LD rotvec_error(const vec3<T>& got, vec3<LD> ref) {
+  LD theta = norm_ld(ref);
+  const vec3<LD> g = ld(got);
+  auto dist = [&](const vec3<LD>& a) { return norm_ld(g - a); };
+  if (theta == 0) return norm_ld(g);
+  const vec3<LD> unit = ref / theta;
   theta = std::fmod(theta, 2 * pi_ld);
   const LD t1 = theta > pi_ld ? theta - 2 * pi_ld : theta;  // the representative with |t| ≤ π
   const LD t2 = t1 > 0 ? t1 - 2 * pi_ld : t1 + 2 * pi_ld;   // the other one, |t2| ≥ π
@@ -73,19 +69,12 @@ template <class T> LD rotvec_error(const vec3<T>& got, ld3 ref) {
   return e / std::max(std::fabs(t1), LD(1e-300L));
 }
 
-// max |qᵢ − refᵢ| up to sign.
-template <class T> LD quat_error(const quaternion<T>& q, const ld4& r) {
-  const LD p = std::max({std::fabs(q.w - r.w), std::fabs(q.x - r.x), std::fabs(q.y - r.y), std::fabs(q.z - r.z)});
-  const LD m = std::max({std::fabs(q.w + r.w), std::fabs(q.x + r.x), std::fabs(q.y + r.y), std::fabs(q.z + r.z)});
-  return std::min(p, m);
-}
-
+// The basis axes x, y, z (i = 0, 1, 2) and the oblique axis (i = 3).
 template <class T> vec3<T> axis_vec(int i) {
   if (i == 0) return {1, 0, 0};
   if (i == 1) return {0, 1, 0};
   if (i == 2) return {0, 0, 1};
-  const T k = T(1) / std::sqrt(T(14));
-  return {k * 1, k * -2, k * 3};  // an oblique axis
+  return oblique_axis<T>();
 }
 
 }  // namespace
@@ -189,7 +178,7 @@ TEMPLATE_TEST_CASE("from_rotation_vector: huge angles, any size", "[rotation_vec
       INFO("‖r‖ = " << t << ", axis " << i);
       CHECK(is_finite(q));
       CHECK(is_unit(q, eps<T>(4)));
-      CHECK(quat_error(q, ref_from_rotvec(r, static_cast<LD>(norm(r)))) <= eps<T>(4));
+      CHECK(sign_free_distance(q, ref_from_rotvec(r, static_cast<LD>(norm(r)))) <= eps<T>(4));
     }
   }
 }
@@ -204,14 +193,14 @@ TEMPLATE_TEST_CASE("from_rotation_vector agrees with axis-angle and the long dou
     // ‖r‖ ≤ π: the range of to_rotation_vector
     const vec3<T> r = static_cast<T>(g.uniform(0, 3.141592653589793)) * n;
     const quaternion<T> q = from_rotation_vector(r);
-    worst = std::max(worst, quat_error(q, ref_from_rotvec(r)));
+    worst = std::max(worst, sign_free_distance(q, ref_from_rotvec(r)));
     CHECK(is_unit(q, eps<T>(4)));
     CHECK(same_rotation(q, from_axis_angle(r, norm(r)), eps<T>(4)));  // the sheet's Rot_[θ, n]
     // up to 20 rad: the rounding of ‖r‖ (≈ 1 ulp of θ) grows with θ, so the
     // error is measured relative to 1 + θ
     const vec3<T> rb = static_cast<T>(g.uniform(0, 20)) * n;
     const quaternion<T> qb = from_rotation_vector(rb);
-    worst_scaled = std::max(worst_scaled, quat_error(qb, ref_from_rotvec(rb)) / (1 + norm3({rb.x, rb.y, rb.z})));
+    worst_scaled = std::max(worst_scaled, sign_free_distance(qb, ref_from_rotvec(rb)) / (1 + norm_ld(ld(rb))));
     CHECK(same_rotation(qb, from_axis_angle(rb, norm(rb)), eps<T>(8)));
   }
   CHECK(worst <= eps<T>(4));
@@ -242,18 +231,17 @@ TEMPLATE_TEST_CASE("round trips r → q → r: near 0, random, near π", "[rotat
     const vec3<T> n = g.unit_vector<T>();
     // near 0: θ log-uniform in [1e-12, 1e-2]
     const vec3<T> r0 = static_cast<T>(std::pow(10.0, g.uniform(-12, -2))) * n;
-    worst_0 = std::max(worst_0, rotvec_error(to_rotation_vector(from_rotation_vector(r0)), ld3{r0.x, r0.y, r0.z}));
+    worst_0 = std::max(worst_0, rotvec_error(to_rotation_vector(from_rotation_vector(r0)), ld(r0)));
     // random: uniform in the ball of radius π
     const vec3<T> rr = static_cast<T>(3.141592653589793 * std::cbrt(g.uniform())) * n;
-    worst_rand = std::max(worst_rand, rotvec_error(to_rotation_vector(from_rotation_vector(rr)), ld3{rr.x, rr.y, rr.z}));
+    worst_rand = std::max(worst_rand, rotvec_error(to_rotation_vector(from_rotation_vector(rr)), ld(rr)));
     // near π: θ = π − δ, δ log-uniform in [1e-12, 1e-2] (in float, δ below ulp rounds to π ± ulp)
     const vec3<T> rp = static_cast<T>(pi_ld - std::pow(10.0L, static_cast<LD>(g.uniform(-12, -2)))) * n;
-    worst_pi = std::max(worst_pi, rotvec_error(to_rotation_vector(from_rotation_vector(rp)), ld3{rp.x, rp.y, rp.z}));
+    worst_pi = std::max(worst_pi, rotvec_error(to_rotation_vector(from_rotation_vector(rp)), ld(rp)));
     // q → r → q, up to sign
     const quaternion<T> q = g.unit_quaternion<T>();
     const quaternion<T> back = from_rotation_vector(to_rotation_vector(q));
-    const ld4 ql{q.w, q.x, q.y, q.z};
-    worst_q = std::max(worst_q, quat_error(back, ql));
+    worst_q = std::max(worst_q, sign_free_distance(back, q));
   }
   CHECK(worst_0 <= eps<T>(4));
   CHECK(worst_rand <= eps<T>(4));

@@ -11,18 +11,15 @@
 #include <cmath>
 
 #include "catch.hpp"
+#include "closeness.hpp"
 #include "random_inputs.hpp"
 
 using namespace quatkit;
 using quatkit_test::eps;
+using quatkit_test::max_abs_diff;
 using quatkit_test::property_cases;
 
 namespace {
-template <class T> T max_abs_diff(const mat3<T>& a, const mat3<T>& b) {
-  T e = 0;
-  for (std::size_t i = 0; i < 9; ++i) e = std::fmax(e, std::fabs(a.m[i] - b.m[i]));
-  return e;
-}
 template <class T> T scale(const quaternion<T>& a, const quaternion<T>& b) { return std::fmax(T(1), norm(a) * norm(b)); }
 }  // namespace
 

@@ -15,27 +15,27 @@
 #include <vector>
 
 #include "catch.hpp"
+#include "closeness.hpp"
 #include "random_inputs.hpp"
+#include "reference.hpp"
 
 using namespace quatkit;
+using quatkit_test::dist;
 using quatkit_test::eps;
+using quatkit_test::has_nan;
+using quatkit_test::ld;
+using quatkit_test::LD;
+using quatkit_test::norm_ld;
+using quatkit_test::pi_ld;
+using quatkit_test::type_name;
+using quatkit_test::unit_ld;
 
 namespace {
-
-using LD = long double;
-const LD pi_ld = 3.14159265358979323846264338327950288L;
-
-template <class T> const char* type_name() { return sizeof(T) == sizeof(float) ? "float" : "double"; }
-
-template <class T> quaternion<LD> ld(const quaternion<T>& q) { return quaternion<LD>::from_wxyz(q.w, q.x, q.y, q.z); }
-LD len(const quaternion<LD>& q) { return std::sqrt(squared_norm(q)); }
-quaternion<LD> unit_ld(const quaternion<LD>& q) { return q / len(q); }
-template <class T> LD dist(const quaternion<T>& a, const quaternion<LD>& b) { return len(ld(a) - b); }
 
 // Angle between two quaternions as points of S³, in [0, π] (Kahan's atan2 form), long double.
 template <class A, class B> LD qangle(const quaternion<A>& a, const quaternion<B>& b) {
   const quaternion<LD> x = unit_ld(ld(a)), y = unit_ld(ld(b));
-  return 2 * std::atan2(len(x - y), len(x + y));
+  return 2 * std::atan2(norm_ld(x - y), norm_ld(x + y));
 }
 // Rotation angle of conj(a)·b swept from a to b, in [0, 2π] (not canonical: the sign of w counts).
 template <class A, class B> LD swept_angle(const quaternion<A>& a, const quaternion<B>& b) {
@@ -55,19 +55,16 @@ quaternion<LD> sheet_slerp(const quaternion<LD>& a, const quaternion<LD>& b, LD 
 }
 // The same with θ by the atan2 form: usable as a reference for tiny θ too.
 quaternion<LD> sheet_slerp_atan2(const quaternion<LD>& a, const quaternion<LD>& b, LD u) {
-  const LD th = 2 * std::atan2(len(a - b), len(a + b));
+  const LD th = 2 * std::atan2(norm_ld(a - b), norm_ld(a + b));
   if (th == 0) return a;
   return (std::sin((1 - u) * th) / std::sin(th)) * a + (std::sin(u * th) / std::sin(th)) * b;
 }
 
-template <class T> bool has_nan(const quaternion<T>& q) {
-  return std::isnan(q.w) || std::isnan(q.x) || std::isnan(q.y) || std::isnan(q.z);
-}
 // 1 + 1/‖â + b̂‖: how much an ulp of input can move the interpolating circle.
 template <class T> LD conditioning(const quaternion<T>& a, const quaternion<T>& b) {
-  return 1 + 1 / len(unit_ld(ld(a)) + unit_ld(ld(b)));
+  return 1 + 1 / norm_ld(unit_ld(ld(a)) + unit_ld(ld(b)));
 }
-template <class T> LD unit_error(const quaternion<T>& q) { return std::fabs(len(ld(q)) - 1); }
+template <class T> LD unit_error(const quaternion<T>& q) { return std::fabs(norm_ld(ld(q)) - 1); }
 
 // The chosen end of the arc, per the documented rule.
 template <class T> quaternion<T> chosen_end(const quaternion<T>& a, const quaternion<T>& b, arc which) {
@@ -504,11 +501,11 @@ TEMPLATE_TEST_CASE("squad passes through its keys and is C1 at the keys", "[sler
       const auto after = [&](T t) { return squad_keys(keys.data(), n, i, t); };
       const quaternion<LD> dl = richardson(left_derivative(before, h), left_derivative(before, 2 * h));
       const quaternion<LD> dr = richardson(right_derivative(after, h), right_derivative(after, 2 * h));
-      worst_c1 = std::fmax(worst_c1, len(dl - dr) / len(dr));
+      worst_c1 = std::fmax(worst_c1, norm_ld(dl - dr) / norm_ld(dr));
       // a chain of slerps is only C⁰: its derivative jumps (shows the test can fail)
       const auto sb = [&](T t) { return slerp(keys[i - 1], keys[i], t); };
       const auto sa = [&](T t) { return slerp(keys[i], keys[i + 1], t); };
-      slerp_jump = std::fmax(slerp_jump, len(left_derivative(sb, h) - right_derivative(sa, h)));
+      slerp_jump = std::fmax(slerp_jump, norm_ld(left_derivative(sb, h) - right_derivative(sa, h)));
     }
   }
   std::printf("accuracy slerp squad-through-keys %s: %.3g\n", type_name<T>(), double(worst_key));

@@ -23,18 +23,18 @@
 #include <vector>
 
 #include "catch.hpp"
+#include "closeness.hpp"
 #include "random_inputs.hpp"
 
 using namespace quatkit;
 using quatkit::detail::text_backend;
+using quatkit_test::type_name;
 
 namespace {
 
 template <class T> struct uint_of;
 template <> struct uint_of<float> { using type = std::uint32_t; };
 template <> struct uint_of<double> { using type = std::uint64_t; };
-
-template <class T> const char* type_name() { return sizeof(T) == sizeof(float) ? "float" : "double"; }
 
 template <class T> T from_bits(typename uint_of<T>::type b) {
   T v;

@@ -12,16 +12,6 @@
 namespace quatkit {
 
 namespace detail {
-// v/‖v‖ for finite v ≠ 0, with full precision for huge and subnormal v:
-// dividing by the largest |component| first keeps the sum of squares in
-// [1, 3].  Zero stays zero; NaN/inf give NaN.
-template <class T> vec3<T> two_vectors_unit(const vec3<T>& v) noexcept {
-  const T m = std::fmax(std::fmax(std::fabs(v.x), std::fabs(v.y)), std::fabs(v.z));
-  if (m == 0) return v;
-  const vec3<T> s = v / m;
-  return s / std::sqrt(squared_norm(s));
-}
-
 // A unit vector perpendicular to the unit vector u, chosen deterministically:
 // the basis axis e_k of the smallest |u_k| (the first on ties, order x, y, z),
 // made perpendicular to u by one Gram–Schmidt step, e_k − u_k u, normalized.
@@ -40,7 +30,7 @@ template <class T> vec3<T> two_vectors_perpendicular(const vec3<T>& u) noexcept 
     e.z = 1;
     uk = u.z;
   }
-  return two_vectors_unit(e - uk * u);
+  return normalized(e - uk * u);
 }
 }  // namespace detail
 
@@ -69,7 +59,7 @@ template <class T> vec3<T> two_vectors_perpendicular(const vec3<T>& u) noexcept 
 /// Precondition: from, to ≠ 0.  Fallback: a zero vector gives the identity.
 /// NaN/inf propagate as NaN (`try_from_two_vectors` reports them).
 template <class T> quaternion<T> from_two_vectors(const vec3<T>& from, const vec3<T>& to) noexcept {
-  const vec3<T> u = detail::two_vectors_unit(from), v = detail::two_vectors_unit(to);
+  const vec3<T> u = normalized(from), v = normalized(to);  // rescaled: full precision for huge and subnormal input
   if ((u.x == 0 && u.y == 0 && u.z == 0) || (v.x == 0 && v.y == 0 && v.z == 0)) return quaternion<T>::identity();
   const vec3<T> s = u + v, d = v - u;
   const T c = norm(s), sn = norm(d);  // 2 cos(θ/2), 2 sin(θ/2)
@@ -78,7 +68,7 @@ template <class T> quaternion<T> from_two_vectors(const vec3<T>& from, const vec
     if (c < sn) return quaternion<T>::pure(detail::two_vectors_perpendicular(u));
     return quaternion<T>::identity();
   }
-  const vec3<T> n = detail::two_vectors_unit(a);
+  const vec3<T> n = normalized(a);
   return normalized(quaternion<T>::from_scalar_vector(c, sn * n));  // c² + sn² = 4: the ½ cancels
 }
 

@@ -2,11 +2,12 @@
 // with a given "up" (a camera or an object facing a target).
 #pragma once
 
-#include <cmath>
 #include <limits>
 
 #include "algebra.hpp"
+#include "from_matrix.hpp"
 #include "from_two_vectors.hpp"
+#include "matrix.hpp"
 #include "quaternion.hpp"
 #include "result.hpp"
 #include "vec3.hpp"
@@ -20,34 +21,6 @@ enum class look_forward {
 };
 
 namespace detail {
-// The unit quaternion of the rotation matrix with orthonormal columns c0, c1,
-// c2 (det +1), by Shepperd's method (J. Guidance Control 1(3):223, 1978):
-// take the largest of 4w², 4x², 4y², 4z² from the trace and diagonal, the
-// other three from off-diagonal sums/differences — no division by a small
-// number.  Result has w ≥ 0 (canonical).
-template <class T>
-quaternion<T> look_rotation_from_columns(const vec3<T>& c0, const vec3<T>& c1, const vec3<T>& c2) noexcept {
-  const T m00 = c0.x, m10 = c0.y, m20 = c0.z;
-  const T m01 = c1.x, m11 = c1.y, m21 = c1.z;
-  const T m02 = c2.x, m12 = c2.y, m22 = c2.z;
-  const T tr = m00 + m11 + m22;
-  quaternion<T> q;
-  if (tr >= m00 && tr >= m11 && tr >= m22) {
-    const T h = std::sqrt(T(1) + tr) / 2, k = T(1) / (4 * h);
-    q = {h, (m21 - m12) * k, (m02 - m20) * k, (m10 - m01) * k};
-  } else if (m00 >= m11 && m00 >= m22) {
-    const T h = std::sqrt(T(1) + m00 - m11 - m22) / 2, k = T(1) / (4 * h);
-    q = {(m21 - m12) * k, h, (m01 + m10) * k, (m02 + m20) * k};
-  } else if (m11 >= m22) {
-    const T h = std::sqrt(T(1) - m00 + m11 - m22) / 2, k = T(1) / (4 * h);
-    q = {(m02 - m20) * k, (m01 + m10) * k, h, (m12 + m21) * k};
-  } else {
-    const T h = std::sqrt(T(1) - m00 - m11 + m22) / 2, k = T(1) / (4 * h);
-    q = {(m10 - m01) * k, (m02 + m20) * k, (m12 + m21) * k, h};
-  }
-  return canonical(normalized(q));
-}
-
 // sin of the angle between unit forward and unit up below which they count
 // as parallel: 16 ulp, the rounding noise of normalizing and crossing them.
 template <class T> constexpr T look_parallel_tolerance() noexcept { return 16 * std::numeric_limits<T>::epsilon(); }
@@ -62,7 +35,8 @@ template <class T> constexpr T look_parallel_tolerance() noexcept { return 16 * 
 /// up × forward (GLM's `quatLookAtLH` construction; still a proper rotation
 /// in right-handed axes).  Any non-zero lengths; unit result with w ≥ 0.
 /// Algorithm: orthonormal frame by cross products of the normalized inputs,
-/// then Shepperd's matrix → quaternion.  Accuracy: a few ulp when up is well
+/// then `from_mat3` of the matrix with that frame as columns (Shepperd's
+/// "largest of four", from_matrix.hpp).  Accuracy: a few ulp when up is well
 /// away from forward; the frame is ill-conditioned as up approaches ±forward.
 /// Precondition: forward ≠ 0, up not parallel to forward (sin∠ > 16 ulp) and
 /// ≠ 0.  Fallbacks (finite input): forward = 0 gives the identity; a zero or
@@ -73,15 +47,16 @@ template <class T> constexpr T look_parallel_tolerance() noexcept { return 16 * 
 template <class T>
 quaternion<T> look_rotation(const vec3<T>& forward, const vec3<T>& up,
                             look_forward convention = look_forward::negative_z) noexcept {
-  const vec3<T> f = detail::two_vectors_unit(forward);
+  const vec3<T> f = normalized(forward);
   if (f.x == 0 && f.y == 0 && f.z == 0) return quaternion<T>::identity();
-  vec3<T> right = cross(f, detail::two_vectors_unit(up));  // ‖·‖ = sin∠(forward, up)
+  vec3<T> right = cross(f, normalized(up));  // ‖·‖ = sin∠(forward, up)
   if (!(norm(right) > detail::look_parallel_tolerance<T>()))  // also taken for NaN: it propagates through f
     right = cross(f, detail::two_vectors_perpendicular(f));   // the fallback up, already ⊥ f
-  right = detail::two_vectors_unit(right);
+  right = normalized(right);
   const vec3<T> up_ortho = cross(right, f);  // unit: right ⊥ f, both unit
-  if (convention == look_forward::negative_z) return detail::look_rotation_from_columns(right, up_ortho, -f);
-  return detail::look_rotation_from_columns(-right, up_ortho, f);
+  // The columns are the images of local +X, +Y, +Z; from_mat3 returns w ≥ 0.
+  if (convention == look_forward::negative_z) return from_mat3(mat3<T>::from_columns(right, up_ortho, -f));
+  return from_mat3(mat3<T>::from_columns(-right, up_ortho, f));
 }
 
 /// Checked `look_rotation`: errc::non_finite for NaN/inf, errc::zero_norm
@@ -95,7 +70,7 @@ result<quaternion<T>> try_look_rotation(const vec3<T>& forward, const vec3<T>& u
   if (forward.x == 0 && forward.y == 0 && forward.z == 0)
     return error{errc::zero_norm, "look_rotation: `forward` is the zero vector"};
   if (up.x == 0 && up.y == 0 && up.z == 0) return error{errc::zero_norm, "look_rotation: `up` is the zero vector"};
-  const vec3<T> right = cross(detail::two_vectors_unit(forward), detail::two_vectors_unit(up));
+  const vec3<T> right = cross(normalized(forward), normalized(up));
   if (!(norm(right) > detail::look_parallel_tolerance<T>()))
     return error{errc::parallel_vectors, "look_rotation: `up` is parallel to `forward`"};
   return look_rotation(forward, up, convention);

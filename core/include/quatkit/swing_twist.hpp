@@ -3,7 +3,6 @@
 // perpendicular to it (joint limits, bone twist extraction).
 #pragma once
 
-#include <cmath>
 #include <limits>
 
 #include "algebra.hpp"
@@ -19,16 +18,6 @@ struct swing_twist {
   quaternion<T> swing;
   quaternion<T> twist;
 };
-
-namespace detail {
-// v/‖v‖ with a rescale by the largest |component| (no overflow/underflow); 0 stays 0.
-template <class T> vec3<T> swing_twist_unit(const vec3<T>& v) noexcept {
-  const T m = std::fmax(std::fmax(std::fabs(v.x), std::fabs(v.y)), std::fabs(v.z));
-  if (m == 0) return v;
-  const vec3<T> s = v / m;
-  return s / std::sqrt(squared_norm(s));
-}
-}  // namespace detail
 
 /// Splits q into q = swing * twist, with twist a rotation about `axis` (any
 /// non-zero length; normalized here) and swing a rotation about an axis
@@ -47,7 +36,7 @@ template <class T> vec3<T> swing_twist_unit(const vec3<T>& v) noexcept {
 /// ulp.  Precondition: axis ≠ 0.  Fallback: a zero axis gives
 /// {swing = q, twist = identity}.  NaN/inf propagate as NaN.
 template <class T> swing_twist<T> decompose_swing_twist(const quaternion<T>& q, const vec3<T>& axis) noexcept {
-  const vec3<T> a = detail::swing_twist_unit(axis);
+  const vec3<T> a = normalized(axis);  // zero stays zero
   if (a.x == 0 && a.y == 0 && a.z == 0) return {q, quaternion<T>::identity()};
   const T k = dot(q.vector(), a);
   const quaternion<T> p = quaternion<T>::from_scalar_vector(q.w, k * a);
