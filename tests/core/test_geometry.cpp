@@ -334,6 +334,7 @@ TEMPLATE_TEST_CASE("look_rotation: named cases and degenerate input", "[geometry
   CHECK(try_look_rotation(vec3<T>{nan, 0, 0}, Y).error().code == errc::non_finite);
   CHECK(try_look_rotation(X, vec3<T>{0, nan, 0}).error().code == errc::non_finite);
   CHECK(std::isnan(look_rotation(vec3<T>{nan, 0, 1}, Y).w));
+  CHECK(std::isnan(look_rotation(X, vec3<T>{0, nan, 0}).w));  // a NaN `up` propagates too, not hidden by the fallback
   CHECK(try_look_rotation(X, Y, look_forward::positive_z).value() == look_rotation(X, Y, look_forward::positive_z));
 }
 

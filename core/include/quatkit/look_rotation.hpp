@@ -47,6 +47,10 @@ template <class T> constexpr T look_parallel_tolerance() noexcept { return 16 * 
 template <class T>
 quaternion<T> look_rotation(const vec3<T>& forward, const vec3<T>& up,
                             look_forward convention = look_forward::negative_z) noexcept {
+  if (!is_finite(forward) || !is_finite(up)) {  // documented: NaN/inf propagate (the fallback would hide them)
+    const T nan = std::numeric_limits<T>::quiet_NaN();
+    return quaternion<T>::from_wxyz(nan, nan, nan, nan);
+  }
   const vec3<T> f = normalized(forward);
   if (f.x == 0 && f.y == 0 && f.z == 0) return quaternion<T>::identity();
   vec3<T> right = cross(f, normalized(up));  // ‖·‖ = sin∠(forward, up)
