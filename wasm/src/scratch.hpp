@@ -42,6 +42,14 @@ inline int fail(const quatkit::error& e) noexcept {
 }
 
 inline Q quat(double w, double x, double y, double z) noexcept { return Q::from_wxyz(w, x, y, z); }
+inline V vec(double x, double y, double z) noexcept { return V{x, y, z}; }
+
+// Parameter lists and their use: QUAT(a) declares aw, ax, ay, az and Q_(a)
+// makes the quaternion of them; VEC(v) / V_(v) the same for vx, vy, vz.
+#define QUAT(p) double p##w, double p##x, double p##y, double p##z
+#define Q_(p) ::quatkit_wasm::quat(p##w, p##x, p##y, p##z)
+#define VEC(p) double p##x, double p##y, double p##z
+#define V_(p) ::quatkit_wasm::vec(p##x, p##y, p##z)
 
 inline void store(const Q& q, int at = 0) noexcept {
   out[at] = q.w;
