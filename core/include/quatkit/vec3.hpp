@@ -40,11 +40,23 @@ template <class T> constexpr vec3<T> cross(const vec3<T>& a, const vec3<T>& b) n
 /// Squared length ‖a‖².
 template <class T> constexpr T squared_norm(const vec3<T>& a) noexcept { return dot(a, a); }
 
+/// True when every component is finite.
+template <class T> bool is_finite(const vec3<T>& a) noexcept {
+  return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z);
+}
+
 /// Length ‖a‖, without overflow or underflow for any finite a.
 template <class T> T norm(const vec3<T>& a) noexcept {
   const T s2 = squared_norm(a);
   if (std::isnormal(s2)) return std::sqrt(s2);
-  return std::hypot(a.x, a.y, a.z);  // zero, tiny or overflowing: hypot rescales
+  // Zero, tiny or overflowing: rescale by the largest magnitude ourselves
+  // (std::hypot(x, y, z) is not rescaled in every standard library — libc++
+  // in Emscripten computes sqrt(x² + y² + z²)).
+  if (!is_finite(a)) return std::sqrt(s2);  // NaN stays NaN; ±inf gives inf
+  const T m = std::fmax(std::fabs(a.x), std::fmax(std::fabs(a.y), std::fabs(a.z)));
+  if (m == 0) return 0;
+  const vec3<T> u{a.x / m, a.y / m, a.z / m};
+  return m * std::sqrt(u.x * u.x + u.y * u.y + u.z * u.z);
 }
 
 /// a / ‖a‖ for any finite non-zero a, denormal or huge (rescaled by the
@@ -57,9 +69,5 @@ template <class T> vec3<T> normalized(const vec3<T>& a) noexcept {
   return u / std::sqrt(squared_norm(u));
 }
 
-/// True when every component is finite.
-template <class T> bool is_finite(const vec3<T>& a) noexcept {
-  return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z);
-}
 
 }  // namespace quatkit
