@@ -1,5 +1,6 @@
-# Native test suites: Catch2 (core/), header compile checks (compile/) and
-# consumer projects built against the library as a user would (cmake/).
+# Native test suites: Catch2 (core/), header compile checks (compile/),
+# consumer projects built against the library as a user would (cmake/), and
+# the native side of the native <-> wasm agreement test (wasm/).
 
 # Warnings are errors in our own targets only; consumers never inherit them.
 add_library(quatkit_warnings INTERFACE)
@@ -18,6 +19,7 @@ endif()
 
 add_subdirectory(core)
 add_subdirectory(compile)
+add_subdirectory(wasm)  # the native reference program the wasm agreement test runs
 if(NOT QUATKIT_SANITIZE)
   add_subdirectory(cmake)
 endif()

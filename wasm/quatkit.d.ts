@@ -1,7 +1,15 @@
 // Type declarations for the quatkit npm package (hand-written, checked by
-// `tsc --noEmit` against tests/wasm/types.test-d.ts).
+// `tsc --noEmit -p tests/wasm/tsconfig.json` against tests/wasm/types.test-d.ts).
+//
+// Conventions, as in the C++ core: Hamilton product; active rotations of
+// column vectors, v' = q v q⁻¹; `multiply(a, b)` applies b first; radians;
+// matrices column-major; Euler angles in scipy's notation ("xyz" extrinsic,
+// "XYZ" intrinsic).  Every function validates its arguments: a wrong type is
+// a TypeError, a wrong length or a non-finite / out-of-range value a
+// RangeError, both naming the function and the argument; degenerate math is
+// a QuatkitError carrying the core's error code.  Never a silent NaN.
 
-/** A quaternion w + xi + yj + zk (the sheet's [s, (x, y, z)], s = w). Plain object, passed by value. */
+/** A quaternion w + xi + yj + zk (the sheet's [s, (x, y, z)], s = w). A plain object, passed by value. */
 export interface Quat {
   w: number;
   x: number;
@@ -9,76 +17,282 @@ export interface Quat {
   z: number;
 }
 
-/** A 3-D vector: an {x, y, z} object or an [x, y, z] array. Results are {x, y, z} objects. */
-export type Vec3Like = { x: number; y: number; z: number } | readonly [number, number, number] | ArrayLike<number>;
+/** A 3-D vector result: a plain {x, y, z} object. */
 export interface Vec3 {
   x: number;
   y: number;
   z: number;
 }
 
+/** A 3-D vector argument: an {x, y, z} object, or an [x, y, z] array or typed array. */
+export type Vec3Like = { readonly x: number; readonly y: number; readonly z: number } | readonly [number, number, number] | Float32Array | Float64Array;
+
 /** Nine numbers, column-major: element (row r, column c) is at index c * 3 + r. */
 export type Mat3 = number[];
+/** Sixteen numbers, column-major (translation in 12, 13, 14). */
+export type Mat4 = number[];
+/** A matrix argument: an array or typed array of 9 (Mat3) or 16 (Mat4) numbers, column-major. */
+export type MatrixLike = readonly number[] | Float32Array | Float64Array;
 
-/** Which arc slerp/nlerp follow: shortest (default), longest, or b as given (the sheet's formula). */
+/** Which arc slerp/nlerp follow: shortest (default), longest, or b as given, sign included (the sheet's formula). */
 export type Arc = 'shortest' | 'longest' | 'as_given';
 /** Text notations: the sheet's "[s, (x, y, z)]", Hamilton's "w + xi + yj + zk", or "[w, x, y, z]". */
 export type Notation = 'sheet' | 'hamilton' | 'array_wxyz';
 /** Component order of quaternion arrays: wxyz (scalar first) or xyzw (gl-matrix, three.js, glTF). */
 export type ComponentOrder = 'wxyz' | 'xyzw';
+/** The frame an angular velocity is expressed in: the rotating body's own axes, or the fixed world axes. */
+export type VelocityFrame = 'body' | 'world';
+/** Which local axis lookRotation points along `forward`: −Z (OpenGL/glTF cameras, the default) or +Z. */
+export type ForwardAxis = '-z' | '+z';
+/** The 12 axis sequences extrinsic (about the fixed axes, lower case)… */
+export type ExtrinsicSequence = 'xyz' | 'xzy' | 'yxz' | 'yzx' | 'zxy' | 'zyx' | 'xyx' | 'xzx' | 'yxy' | 'yzy' | 'zxz' | 'zyz';
+/** …and intrinsic (about the moving axes, upper case), scipy's notation. */
+export type IntrinsicSequence = 'XYZ' | 'XZY' | 'YXZ' | 'YZX' | 'ZXY' | 'ZYX' | 'XYX' | 'XZX' | 'YXY' | 'YZY' | 'ZXZ' | 'ZYZ';
+/** One of the 24 Euler conventions. */
+export type EulerSequence = ExtrinsicSequence | IntrinsicSequence;
 
-/** A degenerate-math failure reported by the C++ core (zero quaternion, zero axis, parse failure, …). */
+/** The core's error codes (quatkit::errc). */
+export type ErrorCode = 'zero_norm' | 'non_finite' | 'parallel_vectors' | 'not_a_rotation' | 'empty_input' | 'parse_error' | 'invalid_argument';
+
+/** A degenerate-math failure reported by the C++ core: zero quaternion, zero axis, not a rotation, parse failure, … */
 export class QuatkitError extends Error {
-  /** The core's error code: 'zero_norm', 'non_finite', 'parallel_vectors', 'not_a_rotation', 'empty_input', 'parse_error' or 'invalid_argument'. */
-  readonly code: string;
-  /** For parse errors the offset in the text; for array functions the element index; else 0. */
+  constructor(message: string, code: ErrorCode, position?: number);
+  /** The core's error code. */
+  readonly code: ErrorCode;
+  /** For parse errors the offset in the text (UTF-16 code units); for mean/alignVectors the element's index; else 0. */
   readonly position: number;
 }
 
-/** A typed array living in the wasm heap: zero-copy input and output of the batch functions. */
-export interface HeapArray<A extends Float32Array | Float64Array> {
-  /** A view of the heap memory; re-read it after other allocations (it is refreshed when the heap grows). */
-  readonly array: A;
+/** Element type of a HeapArray: 'f32' (Float32Array view) or 'f64' (Float64Array view). */
+export type HeapKind = 'f32' | 'f64';
+type ViewOf<K extends HeapKind> = K extends 'f32' ? Float32Array : Float64Array;
+
+/**
+ * A typed array living in the wasm heap: the zero-copy input and output of
+ * the batch functions.  Free it with dispose(); a FinalizationRegistry frees
+ * forgotten ones when they are garbage-collected (a safety net, not a
+ * schedule).  Using a disposed HeapArray is a TypeError.
+ */
+export interface HeapArray<K extends HeapKind = HeapKind> {
+  /** A view of the heap memory, re-made when the heap has grown (so re-read it after other calls rather than keeping it). */
+  readonly array: ViewOf<K>;
+  /** Number of scalars. */
   readonly length: number;
+  readonly kind: K;
+  /** True after dispose(). */
   readonly disposed: boolean;
-  /** Frees the memory now (a FinalizationRegistry frees forgotten arrays eventually). */
+  /** Frees the memory now. Idempotent. */
   dispose(): void;
+}
+/** The HeapArray class of one loaded module (for instanceof, or `new HeapArray('f32', n)`). */
+export interface HeapArrayConstructor {
+  new <K extends HeapKind>(kind: K, length: number): HeapArray<K>;
+  readonly prototype: HeapArray;
+}
+
+/** Data the batch functions accept: Float32Array (float kernels), Float64Array (double kernels), or a HeapArray of either. */
+export type BatchArray = Float32Array | Float64Array | HeapArray;
+/**
+ * What a batch function returns for first input A when no `options.out` is
+ * given: a new array of A's kind — a HeapArray when A is one.  (When another
+ * input is a HeapArray the result is one too.)  With `options.out`, that.
+ */
+export type BatchResult<A extends BatchArray> = A extends HeapArray<infer K> ? HeapArray<K> : A extends Float32Array ? Float32Array : Float64Array;
+
+/** Options of the batch functions. */
+export interface BatchOptions<Out extends BatchArray = BatchArray> {
+  /** Component order of the quaternion arrays (default 'wxyz'). */
+  order?: ComponentOrder;
+  /** Where to write the result: same kind as the input and exactly the result's length; must be a HeapArray when an input is one. Returned. */
+  out?: Out;
+}
+
+/** Euler angles: angle n about axis letter n of the convention, radians, and whether the rotation is at gimbal lock (then the third angle is 0, as in scipy). */
+export interface EulerAngles {
+  angles: [number, number, number];
+  gimbalLock: boolean;
 }
 
 export interface Quatkit {
   /** Which WebAssembly build is running. */
   readonly build: 'simd' | 'scalar';
-  /** The identity [1, (0, 0, 0)]. */
+
+  // ---- construction and component order ----
+  /** The identity [1, (0, 0, 0)] (a new object). */
   identity(): Quat;
   /** From [w, x, y, z] (scalar first). */
   fromWXYZ(array: ArrayLike<number>): Quat;
   /** From [x, y, z, w] (scalar last: gl-matrix, three.js, glTF). */
   fromXYZW(array: ArrayLike<number>): Quat;
-  /** Components in the given order (default 'wxyz'). */
+  /** [s, v]: the sheet's notation, scalar part and vector part. */
+  fromScalarVector(s: number, v: Vec3Like): Quat;
+  /** The components in the given order (default 'wxyz'). */
   toArray(q: Quat, order?: ComponentOrder): [number, number, number, number];
-  /** The Hamilton product a·b (as rotations: b first, then a). */
-  multiply(a: Quat, b: Quat): Quat;
-  /** q / ‖q‖; throws QuatkitError('zero_norm') for the zero quaternion. */
-  normalize(q: Quat): Quat;
-  /** v' = q v q⁻¹ for a unit q (the fast form; a non-unit q scales and shears, as the sheet's note 8 says). */
-  rotate(q: Quat, v: Vec3Like): Vec3;
-  /** The rotation by `angle` radians about `axis` (any non-zero length; right-hand rule). */
+
+  // ---- algebra (sheet §3–4) ----
+  /** a + b, component-wise. QuatkitError 'non_finite' if it overflows. */
+  add(a: Quat, b: Quat, out?: Quat): Quat;
+  /** a − b, component-wise. */
+  subtract(a: Quat, b: Quat, out?: Quat): Quat;
+  /** −q: the same rotation as q, a different quaternion. */
+  negate(q: Quat, out?: Quat): Quat;
+  /** k·q. */
+  scale(q: Quat, k: number): Quat;
+  /** q / k; k = 0 is a RangeError. */
+  divide(q: Quat, k: number): Quat;
+  /** The Hamilton product a·b (as rotations: b first, then a). Writes into `out` when given (no allocation) and returns it. */
+  multiply(a: Quat, b: Quat, out?: Quat): Quat;
+  /** compose(second, first) = second·first: the rotation that applies `first`, then `second`. */
+  compose(second: Quat, first: Quat, out?: Quat): Quat;
+  /** The 4-D dot product. */
+  dot(a: Quat, b: Quat): number;
+  /** ‖q‖, without overflow or underflow. */
+  norm(q: Quat): number;
+  /** ‖q‖² (what Boost.Math and numpy-quaternion call `norm`). */
+  squaredNorm(q: Quat): number;
+  /** [s, −v]; for a unit quaternion also its inverse. */
+  conjugate(q: Quat, out?: Quat): Quat;
+  /** q⁻¹; QuatkitError 'zero_norm' for the zero quaternion. */
+  inverse(q: Quat, out?: Quat): Quat;
+  /** q / ‖q‖; QuatkitError 'zero_norm' for the zero quaternion. */
+  normalize(q: Quat, out?: Quat): Quat;
+  /** |‖q‖ − 1| ≤ tol (default: the core's 16 ε). */
+  isUnit(q: Quat, tol?: number): boolean;
+  /** max |aᵢ − bᵢ| ≤ tol (q and −q are not equal here; see sameRotation). */
+  approxEqual(a: Quat, b: Quat, tol: number): boolean;
+  /** a ≈ b or a ≈ −b within tol: the same rotation. */
+  sameRotation(a: Quat, b: Quat, tol: number): boolean;
+  /** The representative of {q, −q} with w > 0 (ties broken on x, y, z); signed zeros cleared. */
+  canonical(q: Quat, out?: Quat): Quat;
+
+  // ---- rotation of vectors, axis–angle, rotation vector ----
+  /** v' = q v q⁻¹ for a unit q, fast form (a non-unit q also scales: use rotateSandwich). Writes into `out` when given. */
+  rotate(q: Quat, v: Vec3Like, out?: Vec3): Vec3;
+  /** q v q⁻¹ evaluated literally: a rotation by q/‖q‖ for any non-zero q. */
+  rotateSandwich(q: Quat, v: Vec3Like, out?: Vec3): Vec3;
+  /** The inverse rotation q⁻¹ v q, for unit q. */
+  rotateInverse(q: Quat, v: Vec3Like, out?: Vec3): Vec3;
+  /** The rotation by `angle` radians about `axis` (any non-zero length; right-hand rule); QuatkitError 'zero_norm' for a zero axis. */
   fromAxisAngle(axis: Vec3Like, angle: number): Quat;
-  /** Spherical interpolation, shortest arc by default; always unit; t outside [0, 1] extrapolates. */
-  slerp(a: Quat, b: Quat, t: number, arc?: Arc): Quat;
-  /** The sheet's matrix M_q (assumes unit q), column-major. */
+  /** Unit axis and angle in [0, π] (q and −q agree); the identity gives axis (1, 0, 0), angle 0. */
+  toAxisAngle(q: Quat): { axis: Vec3; angle: number };
+  /** The rotation angle of q, in [0, π]. */
+  angle(q: Quat): number;
+  /** The rotation by ‖r‖ radians about r/‖r‖ (scipy's from_rotvec). */
+  fromRotationVector(r: Vec3Like): Quat;
+  /** θ n̂ with θ ∈ [0, π] (scipy's as_rotvec); QuatkitError 'zero_norm' for the zero quaternion. */
+  toRotationVector(q: Quat): Vec3;
+
+  // ---- matrices ----
+  /** The sheet's M_q (assumes unit q), column-major. */
   toMat3(q: Quat): Mat3;
-  /** Text in a notation; digits = 0 (default) gives the shortest text that parses back exactly. */
+  /** The rotation matrix of q/‖q‖ for any non-zero q (the zero quaternion gives the identity). */
+  toMat3Normalized(q: Quat): Mat3;
+  /** The 4×4 transform "rotate by q, then translate by `translation`" (default none), column-major. */
+  toMat4(q: Quat, translation?: Vec3Like): Mat4;
+  /** The quaternion (w ≥ 0) of a rotation matrix, checked: QuatkitError 'not_a_rotation' unless orthogonal with det 1 within tol (default √ε ≈ 1.5e-8). */
+  fromMat3(m: MatrixLike, tol?: number): Quat;
+  /** The quaternion of the rotation nearest to any matrix (polar decomposition); QuatkitError 'zero_norm' for the zero matrix. */
+  fromMat3Orthogonalized(m: MatrixLike): Quat;
+  /** fromMat3 of the upper-left 3×3 block of a 4×4 matrix (16 numbers, column-major). */
+  fromMat4(m: MatrixLike, tol?: number): Quat;
+  /** max |(MᵀM − I)ᵢⱼ|: 0 for a rotation or a reflection. */
+  orthogonalityError(m: MatrixLike): number;
+  /** det M. */
+  determinant(m: MatrixLike): number;
+  /** orthogonalityError ≤ tol and |det − 1| ≤ tol. */
+  isRotation(m: MatrixLike, tol: number): boolean;
+
+  // ---- interpolation, exp / log / pow ----
+  /** Spherical interpolation, constant speed, shortest arc by default; inputs normalized, result unit; t outside [0, 1] extrapolates. */
+  slerp(a: Quat, b: Quat, t: number, out: Quat): Quat;
+  slerp(a: Quat, b: Quat, t: number, arc?: Arc, out?: Quat): Quat;
+  /** Normalized linear interpolation: slerp's path and endpoints, not constant speed, cheaper. */
+  nlerp(a: Quat, b: Quat, t: number, out: Quat): Quat;
+  nlerp(a: Quat, b: Quat, t: number, arc?: Arc, out?: Quat): Quat;
+  /** Shoemake's squad from q1 (t = 0) to q2 (t = 1) shaped by control points s1, s2 (keys must be sign-consistent). */
+  squad(q1: Quat, q2: Quat, s1: Quat, s2: Quat, t: number): Quat;
+  /** The inner control point at key q between its neighbours (duplicate the end key at the ends). */
+  squadControlPoint(prev: Quat, q: Quat, next: Quat): Quat;
+  /** The C¹ squad spline through `keys`, on segment i (keys[i] at t = 0, keys[i+1] at t = 1). QuatkitError 'empty_input' for no keys. */
+  squadKeys(keys: readonly Quat[], i: number, t: number): Quat;
+  /** The keys with signs flipped where needed so that consecutive dots are ≥ 0 (new objects). */
+  makeSignConsistent(keys: readonly Quat[]): Quat[];
+  /** The quaternion exponential e^w [cos‖v‖, sin‖v‖ v/‖v‖]. */
+  exp(q: Quat): Quat;
+  /** The principal logarithm [ln‖q‖, φ v/‖v‖]; QuatkitError 'zero_norm' for zero. */
+  log(q: Quat): Quat;
+  /** qᵗ = exp(t log q). */
+  pow(q: Quat, t: number): Quat;
+
+  // ---- Euler angles ----
+  /** The 24 conventions, extrinsic "xyz" … "zyz" then intrinsic "XYZ" … "ZYZ". */
+  readonly eulerConventions: readonly EulerSequence[];
+  /** The rotation of Euler angles [a, b, c] (radians, angle n about axis letter n), as scipy's from_euler. A malformed `seq` is a RangeError. */
+  fromEuler(angles: readonly [number, number, number] | ArrayLike<number>, seq: EulerSequence): Quat;
+  /** The Euler angles of q with scipy's ranges and gimbal-lock choice (as_euler). */
+  toEuler(q: Quat, seq: EulerSequence): EulerAngles;
+
+  // ---- geometry ----
+  /** The angle in [0, π] of the rotation taking a to b. */
+  angularDistance(a: Quat, b: Quat): number;
+  /** The shortest-arc rotation taking direction `from` to direction `to`. */
+  fromTwoVectors(from: Vec3Like, to: Vec3Like): Quat;
+  /** The orientation whose local −Z (or +Z) looks along `forward` with local +Y towards `up`; QuatkitError 'parallel_vectors' when they are parallel. */
+  lookRotation(forward: Vec3Like, up: Vec3Like, forwardAxis?: ForwardAxis): Quat;
+  /** q = swing·twist, twist about `axis`, swing about an axis perpendicular to it. */
+  swingTwist(q: Quat, axis: Vec3Like): { swing: Quat; twist: Quat };
+
+  // ---- sets ----
+  /** The weighted mean rotation (Markley et al. 2007), w ≥ 0; signs of the inputs do not matter. Errors name the element: "mean: `quats[3]` …". */
+  mean(quats: readonly Quat[], weights?: readonly number[] | Float64Array | Float32Array): Quat;
+  /** The rotation q minimizing Σ wᵢ‖toᵢ − rotate(q, fromᵢ)‖² (Wahba's problem): maps `from` onto `to`. */
+  alignVectors(from: readonly Vec3Like[], to: readonly Vec3Like[], weights?: readonly number[] | Float64Array | Float32Array): Quat;
+
+  // ---- random ----
+  /** The uniformly random rotation (Shoemake) for u1 ∈ [0, 1] and any finite u2, u3. */
+  randomRotation(u1: number, u2: number, u3: number): Quat;
+  /** A uniformly random rotation drawing three numbers in [0, 1) from `next` (default Math.random), in the order u1, u2, u3. */
+  randomRotation(next?: () => number): Quat;
+
+  // ---- integration ----
+  /** Advances q by the constant angular velocity ω (rad/s, in `frame`) over dt seconds, exactly; result unit. */
+  integrate(q: Quat, omega: Vec3Like, dt: number, frame: VelocityFrame): Quat;
+  /** The constant angular velocity (rad/s, in `frame`) taking q0 to q1 in dt seconds along the shortest path. */
+  angularVelocity(q0: Quat, q1: Quat, dt: number, frame: VelocityFrame): Vec3;
+
+  // ---- text ----
+  /** q as text; digits 0 (default) gives each component's shortest text that parses back exactly, 1…17 significant digits. */
   format(q: Quat, notation?: Notation, digits?: number): string;
-  /** Parses any of the three notations; throws QuatkitError('parse_error') with the offset. */
+  /** Parses any of the three notations; QuatkitError 'parse_error' with the offset as `position`. */
   parse(text: string): Quat;
-  /** Allocates `length` floats in the wasm heap. */
-  allocF32(length: number): HeapArray<Float32Array>;
-  /** Allocates `length` doubles in the wasm heap. */
-  allocF64(length: number): HeapArray<Float64Array>;
+
+  // ---- batch (Float32Array → float kernels, Float64Array → double kernels) ----
+  /** Rotates every vector (x y z …) by one unit quaternion. */
+  rotateVectors<A extends BatchArray, O extends BatchArray = BatchResult<A>>(q: Quat, vectors: A, options?: BatchOptions<O>): O;
+  /** Rotates vector i by quaternion i (quats in `options.order`). */
+  rotateVectorsEach<A extends BatchArray, O extends BatchArray = BatchResult<A>>(quats: A, vectors: BatchArray, options?: BatchOptions<O>): O;
+  /** out[i] = a[i]·b[i]. */
+  multiplyPairs<A extends BatchArray, O extends BatchArray = BatchResult<A>>(a: A, b: BatchArray, options?: BatchOptions<O>): O;
+  /** out[i] = slerp(a[i], b[i], t or t[i]), shortest arc. */
+  slerpPairs<A extends BatchArray, O extends BatchArray = BatchResult<A>>(a: A, b: BatchArray, t: number | BatchArray, options?: BatchOptions<O>): O;
+  /** out[i] = normalize(quats[i]) (zero quaternions become the identity, as the core's batch kernel does). */
+  normalizeArray<A extends BatchArray, O extends BatchArray = BatchResult<A>>(quats: A, options?: BatchOptions<O>): O;
+  /** The 3×3 matrices (9 numbers each, column-major) of unit quaternions. */
+  toMat3Array<A extends BatchArray, O extends BatchArray = BatchResult<A>>(quats: A, options?: BatchOptions<O>): O;
+  /** The 4×4 matrices (16 numbers each, column-major) of unit quaternions. */
+  toMat4Array<A extends BatchArray, O extends BatchArray = BatchResult<A>>(quats: A, options?: BatchOptions<O>): O;
+
+  // ---- heap arrays ----
+  /** `length` floats in the wasm heap. */
+  allocF32(length: number): HeapArray<'f32'>;
+  /** `length` doubles in the wasm heap. */
+  allocF64(length: number): HeapArray<'f64'>;
+  /** The HeapArray class of this module. */
+  readonly HeapArray: HeapArrayConstructor;
 }
 
-/** Loads the WebAssembly module once and resolves to the API. Options force a build or pass the .wasm bytes. */
+/** Loads the WebAssembly module once (later calls return the same promise) and resolves to the API. Options force a build or pass the .wasm bytes (then a new instance). */
 export function createQuatkit(options?: { simd?: boolean; wasmBinary?: Uint8Array }): Promise<Quatkit>;
 export default createQuatkit;
 /** True when the engine supports WebAssembly SIMD (the SIMD build is then used). */

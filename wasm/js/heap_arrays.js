@@ -14,13 +14,17 @@ export function createHeapArrays(module) {
     #kind;
     #view = null;
 
+    /** @param {'f32' | 'f64'} kind @param {number} length scalars */
     constructor(kind, length) {
+      if (kind !== 'f32' && kind !== 'f64') throw new RangeError(`HeapArray: \`kind\` must be 'f32' or 'f64', got ${String(kind)}`);
+      const fn = kind === 'f32' ? 'allocF32' : 'allocF64';
+      if (typeof length !== 'number') throw new TypeError(`${fn}: \`length\` must be a number, got ${typeof length}`);
       if (!Number.isInteger(length) || length < 0) {
-        throw new RangeError(`${kind === 'f32' ? 'allocF32' : 'allocF64'}: \`length\` must be a non-negative integer, got ${length}`);
+        throw new RangeError(`${fn}: \`length\` must be a non-negative integer, got ${length}`);
       }
       const bytes = kind === 'f32' ? 4 : 8;
       const ptr = module._malloc(Math.max(1, length) * bytes);
-      if (ptr === 0) throw new RangeError(`alloc: cannot allocate ${length} scalars in the wasm heap`);
+      if (ptr === 0) throw new RangeError(`${fn}: cannot allocate ${length} scalars in the wasm heap`);
       this.#ptr = ptr;
       this.#length = length;
       this.#kind = kind;

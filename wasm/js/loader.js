@@ -19,9 +19,11 @@ export const simdSupported = (() => {
 
 async function readBytes(url) {
   if (url.protocol === 'file:') {
-    // Node: fetch() cannot read file: URLs. The specifier is a variable so
-    // that browser bundlers never try to resolve a Node built-in.
-    const fsModule = 'node:fs/promises';
+    // Node: fetch() cannot read file: URLs.  The specifier is made at run
+    // time (from the URL's scheme, "file:" → "node:") so that no bundler
+    // resolves a Node built-in for the browser and no minifier folds it back
+    // into a literal.
+    const fsModule = `${url.protocol === 'file:' ? 'node' : ''}:fs/promises`;
     const { readFile } = await import(/* @vite-ignore */ fsModule);
     return readFile(url);
   }

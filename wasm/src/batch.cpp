@@ -1,4 +1,4 @@
-// Batch kernels over arrays in the wasm heap (pointers from JS), float and
+// Raw exports: batch kernels over arrays in the wasm heap (pointers from JS), float and
 // double, both component orders (0 = wxyz, 1 = xyzw).  Thin: each export is
 // one call into core/include/quatkit/batch.hpp.
 #include <emscripten/emscripten.h>

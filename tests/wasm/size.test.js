@@ -1,0 +1,33 @@
+// What a browser downloads, gzipped (zlib level 9): the .wasm the loader
+// picks, its Emscripten glue .mjs, and our JS modules (dist/*.js). The SIMD
+// set is what current engines load; the scalar set is the fallback. Both must
+// stay under 100 KB (100,000 bytes).
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { existsSync, readdirSync, readFileSync } from 'node:fs';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { gzipSync, constants } from 'node:zlib';
+
+const dist = fileURLToPath(new URL('../../dist/', import.meta.url));
+const limit = 100_000;
+
+const gzipped = (file) => gzipSync(readFileSync(path.join(dist, file)), { level: constants.Z_BEST_COMPRESSION }).length;
+const kb = (bytes) => `${(bytes / 1000).toFixed(1)} KB`;
+
+for (const flavour of ['simd', 'scalar']) {
+  test(`gzipped JS + wasm of the ${flavour} build < 100 KB`, () => {
+    assert.ok(existsSync(path.join(dist, 'index.js')), 'dist/ is not built: run `node scripts/build-wasm.mjs` first (`npm test` builds it)');
+    const ours = readdirSync(dist).filter((f) => f.endsWith('.js')).sort();
+    const files = [`quatkit_${flavour}.wasm`, `quatkit_${flavour}.mjs`, ...ours];
+    const sizes = files.map((f) => [f, readFileSync(path.join(dist, f)).length, gzipped(f)]);
+    const total = sizes.reduce((sum, [, , gz]) => sum + gz, 0);
+    const oursTotal = sizes.slice(2).reduce((sum, [, , gz]) => sum + gz, 0);
+    console.log(
+      `# size (${flavour}), gzip -9: ${sizes[0][0]} ${kb(sizes[0][2])} (raw ${kb(sizes[0][1])}), ` +
+        `${sizes[1][0]} ${kb(sizes[1][2])} (raw ${kb(sizes[1][1])}), our ${ours.length} JS modules ${kb(oursTotal)}; ` +
+        `total ${kb(total)} of ${kb(limit)}`,
+    );
+    assert.ok(total < limit, `gzipped total ${total} bytes ≥ ${limit}: ${sizes.map(([f, , gz]) => `${f} ${gz}`).join(', ')}`);
+  });
+}

@@ -1,0 +1,62 @@
+// The bridge to one instantiated module: its raw exports, the output area
+// results are read from, and the core's errors as QuatkitError.
+//
+// Calling convention (wasm/src/scratch.hpp): operands go in as arguments,
+// results come back in a static area of doubles; an export returns 0 or
+// 1 + the core's errc.  Emscripten's wrapper for an export replaces itself
+// with the raw wasm function on its first call, so `raw` calls each export
+// once (harmless: with no arguments every export is a no-op or an error) and
+// keeps the raw function: the hot paths then pay one wasm call, nothing else.
+import { QuatkitError, errorCodes } from './errors.js';
+import { isOut, badOut } from './validate.js';
+
+export function createBridge(module) {
+  const raw = (name) => {
+    const key = `_qk_${name}`;
+    module[key]();
+    return module[key];
+  };
+
+  const outAt = raw('out')();
+  let view = new Float64Array(module.HEAPF64.buffer, outAt, 32);
+  /** The output area; re-made when memory growth detached the old view (length 0). */
+  const out = () => (view.length !== 0 ? view : (view = new Float64Array(module.HEAPF64.buffer, outAt, 32)));
+
+  const errorMessage = raw('error_message');
+  const errorPosition = raw('error_position');
+  /**
+   * The QuatkitError for a failed export: the core's message, with its
+   * function name replaced by the JS name `fn`, the errc name as `code`, and
+   * the core's position (parse offset or array index).
+   */
+  function coreError(fn, status) {
+    const message = module.UTF8ToString(errorMessage());
+    const colon = message.indexOf(': ');
+    const text = colon > 0 && colon < 40 ? message.slice(colon + 2) : message;
+    return new QuatkitError(`${fn}: ${text}`, errorCodes[status - 1] ?? 'unknown', errorPosition());
+  }
+
+  /** The quaternion result: a new {w, x, y, z}, or written into `o` (checked) and returned. */
+  function quatResult(fn, o, at = 0) {
+    const s = out();
+    if (o === undefined) return { w: s[at], x: s[at + 1], y: s[at + 2], z: s[at + 3] };
+    if (!isOut(o)) badOut(fn, o);
+    o.w = s[at];
+    o.x = s[at + 1];
+    o.y = s[at + 2];
+    o.z = s[at + 3];
+    return o;
+  }
+  /** The vector result: a new {x, y, z}, or written into `o` (checked) and returned. */
+  function vecResult(fn, o) {
+    const s = out();
+    if (o === undefined) return { x: s[0], y: s[1], z: s[2] };
+    if (!isOut(o)) badOut(fn, o);
+    o.x = s[0];
+    o.y = s[1];
+    o.z = s[2];
+    return o;
+  }
+
+  return { module, raw, out, coreError, quatResult, vecResult };
+}
