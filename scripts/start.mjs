@@ -1,14 +1,20 @@
-// `npm start`: builds what is missing and serves the playground.
-// The playground (web/) and the wasm package it runs on arrive with issues
-// #3 (wasm package) and #4 (playground); until then this builds and checks
-// the native library, which is what exists.
-import { ensureSystemPackages, nativePackages } from './system-packages.mjs';
-import { buildNative } from './native.mjs';
+// `npm start`: builds what is missing or stale — the wasm package in dist/
+// (Emscripten, scripts/wasm.mjs) and the playground in build/web (Vite) —
+// then serves build/web on http://localhost:5173/ (or the next free port)
+// and prints the URL.  With nothing changed it only checks timestamps.
+import path from 'node:path';
+import { ensureNpmDependencies } from './npm-dependencies.mjs';
+import { ensureDist, buildWeb, serveWeb, webOut } from './web.mjs';
+import { root } from './native.mjs';
 
-ensureSystemPackages(nativePackages, 'the native build');
-buildNative('native');
+ensureNpmDependencies();
+await ensureDist();
+await buildWeb();
+const port = Number(process.env.PORT) || 5173;
+const { url } = await serveWeb({ port });
 console.log(`
-[quatkit] The C++ library is built (build/native).
-[quatkit] The playground that \`npm start\` will serve on http://localhost:5173/ comes with
-[quatkit] issue #4 ("The quatkit playground"), on top of the wasm package of issue #3.
-[quatkit] Nothing to serve yet: web/ holds no page.`);
+[quatkit] the playground (${path.relative(root, webOut)}/) is served at
+
+    ${url}
+
+[quatkit] Ctrl-C to stop.`);

@@ -1,0 +1,37 @@
+// Small DOM helpers shared by the ui/ modules.
+
+/** h('div', { class: 'x', id: 'y' }, child, 'text') */
+export function h(tag, attrs = {}, ...children) {
+  const el = document.createElement(tag);
+  for (const [k, v] of Object.entries(attrs)) {
+    if (v === undefined || v === null || v === false) continue;
+    if (k === 'class') el.className = v;
+    else if (k === 'dataset') Object.assign(el.dataset, v);
+    else if (k.startsWith('on')) el.addEventListener(k.slice(2), v);
+    else el.setAttribute(k, v === true ? '' : v);
+  }
+  for (const c of children.flat()) if (c !== null && c !== undefined) el.append(c);
+  return el;
+}
+
+/** Sets text only when it changed (cheap during animation). */
+export function setText(el, text) {
+  if (el.textContent !== text) el.textContent = text;
+}
+
+/** Sets an input's value unless the user is editing it (or `force`). */
+export function setValue(input, value, force = false) {
+  if (!force && document.activeElement === input) return;
+  if (input.value !== value) input.value = value;
+}
+
+export function show(el, visible) {
+  if (el.hidden === visible) el.hidden = !visible;
+}
+
+/** The slots of a cloned template: { name: element } from data-slot="name". */
+export function slots(root) {
+  const out = {};
+  for (const el of root.querySelectorAll('[data-slot]')) out[el.dataset.slot] = el;
+  return out;
+}
