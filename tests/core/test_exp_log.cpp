@@ -335,3 +335,48 @@ TEMPLATE_TEST_CASE("pow: zero, negative reals, overflow; try_pow", "[exp_log][ed
   CHECK(*try_pow(r, T(0)) == Q::identity());
   CHECK(has_nan(pow(r, nan)));
 }
+
+TEMPLATE_TEST_CASE("log of a quaternion with a subnormal vector part: the axis keeps full precision", "[exp_log][edge]",
+                   float, double) {
+  // Found by tests/fuzz/fuzz_exp_log: v/θ with a subnormal θ (only a few
+  // significant bits) gave an axis off unit length, |log q| beyond π.
+  using T = TestType;
+  using Q = quaternion<T>;
+  const T d = std::numeric_limits<T>::denorm_min();
+  for (const Q& q : {Q::from_wxyz(-2, 0, 4 * d, 6815744 * d), Q::from_wxyz(-1, 3 * d, 5 * d, 7 * d),
+                     Q::from_wxyz(0, d, d, 0), Q::from_wxyz(T(0.5), 0, 0, 1024 * d)}) {
+    CAPTURE(q.w, q.x, q.y, q.z);
+    const Q l = log(q);
+    const T angle = norm(l.vector());
+    CHECK(angle <= quatkit_test::pi<T> * (1 + eps<T>(2)));
+    CHECK(std::fabs(angle - std::atan2(norm(q.vector()), q.w)) <= eps<T>(4));
+    const Q back = exp(l);
+    CHECK(std::fabs(back.w - q.w) <= eps<T>(8) * norm(q));
+  }
+}
+
+TEMPLATE_TEST_CASE("log of a quaternion whose norm overflows", "[exp_log][edge]", float, double) {
+  // Found by tests/fuzz/fuzz_exp_log: (2.25, 0, −0.97·max, −max) has ‖q‖ ≈
+  // 1.39·max = inf, which gave ln ‖q‖ = inf and the vector part v/inf = 0.
+  using T = TestType;
+  using Q = quaternion<T>;
+  const T big = std::numeric_limits<T>::max();
+  const T ln_big = std::log(big);
+  for (const Q& q : {Q::from_wxyz(T(2.25), 0, -big / 32 * 31, -big), Q::from_wxyz(big, big, big, big),
+                     Q::from_wxyz(-big, 0, big, 0), Q::from_wxyz(0, big, 0, big)}) {
+    CAPTURE(q.w, q.x, q.y, q.z);
+    const Q l = log(q);
+    REQUIRE(is_finite(l));
+    // ‖q‖ / max ∈ (1, 2]: ln ‖q‖ − ln max ∈ (0, ln 2].
+    CHECK(l.w > ln_big);
+    CHECK(l.w <= ln_big + T(0.6932));
+    // The angle of q to the real axis, along the direction of v.
+    const T scale = std::ldexp(T(1), -std::ilogb(big));
+    const vec3<T> v{q.x * scale, q.y * scale, q.z * scale};
+    const T phi = std::atan2(norm(v), q.w * scale);
+    CHECK(std::fabs(norm(l.vector()) - phi) <= eps<T>(4));
+    CHECK(norm(cross(l.vector() / norm(l.vector()), v / norm(v))) <= eps<T>(4));
+    REQUIRE(try_log(q).has_value());
+    CHECK(*try_log(q) == l);
+  }
+}

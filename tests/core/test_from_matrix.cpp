@@ -364,3 +364,23 @@ TEMPLATE_TEST_CASE("from_mat3_orthogonalized: special inputs and errors", "[from
   CHECK(sign_free_distance(from_mat3_orthogonalized(scaled(r, big)), from_mat3(r)) <= eps<T>(4));
   CHECK(sign_free_distance(from_mat3_orthogonalized(scaled(r, tiny)), from_mat3(r)) <= eps<T>(4));
 }
+
+TEMPLATE_TEST_CASE("from_mat3_orthogonalized: entries near the largest finite value do not overflow", "[from_matrix][edge]",
+                   float, double) {
+  // Found by tests/fuzz/fuzz_from_matrix: Davenport's K sums three entries
+  // of M, which overflowed to inf and gave NaN.  diag(−a, −max, −b) with
+  // a, b ≪ max: the nearest rotation is the 180° turn about x (tr(RᵀM) =
+  // −a + max + b), and every finite M gives a finite unit answer.
+  using T = TestType;
+  const T big = std::numeric_limits<T>::max();
+  const mat3<T> m = mat3<T>::from_rows(-big / 4, 0, 0, 0, -big, 0, 0, 0, -big / 2);
+  const quaternion<T> q = from_mat3_orthogonalized(m);
+  CHECK(is_unit(q));
+  CHECK(sign_free_distance(q, quaternion<T>::from_wxyz(0, 1, 0, 0)) <= eps<T>(2));
+  const mat3<T> all_big = mat3<T>::from_rows(big, big, -big, -big, big, big, big, -big, big);
+  CHECK(is_unit(from_mat3_orthogonalized(all_big)));
+  // The same matrices scaled down to the subnormals: same rotation.
+  const T tiny = std::numeric_limits<T>::denorm_min();
+  CHECK(sign_free_distance(from_mat3_orthogonalized(mat3<T>::from_rows(-tiny, 0, 0, 0, -4 * tiny, 0, 0, 0, -2 * tiny)),
+                           quaternion<T>::from_wxyz(0, 1, 0, 0)) <= eps<T>(2));
+}

@@ -730,3 +730,30 @@ TEMPLATE_TEST_CASE("try_align_vectors reports each error; align_vectors falls ba
   CHECK(align_vectors(std::vector<V>(from, from + 3), std::vector<V>(to, to + 2)) == Q::identity());
   CHECK_FALSE(is_finite(align_vectors(bad, to, nullptr, 3)));  // NaN propagates
 }
+
+TEMPLATE_TEST_CASE("align_vectors: the scale comes from the pairs that take part", "[align][edge]", float, double) {
+  // Found by tests/fuzz/fuzz_mean_align.  (1) A skipped pair (zero weight,
+  // or negative in the unchecked form) with huge vectors set the prescaling
+  // and flushed the used tiny pair to zero.  (2) A large `from` meeting only small `to`s made B so small
+  // that the rank-one branch's squared norms underflowed to 0 (NaN result).
+  using T = TestType;
+  using V = vec3<T>;
+  const T big = std::numeric_limits<T>::max() / 4, small = std::numeric_limits<T>::min() * 64;
+  const quaternion<T> quarter_z = quaternion<T>::from_wxyz(std::sqrt(T(0.5)), 0, 0, std::sqrt(T(0.5)));  // x → y
+  {
+    const V from[2] = {{big, big, 0}, {small, 0, 0}};
+    const V to[2] = {{0, 0, big}, {0, small, 0}};
+    const T zero_weight[2] = {0, 1}, negative_weight[2] = {-1, 1};
+    const auto r = try_align_vectors(from, to, zero_weight, 2);
+    REQUIRE(r.has_value());
+    CHECK(sign_free_distance(*r, quarter_z) <= eps<T>(4));
+    CHECK(sign_free_distance(align_vectors(from, to, negative_weight, 2), quarter_z) <= eps<T>(4));
+  }
+  {
+    const V from[2] = {{1, 0, 0}, {small, 0, 0}};
+    const V to[2] = {{0, small, 0}, {0, 1, 0}};
+    const quaternion<T> q = align_vectors(from, to, static_cast<const T*>(nullptr), 2);
+    CHECK(is_unit(q));
+    CHECK(sign_free_distance(q, quarter_z) <= eps<T>(4));
+  }
+}

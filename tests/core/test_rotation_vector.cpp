@@ -287,3 +287,21 @@ TEMPLATE_TEST_CASE("rotation vectors: checked forms and non-finite input", "[rot
   REQUIRE(try_to_rotation_vector(Q::from_wxyz(0, tiny, 0, 0)).has_value());
   CHECK(norm(*try_to_rotation_vector(Q::from_wxyz(0, tiny, 0, 0)) - vec3<T>{static_cast<T>(pi_ld), 0, 0}) <= eps<T>(4));
 }
+
+TEMPLATE_TEST_CASE("from_rotation_vector: a vector whose length overflows", "[rotation_vector][edge]", float, double) {
+  // Found by tests/fuzz/fuzz_exp_log: (max, 0, max) has ‖r‖ = √2·max = inf,
+  // and r/inf, sin(inf) gave NaN.  The half angle ‖r/2‖ is finite: use it.
+  using T = TestType;
+  const T big = std::numeric_limits<T>::max();
+  for (const vec3<T>& r : {vec3<T>{big, 0, big}, vec3<T>{big, -big, big}, vec3<T>{-big, big / 2, 0}}) {
+    CAPTURE(r.x, r.y, r.z);
+    const quaternion<T> q = from_rotation_vector(r);
+    CHECK(is_unit(q));
+    // About the axis r/‖r‖ (the angle, ‖r‖ mod 4π, is whatever the rounded ‖r‖/2 dictates).
+    const vec3<T> axis = normalized(vec3<T>{r.x / 4, r.y / 4, r.z / 4});
+    const vec3<T> v = q.vector();
+    const T s = norm(v);
+    REQUIRE(s > 0);
+    CHECK(norm(cross(v / s, axis)) <= eps<T>(8));
+  }
+}

@@ -583,3 +583,76 @@ TEMPLATE_TEST_CASE("squad reduces to slerp; control points; end conditions; sign
   CHECK(try_squad_control_point(keys[0], Q::zero(), keys[1]).error().code == errc::zero_norm);
   CHECK(*try_squad_control_point(keys[0], keys[1], keys[2]) == s1);
 }
+
+TEMPLATE_TEST_CASE("slerp and nlerp with |t| near the largest finite value stay finite and unit", "[slerp][edge]", float, double) {
+  // Found by tests/fuzz/fuzz_exp_log: (2t − 1)·θ/2 overflowed to ±inf and
+  // sin(inf) gave NaN.  Documented fallback: normalized(a), as at t = 0.
+  using T = TestType;
+  using Q = quaternion<T>;
+  const T big = std::numeric_limits<T>::max();
+  const Q a = Q::from_wxyz(2, 0, 0, 0), b = Q::from_wxyz(0, 0, T(0.6), T(0.8));
+  // a ⊥ b: θ/2 = π/4, so (2t − 1)·θ/2 overflows for |t| > 2·max/π ≈ 0.64·max;
+  // below that sin is of a huge finite angle: some unit point on the circle.
+  for (T t : {big, -big, big / 4 * 3, -big / 10 * 9, big / 2, -big / 3}) {
+    CAPTURE(t);
+    if (std::fabs(t) > big / 3 * 2) {
+      CHECK(slerp(a, b, t) == Q::identity());
+      CHECK(slerp(a, b, t, arc::longest) == Q::identity());
+    }
+    CHECK(is_unit(slerp(a, b, t)));
+    REQUIRE(try_slerp(a, b, t).has_value());
+    CHECK(is_unit(*try_slerp(a, b, t)));
+    // nlerp: the sum overflowed; the direction of (1 − t)a + tb is kept.
+    CHECK(is_unit(nlerp(a, b, t)));
+    CHECK(is_unit(nlerp(a, -b, t, arc::longest)));
+  }
+  // Equal ends: every t gives that end, however large.
+  CHECK(slerp(b, b, big) == b);
+  // NaN still propagates (the fallback is for finite t only).
+  CHECK(has_nan(slerp(a, b, std::numeric_limits<T>::quiet_NaN())));
+  CHECK(has_nan(slerp(a, Q::from_wxyz(std::numeric_limits<T>::quiet_NaN(), 0, 0, 0), big)));
+}
+
+TEMPLATE_TEST_CASE("slerp of ends whose sum has a subnormal norm", "[slerp][edge]", float, double) {
+  // Found by tests/fuzz/fuzz_exp_log: 1/‖a + b‖ overflowed for ‖a + b‖ = 1e-317.
+  using T = TestType;
+  using Q = quaternion<T>;
+  const T tiny = std::numeric_limits<T>::denorm_min() * 4096;
+  const Q a = Q::from_wxyz(1, tiny, 0, 0), b = Q::from_wxyz(-1, 0, 0, 0);
+  for (T t : {T(1e-30), T(0.25), T(0.5), T(0.75)}) {
+    CAPTURE(t);
+    const Q s = slerp(a, b, t, arc::as_given);
+    CHECK(is_unit(s));
+    // Nearly antipodal: the path is the great circle through a's own
+    // direction of departure, i.e. through ±i at t = ½.
+    if (t == T(0.5)) CHECK(std::fabs(std::fabs(s.x) - 1) <= eps<T>(4));
+  }
+}
+
+TEMPLATE_TEST_CASE("nlerp extrapolated far: no cancellation between the weights 1 − t and t", "[slerp][edge]", float, double) {
+  // Found by tests/fuzz/fuzz_exp_log: for a = b and t near the largest finite
+  // value, (1 − t)·a + t·b came out exactly 0 (the perpendicular was returned
+  // instead of a), and with arc::longest (ends antipodal) 2t − 1 overflowed to
+  // inf and gave NaN.
+  using T = TestType;
+  using Q = quaternion<T>;
+  const T big = std::numeric_limits<T>::max();
+  const Q a = normalized(Q::from_wxyz(1, 1, 1, 1));
+  for (T t : {big, -big, big / 3, T(1e20), T(-7e6), T(3)}) {
+    CAPTURE(t);
+    CHECK(nlerp(a, a, t) == a);  // equal ends: every t gives that end
+    CHECK(is_unit(nlerp(a, a, t, arc::longest)));
+    CHECK(is_unit(nlerp(a, -a, t, arc::as_given)));
+  }
+  // b close to a, far extrapolation: the direction of a + t(b − a), in long double.
+  const Q b = normalized(Q::from_wxyz(1, 1, 1, T(1.001)));
+  for (T t : {T(1e3), T(-1e6), big / 8}) {
+    CAPTURE(t);
+    const long double tl = t;
+    const quaternion<long double> exact = normalized(quaternion<long double>::from_wxyz(
+        a.w + tl * ((long double)b.w - a.w), a.x + tl * ((long double)b.x - a.x), a.y + tl * ((long double)b.y - a.y),
+        a.z + tl * ((long double)b.z - a.z)));
+    const Q n = nlerp(a, b, t);
+    CHECK(std::fabs(n.w - (T)exact.w) + std::fabs(n.z - (T)exact.z) <= eps<T>(64));
+  }
+}

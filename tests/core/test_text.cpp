@@ -718,3 +718,23 @@ TEMPLATE_TEST_CASE("fuzz: random strings from the grammar's characters never cra
   CHECK(successes > 1000);  // the fuzzer reaches the success path too
   std::printf("note: text fuzz %s: %ld of 100000 random strings parsed\n", type_name<T>(), successes);
 }
+
+TEMPLATE_TEST_CASE("format with few digits always parses, even next to the largest finite value", "[text][edge]", float,
+                   double) {
+  // Found by tests/fuzz/fuzz_text_parse: the largest double at 2 digits is
+  // "1.8e+308", which overflows and no parser reads.  format(q, n, digits)
+  // takes more digits there (printf's %.*g, i.e. write_significant, does not).
+  using T = TestType;
+  using Q = quaternion<T>;
+  const T big = std::numeric_limits<T>::max();
+  const Q q = Q::from_wxyz(big, -big, std::nextafter(big, T(0)), T(0.5));
+  for (notation n : {notation::sheet, notation::hamilton, notation::array_wxyz}) {
+    for (int digits = 0; digits <= std::numeric_limits<T>::max_digits10; ++digits) {
+      const std::string s = format(q, n, digits);
+      CAPTURE(s);
+      const auto back = try_parse_quaternion<T>(s);
+      REQUIRE(back.has_value());
+      CHECK(std::fabs(back->w - big) <= big * std::pow(T(10), T(1 - std::max(digits, 1))));
+    }
+  }
+}

@@ -53,10 +53,16 @@ template <class W> quaternion<W> align_shortest_arc(vec3<W> a, vec3<W> b) noexce
   return normalized(quaternion<W>{w, c.x, c.y, c.z});
 }
 
-// Largest |component| of n vectors (0 if none; NaN is skipped, inf kept).
-template <class T> T align_max_abs(const vec3<T>* v, std::size_t n) noexcept {
+// Largest |component| of the n vectors whose pair takes part (weight not
+// negative or zero; NaN is skipped, inf kept; 0 if none).  A skipped pair
+// must not set the scale: 1e300 in a skipped pair would flush a used 1e-300
+// pair to zero (found by tests/fuzz/fuzz_mean_align).
+template <class T> T align_max_abs(const vec3<T>* v, const T* weights, std::size_t n) noexcept {
   T m = 0;
-  for (std::size_t i = 0; i < n; ++i) m = std::fmax(m, std::fmax(std::fabs(v[i].x), std::fmax(std::fabs(v[i].y), std::fabs(v[i].z))));
+  for (std::size_t i = 0; i < n; ++i) {
+    if (weights != nullptr && (weights[i] < 0 || weights[i] == 0)) continue;
+    m = std::fmax(m, std::fmax(std::fabs(v[i].x), std::fmax(std::fabs(v[i].y), std::fabs(v[i].z))));
+  }
   return m;
 }
 
@@ -74,7 +80,7 @@ align_outcome<T> align_unchecked(const vec3<T>* from, const vec3<T>* to, const T
   if (from == nullptr || to == nullptr || n == 0) return out;
   // Exact power-of-two prescaling of each set and of the weights: the
   // minimizer is unchanged, and no product below can overflow or underflow.
-  const T fmax_abs = align_max_abs(from, n), tmax_abs = align_max_abs(to, n);
+  const T fmax_abs = align_max_abs(from, weights, n), tmax_abs = align_max_abs(to, weights, n);
   const int ef = fmax_abs > 0 && std::isfinite(fmax_abs) ? std::ilogb(fmax_abs) : 0;
   const int et = tmax_abs > 0 && std::isfinite(tmax_abs) ? std::ilogb(tmax_abs) : 0;
   W wmax = 1;
@@ -100,6 +106,17 @@ align_outcome<T> align_unchecked(const vec3<T>* from, const vec3<T>* to, const T
   }
   if (mass == 0) return out;  // nothing to align: every pair has a zero vector
   out.no_information = false;
+  // B's largest entry to [1, 2) by an exact power of two (S with it): the
+  // minimizer is unchanged, and the rank-one branch's squared row and column
+  // norms cannot underflow when a large `from` only meets small `to`s
+  // (found by tests/fuzz/fuzz_mean_align).
+  W bmax = 0;
+  for (W e : b.m) bmax = std::fmax(bmax, std::fabs(e));
+  if (bmax > 0 && std::isfinite(bmax)) {
+    const int eb = std::ilogb(bmax);
+    for (W& e : b.m) e = std::ldexp(e, -eb);
+    mass = std::ldexp(mass, -eb);
+  }
 
   const auto eig = symmetric_eigen4(davenport_k(b));
   // With B's singular values σ₁ ≥ σ₂ ≥ |σ₃|, K's eigenvalues are σ₁+σ₂+σ₃',

@@ -109,6 +109,15 @@ template <class T> quaternion<T> log(const quaternion<T>& q) noexcept {
   const vec3<T> v = q.vector();
   const T n = norm(q);
   if (n == 0) return {std::numeric_limits<T>::lowest(), 0, 0, 0};
+  if (std::isinf(n) && is_finite(q)) {
+    // ‖q‖ past the largest finite value (up to 2·max): ln ‖q‖ = ln ‖2^−e q‖ + e ln 2,
+    // and the angle and axis are those of 2^−e q (an exact scaling; the
+    // components it takes below the normals are negligible next to the
+    // largest).  Found by tests/fuzz/fuzz_exp_log: ln(inf) and v/inf = 0.
+    const int e = std::ilogb(std::fmax(std::fmax(std::fabs(q.w), std::fabs(q.x)), std::fmax(std::fabs(q.y), std::fabs(q.z))));
+    const quaternion<T> l = log(quaternion<T>{std::ldexp(q.w, -e), std::ldexp(q.x, -e), std::ldexp(q.y, -e), std::ldexp(q.z, -e)});
+    return {l.w + static_cast<T>(e) * T(0.693147180559945309417232121458176568L), l.x, l.y, l.z};
+  }
   const T lw = std::log(n);
   const T theta = norm(v);
   if (q.w > 0 && theta <= detail::exp_log_series_cutoff<T>() * q.w) {
@@ -119,6 +128,15 @@ template <class T> quaternion<T> log(const quaternion<T>& q) noexcept {
   }
   if (theta == 0) return {lw, detail::exp_log_pi<T>(), 0, 0};  // negative real: the axis i
   const T phi = std::atan2(theta, q.w);
+  if (theta < std::numeric_limits<T>::min()) {
+    // A subnormal θ keeps only a few bits, and v/θ would carry that error into
+    // the axis (|log q| past π): take the axis from v scaled by an exact power
+    // of two.  Found by tests/fuzz/fuzz_exp_log.
+    const int e = std::ilogb(std::fmax(std::fmax(std::fabs(v.x), std::fabs(v.y)), std::fabs(v.z)));
+    const vec3<T> u{std::ldexp(v.x, -e), std::ldexp(v.y, -e), std::ldexp(v.z, -e)};
+    const T nu = norm(u);
+    return {lw, (u.x / nu) * phi, (u.y / nu) * phi, (u.z / nu) * phi};
+  }
   return {lw, (v.x / theta) * phi, (v.y / theta) * phi, (v.z / theta) * phi};  // v/θ first: no overflow for tiny θ
 }
 

@@ -55,11 +55,23 @@ template <class W> std::array<W, 16> davenport_k(const mat3<W>& m) noexcept {
 
 /// The unit quaternion maximizing tr(R(q)ᵀ M) — the rotation nearest to M in
 /// the Frobenius norm — as the top eigenvector of davenport_k(M), solved in
-/// eigen4_work_t<T>.  Not canonicalized.  Also returns K's eigenvalues.
+/// eigen4_work_t<T>.  Not canonicalized.  Also returns the eigenvalues of
+/// K(2^−e M), where 2^e is M's largest entry rounded down to a power of two.
 template <class T> symmetric_eigen4_result<eigen4_work_t<T>> nearest_rotation_eigen(const mat3<T>& m) noexcept {
   using W = eigen4_work_t<T>;
   mat3<W> mw;
-  for (std::size_t i = 0; i < 9; ++i) mw.m[i] = static_cast<W>(m.m[i]);
+  W big = 0;
+  for (std::size_t i = 0; i < 9; ++i) {
+    mw.m[i] = static_cast<W>(m.m[i]);
+    big = std::fmax(big, std::fabs(mw.m[i]));
+  }
+  // K's entries are sums of three entries of M, which overflow for entries
+  // near the largest finite value; K(cM) = cK(M) has the same eigenvectors,
+  // so scale by an exact power of two first (found by tests/fuzz/fuzz_from_matrix).
+  if (big != 0 && std::isfinite(big)) {
+    const int e = std::ilogb(big);
+    for (std::size_t i = 0; i < 9; ++i) mw.m[i] = std::ldexp(mw.m[i], -e);
+  }
   return symmetric_eigen4(davenport_k(mw));
 }
 

@@ -51,8 +51,13 @@ template <class T> quaternion<T> from_rotation_vector(const vec3<T>& r) noexcept
     return {std::cos(theta / 2), k * r.x, k * r.y, k * r.z};
   }
   // r/θ then sin(θ/2): for huge θ the alternative sin(θ/2)/θ would be subnormal.
-  const vec3<T> axis = r / theta;
-  const T h = theta / 2;
+  // ‖r‖ itself can exceed the largest finite value (up to √3 times it);
+  // ‖r/2‖ cannot, so take the half angle from r/2 there (found by
+  // tests/fuzz/fuzz_exp_log: (max, 0, max) in float gave NaN).
+  const bool overflow = std::isinf(theta) && is_finite(r);
+  const vec3<T> half = overflow ? r / T(2) : r;
+  const T h = overflow ? norm(half) : theta / 2;
+  const vec3<T> axis = overflow ? half / h : r / theta;
   const T s = std::sin(h);
   return {std::cos(h), s * axis.x, s * axis.y, s * axis.z};
 }

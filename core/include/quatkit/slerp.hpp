@@ -18,6 +18,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 
 #include "algebra.hpp"
 #include "exp_log.hpp"
@@ -65,9 +66,17 @@ template <class T> quaternion<T> slerp_unit(const quaternion<T>& a, const quater
   const T h = std::atan2(nd, ns);  // θ/2 ∈ [0, π/2]
   const T tc = 2 * t - 1;          // 2(t − ½): exact for t near ½ and for t = 0, 1
   const T phi = tc * h;            // (t − ½)θ
+  // |t|·θ beyond the largest finite value: no position on the circle can be
+  // computed (sin ±inf is NaN); the documented fallback is â, as at t = 0
+  // (exact when θ = 0).  Found by tests/fuzz/fuzz_exp_log.
+  if (!std::isfinite(phi) && std::isfinite(t) && std::isfinite(h)) return a;
   // (a+b)/‖a+b‖: for exactly antipodal a, b every great circle through them is
   // a geodesic; take the one through the documented perpendicular.
-  const quaternion<T> m = ns > 0 ? s * (T(1) / ns) : slerp_perpendicular(a);
+  // 1/‖a+b‖ overflows for a subnormal ‖a+b‖ (nearly antipodal ends): divide
+  // there instead (found by tests/fuzz/fuzz_exp_log).
+  const quaternion<T> m = ns >= std::numeric_limits<T>::min() ? s * (T(1) / ns)
+                          : ns > 0                            ? s / ns
+                                                              : slerp_perpendicular(a);
   // Coefficient of d = b − a: sin φ / ‖d‖, without dividing by ‖d‖ → 0.
   T kd;
   if (h >= exp_log_series_cutoff<T>()) {
@@ -80,7 +89,11 @@ template <class T> quaternion<T> slerp_unit(const quaternion<T>& a, const quater
 }
 
 template <class T> quaternion<T> nlerp_unit(const quaternion<T>& a, const quaternion<T>& b, T t) noexcept {
-  const quaternion<T> l = (1 - t) * a + t * b;
+  // Extrapolating (|t| > 1), the weights 1 − t and t have opposite signs and
+  // cancel: for b ≈ a and a huge t the sum even came out exactly 0, or
+  // overflowed.  a + t(b − a) does not cancel, and halved it cannot overflow
+  // for unit a, b (|(b − a)/2| ≤ 1).  Found by tests/fuzz/fuzz_exp_log.
+  const quaternion<T> l = std::fabs(t) <= 1 ? (1 - t) * a + t * b : T(0.5) * a + t * (T(0.5) * (b - a));
   if (slerp_is_zero(l)) return slerp_perpendicular(a);  // b ≈ −a with rounding that cancels exactly: never NaN
   return normalized(l);
 }
@@ -108,7 +121,9 @@ template <class T> quaternion<T> nlerp_unit(const quaternion<T>& a, const quater
 /// Nearly antipodal ends take their own (ill-conditioned but well-defined) circle.
 ///
 /// Accuracy: a few ulp for t ∈ [0, 1] (measured in tests/core/test_slerp.cpp);
-/// grows like |t − ½| for extrapolation.  Precondition: a ≠ 0, b ≠ 0.
+/// grows like |t − ½| for extrapolation.  Fallback when |t|·θ overflows
+/// (|t| > ~max/π): the position on the circle is undefined and the result is
+/// normalized(a), as at t = 0.  Precondition: a ≠ 0, b ≠ 0.
 /// Fallback: a zero input is taken as the identity (`normalized`'s fallback).
 /// NaN/inf input propagates; `try_slerp` reports it.
 template <class T>
@@ -157,7 +172,11 @@ quaternion<T> nlerp(const quaternion<T>& a, const quaternion<T>& b, typename qua
   if (t == 1) return nb;
   if (detail::slerp_is_zero(na + nb)) {
     const quaternion<T> p = detail::slerp_perpendicular(na);
-    return t < T(0.5) ? detail::nlerp_unit(na, p, 2 * t) : detail::nlerp_unit(p, nb, 2 * t - 1);
+    // 2t (2t − 1) overflows for |t| > max/2; there t gives the same direction
+    // (the start's share is 1/|t|, below ε).  Found by tests/fuzz/fuzz_exp_log.
+    const T s = t < T(0.5) ? 2 * t : 2 * t - 1;
+    const T u = std::isfinite(s) ? s : t;
+    return t < T(0.5) ? detail::nlerp_unit(na, p, u) : detail::nlerp_unit(p, nb, u);
   }
   return detail::nlerp_unit(na, nb, t);
 }

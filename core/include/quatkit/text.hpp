@@ -428,10 +428,21 @@ template <class T> std::string format_shortest(const quaternion<T>& q, notation 
   return format_with(q, n, [backend](char* out, T v) { return write_shortest(out, v, backend); });
 }
 
+template <class T> result<quaternion<T>> try_parse_quaternion_with(std::string_view text, text_backend backend);
+
 template <class T>
 std::string format_significant(const quaternion<T>& q, notation n, int significant_digits, text_backend backend) {
   return format_with(q, n, [backend, significant_digits](char* out, T v) {
-    return write_significant(out, v, significant_digits, backend);
+    char* end = write_significant(out, v, significant_digits, backend);
+    // Rounding up can carry past the largest finite value (the largest
+    // double at 2 digits is "1.8e+308"), text no parser reads as a finite
+    // number: take more digits until it reads back (max_digits10 always
+    // does).  Found by tests/fuzz/fuzz_text_parse.
+    for (int sig = significant_digits; std::isfinite(v) && std::fabs(v) > std::numeric_limits<T>::max() / 2 &&
+                                       sig < text_traits<T>::max_digits &&
+                                       !try_parse_quaternion_with<T>(std::string_view(out, static_cast<std::size_t>(end - out)), backend);)
+      end = write_significant(out, v, ++sig, backend);
+    return end;
   });
 }
 
@@ -694,7 +705,8 @@ template <class T> std::string format(const quaternion<T>& q, notation n = notat
 /// For user interfaces: the components with `significant_digits` significant
 /// digits (clamped to [1, max_digits10]) as printf's "%.*g" in the C locale
 /// ("0.333333" for 1/3 at 6 digits, "1e-07", trailing zeros dropped).  Does
-/// not generally read back exactly.  Locale-independent.
+/// not generally read back exactly, but always parses: a value next to the
+/// largest finite one that would round past it gets more digits.  Locale-independent.
 template <class T> std::string format(const quaternion<T>& q, notation n, int significant_digits) {
   return detail::format_significant(q, n, significant_digits, detail::text_backend::standard);
 }
