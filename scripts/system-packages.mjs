@@ -32,6 +32,9 @@ export function ensureSystemPackages(packages, why) {
 /** Debian packages for the native build and its test suites. */
 export const nativePackages = ['cmake', 'make', 'g++', 'clang', 'libclang-rt-14-dev', 'catch2', 'pkg-config'];
 
+/** Debian packages for the hardening stages: valgrind memcheck (libFuzzer comes with clang's libclang-rt-14-dev). */
+export const hardeningPackages = ['valgrind'];
+
 /** Debian packages for the WebAssembly build (Emscripten 3.1.6 with clang 14 on Debian 12). */
 export const wasmPackages = ['emscripten'];
 

@@ -1,21 +1,28 @@
 // `npm test`: installs what is missing, builds everything, runs every suite.
 //   1. native (g++): Catch2 suite, header compile checks (C++17/20), CMake consumers
-//   2. sanitize (clang++): the Catch2 suite under ASan + UBSan
-//   3. wasm (Emscripten): the npm package in dist/, its node:test suites (tests/wasm/)
-//   4. web: the playground built with Vite, driven in Debian's Chromium (tests/web/)
-import { ensureSystemPackages, nativePackages, wasmPackages, browserPackages } from './system-packages.mjs';
+//   2. valgrind: that Catch2 build under memcheck (scripts/valgrind.mjs)
+//   3. sanitize (clang++): the Catch2 suite under ASan + UBSan
+//   4. fuzz (clang++, libFuzzer + ASan + UBSan): every target of tests/fuzz for
+//      8 s from the committed seed corpus (longer: node scripts/fuzz.mjs --seconds 600)
+//   5. wasm (Emscripten): the npm package in dist/, its node:test suites (tests/wasm/)
+//   6. web: the playground built with Vite, driven in Debian's Chromium (tests/web/)
+import { ensureSystemPackages, nativePackages, hardeningPackages, wasmPackages, browserPackages } from './system-packages.mjs';
 import { ensureNpmDependencies } from './npm-dependencies.mjs';
 import { buildNative, testNative, run } from './native.mjs';
 import { buildWasm } from './wasm.mjs';
+import { fuzz } from './fuzz.mjs';
+import { valgrindSuite } from './valgrind.mjs';
 
-ensureSystemPackages([...nativePackages, ...wasmPackages, ...browserPackages], 'the native, WebAssembly and browser builds and tests');
+ensureSystemPackages([...nativePackages, ...hardeningPackages, ...wasmPackages, ...browserPackages], 'the native, WebAssembly and browser builds and tests');
 ensureNpmDependencies();
 
 const failures = [];
 for (const name of ['native', 'sanitize']) {
   const dir = buildNative(name);
   if (testNative(dir) !== 0) failures.push(name);
+  if (name === 'native' && (await valgrindSuite()) !== 0) failures.push('valgrind');
 }
+if (fuzz({ seconds: 8 }) !== 0) failures.push('fuzz');
 
 buildWasm();
 if (run('node', ['--test', '--test-reporter=spec', 'tests/wasm/']) !== 0) failures.push('wasm');

@@ -132,6 +132,12 @@ TEMPLATE_TEST_CASE("conjugate and inverse", "[algebra][edge]", float, double) {
   CHECK(try_inverse(Q::zero()).error().code == errc::zero_norm);
   CHECK(inverse(Q::zero()) == Q::zero());
   CHECK(try_inverse(Q::from_wxyz(std::numeric_limits<T>::infinity(), 0, 0, 0)).error().code == errc::non_finite);
+  // A q of subnormal size has an inverse past the largest finite value: reported,
+  // not returned as inf (found by tests/wasm/hostile.test.js).
+  const T d = std::numeric_limits<T>::denorm_min();
+  CHECK(try_inverse(Q::from_wxyz(d, -d, d, 0)).error().code == errc::non_finite);
+  CHECK(try_inverse(Q::from_wxyz(0, 0, 0, 2 * d)).error().code == errc::non_finite);
+  REQUIRE(try_inverse(Q::from_wxyz(0, 0, 0, std::numeric_limits<T>::min())).has_value());  // 1/min is finite
   // inverse of a huge or tiny quaternion does not overflow through ‖q‖²
   const T big = std::numeric_limits<T>::max() / 4;
   const Q hq = Q::from_wxyz(big, 0, 0, 0);

@@ -169,3 +169,31 @@ TEMPLATE_TEST_CASE("composition: Rot_q(Rot_p(v)) = Rot_qp(v)", "[rotate]", float
   CHECK(near(rotate(qz * qx, vec3<T>{0, 1, 0}), vec3<T>{0, 0, 1}, eps<T>(4)));  // x first: y → z; then z: z stays
   CHECK(near(rotate(qx * qz, vec3<T>{0, 1, 0}), vec3<T>{-1, 0, 0}, eps<T>(4)));  // z first: y → −x; then x: −x stays
 }
+
+TEMPLATE_TEST_CASE("to_axis_angle and angle of a quaternion with a subnormal vector part", "[axis_angle][edge]", float, double) {
+  // Found by tests/wasm/hostile.test.js: (d, −d, d, 0) with d the smallest
+  // subnormal gave the axis (1/‖v‖)·v = inf·v, NaN.
+  using T = TestType;
+  using Q = quaternion<T>;
+  const T d = std::numeric_limits<T>::denorm_min();
+  const T third = T(1) / std::sqrt(T(3));
+  struct subnormal_case {
+    Q q;
+    vec3<T> axis;
+    T angle;
+  };
+  const subnormal_case cases[] = {
+      {Q::from_wxyz(d, -d, d, 0), {-std::sqrt(T(0.5)), std::sqrt(T(0.5)), 0}, 2 * std::atan(std::sqrt(T(2)))},
+      {Q::from_wxyz(0, 3 * d, 3 * d, 3 * d), {third, third, third}, pi<T>},
+      {Q::from_wxyz(-4 * d, 0, 0, 4 * d), {0, 0, -1}, pi<T> / 2},
+      // |s| ≫ ‖v‖: the angle is tiny, 2·8d/2^−30 (for double 2^−30 scaled up overflows: the ratio branch).
+      {Q::from_wxyz(std::ldexp(T(1), -30), 0, 8 * d, 0), {0, 1, 0}, std::ldexp(T(16) * d, 30)},
+  };
+  for (const subnormal_case& c : cases) {
+    CAPTURE(c.q.w, c.q.x, c.q.y, c.q.z);
+    const axis_angle<T> aa = to_axis_angle(c.q);
+    CHECK(std::fabs(aa.axis.x - c.axis.x) + std::fabs(aa.axis.y - c.axis.y) + std::fabs(aa.axis.z - c.axis.z) <= eps<T>(4));
+    CHECK(std::fabs(aa.angle - c.angle) <= eps<T>(4) * c.angle + d);
+    CHECK(angle(c.q) == aa.angle);
+  }
+}

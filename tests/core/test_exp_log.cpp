@@ -52,7 +52,7 @@ template <class T> vec3<T> axis_123() {
 
 }  // namespace
 
-TEMPLATE_TEST_CASE("exp matches the power series sum of q^n/n! for general quaternions", "[exp_log]", float, double) {
+TEMPLATE_TEST_CASE("exp matches the power series sum of q^n/n! for general quaternions", "[exp_log][long_double_reference]", float, double) {
   using Q = quaternion<TestType>;
   using T = TestType;
   quatkit_test::rng g(101);

@@ -295,7 +295,7 @@ TEMPLATE_TEST_CASE("from_mat3_orthogonalized is exact for rotations", "[from_mat
   CHECK(worst <= eps<T>(4));
 }
 
-TEMPLATE_TEST_CASE("from_mat3_orthogonalized gives the nearest rotation (polar factor)", "[from_matrix]", float, double) {
+TEMPLATE_TEST_CASE("from_mat3_orthogonalized gives the nearest rotation (polar factor)", "[from_matrix][long_double_reference]", float, double) {
   using T = TestType;
   quatkit_test::rng g(808);
   const double noise_levels[] = {1e-6, 1e-3, 0.1, 0.4};

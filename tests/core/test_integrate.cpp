@@ -223,3 +223,21 @@ TEMPLATE_TEST_CASE("integrate: edge cases, fallbacks and checked forms", "[integ
   CHECK(norm(angular_velocity(Q::identity(), Q::from_wxyz(0, 0, 1, 0), T(1), velocity_frame::body)) ==
         Approx(3.14159265358979323846).epsilon(eps<T>(4)));
 }
+
+TEMPLATE_TEST_CASE("integrate a q near the largest finite value or of subnormal size", "[integrate][edge]", float, double) {
+  // Found by tests/wasm/hostile.test.js: q·step overflowed for q = (max,
+  // −max, max, 1) and normalizing gave NaN; the result is q/‖q‖ advanced.
+  using T = TestType;
+  using Q = quaternion<T>;
+  const T big = std::numeric_limits<T>::max(), d = std::numeric_limits<T>::denorm_min();
+  const vec3<T> omega{T(0.25), T(-0.5), T(1)};
+  for (const Q& q : {Q::from_wxyz(big, -big, big, 1), Q::from_wxyz(d, 0, -3 * d, d), Q::from_wxyz(0, big / 2, 0, big)}) {
+    CAPTURE(q.w, q.x, q.y, q.z);
+    for (velocity_frame f : {velocity_frame::body, velocity_frame::world}) {
+      const auto r = try_integrate(q, omega, T(0.5), f);
+      REQUIRE(r.has_value());
+      CHECK(is_unit(*r));
+      CHECK(sign_free_distance(*r, integrate(normalized(q), omega, T(0.5), f)) <= eps<T>(4));
+    }
+  }
+}

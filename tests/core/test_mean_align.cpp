@@ -319,7 +319,7 @@ TEMPLATE_TEST_CASE("mean ignores the sign of its inputs (q and −q count alike)
   }
 }
 
-TEMPLATE_TEST_CASE("mean equals the top eigenvector of Σ wᵢ qᵢqᵢᵀ (long-double reference)", "[mean]", float, double) {
+TEMPLATE_TEST_CASE("mean equals the top eigenvector of Σ wᵢ qᵢqᵢᵀ (long-double reference)", "[mean][long_double_reference]", float, double) {
   using T = TestType;
   quatkit_test::rng g(23);
   LD worst = 0, worst_separated = 0;
@@ -528,7 +528,7 @@ TEMPLATE_TEST_CASE("align_vectors recovers a rotation exactly from noise-free da
   CHECK(worst <= eps<T>(8));
 }
 
-TEMPLATE_TEST_CASE("align_vectors with noise: the polar factor of B, and a minimum of the cost", "[align]", float, double) {
+TEMPLATE_TEST_CASE("align_vectors with noise: the polar factor of B, and a minimum of the cost", "[align][long_double_reference]", float, double) {
   using T = TestType;
   quatkit_test::rng g(32);
   LD worst_polar = 0;

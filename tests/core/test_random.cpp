@@ -130,6 +130,23 @@ TEMPLATE_TEST_CASE("random_rotation: unit and finite for every u in [0, 1]", "[r
   std::printf("accuracy random unit_norm %s: %.3g\n", type_name<T>(), static_cast<double>(worst));
 }
 
+TEMPLATE_TEST_CASE("random_rotation: u2, u3 of any finite size (the map is 1-periodic in them)", "[random][edge]", float,
+                   double) {
+  // Found by tests/wasm/hostile.test.js: 2π·u overflowed to inf for u near
+  // the largest finite value, and sin(inf) gave a NaN quaternion.
+  using T = TestType;
+  const T big = std::numeric_limits<T>::max();
+  for (T u : {big, -big, big / 7, T(-1e30), T(2.25), T(-3.75)}) {
+    CAPTURE(u);
+    const quaternion<T> q = random_rotation(T(0.3), u, -u);
+    CHECK(is_finite(q));
+    CHECK(is_unit(q, eps<T>(2)));
+    // Period 1: u and u − trunc(u) (exact) give the same rotation.
+    const T frac = u - std::trunc(u);
+    CHECK(q == random_rotation(T(0.3), frac, -frac));
+  }
+}
+
 TEMPLATE_TEST_CASE("random_rotation(next) calls next exactly three times, in order u1, u2, u3", "[random]", float, double) {
   using T = TestType;
   const double values[] = {0.7, 0.1, 0.45, 0.99};

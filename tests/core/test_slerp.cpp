@@ -197,7 +197,7 @@ TEMPLATE_TEST_CASE("arc::longest goes the other way round", "[slerp]", float, do
   CHECK(approx_equal(slerp(Q::identity(), b, T(0.5), arc::shortest), from_axis_angle(z, T(5 * pi_ld / 180)), eps<T>(4)));
 }
 
-TEMPLATE_TEST_CASE("arc::as_given equals the sheet's formula where sin theta is well away from 0", "[slerp]", float,
+TEMPLATE_TEST_CASE("arc::as_given equals the sheet's formula where sin theta is well away from 0", "[slerp][long_double_reference]", float,
                    double) {
   using Q = quaternion<TestType>;
   using T = TestType;
@@ -629,7 +629,7 @@ TEMPLATE_TEST_CASE("slerp of ends whose sum has a subnormal norm", "[slerp][edge
   }
 }
 
-TEMPLATE_TEST_CASE("nlerp extrapolated far: no cancellation between the weights 1 − t and t", "[slerp][edge]", float, double) {
+TEMPLATE_TEST_CASE("nlerp extrapolated far: no cancellation between the weights 1 − t and t", "[slerp][edge][long_double_reference]", float, double) {
   // Found by tests/fuzz/fuzz_exp_log: for a = b and t near the largest finite
   // value, (1 − t)·a + t·b came out exactly 0 (the perpendicular was returned
   // instead of a), and with arc::longest (ends antipodal) 2t − 1 overflowed to
@@ -654,5 +654,21 @@ TEMPLATE_TEST_CASE("nlerp extrapolated far: no cancellation between the weights 
         a.z + tl * ((long double)b.z - a.z)));
     const Q n = nlerp(a, b, t);
     CHECK(std::fabs(n.w - (T)exact.w) + std::fabs(n.z - (T)exact.z) <= eps<T>(64));
+  }
+}
+
+TEMPLATE_TEST_CASE("squad with |t| so large that 2t(1 − t) overflows stays unit", "[slerp][squad][edge]", float, double) {
+  // Found by tests/wasm/hostile.test.js: the outer slerp got the parameter
+  // −inf and returned NaN (try_squad_keys too: t itself is finite).
+  using T = TestType;
+  using Q = quaternion<T>;
+  const T big = std::numeric_limits<T>::max();
+  const Q keys[3] = {Q::identity(), normalized(Q::from_wxyz(1, 1, 0, 0)), normalized(Q::from_wxyz(1, 1, 1, 0))};
+  for (T t : {big, -big, std::sqrt(big), T(-1e30)}) {
+    CAPTURE(t);
+    const auto r = try_squad_keys(keys, 3, 1, t);
+    REQUIRE(r.has_value());
+    CHECK(is_unit(*r));
+    CHECK(is_unit(squad(keys[0], keys[1], keys[1], keys[2], t)));
   }
 }

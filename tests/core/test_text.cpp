@@ -207,7 +207,7 @@ TEMPLATE_TEST_CASE("format: exact strings for simple values in each notation", "
   }
 }
 
-TEMPLATE_TEST_CASE("format with significant digits (for user interfaces)", "[text]", float, double) {
+TEMPLATE_TEST_CASE("format with significant digits (for user interfaces)", "[text][long_double_reference]", float, double) {
   using T = TestType;
   using Q = quaternion<T>;
   const Q third = Q::from_wxyz(T(1) / 3, T(-2) / 3, T(0.5), T(1234.5678));
@@ -367,7 +367,7 @@ TEMPLATE_TEST_CASE("shortest: no decimal with fewer digits reads back", "[text]"
   CHECK(failures == 0);
 }
 
-TEMPLATE_TEST_CASE("parse: correctly rounded, straight to T", "[text]", float, double) {
+TEMPLATE_TEST_CASE("parse: correctly rounded, straight to T", "[text][long_double_reference]", float, double) {
   using T = TestType;
   using Q = quaternion<T>;
   const auto scalar = [](const char* s, text_backend b) {

@@ -1,7 +1,7 @@
 // Construction, component order, and the algebra of the sheet's sections
 // 3–4 (quatkit/algebra.hpp): sums, products, norms, conjugate, inverse,
 // normalization, comparisons, canonical form.
-import { isQuat, isQuatType, badQuat, recheck, num, vec, choice, tolerance, describe } from './validate.js';
+import { isQuat, isQuatType, badQuat, recheck, num, vec, choice, tolerance, describe, checkOut } from './validate.js';
 
 const orders = ['wxyz', 'xyzw'];
 
@@ -25,6 +25,7 @@ export function algebra({ raw, out, coreError, quatResult }) {
   const pair = (fn, f) => (a, b, o) => {
     if (!isQuat(a)) badQuat(fn, 'a', a);
     if (!isQuat(b)) badQuat(fn, 'b', b);
+    checkOut(fn, o);
     const status = f(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z);
     if (status !== 0) throw coreError(fn, status);
     return quatResult(fn, o);
@@ -82,6 +83,7 @@ export function algebra({ raw, out, coreError, quatResult }) {
     multiply(a, b, o) {
       if (!isQuatType(a)) badQuat('multiply', 'a', a);
       if (!isQuatType(b)) badQuat('multiply', 'b', b);
+      checkOut('multiply', o);
       const status = multiply(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z);
       if (status !== 0) {
         recheck('multiply', 'a', a, 'b', b);
@@ -92,6 +94,7 @@ export function algebra({ raw, out, coreError, quatResult }) {
     compose(second, first, o) {
       if (!isQuat(second)) badQuat('compose', 'second', second);
       if (!isQuat(first)) badQuat('compose', 'first', first);
+      checkOut('compose', o);
       const status = compose(second.w, second.x, second.y, second.z, first.w, first.x, first.y, first.z);
       if (status !== 0) throw coreError('compose', status);
       return quatResult('compose', o);
@@ -112,12 +115,14 @@ export function algebra({ raw, out, coreError, quatResult }) {
     },
     inverse(q, o) {
       if (!isQuat(q)) badQuat('inverse', 'q', q);
+      checkOut('inverse', o);
       const status = inverse(q.w, q.x, q.y, q.z);
       if (status !== 0) throw coreError('inverse', status);
       return quatResult('inverse', o);
     },
     normalize(q, o) {
       if (!isQuatType(q)) badQuat('normalize', 'q', q);
+      checkOut('normalize', o);
       const status = normalize(q.w, q.x, q.y, q.z);
       if (status !== 0) {
         recheck('normalize', 'q', q);

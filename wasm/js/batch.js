@@ -24,7 +24,7 @@ function detached(a) {
   }
 }
 
-export function batch({ module, raw }, staging, { HeapArray }) {
+export function batch({ module, raw }, staging, { HeapArray, owns }) {
   const kernels = {};
   for (const kind of ['f32', 'f64']) {
     const k = (name) => raw(`${name}_${kind}`);
@@ -54,6 +54,11 @@ export function batch({ module, raw }, staging, { HeapArray }) {
       throw new TypeError(`${fn}: \`${name}\`'s buffer is detached (a view of the wasm heap from before it grew? re-read HeapArray.array)`);
     }
     const inHeap = value.buffer === module.HEAPU8.buffer;
+    // A view of the wasm memory is used in place: only inside a HeapArray, or
+    // a kernel would write over the module's own data (found by tests/wasm/hostile.test.js).
+    if (inHeap && !owns(value.byteOffset, value.byteLength)) {
+      throw new RangeError(`${fn}: \`${name}\` views wasm memory that no live HeapArray owns (use a HeapArray's .array or a subarray of it)`);
+    }
     return { kind, length: value.length, pointer: inHeap ? value.byteOffset : -1, array: inHeap ? null : value, heap: null };
   }
 
@@ -99,6 +104,20 @@ export function batch({ module, raw }, staging, { HeapArray }) {
       if (out.kind !== kind) throw new TypeError(`${fn}: \`options.out\` is a ${typeName[out.kind]} but \`${firstName}\` is a ${typeName[kind]}: use one kind`);
       if (anyHeap && out.heap === null) throw new TypeError(`${fn}: \`options.out\` must be a HeapArray when an input is one`);
       if (out.length !== outLength) throw new RangeError(`${fn}: \`options.out\` must have ${outLength} numbers (${n} × ${outStride}), got ${out.length}`);
+    }
+
+    // The kernels allow an output that is exactly an input, never a partial
+    // overlap (it would read elements already overwritten).
+    if (out.pointer >= 0) {
+      const outBytes = out.length * (kind === 'f32' ? 4 : 8);
+      for (const [name, op] of inputs) {
+        if (op.pointer < 0) continue;
+        const opBytes = op.length * (kind === 'f32' ? 4 : 8);
+        const overlap = op.pointer < out.pointer + outBytes && out.pointer < op.pointer + opBytes;
+        if (overlap && !(op.pointer === out.pointer && opBytes === outBytes)) {
+          throw new RangeError(`${fn}: \`options.out\` partially overlaps \`${name}\` in the wasm heap: use exactly \`${name}\` (in place) or separate memory`);
+        }
+      }
     }
 
     // Staging: every operand not in the heap, and the output when it is not.

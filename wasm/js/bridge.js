@@ -10,6 +10,11 @@
 import { QuatkitError, errorCodes } from './errors.js';
 import { isOut, badOut } from './validate.js';
 
+/** A frozen `out`, or one whose setter throws: the engine's TypeError would not say which argument. */
+function unwritable(fn, error) {
+  throw new TypeError(`${fn}: \`out\` cannot be written (${error?.message ?? String(error)})`);
+}
+
 export function createBridge(module) {
   const raw = (name) => {
     const key = `_qk_${name}`;
@@ -41,10 +46,14 @@ export function createBridge(module) {
     const s = out();
     if (o === undefined) return { w: s[at], x: s[at + 1], y: s[at + 2], z: s[at + 3] };
     if (!isOut(o)) badOut(fn, o);
-    o.w = s[at];
-    o.x = s[at + 1];
-    o.y = s[at + 2];
-    o.z = s[at + 3];
+    try {
+      o.w = s[at];
+      o.x = s[at + 1];
+      o.y = s[at + 2];
+      o.z = s[at + 3];
+    } catch (error) {
+      unwritable(fn, error);
+    }
     return o;
   }
   /** The vector result: a new {x, y, z}, or written into `o` (checked) and returned. */
@@ -52,9 +61,13 @@ export function createBridge(module) {
     const s = out();
     if (o === undefined) return { x: s[0], y: s[1], z: s[2] };
     if (!isOut(o)) badOut(fn, o);
-    o.x = s[0];
-    o.y = s[1];
-    o.z = s[2];
+    try {
+      o.x = s[0];
+      o.y = s[1];
+      o.z = s[2];
+    } catch (error) {
+      unwritable(fn, error);
+    }
     return o;
   }
 

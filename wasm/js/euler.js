@@ -29,7 +29,7 @@ export function euler({ module, raw, out, coreError, quatResult }, staging) {
   return {
     eulerConventions: conventions,
     fromEuler(angles, seq) {
-      if (!Array.isArray(angles) && !ArrayBuffer.isView(angles)) {
+      if (!Array.isArray(angles) && !(ArrayBuffer.isView(angles) && !(angles instanceof DataView))) {
         throw new TypeError(`fromEuler: \`angles\` must be an array [a, b, c] (radians), got ${describe(angles)}`);
       }
       if (angles.length !== 3) throw new RangeError(`fromEuler: \`angles\` must have 3 angles, got ${angles.length}`);

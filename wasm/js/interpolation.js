@@ -1,6 +1,6 @@
 // Interpolation (quatkit/slerp.hpp, squad.hpp) and the exponential,
 // logarithm and real power (exp_log.hpp).
-import { isQuat, isQuatType, badQuat, recheck, num, choice, integer, list } from './validate.js';
+import { isQuat, isQuatType, badQuat, recheck, num, choice, integer, list, checkOut } from './validate.js';
 
 const arcs = ['shortest', 'longest', 'as_given'];
 
@@ -19,6 +19,7 @@ export function interpolation({ module, raw, coreError, quatResult }, staging) {
       if (typeof arc === 'object' && arc !== null && o === undefined) o = arc;
       else which = choice(fn, 'arc', arc, arcs, 0);
     }
+    checkOut(fn, o);
     const status = f(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z, t, which);
     if (status !== 0) {
       recheck(fn, 'a', a, 'b', b);
@@ -56,12 +57,13 @@ export function interpolation({ module, raw, coreError, quatResult }, staging) {
     },
     squadKeys(keys, i, t) {
       list('squadKeys', 'keys', keys);
-      if (keys.length > 0) integer('squadKeys', 'i', i, 0, keys.length - 2);
+      // With fewer than 2 keys the core says why (no keys, or no segment).
+      if (keys.length > 1) integer('squadKeys', 'i', i, 0, keys.length - 2);
       num('squadKeys', 't', t);
       staging.begin();
       staging.quats('squadKeys', 'keys', keys);
       const p = staging.commit();
-      const status = squadKeys(p, keys.length, keys.length > 0 ? i : 0, t);
+      const status = squadKeys(p, keys.length, keys.length > 1 ? i : 0, t);
       staging.done();
       if (status !== 0) throw coreError('squadKeys', status);
       return quatResult('squadKeys');

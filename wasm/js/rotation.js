@@ -1,6 +1,6 @@
 // Rotating vectors (quatkit/rotate.hpp), axis–angle (axis_angle.hpp) and the
 // rotation vector (rotation_vector.hpp).
-import { isQuat, isQuatType, badQuat, recheck, num, vec } from './validate.js';
+import { isQuat, isQuatType, badQuat, recheck, num, vec, checkOut } from './validate.js';
 
 export function rotation({ raw, out, coreError, quatResult, vecResult }) {
   const rotate = raw('rotate'), rotateSandwich = raw('rotate_sandwich'), rotateInverse = raw('rotate_inverse');
@@ -11,6 +11,7 @@ export function rotation({ raw, out, coreError, quatResult, vecResult }) {
   const rotator = (fn, f) => (q, v, o) => {
     if (!isQuat(q)) badQuat(fn, 'q', q);
     vec(fn, 'v', v, V, 0);
+    checkOut(fn, o);
     const status = f(q.w, q.x, q.y, q.z, V[0], V[1], V[2]);
     if (status !== 0) throw coreError(fn, status);
     return vecResult(fn, o);
@@ -20,6 +21,7 @@ export function rotation({ raw, out, coreError, quatResult, vecResult }) {
     rotate(q, v, o) {
       if (!isQuatType(q)) badQuat('rotate', 'q', q);
       vec('rotate', 'v', v, V, 0);
+      checkOut('rotate', o);
       const status = rotate(q.w, q.x, q.y, q.z, V[0], V[1], V[2]);
       if (status !== 0) {
         recheck('rotate', 'q', q);

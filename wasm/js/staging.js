@@ -8,6 +8,7 @@
 // into a JS-side Float64Array (so no user getter runs while the heap is in
 // use), then copied into the heap in one `set` by `commit`.
 import { isQuat, badQuat, isNum, badNum, vec } from './validate.js';
+import { maxHeapBytes } from './heap_arrays.js';
 
 const keep = 1 << 20;
 
@@ -22,7 +23,7 @@ export function createStaging(module) {
     at = 0;
     capacity = 0;
     const size = Math.max(bytes, 256);
-    const p = module._malloc(size);
+    const p = size <= maxHeapBytes ? module._malloc(size) : 0;
     if (p === 0) throw new RangeError(`quatkit: cannot allocate ${bytes} bytes in the wasm heap`);
     at = p;
     capacity = size;

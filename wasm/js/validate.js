@@ -150,7 +150,11 @@ export function list(fn, name, a) {
  * True when `out` can receive a result: an object without a `length` (so
  * not an array or typed array, whose order would be ambiguous).
  */
-export const isOut = (out) => typeof out === 'object' && out !== null && out.length === undefined;
+export const isOut = (out) => typeof out === 'object' && out !== null && out.length === undefined && !Object.isFrozen(out);
 export function badOut(fn, out) {
-  throw new TypeError(`${fn}: \`out\` must be an object to write the result into, got ${describe(out)}`);
+  throw new TypeError(`${fn}: \`out\` must be an object to write the result into, got ${typeof out === 'object' && out !== null && Object.isFrozen(out) ? 'a frozen object' : describe(out)}`);
+}
+/** Checks an optional `out` before the computation, so a bad one is reported whatever the math does. */
+export function checkOut(fn, out) {
+  if (out !== undefined && !isOut(out)) badOut(fn, out);
 }

@@ -103,14 +103,19 @@ template <class T> quaternion<T> normalized(const quaternion<T>& q) noexcept {
   return u * (T(1) / std::sqrt(u2));
 }
 
-/// q⁻¹ = (1/‖q‖)² [s, −v], checked: errc::zero_norm for q = 0.
+/// q⁻¹ = (1/‖q‖)² [s, −v], checked: errc::zero_norm for q = 0, errc::non_finite
+/// when q⁻¹ overflows (‖q‖ < 1/max, only for subnormal-sized q).
 template <class T> result<quaternion<T>> try_inverse(const quaternion<T>& q) noexcept {
   if (!is_finite(q)) return error{errc::non_finite, "inverse: q has a NaN or infinite component"};
   const quaternion<T> u = detail::rescaled(q);  // q = m u with max|uᵢ| = 1: no overflow of ‖q‖²
   const T u2 = squared_norm(u);
   if (u2 == 0) return error{errc::zero_norm, "inverse: q is the zero quaternion, which has no inverse"};
   const T m = norm(q) / std::sqrt(u2);
-  return conjugate(u) / (u2 * m);
+  const quaternion<T> r = conjugate(u) / (u2 * m);
+  // ‖q⁻¹‖ = 1/‖q‖ is past the largest finite value for a q of subnormal size
+  // (found by tests/wasm/hostile.test.js: the checked form returned inf).
+  if (!is_finite(r)) return error{errc::non_finite, "inverse: the result overflows (‖q‖ is below 1/max)"};
+  return r;
 }
 
 /// q⁻¹ = (1/‖q‖)² [s, −v] (sheet), so q q⁻¹ = q⁻¹ q = [1, (0, 0, 0)].

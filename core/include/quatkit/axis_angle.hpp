@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 
 #include "algebra.hpp"
 #include "result.hpp"
@@ -46,11 +47,27 @@ template <class T> axis_angle<T> to_axis_angle(const quaternion<T>& q) noexcept 
   const T vn = norm(v);
   if (vn == 0) return {};
   const T sign = std::signbit(q.w) ? T(-1) : T(1);
+  if (vn < std::numeric_limits<T>::min()) {
+    // A subnormal ‖v‖ keeps few bits and 1/‖v‖ overflows (a NaN axis; found
+    // by tests/wasm/hostile.test.js): v scaled by an exact power of two 2^−e
+    // gives the axis, and the angle is 2·atan2(‖2^−e v‖, 2^−e |s|), or
+    // 2·2^e ‖2^−e v‖/|s| when 2^−e |s| overflows (then the angle is tiny).
+    const int e = std::ilogb(std::fmax(std::fmax(std::fabs(v.x), std::fabs(v.y)), std::fabs(v.z)));
+    const vec3<T> u{std::ldexp(v.x, -e), std::ldexp(v.y, -e), std::ldexp(v.z, -e)};
+    const T nu = norm(u), ws = std::ldexp(std::fabs(q.w), -e);
+    const T half = std::isinf(ws) ? std::ldexp(nu / std::fabs(q.w), e) : std::atan2(nu, ws);
+    return {(sign / nu) * u, 2 * half};
+  }
   return {(sign / vn) * v, 2 * std::atan2(vn, std::fabs(q.w))};
 }
 
-/// The rotation angle of q in [0, π]: 2·atan2(‖v‖, |s|).
-template <class T> T angle(const quaternion<T>& q) noexcept { return 2 * std::atan2(norm(q.vector()), std::fabs(q.w)); }
+/// The rotation angle of q in [0, π]: 2·atan2(‖v‖, |s|) (as `to_axis_angle`
+/// computes it, also for a subnormal ‖v‖).
+template <class T> T angle(const quaternion<T>& q) noexcept {
+  const T vn = norm(q.vector());
+  if (vn != 0 && vn < std::numeric_limits<T>::min()) return to_axis_angle(q).angle;
+  return 2 * std::atan2(vn, std::fabs(q.w));
+}
 
 /// Convenience for user interfaces: degrees → radians (the library itself is radians only).
 template <class T> constexpr T radians_from_degrees(T degrees) noexcept { return degrees * (T(3.14159265358979323846264338327950288L) / 180); }

@@ -34,6 +34,14 @@ template <class T> vec3<T> integrate_step_vector(const vec3<T>& omega, T dt, boo
   overflow = is_finite(omega) && std::isfinite(dt) && !is_finite(r);
   return overflow ? vec3<T>{0, 0, 0} : r;
 }
+// q itself when ‖q‖² is a normal number (or q = 0, whose fallback is the
+// identity), else q/‖q‖: the product with the step would overflow (to NaN
+// after normalizing) for q near the largest finite value, or lose bits for a
+// subnormal q (found by tests/wasm/hostile.test.js).
+template <class T> quaternion<T> integrate_start(const quaternion<T>& q) noexcept {
+  const bool zero = q.w == 0 && q.x == 0 && q.y == 0 && q.z == 0;
+  return zero || std::isnormal(squared_norm(q)) ? q : normalized(q);
+}
 }  // namespace detail
 
 /// Advances the orientation q by a constant angular velocity `omega_body`
@@ -47,7 +55,7 @@ template <class T> vec3<T> integrate_step_vector(const vec3<T>& omega, T dt, boo
 template <class T> quaternion<T> integrate_body(const quaternion<T>& q, const vec3<T>& omega_body, T dt) noexcept {
   bool overflow = false;
   const vec3<T> r = detail::integrate_step_vector(omega_body, dt, overflow);
-  return normalized(q * from_rotation_vector(r));
+  return normalized(detail::integrate_start(q) * from_rotation_vector(r));
 }
 
 /// Advances q by a constant angular velocity `omega_world` (rad/s, in the
@@ -57,7 +65,7 @@ template <class T> quaternion<T> integrate_body(const quaternion<T>& q, const ve
 template <class T> quaternion<T> integrate_world(const quaternion<T>& q, const vec3<T>& omega_world, T dt) noexcept {
   bool overflow = false;
   const vec3<T> r = detail::integrate_step_vector(omega_world, dt, overflow);
-  return normalized(from_rotation_vector(r) * q);
+  return normalized(from_rotation_vector(r) * detail::integrate_start(q));
 }
 
 /// Either of the two, by frame.

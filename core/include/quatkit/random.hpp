@@ -35,6 +35,10 @@ template <class T> quaternion<T> random_rotation(T u1, T u2, T u3) noexcept {
   u1 = u1 < 0 ? T(0) : (u1 > 1 ? T(1) : u1);  // comparisons are false for NaN: it propagates
   const T two_pi = T(6.283185307179586476925286766559005768L);
   const T a = std::sqrt(T(1) - u1), b = std::sqrt(u1);
+  // The period taken out first (fmod is exact): 2π·u overflows to inf, whose
+  // sine is NaN, for |u| > max/2π (found by tests/wasm/hostile.test.js).
+  if (!(std::fabs(u2) <= 1)) u2 = std::fmod(u2, T(1));
+  if (!(std::fabs(u3) <= 1)) u3 = std::fmod(u3, T(1));
   const T t1 = two_pi * u2, t2 = two_pi * u3;
   return {a * std::sin(t1), a * std::cos(t1), b * std::sin(t2), b * std::cos(t2)};
 }

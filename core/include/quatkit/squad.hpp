@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 #include <cstddef>
 
 #include "algebra.hpp"
@@ -36,7 +37,12 @@ template <class T> quaternion<T> squad_align(const quaternion<T>& reference, con
 template <class T>
 quaternion<T> squad(const quaternion<T>& q1, const quaternion<T>& q2, const quaternion<T>& s1, const quaternion<T>& s2,
                     typename quaternion<T>::value_type t) noexcept {
-  return slerp(slerp(q1, q2, t, arc::as_given), slerp(s1, s2, t, arc::as_given), 2 * t * (1 - t), arc::as_given);
+  // 2t(1 − t) overflows to −inf for |t| beyond ~√(max/2), and slerp at −inf is
+  // NaN; the most negative finite parameter takes slerp's documented fallback
+  // for an overflowing angle instead (found by tests/wasm/hostile.test.js).
+  T h = 2 * t * (1 - t);
+  if (std::isinf(h) && std::isfinite(t)) h = std::numeric_limits<T>::lowest();
+  return slerp(slerp(q1, q2, t, arc::as_given), slerp(s1, s2, t, arc::as_given), h, arc::as_given);
 }
 
 /// squad(q₁, q₂, s₁, s₂, t), checked: errc::non_finite for NaN/inf in any

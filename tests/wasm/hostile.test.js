@@ -1,0 +1,514 @@
+// Every export under hostile arguments: a seeded random sweep.  Each call
+// replaces one or two arguments of a valid call with values from a pool of
+// wrong types, null, undefined, strings, NaN, ±Infinity, −0, huge and tiny
+// numbers, arrays of the wrong length, typed arrays of the wrong kind,
+// detached buffers, views of wasm memory no HeapArray owns, and objects
+// whose getters throw.  A model of each parameter (below) says whether the
+// value is acceptable; then
+//   - acceptable: the call returns the same as with the plain equivalent
+//     (a typed array as an array, a getter as a data property, …) — or both
+//     throw the same QuatkitError — and a returned number is finite;
+//   - not acceptable: a TypeError or RangeError whose message starts with
+//     the function's name and names the argument;
+//   - a getter that throws: its own error comes through, or one of the above;
+// and after every call a known-good computation (scalar, text, staging,
+// batch) still gives its answer: the instance never aborts.  A second test
+// makes 1,000,000 hostile calls on a fresh instance and checks the wasm heap
+// does not grow.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import createQuatkitDefault, { createQuatkit, QuatkitError, simdSupported } from 'quatkit';
+import { createRng } from './support/rng.js';
+
+class GetterError extends Error {}
+
+// ---- the pool of hostile values (each made fresh: detached buffers, getters) ----
+function detachedF64(n) {
+  const a = new Float64Array(n);
+  structuredClone(a.buffer, { transfer: [a.buffer] });
+  return a;
+}
+const throwing = (props, base = {}) => {
+  const o = { ...base };
+  for (const p of props) Object.defineProperty(o, p, { get() { throw new GetterError(`getter ${p}`); }, enumerable: true });
+  return o;
+};
+const throwingIndex = (values, index) => {
+  const a = [...values];
+  Object.defineProperty(a, index, { get() { throw new GetterError(`getter [${index}]`); } });
+  return a;
+};
+class GetterQuat {
+  #c;
+  constructor(w, x, y, z) { this.#c = [w, x, y, z]; }
+  get w() { return this.#c[0]; }
+  get x() { return this.#c[1]; }
+  get y() { return this.#c[2]; }
+  get z() { return this.#c[3]; }
+}
+const big = Number.MAX_VALUE, tiny = Number.MIN_VALUE;
+
+/** Values any parameter may be handed; [make, isGetter]. */
+function hostilePool(qk, heap) {
+  const v = (make) => [make, false];
+  const g = (make) => [make, true];
+  return [
+    v(() => undefined), v(() => null), v(() => true), v(() => false), v(() => ''), v(() => '   '), v(() => 'abc'),
+    v(() => '1'), v(() => '∞ñ😀'), v(() => 'x'.repeat(5000)), v(() => 'wxyz'), v(() => 'xyzw'), v(() => 'shortest'),
+    v(() => 'xyz'), v(() => 'ZYX'), v(() => 'body'), v(() => 'sheet'), v(() => '+z'),
+    v(() => NaN), v(() => Infinity), v(() => -Infinity), v(() => 0), v(() => -0), v(() => 1), v(() => 0.5), v(() => -1),
+    v(() => 3), v(() => 17), v(() => 1.5), v(() => big), v(() => -big), v(() => tiny), v(() => -tiny), v(() => 2.2250738585072014e-308),
+    v(() => 1e300), v(() => 2 ** 53), v(() => 2 ** 29 + 1), v(() => 2 ** 32),
+    v(() => Symbol('s')), v(() => 10n), v(() => () => 0.5), v(() => () => 'x'), v(() => () => { throw new GetterError('next'); }),
+    v(() => []), v(() => [1, 2]), v(() => [1, 2, 3]), v(() => [1, 0, 0, 0]), v(() => [0.5, 0.5, 0.5, 0.5]), v(() => [1, NaN, 3]),
+    v(() => ['1', '2', '3']), v(() => [1, 2, 3, 4, 5]), v(() => new Array(3)), v(() => [1e308, -1e308, 1e308]),
+    v(() => Array.from({ length: 9 }, (_, i) => (i % 4 === 0 ? 1 : 0))), v(() => Array.from({ length: 16 }, (_, i) => (i % 5 === 0 ? 1 : 0))),
+    v(() => new Array(9).fill(-0)), v(() => new Array(9).fill(big)), v(() => Float64Array.of(0, 1, 0, -1, 0, 0, 0, 0, 1)),
+    v(() => Float32Array.of(1, 0, 0, 0, 0, -1, 0, 1, 0)), v(() => Int16Array.of(2, 0, 0, 0, 2, 0, 0, 0, 2)), v(() => new Float64Array(16).fill(tiny)),
+    v(() => Float64Array.of(1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 5, -5, big, 1)), v(() => [1, 0, 0, 0, 1, 0, 0, 0, NaN]),
+    v(() => Float64Array.of(1, 2, 3)), v(() => Float32Array.of(1, 0, 0, 0)), v(() => Float64Array.of(0.5, -0.5, 0.5, -0.5)),
+    v(() => new Float64Array(0)), v(() => new Float64Array(5)), v(() => Float64Array.of(1, 0, 0, 0, 0, 1, 0, 0)),
+    v(() => Float64Array.of(NaN, 0, 0, 1)), v(() => new Float32Array(3)), v(() => Int8Array.of(1, 2, 3)), v(() => Int32Array.of(1, 0, 0, 0)),
+    v(() => Uint8ClampedArray.of(0, 1, 0)), v(() => new BigInt64Array(3)), v(() => new BigInt64Array(4)), v(() => detachedF64(3)),
+    v(() => detachedF64(4)), v(() => new DataView(new ArrayBuffer(32))), v(() => new ArrayBuffer(24)),
+    v(() => ({})), v(() => Object.create(null)), v(() => new Date(0)), v(() => new Map()), v(() => ({ length: 4 })),
+    v(() => ({ valueOf: () => 1 })), v(() => ({ toString: () => 'xyz' })),
+    v(() => ({ w: 1, x: 0, y: 0, z: 0 })), v(() => ({ w: -0, x: -0, y: -0, z: -0 })), v(() => ({ w: 0.5, x: -0.5, y: 0.5, z: 0.5 })),
+    v(() => ({ w: big, x: -big, y: big, z: 1 })), v(() => ({ w: tiny, x: -tiny, y: tiny, z: 0 })), v(() => ({ w: 1, x: 0, y: 0 })),
+    v(() => ({ w: '1', x: 0, y: 0, z: 0 })), v(() => ({ w: NaN, x: 0, y: 0, z: 0 })), v(() => ({ w: Infinity, x: 0, y: 0, z: 0 })),
+    v(() => ({ w: 1, x: 0, y: 0, z: -Infinity })), v(() => ({ w: 1n, x: 0, y: 0, z: 0 })), v(() => new GetterQuat(0, 0.6, 0, 0.8)),
+    v(() => Object.create({ w: 0, x: 0, y: 1, z: 0 })), v(() => Object.freeze({ w: 0, x: 0, y: 0, z: 1 })),
+    v(() => ({ x: 1, y: 2, z: 3 })), v(() => ({ x: -0, y: tiny, z: big })), v(() => ({ x: 1, y: 2 })), v(() => ({ x: 1, y: '2', z: 3 })),
+    v(() => ({ x: 0, y: 0, z: 0 })), v(() => ({ order: 'xyzw' })), v(() => ({ order: 'zyxw' })), v(() => ({ order: 7 })),
+    v(() => ({ out: new Float64Array(4) })), v(() => ({ out: new Float32Array(4) })), v(() => ({ out: 'x' })),
+    v(() => [{ w: 1, x: 0, y: 0, z: 0 }, { w: 0, x: 1, y: 0, z: 0 }]), v(() => [{ w: 1, x: 0, y: 0, z: 0 }]),
+    v(() => [{ w: 1, x: 0, y: 0, z: 0 }, null]), v(() => [[1, 0, 0], [0, 1, 0]]), v(() => [{ x: 1, y: 0, z: 0 }, [0, 0, 1]]),
+    v(() => [1, -1]), v(() => [0, 0]), v(() => Float64Array.of(2, 1)),
+    v(() => heap.f64q.array), v(() => heap.f64q.array.subarray(0, 4)), v(() => new Float64Array(heap.f64q.array.buffer, 0, 4)),
+    v(() => heap.f64q), v(() => heap.f32q), v(() => heap.f64v), v(() => heap.disposed),
+    g(() => throwing(['w'])), g(() => throwing(['z'], { w: 1, x: 0, y: 0 })), g(() => throwing(['x'])), g(() => throwing(['z'], { x: 1, y: 0 })),
+    g(() => throwingIndex([1, 2, 3], 1)), g(() => throwingIndex([1, 0, 0, 0], 3)), g(() => throwingIndex(new Array(9).fill(0), 8)),
+    g(() => throwing(['order'])), g(() => throwing(['out'], { order: 'wxyz' })), g(() => throwing(['length'])),
+    g(() => throwingIndex([{ w: 1, x: 0, y: 0, z: 0 }, { w: 0, x: 1, y: 0, z: 0 }], 1)), g(() => throwing(['constructor'])),
+  ];
+}
+
+// ---- the model: what each parameter accepts ----
+// A parameter is { name, ok(value, args), plain(value) }: ok says whether the
+// API must accept the value (it may read the other arguments), plain gives
+// the plain equivalent the result is compared with.
+const isList = (v) => Array.isArray(v) || (ArrayBuffer.isView(v) && !(v instanceof DataView));
+const finite = (x) => typeof x === 'number' && Number.isFinite(x);
+const elements = (v) => Array.from({ length: v.length }, (_, i) => v[i]);
+const isQuatValue = (v) => typeof v === 'object' && v !== null && ['w', 'x', 'y', 'z'].every((c) => finite(v[c]));
+const isVecValue = (v) => {
+  if (typeof v !== 'object' || v === null) return false;
+  if (typeof v.x === 'number') return finite(v.x) && finite(v.y) && finite(v.z);
+  return isList(v) && v.length === 3 && elements(v).every(finite);
+};
+const isNumbers = (v, n) => isList(v) && v.length === n && elements(v).every(finite);
+/** Assignable: a writable data property or a setter on the chain, or none and an extensible object. */
+const writable = (o, key) => {
+  for (let p = o; p !== null; p = Object.getPrototypeOf(p)) {
+    const d = Object.getOwnPropertyDescriptor(p, key);
+    if (d !== undefined) return 'value' in d ? d.writable && (p === o || Object.isExtensible(o)) : d.set !== undefined;
+  }
+  return Object.isExtensible(o);
+};
+const isOutValue = (v) => typeof v === 'object' && v !== null && v.length === undefined && ['w', 'x', 'y', 'z'].every((k) => writable(v, k));
+/**
+ * An out the API checks before computing (an object without a length, not
+ * frozen) but that still refuses a write (a getter without a setter): the
+ * TypeError comes when it is written, so degenerate math may report first.
+ */
+const outVerdict = (v) => v === undefined || isOutValue(v) || (typeof v === 'object' && v !== null && v.length === undefined && !Object.isFrozen(v) ? 'late' : false);
+const plainQuat = (v) => ({ w: v.w, x: v.x, y: v.y, z: v.z });
+const plainVec = (v) => (typeof v.x === 'number' ? { x: v.x, y: v.y, z: v.z } : [v[0], v[1], v[2]]);
+const same = (v) => v;
+
+const param = (name, ok, plain = same) => ({ name, ok, plain });
+const num = (name) => param(name, finite);
+const quat = (name) => param(name, isQuatValue, plainQuat);
+const vec = (name) => param(name, isVecValue, plainVec);
+const numbers = (name, n) => param(name, (v) => isNumbers(v, n), elements);
+const out = param('out', outVerdict, () => undefined);
+const oneOf = (name, values, optional = true) => param(name, (v) => (optional && v === undefined) || values.includes(v));
+const tol = (name, optional) => param(name, (v) => (optional && v === undefined) || (finite(v) && v >= 0));
+const quatList = (name) => param(name, (v) => Array.isArray(v) && elements(v).every(isQuatValue), (v) => elements(v).map(plainQuat));
+const weights = param('weights', (v, args) => v === undefined || (isList(v) && v.length === args[0]?.length && elements(v).every((w) => finite(w) && w >= 0)), (v) => (v === undefined ? v : elements(v)));
+const arcs = ['shortest', 'longest', 'as_given'];
+// slerp(a, b, t, arc?, out?) or slerp(a, b, t, out): an object in arc's place is the out.
+const arc = param('arc', (v, args) => v === undefined || arcs.includes(v) || (typeof v === 'object' && v !== null && args[4] === undefined && outVerdict(v)), (v) => (typeof v === 'object' ? undefined : v));
+const heapLength = (bytes) => (n) => Number.isInteger(n) && n >= 0 && n * bytes <= 2 ** 31 && n < 1e6;
+/** A generator: acceptable if it returns numbers in [0, 1]; 'own' if it throws its own error. */
+const generator = (f) => {
+  try {
+    const u = f();
+    return typeof u === 'number' && u >= 0 && u <= 1;
+  } catch (e) {
+    return e instanceof GetterError ? 'own' : false;
+  }
+};
+
+/** Every function of the API object: its parameters, or a batch description. */
+function specs(qk) {
+  const q = quat('q'), a = quat('a'), b = quat('b'), v = vec('v'), t = num('t'), m = numbers('m', 9);
+  const seq = oneOf('seq', qk.eulerConventions, false);
+  const batch = (arrays, outStride, names) => ({ batch: true, arrays, outStride, names });
+  return {
+    identity: [],
+    fromWXYZ: [numbers('array', 4)], fromXYZW: [numbers('array', 4)],
+    fromScalarVector: [num('s'), v],
+    toArray: [q, oneOf('order', ['wxyz', 'xyzw'])],
+    add: [a, b, out], subtract: [a, b, out], negate: [q, out],
+    scale: [q, num('k')], divide: [q, param('k', (k) => finite(k) && k !== 0)],
+    multiply: [a, b, out], compose: [quat('second'), quat('first'), out],
+    dot: [a, b], norm: [q], squaredNorm: [q],
+    conjugate: [q, out], inverse: [q, out], normalize: [q, out], canonical: [q, out],
+    isUnit: [q, tol('tol', true)], approxEqual: [a, b, tol('tol', false)], sameRotation: [a, b, tol('tol', false)],
+    rotate: [q, v, out], rotateSandwich: [q, v, out], rotateInverse: [q, v, out],
+    fromAxisAngle: [vec('axis'), num('angle')], toAxisAngle: [q], angle: [q],
+    fromRotationVector: [vec('r')], toRotationVector: [q],
+    toMat3: [q], toMat3Normalized: [q],
+    toMat4: [q, param('translation', (x) => x === undefined || isVecValue(x), (x) => (x === undefined ? x : plainVec(x)))],
+    fromMat3: [m, tol('tol', true)], fromMat3Orthogonalized: [m], fromMat4: [numbers('m', 16), tol('tol', true)],
+    orthogonalityError: [m], determinant: [m], isRotation: [m, tol('tol', false)],
+    slerp: [a, b, t, arc, out], nlerp: [a, b, t, arc, out],
+    squad: [quat('q1'), quat('q2'), quat('s1'), quat('s2'), t],
+    squadControlPoint: [quat('prev'), q, quat('next')],
+    // With fewer than two keys `i` is not looked at (the core's QuatkitError says why).
+    squadKeys: [quatList('keys'), param('i', (i, args) => !(Array.isArray(args[0]) && args[0].length > 1) || (Number.isInteger(i) && i >= 0 && i <= args[0].length - 2)), t],
+    makeSignConsistent: [quatList('keys')],
+    exp: [q], log: [q], pow: [q, t],
+    fromEuler: [numbers('angles', 3), seq], toEuler: [q, seq],
+    angularDistance: [a, b], fromTwoVectors: [vec('from'), vec('to')],
+    lookRotation: [vec('forward'), vec('up'), oneOf('forwardAxis', ['-z', '+z'])], swingTwist: [q, vec('axis')],
+    mean: [quatList('quats'), weights],
+    alignVectors: [param('from', (x) => Array.isArray(x) && elements(x).every(isVecValue), (x) => elements(x).map(plainVec)),
+      param('to', (x, args) => Array.isArray(x) && elements(x).every(isVecValue) && x.length === args[0]?.length, (x) => elements(x).map(plainVec)), weights],
+    // randomRotation(u1, u2, u3) or randomRotation(next?).
+    randomRotation: [param('u1', (u) => (typeof u === 'number' ? finite(u) && u >= 0 && u <= 1 : u === undefined || (typeof u === 'function' && generator(u)))),
+      param('u2', (u, args) => typeof args[0] !== 'number' || finite(u)), param('u3', (u, args) => typeof args[0] !== 'number' || finite(u))],
+    integrate: [q, vec('omega'), num('dt'), oneOf('frame', ['body', 'world'], false)],
+    angularVelocity: [quat('q0'), quat('q1'), num('dt'), oneOf('frame', ['body', 'world'], false)],
+    format: [q, oneOf('notation', ['sheet', 'hamilton', 'array_wxyz']), param('digits', (d) => d === undefined || (Number.isInteger(d) && d >= 0 && d <= 17))],
+    parse: [param('text', (s) => typeof s === 'string')],
+    rotateVectors: { ...batch([[1, 3]], 3, ['q', 'vectors']), quat: 0 },
+    rotateVectorsEach: batch([[0, 4], [1, 3]], 3, ['quats', 'vectors']),
+    multiplyPairs: batch([[0, 4], [1, 4]], 4, ['a', 'b']),
+    slerpPairs: { ...batch([[0, 4], [1, 4]], 4, ['a', 'b', 't']), t: 2 },
+    normalizeArray: batch([[0, 4]], 4, ['quats']),
+    toMat3Array: batch([[0, 4]], 9, ['quats']),
+    toMat4Array: batch([[0, 4]], 16, ['quats']),
+    allocF32: [param('length', heapLength(4))], allocF64: [param('length', heapLength(8))],
+    HeapArray: [oneOf('kind', ['f32', 'f64'], false), param('length', (n, args) => heapLength(args[0] === 'f32' ? 4 : 8)(n))],
+  };
+}
+
+/** A valid call of each function (random but acceptable arguments). */
+function validArgs(name, rng) {
+  const u = () => rng.unitQuat(), g = () => rng.quat(), v = () => rng.vec3(2), n = () => rng.range(-2, 2);
+  const rz = (x) => [Math.cos(x), Math.sin(x), 0, -Math.sin(x), Math.cos(x), 0, 0, 0, 1]; // a rotation matrix, closed form
+  const f64 = (k) => rng.f64(k);
+  const table = {
+    identity: [], fromWXYZ: [[n(), n(), n(), n()]], fromXYZW: [[n(), n(), n(), n()]], fromScalarVector: [n(), v()],
+    toArray: [g(), 'xyzw'], add: [g(), g()], subtract: [g(), g()], negate: [g()], scale: [g(), n()], divide: [g(), 2],
+    multiply: [g(), g()], compose: [u(), u()], dot: [g(), g()], norm: [g()], squaredNorm: [g()], conjugate: [g()],
+    inverse: [g()], normalize: [g()], canonical: [g()], isUnit: [u()], approxEqual: [u(), u(), 1e-6], sameRotation: [u(), u(), 1e-6],
+    rotate: [u(), v()], rotateSandwich: [g(), v()], rotateInverse: [u(), v()], fromAxisAngle: [v(), n()], toAxisAngle: [g()],
+    angle: [g()], fromRotationVector: [v()], toRotationVector: [g()], toMat3: [u()], toMat3Normalized: [g()], toMat4: [u(), v()],
+    fromMat3: [rz(n())], fromMat3Orthogonalized: [rz(n()).map((x) => 2 * x)],
+    fromMat4: [[...rz(n()).slice(0, 3), 0, ...rz(1).slice(3, 6), 0, 0, 0, 1, 0, 1, 2, 3, 1]],
+    orthogonalityError: [rz(n())], determinant: [rz(n())], isRotation: [rz(n()), 1e-9],
+    slerp: [u(), u(), rng.float()], nlerp: [u(), u(), rng.float(), 'longest'],
+    squad: [u(), u(), u(), u(), rng.float()], squadControlPoint: [u(), u(), u()], squadKeys: [[u(), u(), u()], 1, rng.float()],
+    makeSignConsistent: [[u(), u(), u()]], exp: [g()], log: [g()], pow: [g(), n()],
+    fromEuler: [[n(), n(), n()], 'ZYX'], toEuler: [g(), 'xyz'], angularDistance: [u(), u()], fromTwoVectors: [v(), v()],
+    lookRotation: [v(), v()], swingTwist: [g(), v()], mean: [[u(), u(), u()], [1, 2, 3]], alignVectors: [[v(), v(), v()], [v(), v(), v()]],
+    randomRotation: [rng.float(), rng.float(), rng.float()], integrate: [u(), v(), rng.float(), 'body'],
+    angularVelocity: [u(), u(), 0.5, 'world'], format: [g(), 'hamilton'], parse: ['[0.5, (0.5, -0.5, 0.5)]'],
+    rotateVectors: [u(), f64(6)], rotateVectorsEach: [rng.unitQuats(2), f64(6)], multiplyPairs: [rng.unitQuats(2), rng.unitQuats(2)],
+    slerpPairs: [rng.unitQuats(2), rng.unitQuats(2), 0.25], normalizeArray: [f64(8)], toMat3Array: [rng.unitQuats(2)],
+    toMat4Array: [rng.unitQuats(2), { order: 'xyzw' }], allocF32: [3], allocF64: [4], HeapArray: ['f64', 2],
+  };
+  return table[name];
+}
+
+/** The batch functions' arguments as wasm/js/batch.js must accept them (`owned`: a view inside a live HeapArray). */
+function batchAcceptable(qk, spec, args, owned) {
+  const kindOf = (x) => (x instanceof qk.HeapArray ? (x.disposed ? null : x.kind) : x instanceof Float32Array ? 'f32' : x instanceof Float64Array ? 'f64' : null);
+  const usable = (x) => kindOf(x) !== null && (x instanceof qk.HeapArray || owned(x));
+  if (spec.quat !== undefined && !isQuatValue(args[spec.quat])) return false;
+  const inputs = spec.arrays.map(([i, stride]) => [args[i], stride]);
+  if (spec.t !== undefined) {
+    if (typeof args[spec.t] === 'number') {
+      if (!finite(args[spec.t])) return false;
+    } else inputs.push([args[spec.t], 1]);
+  }
+  const options = args[spec.t !== undefined ? 3 : spec.arrays.length + (spec.quat !== undefined ? 1 : 0)];
+  if (!inputs.every(([x]) => usable(x))) return false;
+  const kind = kindOf(inputs[0][0]);
+  if (inputs.some(([x, s]) => kindOf(x) !== kind || x.length % s !== 0)) return false;
+  const n = inputs[0][0].length / inputs[0][1];
+  if (inputs.some(([x, s]) => x.length / s !== n)) return false;
+  if (options === undefined) return true;
+  if (typeof options !== 'object' || options === null || !['wxyz', 'xyzw', undefined].includes(options.order)) return false;
+  const o = options.out;
+  if (o === undefined) return true;
+  if (!usable(o) || kindOf(o) !== kind || o.length !== n * spec.outStride) return false;
+  if (inputs.some(([x]) => x instanceof qk.HeapArray) && !(o instanceof qk.HeapArray)) return false;
+  // An out that is exactly an input is in place (allowed); a partial overlap is refused.
+  return !inputs.some(([x]) => x instanceof qk.HeapArray && o instanceof qk.HeapArray && x !== o && x.pointer === o.pointer);
+}
+
+/** A batch argument as a plain typed array of its own (not in the heap). */
+function plainBatch(qk, x) {
+  if (x instanceof qk.HeapArray) return x.kind === 'f32' ? Float32Array.from(x.array) : Float64Array.from(x.array);
+  if (x instanceof Float32Array) return Float32Array.from(x);
+  if (x instanceof Float64Array) return Float64Array.from(x);
+  return x;
+}
+
+// ---- the sweep ----
+/** Heap arrays the pool hands out: live ones (f64 and f32 quaternion, f64 vector) and a disposed one. */
+function makeHeap(qk, rng) {
+  const f64q = qk.allocF64(4), f32q = qk.allocF32(4), f64v = qk.allocF64(3), disposed = qk.allocF64(4);
+  const u = rng.unitQuat();
+  f64q.array.set([u.w, u.x, u.y, u.z]);
+  f32q.array.set([u.w, u.x, u.y, u.z]);
+  f64v.array.set([1, -2, 3]);
+  disposed.dispose();
+  const live = [f64q, f32q, f64v];
+  const detached = (x) => {
+    try {
+      new Uint8Array(x.buffer);
+      return false;
+    } catch {
+      return true;
+    }
+  };
+  /** Usable by a batch call: a live HeapArray, an ordinary typed array, or a view inside a live HeapArray. */
+  const owned = (x) => {
+    if (x instanceof qk.HeapArray) return !x.disposed;
+    if (detached(x)) return false;
+    if (x.buffer !== f64q.array.buffer) return true;
+    return live.some((h) => x.byteOffset >= h.pointer && x.byteOffset + x.byteLength <= h.pointer + h.length * (h.kind === 'f32' ? 4 : 8));
+  };
+  return { f64q, f32q, f64v, disposed, live, owned };
+}
+
+const safe = (x) => {
+  try {
+    if (typeof x === 'bigint') return `${x}n`;
+    if (typeof x === 'symbol' || typeof x === 'function') return String(x);
+    if (ArrayBuffer.isView(x)) return `${x.constructor.name}(${x.length})`;
+    return JSON.stringify(x)?.slice(0, 80) ?? String(x);
+  } catch {
+    return '<unprintable>';
+  }
+};
+
+/** One hostile case: the call, and what it must do. */
+function makeCase(qk, rng, pool, heap, name, spec, replace = true) {
+  const arity = spec.batch ? (spec.t !== undefined ? 4 : spec.arrays.length + (spec.quat !== undefined ? 1 : 0) + 1) : spec.length;
+  const args = validArgs(name, rng).slice();
+  while (args.length < Math.max(arity, 1)) args.push(undefined);
+  const positions = new Set(replace ? [rng.int(args.length)] : []);
+  if (replace && args.length > 1 && rng.float() < 0.2) positions.add(rng.int(args.length));
+  let getter = false;
+  for (const i of positions) {
+    const [make, isGetter] = rng.pick(pool);
+    args[i] = make();
+    getter ||= isGetter;
+  }
+  let expect, names;
+  if (getter) expect = 'own';
+  else if (spec.batch) {
+    expect = batchAcceptable(qk, spec, args, heap.owned) ? 'ok' : 'bad';
+    names = [...spec.names, 'options'];
+  } else {
+    const verdicts = spec.map((p, i) => p.ok(args[i], args));
+    expect = verdicts.every((x) => x === true) ? 'ok' : verdicts.includes(false) ? 'bad' : verdicts.includes('own') ? 'own' : 'late';
+    names = spec.filter((p, i) => verdicts[i] !== true).flatMap((p) => (p.name === 'arc' ? ['arc', 'out'] : p.name === 'u1' ? ['u1', 'next'] : [p.name]));
+  }
+  const plainArgs = () => {
+    if (spec.batch) return args.map((x, i) => (i === arity - 1 ? (typeof x === 'object' && x !== null ? { order: x.order } : x) : plainBatch(qk, x)));
+    return args.slice(0, spec.length).map((x, i) => spec[i].plain(x));
+  };
+  return { name, batch: spec.batch === true, args, expect, names, plainArgs, describe: `${name}(${args.map(safe).join(', ')})` };
+}
+
+const invoke = (qk, name, args) => (name === 'HeapArray' ? new qk.HeapArray(...args) : qk[name](...args));
+const outcome = (f) => {
+  try {
+    return { value: f() };
+  } catch (error) {
+    return { error };
+  }
+};
+/** Result contents, comparable: HeapArrays and typed arrays as plain arrays. */
+const contents = (qk, r) => (r instanceof qk.HeapArray ? { heap: r.kind, length: r.length } : ArrayBuffer.isView(r) ? Array.from(r) : r);
+const allFinite = (r) => (typeof r === 'number' ? Number.isFinite(r) : typeof r === 'object' && r !== null ? Object.values(r).every(allFinite) : true);
+const prefixOf = (name) => (name === 'HeapArray' ? /^(HeapArray|allocF32|allocF64): / : new RegExp(`^${name}: `));
+const isArgumentError = (e) => e instanceof TypeError || e instanceof RangeError;
+
+/** Runs one case and checks what it did; returns its outcome kind. */
+function check(qk, heap, c, { compare = true } = {}) {
+  const ours = (r) => r instanceof qk.HeapArray && !heap.live.includes(r) && !c.args.includes(r);
+  const got = outcome(() => invoke(qk, c.name, c.args));
+  const where = `${c.describe} [expected ${c.expect}]`;
+  try {
+    if (c.expect === 'bad') {
+      assert.ok('error' in got, `${where}: accepted, returned ${safe(got.value)}`);
+      assert.ok(isArgumentError(got.error), `${where}: threw ${got.error?.name}: ${got.error?.message}`);
+      if (compare) {
+        assert.match(got.error.message, prefixOf(c.name), where);
+        assert.ok(c.names.some((n) => got.error.message.includes(`\`${n}`)), `${where}: the message names none of ${c.names}: ${got.error.message}`);
+      }
+      return 'bad';
+    }
+    if (c.expect === 'late') {
+      if (!('error' in got && got.error instanceof QuatkitError)) {
+        assert.ok('error' in got && got.error instanceof TypeError, `${where}: ${got.error?.message ?? 'accepted'}`);
+        assert.match(got.error.message, prefixOf(c.name), where);
+        assert.ok(got.error.message.includes('`out`'), `${where}: ${got.error.message}`);
+      }
+      return 'late';
+    }
+    if (c.expect === 'own') {
+      if ('error' in got && !(got.error instanceof GetterError)) {
+        assert.ok(isArgumentError(got.error), `${where}: threw ${got.error?.name}: ${got.error?.message}`);
+        assert.match(got.error.message, prefixOf(c.name), where);
+      }
+      return 'own';
+    }
+    // Acceptable arguments: the same as the plain call, or the same QuatkitError.
+    if ('error' in got) assert.ok(got.error instanceof QuatkitError, `${where}: threw ${got.error?.name}: ${got.error?.message}`);
+    if (!compare) return 'ok';
+    const random = c.name === 'randomRotation' && typeof c.args[0] !== 'number';
+    const plain = outcome(() => invoke(qk, c.name, c.plainArgs()));
+    try {
+      if ('error' in got) {
+        assert.ok('error' in plain && plain.error.code === got.error.code, `${where}: QuatkitError ${got.error.code}, the plain call gave ${plain.error?.code ?? 'a value'}`);
+      } else if (random) {
+        assert.ok(qk.isUnit(got.value, 1e-12), `${where}: not unit`);
+      } else {
+        assert.ok(!('error' in plain), `${where}: returned, but the plain call threw ${plain.error?.message}`);
+        if (c.batch) {
+          const numbers = (x) => Array.from(x instanceof qk.HeapArray ? x.array : x);
+          assert.deepStrictEqual(numbers(got.value), numbers(plain.value), `${where}: differs from the plain call`);
+        } else {
+          // Written into an `out` of the caller's: compare the fields a new result has.
+          const fields = (r, like) => (c.args.includes(r) ? Object.fromEntries(Object.keys(like).map((k) => [k, r[k]])) : r);
+          const result = fields(got.value, plain.value);
+          assert.deepStrictEqual(contents(qk, result), contents(qk, plain.value), `${where}: differs from the plain call`);
+          assert.ok(allFinite(result), `${where}: a non-finite number in ${safe(result)}`);
+        }
+      }
+    } finally {
+      if (ours(plain.value)) plain.value.dispose();
+    }
+    return 'ok';
+  } finally {
+    if (ours(got.value)) got.value.dispose();
+  }
+}
+
+/** A fixed computation through each path (scalar, text, staging, batch, Euler), and its answer on a fresh instance. */
+function knownGood(qk) {
+  const a = { w: 0.5, x: 0.5, y: -0.5, z: 0.5 }, b = { w: Math.SQRT1_2, x: 0, y: Math.SQRT1_2, z: 0 };
+  return [
+    qk.multiply(a, b),
+    qk.parse('[0.25, (-1, 2, 0.5)]'),
+    qk.mean([a, b], [1, 3]),
+    Array.from(qk.multiplyPairs(Float64Array.of(0.5, 0.5, -0.5, 0.5, 1, 0, 0, 0), Float64Array.of(0, 1, 0, 0, 0, 0, 1, 0))),
+    qk.toEuler(b, 'ZYX'),
+    qk.format(b, 'hamilton', 5),
+  ];
+}
+
+// ---- the tests ----
+const functionsOf = (qk) => Object.keys(qk).filter((k) => typeof qk[k] === 'function').sort();
+
+test('every function of the API is in the sweep; the API object and its lists are frozen', async () => {
+  const qk = await createQuatkit({});
+  assert.deepEqual(functionsOf(qk), Object.keys(specs(qk)).sort());
+  assert.deepEqual(Object.keys(qk).filter((k) => typeof qk[k] !== 'function').sort(), ['build', 'eulerConventions']);
+  assert.throws(() => { qk.multiply = null; }, TypeError);
+  assert.throws(() => { qk.eulerConventions[0] = 'xxx'; }, TypeError);
+  assert.ok(Object.isFrozen(qk) && Object.isFrozen(qk.eulerConventions));
+});
+
+test('seeded hostile sweep: 300 calls per function, each checked, the instance still right after each', async () => {
+  const qk = await createQuatkit({});
+  const expected = knownGood(await createQuatkit({}));
+  const rng = createRng(20261216);
+  const heap = makeHeap(qk, rng);
+  const pool = hostilePool(qk, heap);
+  const all = specs(qk);
+  const tally = {};
+  for (const [name, spec] of Object.entries(all)) {
+    tally[name] = { ok: 0, bad: 0, own: 0, late: 0 };
+    for (let k = 0; k < 300; ++k) {
+      const c = makeCase(qk, rng, pool, heap, name, spec, k > 0); // the first: the valid call itself
+      ++tally[name][check(qk, heap, c)];
+      assert.deepStrictEqual(knownGood(qk), expected, `after ${c.describe}`);
+    }
+  }
+  // Both sides of every function were exercised (identity takes no arguments: extra ones are ignored),
+  // acceptable calls other than the valid one included.
+  for (const [name, t] of Object.entries(tally)) {
+    assert.ok(t.ok > 1, `${name}: no acceptable hostile call`);
+    if (name !== 'identity') assert.ok(t.bad > 0, `${name}: no refused call`);
+  }
+  const sum = (k) => Object.values(tally).reduce((s, t) => s + t[k], 0);
+  console.log(`hostile sweep: ${sum('ok')} accepted, ${sum('bad')} refused, ${sum('own')} with a throwing getter, over ${Object.keys(tally).length} functions`);
+});
+
+test('the heap does not grow across 1,000,000 hostile calls, and the instance still computes', async () => {
+  const qk = await createQuatkit({});
+  const expected = knownGood(await createQuatkit({}));
+  const rng = createRng(7);
+  const heap = makeHeap(qk, rng);
+  const pool = hostilePool(qk, heap);
+  const all = Object.entries(specs(qk));
+  const cases = Array.from({ length: 4000 }, (_, k) => makeCase(qk, rng, pool, heap, ...all[k % all.length]));
+  const bytes = () => (typeof qk.heapBytes === 'function' ? qk.heapBytes() : heap.f64q.array.buffer.byteLength);
+  const run = (calls) => {
+    for (let k = 0; k < calls; ++k) {
+      check(qk, heap, cases[k % cases.length], { compare: false });
+      if (k % 20_000 === 0) assert.deepStrictEqual(knownGood(qk), expected, `after call ${k}`);
+    }
+  };
+  run(40_000); // warm-up: the staging buffer reaches its size for the longest text and lists
+  const before = bytes();
+  run(1_000_000);
+  assert.equal(bytes(), before, `heap grew from ${before} to ${bytes()} bytes over 1,000,000 hostile calls`);
+  assert.deepStrictEqual(knownGood(qk), expected);
+});
+
+test('the module exports: createQuatkit refuses hostile options (a rejected promise, the argument named)', async () => {
+  assert.equal(createQuatkitDefault, createQuatkit);
+  assert.equal(typeof simdSupported, 'boolean');
+  const wasm = (await import('node:fs')).readFileSync(new URL('../../dist/quatkit_scalar.wasm', import.meta.url));
+  const refused = [
+    [null, TypeError, '`options`'], ['abc', TypeError, '`options`'], [42, TypeError, '`options`'], [() => 1, TypeError, '`options`'],
+    [{ simd: 'yes' }, TypeError, '`options.simd`'], [{ simd: 1 }, TypeError, '`options.simd`'],
+    [{ wasmBinary: 'bytes' }, TypeError, '`options.wasmBinary`'], [{ wasmBinary: [0, 97, 115, 109] }, TypeError, '`options.wasmBinary`'],
+    [{ wasmBinary: new Uint8Array(16) }, RangeError, '`options.wasmBinary`'], [{ wasmBinary: new Float64Array(4) }, TypeError, '`options.wasmBinary`'],
+    [{ simd: false, wasmBinary: new Uint8Array(wasm).subarray(0, 100) }, RangeError, '`options.wasmBinary`'],
+  ];
+  for (const [options, Kind, name] of refused) {
+    const p = createQuatkit(options);
+    assert.ok(p instanceof Promise, `createQuatkit(${safe(options)}) returns a promise`);
+    await assert.rejects(p, (e) => e instanceof Kind && e.message.startsWith('createQuatkit: ') && e.message.includes(name), safe(options));
+  }
+  // Accepted: the right bytes for the build asked for, and {} / an unknown key (ignored).
+  const qk = await createQuatkit({ simd: false, wasmBinary: new Uint8Array(wasm) });
+  assert.equal(qk.build, 'scalar');
+  assert.deepEqual(qk.multiply(qk.identity(), { w: 0, x: 1, y: 0, z: 0 }), { w: 0, x: 1, y: 0, z: 0 });
+  assert.equal((await createQuatkit({ colour: 'red' })).multiply.length, 3);
+  // QuatkitError is an Error with the core's code.
+  const e = new QuatkitError('m', 'zero_norm', 3);
+  assert.ok(e instanceof Error && e.name === 'QuatkitError' && e.code === 'zero_norm' && e.position === 3);
+});
