@@ -14,7 +14,7 @@ import { fitCanvas } from './ui/canvas.js';
 import { setText } from './ui/dom.js';
 import { fixed } from './ui/numbers.js';
 import { degrees, radians } from './ui/angles.js';
-import { measure } from './model/measure.js';
+import { measure, usable } from './model/measure.js';
 import { methods, arcOf, interpolate, samplePaths, attempt } from './model/interpolate.js';
 import { advance } from './model/timeline.js';
 import { toQuery, fromQuery } from './model/url-state.js';
@@ -59,13 +59,12 @@ const defaults = {
   copySource: 'current',
 };
 
-/** The one state object. */
-const state = fromQuery(qk, location.search, defaults, { eulerConventions, languages });
-for (const k of ['q1', 'q2']) {
-  // The zero quaternion is refused everywhere (it is not a rotation).
-  if (qk.norm(state[k]) === 0) state[k] = defaults[k];
-  else if (state.keepNormalized && !qk.isUnit(state[k])) state[k] = qk.normalize(state[k]);
-}
+/** The one state object.  A quaternion the page cannot show (zero, or too large) is refused like any malformed value. */
+const ignoredInUrl = [];
+const state = fromQuery(qk, location.search, defaults, { eulerConventions, languages }, ignoredInUrl, (q) => usable(qk, q));
+for (const k of ['q1', 'q2']) if (state.keepNormalized && !qk.isUnit(state[k])) state[k] = qk.normalize(state[k]);
+// The state lives in the query; a fragment is not understood either.
+if (location.hash !== '') ignoredInUrl.push('#');
 i18n.set(state.lang);
 
 let dirty = true; // repaint needed
@@ -79,6 +78,7 @@ const app = {
   state,
   createReadout,
   measure: (q) => measure(qk, q),
+  usable: (q) => usable(qk, q),
   /** Merges `patch` into the state and schedules a repaint (and a URL update). */
   update(patch) {
     Object.assign(state, patch);
@@ -117,6 +117,7 @@ const app = {
 };
 
 function scheduleUrl() {
+  urlNote.hidden = true; // the URL is the page's own again
   clearTimeout(urlTimer);
   urlTimer = setTimeout(() => {
     const query = toQuery(qk, state);
@@ -152,6 +153,14 @@ lang.addEventListener('change', () => app.update({ lang: lang.value }));
 
 status.hidden = true;
 document.getElementById('app').hidden = false;
+
+// A link that was not fully understood: say so, and put the state actually
+// shown in the URL (so it is never left holding values the page refused).
+const urlNote = document.getElementById('url-error');
+if (ignoredInUrl.length > 0) {
+  urlNote.hidden = false;
+  history.replaceState(null, '', `?${toQuery(qk, state)}`);
+}
 
 editors.q1 = createEditor(document.getElementById('editor-q1'), app, 'q1');
 editors.q2 = createEditor(document.getElementById('editor-q2'), app, 'q2');
@@ -194,6 +203,7 @@ function paint() {
   const force = forceInputs;
   forceInputs = false;
 
+  if (!urlNote.hidden) setText(urlNote, i18n.t('urlIgnored', { names: ignoredInUrl.join(', ') }));
   keep.checked = state.keepNormalized;
   mat4.checked = state.show4x4;
   lang.value = state.lang;

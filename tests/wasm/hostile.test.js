@@ -512,3 +512,41 @@ test('the module exports: createQuatkit refuses hostile options (a rejected prom
   const e = new QuatkitError('m', 'zero_norm', 3);
   assert.ok(e instanceof Error && e.name === 'QuatkitError' && e.code === 'zero_norm' && e.position === 3);
 });
+
+test('each problem the sweep found, as a fixed case', async () => {
+  const qk = await createQuatkit({});
+  const named = (Kind, fn, name) => (e) => e instanceof Kind && e.message.startsWith(`${fn}: `) && e.message.includes(`\`${name}`);
+  // A length whose byte count passes 2^32 reached malloc wrapped (2^32 + 8 bytes → 8): a tiny block for a huge array.
+  for (const n of [2 ** 29 + 1, 2 ** 30, 2 ** 32]) assert.throws(() => qk.allocF64(n), named(RangeError, 'allocF64', 'length'));
+  assert.throws(() => qk.allocF32(2 ** 30 + 1), named(RangeError, 'allocF32', 'length'));
+  // A view of wasm memory that no HeapArray owns: the kernel would have written over the module's data.
+  const h = qk.allocF64(8);
+  const stray = new Float64Array(h.array.buffer, 0, 4);
+  assert.throws(() => qk.normalizeArray(Float64Array.of(1, 0, 0, 0), { out: stray }), named(RangeError, 'normalizeArray', 'options.out'));
+  assert.throws(() => qk.multiplyPairs(stray, stray), named(RangeError, 'multiplyPairs', 'a'));
+  // An out overlapping an input by half an element would read what it had overwritten; exactly in place is fine.
+  const a = h.array.subarray(0, 4), b = h.array.subarray(4, 8);
+  a.set([0.5, 0.5, 0.5, 0.5]);
+  b.set([1, 0, 0, 0]);
+  assert.deepEqual(Array.from(qk.normalizeArray(a, { out: a })), [0.5, 0.5, 0.5, 0.5]);
+  assert.throws(() => qk.normalizeArray(h.array.subarray(0, 4), { out: h.array.subarray(2, 6) }), named(RangeError, 'normalizeArray', 'options.out'));
+  h.dispose();
+  // A bad `out` is reported before the math (normalize(0) is a QuatkitError), and a frozen one by name.
+  assert.throws(() => qk.normalize({ w: 0, x: 0, y: 0, z: 0 }, 'x'), named(TypeError, 'normalize', 'out'));
+  assert.throws(() => qk.multiply(qk.identity(), qk.identity(), Object.freeze({ w: 0, x: 0, y: 0, z: 0 })), named(TypeError, 'multiply', 'out'));
+  const getterOnly = { get w() { return 0; }, x: 0, y: 0, z: 0 };
+  assert.throws(() => qk.inverse(qk.identity(), getterOnly), named(TypeError, 'inverse', 'out'));
+  // Messages that failed on the value they describe, or named the wrong thing.
+  assert.throws(() => qk.fromEuler(new DataView(new ArrayBuffer(24)), 'xyz'), named(TypeError, 'fromEuler', 'angles'));
+  assert.throws(() => new qk.HeapArray(detachedF64(2), 2), named(RangeError, 'HeapArray', 'kind'));
+  assert.throws(() => qk.squadKeys([qk.identity()], 0, 0.5), (e) => e instanceof QuatkitError && e.code === 'invalid_argument');
+  // The core: finite input, and a NaN (or inf) came back unannounced.
+  const d = Number.MIN_VALUE;
+  const aa = qk.toAxisAngle({ w: d, x: -d, y: d, z: 0 });
+  assert.ok(Math.abs(Math.hypot(aa.axis.x, aa.axis.y, aa.axis.z) - 1) < 1e-15 && Number.isFinite(aa.angle), 'to_axis_angle of a subnormal q');
+  assert.throws(() => qk.inverse({ w: d, x: -d, y: d, z: 0 }), (e) => e instanceof QuatkitError && e.code === 'non_finite');
+  assert.ok(qk.isUnit(qk.randomRotation(0.5, Number.MAX_VALUE, -Number.MAX_VALUE)), 'random_rotation with huge u2, u3');
+  const u = { w: 0.5, x: 0.5, y: 0.5, z: 0.5 };
+  assert.ok(qk.isUnit(qk.squadKeys([qk.identity(), u, qk.identity()], 1, Number.MAX_VALUE)), 'squad with huge t');
+  assert.ok(qk.isUnit(qk.integrate({ w: Number.MAX_VALUE, x: -Number.MAX_VALUE, y: Number.MAX_VALUE, z: 1 }, [0.2, 0.6, 0.5], 0.6, 'body')), 'integrate a huge q');
+});

@@ -3,46 +3,32 @@
 // by the same server `npm start` uses.  The package is imported here too,
 // so what the page shows is compared with what quatkit itself computes.
 // Screenshots of the main states go to build/screenshots/.
-import { test, before, after } from 'node:test';
+import { test, before } from 'node:test';
 import assert from 'node:assert/strict';
 import { mkdirSync } from 'node:fs';
 import path from 'node:path';
 import { createQuatkit } from 'quatkit';
-import { launchChromium, watchPage } from '../browser/chromium.js';
-import { buildWeb, distIsMissing, ensureDist, serveWeb } from '../../scripts/web.mjs';
+import { servedPlayground } from './support/served-playground.js';
 import { root } from '../../scripts/native.mjs';
 import { advance } from '../../web/model/timeline.js';
 
 const shots = path.join(root, 'build', 'screenshots');
 const deg = (d) => (d * Math.PI) / 180;
 
-let qk, browser, server;
+let qk;
 const watched = []; // [{ page, seen }]
+const playground = servedPlayground();
 
 before(async () => {
-  // `npm test` has just built dist/ (scripts/wasm.mjs); build it only when absent.
-  if (distIsMissing()) await ensureDist({ force: true });
-  await buildWeb({ quiet: true });
   mkdirSync(shots, { recursive: true });
   qk = await createQuatkit();
-  browser = await launchChromium();
-  server = await serveWeb({ port: 0 });
-});
-
-after(async () => {
-  await browser?.close();
-  await server?.close();
 });
 
 /** Opens the page (with an optional query) and waits until it has drawn. */
-async function open(query = '', { width = 1440, height = 1000 } = {}) {
-  const page = await browser.newPage();
-  const seen = watchPage(page);
-  watched.push({ page, seen });
-  await page.setViewportSize({ width, height });
-  await page.goto(`${server.url}${query}`);
-  await page.waitForSelector('body[data-ready="true"]', { timeout: 15_000 });
-  return { page, seen };
+async function open(query = '', size = {}) {
+  const opened = await playground.open(query, size);
+  watched.push(opened);
+  return opened;
 }
 
 /** No console error or warning, no uncaught exception, no failed request. */

@@ -36,6 +36,8 @@ export default {
   undefinedHere: 'Undefined here: {method} passes through the zero quaternion (q₂ = −q₁ followed as given). Turn on the shortest path.',
   zeroAxis: 'The axis must not be zero. Nothing was changed.',
   notANumber: 'Enter a number in every field. Nothing was changed.',
+  tooLarge: 'This quaternion is too large to show (its matrix would overflow). Nothing was changed.',
+  urlIgnored: 'This link held values the playground could not use ({names}): the defaults are shown instead.',
   otherError: '{message}. Nothing was changed.',
   componentAria: '{name}, component {c}',
   componentSliderAria: '{name}, component {c} (slider)',

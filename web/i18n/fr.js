@@ -36,6 +36,8 @@ export default {
   undefinedHere: 'Indéfini ici : le {method} passe par le quaternion nul (q₂ = −q₁ pris tel quel). Activez le plus court chemin.',
   zeroAxis: 'L\'axe ne doit pas être nul. Rien n\'a été modifié.',
   notANumber: 'Saisissez un nombre dans chaque champ. Rien n\'a été modifié.',
+  tooLarge: 'Ce quaternion est trop grand pour être affiché (sa matrice déborderait). Rien n\'a été modifié.',
+  urlIgnored: 'Ce lien contenait des valeurs inutilisables ({names}) : les valeurs par défaut sont affichées à la place.',
   otherError: '{message}. Rien n\'a été modifié.',
   componentAria: '{name}, composante {c}',
   componentSliderAria: '{name}, composante {c} (curseur)',

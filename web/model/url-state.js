@@ -25,28 +25,43 @@ export function toQuery(qk, state) {
   return p.toString();
 }
 
-/** Reads what is valid in `search` over a copy of `defaults`; ignores the rest. */
-export function fromQuery(qk, search, defaults, choices) {
+/**
+ * Reads what is valid in `search` over a copy of `defaults`; the names of
+ * the parameters it could not use (malformed, out of range, unknown) are
+ * pushed to `ignored`, so the page can say the link was not fully understood.
+ * A quaternion must also pass `usable` (the page refuses what it cannot show).
+ */
+export function fromQuery(qk, search, defaults, choices, ignored = [], usable = () => true) {
   const p = new URLSearchParams(search);
   const s = structuredClone(defaults);
+  const known = new Set(['q1', 'q2', 't', 'speed', 'seq', 'mode', 'show', 'text', 'lang', 'norm', 'm4', 'short', 'paths', 'cam']);
+  for (const name of new Set(p.keys())) if (!known.has(name)) ignored.push(name);
   const quat = (name) => {
     if (!p.has(name)) return;
     try {
-      s[name] = qk.parse(`[${p.get(name)}]`);
+      const q = qk.parse(`[${p.get(name)}]`);
+      if (usable(q)) s[name] = q;
+      else ignored.push(name);
     } catch {
-      /* keep the default */
+      ignored.push(name); // keep the default
     }
   };
   const number = (name, key, lo, hi) => {
-    const v = Number(p.get(name));
-    if (p.has(name) && Number.isFinite(v) && v >= lo && v <= hi) s[key] = v;
+    if (!p.has(name)) return;
+    const v = p.get(name).trim() === '' ? NaN : Number(p.get(name));
+    if (Number.isFinite(v) && v >= lo && v <= hi) s[key] = v;
+    else ignored.push(name);
   };
   const oneOf = (name, key, values) => {
+    if (!p.has(name)) return;
     if (values.includes(p.get(name))) s[key] = p.get(name);
+    else ignored.push(name);
   };
   const bool = (name, key) => {
+    if (!p.has(name)) return;
     if (p.get(name) === '1') s[key] = true;
-    if (p.get(name) === '0') s[key] = false;
+    else if (p.get(name) === '0') s[key] = false;
+    else ignored.push(name);
   };
   quat('q1');
   quat('q2');
@@ -61,12 +76,15 @@ export function fromQuery(qk, search, defaults, choices) {
   bool('m4', 'show4x4');
   bool('short', 'shortest');
   if (p.has('paths')) {
-    const on = p.get('paths').split('.');
-    for (const k of Object.keys(s.paths)) s.paths[k] = on.includes(k);
+    const on = p.get('paths').split('.').filter((k) => k !== '');
+    if (on.every((k) => k in s.paths)) for (const k of Object.keys(s.paths)) s.paths[k] = on.includes(k);
+    else ignored.push('paths');
   }
   if (p.has('cam')) {
-    const [yaw, pitch] = p.get('cam').split(',').map(Number);
-    if (Number.isFinite(yaw) && Number.isFinite(pitch)) s.camera = { yaw, pitch: Math.max(-1.5, Math.min(1.5, pitch)) };
+    const parts = p.get('cam').split(',');
+    const [yaw, pitch] = parts.map((x) => (x.trim() === '' ? NaN : Number(x)));
+    if (parts.length === 2 && Number.isFinite(yaw) && Number.isFinite(pitch)) s.camera = { yaw, pitch: Math.max(-1.5, Math.min(1.5, pitch)) };
+    else ignored.push('cam');
   }
   return s;
 }

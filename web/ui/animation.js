@@ -2,6 +2,7 @@
 // speed, loop or ping-pong, the shortest-path toggle, which paths are drawn
 // and which quaternion the object shows.
 import { setText, setValue } from './dom.js';
+import { showError } from './errors.js';
 import { fixed } from './numbers.js';
 
 export function createAnimationControls(app) {
@@ -18,9 +19,13 @@ export function createAnimationControls(app) {
   const paths = { slerp: $('path-slerp'), nlerp: $('path-nlerp'), lerp: $('path-lerp') };
 
   play.addEventListener('click', () => app.update({ playing: !app.state.playing }));
+  const tError = $('t-error');
+  let tInvalid = false; // the message is re-rendered in the current language
   const setT = (input) => () => {
     const t = input.valueAsNumber;
-    if (Number.isFinite(t)) app.update({ t: Math.min(1, Math.max(0, t)) });
+    tInvalid = !Number.isFinite(t);
+    showError(tError, tInvalid ? app.i18n.t('notANumber') : null, [tNumber]);
+    if (!tInvalid) app.update({ t: Math.min(1, Math.max(0, t)) });
   };
   tRange.addEventListener('input', setT(tRange));
   tNumber.addEventListener('input', setT(tNumber));
@@ -37,6 +42,7 @@ export function createAnimationControls(app) {
     render(force) {
       const { state, i18n, qk } = app;
       setText(play, i18n.t(state.playing ? 'pause' : 'play'));
+      if (tInvalid) showError(tError, i18n.t('notANumber'), [tNumber]);
       play.setAttribute('aria-pressed', String(state.playing));
       setValue(tRange, String(state.t), true);
       setValue(tNumber, fixed(state.t, 3).replace('−', '-'), force);

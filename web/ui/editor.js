@@ -84,6 +84,7 @@ export function createEditor(container, app, key) {
       q = compute();
       if (qk.norm(q) === 0) return setError(group, (i18n) => i18n.t('zeroQuaternion'));
       if (app.state.keepNormalized) q = qk.normalize(q);
+      if (!app.usable(q)) return setError(group, (i18n) => i18n.t('tooLarge'));
     } catch (error) {
       if (error instanceof TypeError || error instanceof RangeError) setError(group, (i18n) => i18n.t('notANumber'));
       else setError(group, (i18n) => errorMessage(i18n, error, context, source));
