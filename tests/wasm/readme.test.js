@@ -1,7 +1,7 @@
-// The README's JavaScript quick start runs as written: the ```js block between
-// `<!-- example: readme.js -->` and `<!-- end example -->` is run with node in
+// The README's JavaScript examples run as written: each ```js block between
+// `<!-- example: NAME.js -->` and `<!-- end example -->` is run with node in
 // a fresh project that has the packed tarball installed (offline), and its
-// stdout must equal the ```text block after `<!-- expected output: readme.js -->`.
+// stdout must equal the ```text block after `<!-- expected output: NAME.js -->`.
 // Needs dist/ built (`node scripts/build-wasm.mjs`; `npm test` does it).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -60,11 +60,19 @@ after(async () => {
   if (work) await rm(work, { recursive: true, force: true, maxRetries: 3 });
 });
 
-test('the README JavaScript example prints what the README says', async () => {
-  const readme = await readFile(readmePath, 'utf8');
-  const code = fencedBlock(readme, '<!-- example: readme.js -->', 'js', '<!-- end example -->');
-  const expected = fencedBlock(readme, '<!-- expected output: readme.js -->', 'text');
-  await writeFile(path.join(project, 'readme.js'), code);
-  const { stdout } = await run(process.execPath, ['readme.js'], { cwd: project, env: { NODE_PATH: '', NODE_OPTIONS: '' } });
-  assert.equal(stdout.replace(/\r\n/g, '\n').trimEnd(), expected.trimEnd());
+const readme = await readFile(readmePath, 'utf8');
+const examples = [...readme.matchAll(/<!-- example: ([\w-]+\.js) -->/g)].map((m) => m[1]);
+
+test('the README has its JavaScript examples', () => {
+  assert.ok(examples.includes('readme.js'), 'no `<!-- example: readme.js -->` in README.md');
 });
+
+for (const name of examples) {
+  test(`the README JavaScript example ${name} prints what the README says`, async () => {
+    const code = fencedBlock(readme, `<!-- example: ${name} -->`, 'js', '<!-- end example -->');
+    const expected = fencedBlock(readme, `<!-- expected output: ${name} -->`, 'text');
+    await writeFile(path.join(project, name), code);
+    const { stdout } = await run(process.execPath, [name], { cwd: project, env: { NODE_PATH: '', NODE_OPTIONS: '' } });
+    assert.equal(stdout.replace(/\r\n/g, '\n').trimEnd(), expected.trimEnd());
+  });
+}

@@ -15,7 +15,7 @@ export function createCopy(container, app) {
   const buttons = Object.fromEntries(copyFormats.map((f) => [f, h('button', { type: 'button', id: `copy-${f}`, onclick: () => copy(f) })]));
   const out = h('pre', { id: 'copy-out', class: 'copy-out', tabindex: '0' });
   const status = h('p', { class: 'hint', role: 'status', 'aria-live': 'polite' });
-  let last = null; // the format last chosen
+  let last = 'wxyz'; // the format last chosen (shown from the start: no empty box)
   let statusKey = null;
   container.append(
     title,
