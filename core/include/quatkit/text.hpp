@@ -14,25 +14,29 @@
 //
 // Numbers go through std::to_chars / std::from_chars where the standard
 // library has them for floating point (libstdc++ ≥ 11, MSVC; libc++ ≥ 14 has
-// to_chars but not from_chars, e.g. Emscripten 3.1.x), and otherwise through a
-// locale-independent fallback (classic-locale string streams, whose strtod is
-// correctly rounded on glibc, musl and the other mainstream C libraries).
-// Both back ends give the same output; define QUATKIT_HAS_FLOAT_TO_CHARS /
+// to_chars but not from_chars; Emscripten 3.1.6's libc++ 13 has neither), and
+// otherwise through the C library: std::strtod / std::strtof read a
+// "DDDDe-SS" integer-mantissa form (no decimal point, so no locale can
+// misread it), std::snprintf("%.*e") writes digits that are read back
+// whatever the locale's decimal point is.  Both are correctly rounded in
+// glibc, musl (Emscripten) and the other mainstream C libraries, and pull in
+// no iostreams or <locale> (tens of KB in a WebAssembly build).  Both back
+// ends give the same output; define QUATKIT_HAS_FLOAT_TO_CHARS /
 // QUATKIT_HAS_FLOAT_FROM_CHARS to 0 or 1 before including to override the
 // detection.
 #pragma once
 
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <initializer_list>
-#include <ios>
 #include <limits>
-#include <locale>
 #include <ostream>
-#include <sstream>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -74,8 +78,8 @@ namespace detail {
 
 /// Which number conversion to use.  `standard` means std::to_chars /
 /// std::from_chars, silently replaced by `fallback` where the library lacks
-/// them; `fallback` forces the stream-based path (exposed so the tests can
-/// check that both paths agree on every platform).
+/// them; `fallback` forces the C library path (strtod / snprintf; exposed so
+/// the tests can check that both paths agree on every platform).
 enum class text_backend { standard, fallback };
 
 template <class T> struct text_traits {
@@ -106,12 +110,29 @@ struct decimal_digits {
   int exponent = 0;
 };
 
-/// Reads "d[.ddd]e±XX" (what to_chars/ostream write in scientific form for a
+inline bool is_space(char c) noexcept { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
+inline bool is_digit(char c) noexcept { return c >= '0' && c <= '9'; }
+
+/// Reads the "±XX" after the 'e' of a scientific form, up to `end`.
+inline bool read_exponent(const char* s, const char* end, int& exponent) noexcept {
+  bool negative = false;
+  if (s < end && (*s == '+' || *s == '-')) negative = *s++ == '-';
+  if (s == end) return false;
+  int e = 0;
+  for (; s < end; ++s) {
+    if (!is_digit(*s) || e > 100000) return false;
+    e = e * 10 + (*s - '0');
+  }
+  exponent = negative ? -e : e;
+  return true;
+}
+
+/// Reads "d[.ddd]e±XX" (what to_chars writes in scientific form for a
 /// positive finite non-zero value) into `out`.  False if the text is not that.
 inline bool read_scientific(const char* s, const char* end, decimal_digits& out) noexcept {
   out.count = 0;
   out.exponent = 0;
-  while (s < end && ((*s >= '0' && *s <= '9') || *s == '.')) {
+  while (s < end && (is_digit(*s) || *s == '.')) {
     if (*s != '.') {
       if (out.count >= static_cast<int>(sizeof(out.digits))) return false;
       out.digits[out.count++] = *s;
@@ -119,16 +140,7 @@ inline bool read_scientific(const char* s, const char* end, decimal_digits& out)
     ++s;
   }
   if (out.count == 0 || out.digits[0] == '0' || s == end || (*s != 'e' && *s != 'E')) return false;
-  ++s;
-  bool negative = false;
-  if (s < end && (*s == '+' || *s == '-')) negative = *s++ == '-';
-  if (s == end) return false;
-  int e = 0;
-  for (; s < end; ++s) {
-    if (*s < '0' || *s > '9' || e > 100000) return false;
-    e = e * 10 + (*s - '0');
-  }
-  out.exponent = negative ? -e : e;
+  if (!read_exponent(s + 1, end, out.exponent)) return false;
   while (out.count > 1 && out.digits[out.count - 1] == '0') --out.count;  // "1.50e+00" → 1.5
   return true;
 }
@@ -177,23 +189,21 @@ number_status decimal_to_binary(const char* digits, int count, long long scale, 
 #else
   (void)backend;
 #endif
-  std::istringstream in(std::string(buf, n));
-  in.imbue(std::locale::classic());
-  in >> v;
-  const bool failed = in.fail();
-  const bool whole = !failed && in.peek() == std::char_traits<char>::eof();
+  // strtod/strtof: correctly rounded, and the text has nothing a locale
+  // could read differently.  ERANGE is not consulted (C libraries differ:
+  // musl raises it for inexact subnormals, which are in range for us); the
+  // value itself says overflow (±inf) or underflow to zero.  errno is left
+  // as the caller had it.
+  buf[n] = '\0';
+  const int saved_errno = errno;
+  char* stop = nullptr;
+  if (std::is_same<T, float>::value)
+    v = static_cast<T>(std::strtof(buf, &stop));
+  else
+    v = static_cast<T>(std::strtod(buf, &stop));
+  errno = saved_errno;
+  if (stop != buf + n) return number_status::invalid;
   if (v == 0 || std::isinf(v)) return number_status::out_of_range;
-  if (failed) {
-    // libstdc++ flags only overflow (and stores ±max); libc++ flags every
-    // ERANGE from strtod, which musl also raises for inexact subnormals, and
-    // keeps the converted value.  A subnormal is in range for us.
-    if (std::fabs(v) < std::numeric_limits<T>::min()) {
-      out = v;
-      return number_status::ok;
-    }
-    return number_status::out_of_range;
-  }
-  if (!whole) return number_status::invalid;
   out = v;
   return number_status::ok;
 }
@@ -212,15 +222,33 @@ template <class T> bool shortest_decimal_to_chars(T v, decimal_digits& out) noex
 #endif
 }
 
-/// v correctly rounded to `sig` significant digits (classic-locale stream in
-/// scientific form: printf's %.*e, correctly rounded in glibc and musl).
-template <class T> decimal_digits rounded_decimal(T v, int sig, std::ostringstream& os) {
-  os.str(std::string());
-  os.precision(sig - 1);
-  os << v;  // a float is widened to double exactly
-  const std::string s = os.str();
+/// v (positive, finite, non-zero) correctly rounded to `sig` significant
+/// digits: printf's "%.*e", correctly rounded in glibc, musl and MSVC's CRT.
+/// Its digits are read by count, skipping whatever the C locale's decimal
+/// point is ("1,5e+00" under de_DE; multibyte in some locales).  Trailing
+/// zeros are dropped; count 0 if the output is not what C specifies.
+template <class T> decimal_digits rounded_decimal(T v, int sig) noexcept {
+  char buf[96];  // "d" + point (≤ 8 bytes, MB_LEN_MAX-ish) + 16 digits + "e-308"
+  const int n = std::snprintf(buf, sizeof buf, "%.*e", sig - 1, static_cast<double>(v));  // a float widens exactly
   decimal_digits d;
-  read_scientific(s.data(), s.data() + s.size(), d);
+  if (n <= 0 || n >= static_cast<int>(sizeof buf)) return d;
+  const char* s = buf;
+  const char* const end = buf + n;
+  while (s < end && d.count < sig) {
+    if (is_digit(*s))
+      d.digits[d.count++] = *s;
+    else if (d.count != 1) break;  // only the decimal point, after the first digit, is skipped
+    ++s;
+  }
+  if (d.count != sig || d.digits[0] == '0' || s == end || (*s != 'e' && *s != 'E')) {
+    d.count = 0;
+    return d;
+  }
+  if (!read_exponent(s + 1, end, d.exponent)) {
+    d.count = 0;
+    return d;
+  }
+  while (d.count > 1 && d.digits[d.count - 1] == '0') --d.count;
   return d;
 }
 
@@ -260,10 +288,10 @@ template <class T> bool reads_back(const decimal_digits& d, T v, text_backend ba
 /// to v and is nearest to it, if any.  If any `sig`-digit decimal reads back,
 /// one of the correctly rounded one and its two neighbours does: the set of
 /// reals that round to v is an interval containing v.
-template <class T> bool candidate(T v, int sig, std::ostringstream& os, text_backend backend, decimal_digits& out) {
-  const decimal_digits nearest = rounded_decimal(v, sig, os);
+template <class T> bool candidate(T v, int sig, text_backend backend, decimal_digits& out) {
+  const decimal_digits nearest = rounded_decimal(v, sig);
   if (nearest.count == 0) return false;
-  // read_scientific dropped trailing zeros; restore sig digits for the neighbours.
+  // rounded_decimal dropped trailing zeros; restore sig digits for the neighbours.
   decimal_digits padded = nearest;
   while (padded.count < sig) padded.digits[padded.count++] = '0';
   if (reads_back(nearest, v, backend)) {
@@ -288,58 +316,64 @@ template <class T> bool candidate(T v, int sig, std::ostringstream& os, text_bac
 /// back is monotone in it — a p-digit decimal is also a (p+1)-digit one),
 /// nearest candidate at the shortest length, as std::to_chars chooses.
 template <class T> decimal_digits shortest_decimal_fallback(T v, text_backend parse_backend = text_backend::fallback) {
-  std::ostringstream os;
-  os.imbue(std::locale::classic());
-  os.setf(std::ios_base::scientific, std::ios_base::floatfield);
   int lo = 1, hi = text_traits<T>::max_digits;  // max_digits10 digits always read back
   decimal_digits best;
   while (lo < hi) {
     const int mid = lo + (hi - lo) / 2;
-    if (candidate(v, mid, os, parse_backend, best))
+    if (candidate(v, mid, parse_backend, best))
       hi = mid;
     else
       lo = mid + 1;
   }
-  if (!candidate(v, lo, os, parse_backend, best)) best = rounded_decimal(v, text_traits<T>::max_digits, os);
+  if (!candidate(v, lo, parse_backend, best)) best = rounded_decimal(v, text_traits<T>::max_digits);
   return best;
 }
 
+/// d in fixed notation ("0.001", "1500", "12.5"): a large integer is padded
+/// with zeros, not with the binary value's exact digits (unlike libstdc++'s
+/// plain to_chars), so both back ends agree.
+inline char* write_fixed(char* out, const decimal_digits& d) noexcept {
+  const int n = d.count, e = d.exponent;
+  if (e >= n - 1) {
+    for (int i = 0; i < n; ++i) *out++ = d.digits[i];
+    for (int i = n; i <= e; ++i) *out++ = '0';
+  } else if (e >= 0) {
+    for (int i = 0; i <= e; ++i) *out++ = d.digits[i];
+    *out++ = '.';
+    for (int i = e + 1; i < n; ++i) *out++ = d.digits[i];
+  } else {
+    *out++ = '0';
+    *out++ = '.';
+    for (int i = 1; i < -e; ++i) *out++ = '0';
+    for (int i = 0; i < n; ++i) *out++ = d.digits[i];
+  }
+  return out;
+}
+
+/// d in scientific notation as C and to_chars write it ("1e-07", "1.5e+20":
+/// the exponent with a sign and at least two digits).
+inline char* write_exponent_form(char* out, const decimal_digits& d) noexcept {
+  const int abs_e = d.exponent < 0 ? -d.exponent : d.exponent;
+  *out++ = d.digits[0];
+  if (d.count > 1) {
+    *out++ = '.';
+    for (int i = 1; i < d.count; ++i) *out++ = d.digits[i];
+  }
+  *out++ = 'e';
+  *out++ = d.exponent < 0 ? '-' : '+';
+  if (abs_e < 10) *out++ = '0';
+  return write_unsigned(out, static_cast<unsigned long long>(abs_e));
+}
+
 /// Lays out a decimal as std::to_chars's plain shortest format does: fixed
-/// ("0.001", "1500") or scientific ("1e-07", "1.5e+20", exponent with a sign
-/// and at least two digits), whichever is shorter, fixed on a tie.  Unlike
-/// libstdc++'s to_chars it pads a large fixed integer with zeros, not with
-/// the binary value's exact digits, so both back ends agree.
+/// or scientific, whichever is shorter, fixed on a tie.
 inline char* write_decimal(char* out, bool negative, const decimal_digits& d) noexcept {
   if (negative) *out++ = '-';
   const int n = d.count, e = d.exponent;
   const int abs_e = e < 0 ? -e : e;
   const int sci_len = n + (n > 1 ? 1 : 0) + 2 + (abs_e >= 100 ? 3 : 2);
   const int fixed_len = e >= n - 1 ? e + 1 : (e >= 0 ? n + 1 : n + 1 - e);
-  if (fixed_len <= sci_len) {
-    if (e >= n - 1) {
-      for (int i = 0; i < n; ++i) *out++ = d.digits[i];
-      for (int i = n; i <= e; ++i) *out++ = '0';
-    } else if (e >= 0) {
-      for (int i = 0; i <= e; ++i) *out++ = d.digits[i];
-      *out++ = '.';
-      for (int i = e + 1; i < n; ++i) *out++ = d.digits[i];
-    } else {
-      *out++ = '0';
-      *out++ = '.';
-      for (int i = 1; i < -e; ++i) *out++ = '0';
-      for (int i = 0; i < n; ++i) *out++ = d.digits[i];
-    }
-    return out;
-  }
-  *out++ = d.digits[0];
-  if (n > 1) {
-    *out++ = '.';
-    for (int i = 1; i < n; ++i) *out++ = d.digits[i];
-  }
-  *out++ = 'e';
-  *out++ = e < 0 ? '-' : '+';
-  if (abs_e < 10) *out++ = '0';
-  return write_unsigned(out, static_cast<unsigned long long>(abs_e));
+  return fixed_len <= sci_len ? write_fixed(out, d) : write_exponent_form(out, d);
 }
 
 /// Writes "nan", "inf", "-inf", "0", "-0", or nothing (returns nullptr).
@@ -382,13 +416,12 @@ template <class T> char* write_significant(char* out, T v, int sig, text_backend
 #else
   (void)backend;
 #endif
-  std::ostringstream os;
-  os.imbue(std::locale::classic());
-  os.precision(sig);
-  os << v;
-  const std::string s = os.str();
-  std::memcpy(out, s.data(), s.size() < number_buffer ? s.size() : number_buffer);
-  return out + (s.size() < number_buffer ? s.size() : number_buffer);
+  // printf's %g from the correctly rounded digits: exponent form when the
+  // exponent (after rounding) is < −4 or ≥ sig, trailing zeros dropped.
+  const decimal_digits d = rounded_decimal(std::fabs(v), sig);
+  if (d.count == 0) return out;  // not reached with a conforming snprintf
+  if (std::signbit(v)) *out++ = '-';
+  return d.exponent < -4 || d.exponent >= sig ? write_exponent_form(out, d) : write_fixed(out, d);
 }
 
 /// Assembles the notation from a per-component writer.
@@ -439,9 +472,6 @@ std::string format_significant(const quaternion<T>& q, notation n, int significa
 // Parsing: a hand-written scanner over [begin, end) that never looks past
 // end, touches each character once, and hands each number to the converter
 // as a bounded "DDDDe±N" string (so the work is linear in the input).
-
-inline bool is_space(char c) noexcept { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
-inline bool is_digit(char c) noexcept { return c >= '0' && c <= '9'; }
 
 template <class T> class quaternion_parser {
  public:
@@ -716,8 +746,8 @@ template <class T> std::ostream& operator<<(std::ostream& os, const quaternion<T
 /// Errors (errc::parse_error): the message says what was expected
 /// ("parse_quaternion: expected ',' after the scalar part") and
 /// error.position is the byte offset in `text`.  Reads only [data, data+size)
-/// (no NUL needed), work linear in the length, never throws (except
-/// std::bad_alloc where the library lacks std::from_chars).
+/// (no NUL needed), work linear in the length, allocates nothing, never
+/// throws.
 template <class T> result<quaternion<T>> try_parse_quaternion(std::string_view text) {
   return detail::try_parse_quaternion_with<T>(text, detail::text_backend::standard);
 }
