@@ -7,10 +7,13 @@
 set(QUATKIT_WASM_DIST "${PROJECT_BINARY_DIR}/dist" CACHE PATH "Where the npm package's files are assembled")
 
 # One source per area of the core; each holds the raw exports of that area
-# (see src/scratch.hpp for the calling convention).
+# (see src/scratch.hpp for the calling convention).  src/embind_surface.cpp
+# holds what crosses through embind instead: text, enums, errors, the mean
+# of an array — calls whose own work outweighs embind's 100–300 ns.
 set(quatkit_wasm_sources
   src/algebra.cpp src/rotation.cpp src/matrices.cpp src/slerp.cpp src/squad.cpp src/exp_log.cpp
-  src/euler.cpp src/geometry.cpp src/sets.cpp src/random.cpp src/integration.cpp src/text.cpp src/batch.cpp)
+  src/euler.cpp src/geometry.cpp src/sets.cpp src/random.cpp src/integration.cpp src/batch.cpp
+  src/embind_surface.cpp)
 # The hot paths: single operations a frame calls thousands of times, and the
 # batch kernels.  -O3 there (at -Oz a multiply takes 29 ns instead of 6, a
 # batch multiply 31 ns per element instead of 3); everything else is built
@@ -53,17 +56,18 @@ foreach(flavour simd scalar)
     target_compile_options(${target} PRIVATE -msimd128)
     target_link_options(${target} PRIVATE -msimd128)
   endif()
-  # No embind: every export is a plain C function (strings cross as UTF-8 in
-  # the heap), which keeps embind's ~7 KB (gzipped) of glue out of the download.
+  # -lembind (Emscripten >= 3.1.6; the older --bind is deprecated): embind's
+  # glue costs some KB gzipped, affordable since text.hpp stopped pulling in
+  # iostreams; the hot paths stay raw exports all the same.
   target_link_options(${target} PRIVATE
-    -Oz -fno-exceptions
+    -Oz -fno-exceptions -lembind
     -sMALLOC=emmalloc            # smaller than dlmalloc; the heap sees few, large allocations
     -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createModule
     -sENVIRONMENT=web            # the loader hands the module its bytes: no Node-only code
     -sALLOW_MEMORY_GROWTH=1 -sINITIAL_MEMORY=2097152 -sTOTAL_STACK=65536
     -sFILESYSTEM=0 -sDYNAMIC_EXECUTION=0 -sINCOMING_MODULE_JS_API=instantiateWasm,wasmBinary
     -sEXPORTED_FUNCTIONS=_malloc,_free
-    -sEXPORTED_RUNTIME_METHODS=HEAPF32,HEAPF64,HEAPU8,UTF8ToString)
+    -sEXPORTED_RUNTIME_METHODS=HEAPF32,HEAPF64,HEAPU8)
   set_target_properties(${target} PROPERTIES
     SUFFIX ".mjs"
     RUNTIME_OUTPUT_DIRECTORY "${QUATKIT_WASM_DIST}")

@@ -290,6 +290,14 @@ export interface Quatkit {
   allocF64(length: number): HeapArray<'f64'>;
   /** The HeapArray class of this module. */
   readonly HeapArray: HeapArrayConstructor;
+  /**
+   * Bytes currently allocated by `malloc` in this module's wasm heap and not
+   * yet freed (the allocator's bookkeeping included): HeapArrays, staging
+   * buffers, the library's own.  Unlike the memory's size, which only grows,
+   * it goes back down when memory is freed — for checking that nothing leaks.
+   * Walks the allocator's free list: a diagnostic, not for every frame.
+   */
+  heapBytes(): number;
 }
 
 /** Loads the WebAssembly module once (later calls return the same promise) and resolves to the API. Options force a build or pass the .wasm bytes (then a new instance). */

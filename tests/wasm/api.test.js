@@ -577,6 +577,33 @@ test('batch errors: kinds, lengths, detached buffers, disposed heap arrays', () 
   live.dispose();
 });
 
+test('heapBytes counts live allocations: up by at least the bytes of a HeapArray, back down exactly on dispose', () => {
+  const start = qk.heapBytes();
+  assert.ok(Number.isInteger(start) && start > 0, `heapBytes() = ${start}`);
+  const sizes = [1, 1000, 1 << 20];
+  const held = [];
+  let last = start;
+  for (const n of sizes) {
+    held.push(qk.allocF64(n));
+    const now = qk.heapBytes();
+    assert.ok(now >= last + 8 * n, `allocF64(${n}): ${last} → ${now} bytes`);
+    last = now;
+  }
+  for (const h of held.reverse()) h.dispose();
+  assert.equal(qk.heapBytes(), start, 'all freed');
+  // A call that allocates internally (text, mean, the error path) frees what it took.
+  qk.format(q90z);
+  qk.mean([q90z, rx(0.5)]);
+  assert.throws(() => qk.parse('[1, (2'));
+  const steady = qk.heapBytes();
+  for (let k = 0; k < 100; ++k) {
+    qk.parse(qk.format(rx(k), 'hamilton', 6));
+    qk.mean([q90z, rx(k)], [1, 2]);
+    assert.throws(() => qk.parse('x'.repeat(k)));
+  }
+  assert.equal(qk.heapBytes(), steady, 'no growth over 100 text / mean / error calls');
+});
+
 test('heap arrays: zero copy, views that survive memory growth, dispose', () => {
   const a = qk.allocF64(8);
   const b = qk.allocF64(8);

@@ -4,10 +4,10 @@
 //   - dispose() frees (100,000 alloc/dispose cycles without growth);
 //   - the staging buffers of copy-in/copy-out batch calls are released;
 //   - the FinalizationRegistry frees forgotten heap arrays.
-// The heap is measured through the public API only: qk.heapBytes() when the
-// API has it, else the byte length of the memory a HeapArray views (the same
-// number: the module's memory only grows).  Each test uses a fresh instance
-// (2 MiB of memory, little of it free), so a leak shows as growth quickly.
+// The heap is measured through the public API: qk.heapBytes(), the bytes
+// malloc'd and not yet freed, so a single leaked allocation of any size
+// shows (the memory's size would only show a leak once it forced growth).
+// Each test uses a fresh instance.
 import { test, beforeEach } from 'node:test';
 import assert from 'node:assert/strict';
 import { setFlagsFromString } from 'node:v8';
@@ -19,13 +19,7 @@ let qk;
 beforeEach(async () => {
   qk = await createQuatkit({}); // a fresh instance, not the shared one
 });
-function heap() {
-  if (typeof qk.heapBytes === 'function') return qk.heapBytes();
-  const probe = qk.allocF64(1);
-  const bytes = probe.array.buffer.byteLength;
-  probe.dispose();
-  return bytes;
-}
+const heap = () => qk.heapBytes();
 const MiB = 1 << 20;
 
 /**

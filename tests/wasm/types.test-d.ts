@@ -220,6 +220,7 @@ export async function main(): Promise<void> {
   expectType<'f32'>(h32.kind);
   expectType<boolean>(h32.disposed);
   h32.dispose();
+  expectType<number>(qk.heapBytes());
   const h = new qk.HeapArray('f64', 4);
   expectType<HeapArray<'f64'>>(h);
   expectType<boolean>(h instanceof qk.HeapArray);

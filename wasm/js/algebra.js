@@ -26,14 +26,14 @@ export function algebra({ raw, out, coreError, quatResult }) {
     if (!isQuat(a)) badQuat(fn, 'a', a);
     if (!isQuat(b)) badQuat(fn, 'b', b);
     const status = f(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z);
-    if (status !== 0) throw coreError(fn, status);
+    if (status !== 0) throw coreError(fn);
     return quatResult(fn, o);
   };
   /** One-quaternion export with a scalar result. */
   const measure = (fn, f) => (q) => {
     if (!isQuat(q)) badQuat(fn, 'q', q);
     const status = f(q.w, q.x, q.y, q.z);
-    if (status !== 0) throw coreError(fn, status);
+    if (status !== 0) throw coreError(fn);
     return out()[0];
   };
   const scaled = (fn, f, nonZero) => (q, k) => {
@@ -41,7 +41,7 @@ export function algebra({ raw, out, coreError, quatResult }) {
     num(fn, 'k', k);
     if (nonZero && k === 0) throw new RangeError(`${fn}: \`k\` must be non-zero`);
     const status = f(q.w, q.x, q.y, q.z, k);
-    if (status !== 0) throw coreError(fn, status);
+    if (status !== 0) throw coreError(fn);
     return quatResult(fn);
   };
   const compare = (fn, f) => (a, b, tol) => {
@@ -85,7 +85,7 @@ export function algebra({ raw, out, coreError, quatResult }) {
       const status = multiply(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z);
       if (status !== 0) {
         recheck('multiply', 'a', a, 'b', b);
-        throw coreError('multiply', status);
+        throw coreError('multiply');
       }
       return quatResult('multiply', o);
     },
@@ -93,14 +93,14 @@ export function algebra({ raw, out, coreError, quatResult }) {
       if (!isQuat(second)) badQuat('compose', 'second', second);
       if (!isQuat(first)) badQuat('compose', 'first', first);
       const status = compose(second.w, second.x, second.y, second.z, first.w, first.x, first.y, first.z);
-      if (status !== 0) throw coreError('compose', status);
+      if (status !== 0) throw coreError('compose');
       return quatResult('compose', o);
     },
     dot(a, b) {
       if (!isQuat(a)) badQuat('dot', 'a', a);
       if (!isQuat(b)) badQuat('dot', 'b', b);
       const status = dot(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z);
-      if (status !== 0) throw coreError('dot', status);
+      if (status !== 0) throw coreError('dot');
       return out()[0];
     },
     norm: measure('norm', norm),
@@ -113,7 +113,7 @@ export function algebra({ raw, out, coreError, quatResult }) {
     inverse(q, o) {
       if (!isQuat(q)) badQuat('inverse', 'q', q);
       const status = inverse(q.w, q.x, q.y, q.z);
-      if (status !== 0) throw coreError('inverse', status);
+      if (status !== 0) throw coreError('inverse');
       return quatResult('inverse', o);
     },
     normalize(q, o) {
@@ -121,7 +121,7 @@ export function algebra({ raw, out, coreError, quatResult }) {
       const status = normalize(q.w, q.x, q.y, q.z);
       if (status !== 0) {
         recheck('normalize', 'q', q);
-        throw coreError('normalize', status);
+        throw coreError('normalize');
       }
       return quatResult('normalize', o);
     },

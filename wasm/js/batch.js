@@ -25,6 +25,8 @@ function detached(a) {
 }
 
 export function batch({ module, raw }, staging, { HeapArray }) {
+  // The kernels' component_order values, from the core's enum (embind).
+  const orderValue = orders.map((name) => module.ComponentOrder[name].value);
   const kernels = {};
   for (const kind of ['f32', 'f64']) {
     const k = (name) => raw(`${name}_${kind}`);
@@ -58,9 +60,9 @@ export function batch({ module, raw }, staging, { HeapArray }) {
   }
 
   function optionsOf(fn, options) {
-    if (options === undefined) return { order: 0, out: undefined };
+    if (options === undefined) return { order: orderValue[0], out: undefined };
     if (typeof options !== 'object' || options === null) throw new TypeError(`${fn}: \`options\` must be an object {order?, out?}, got ${describe(options)}`);
-    return { order: choice(fn, 'options.order', options.order, orders, 0), out: options.out };
+    return { order: orderValue[choice(fn, 'options.order', options.order, orders, 0)], out: options.out };
   }
 
   /**
@@ -137,7 +139,7 @@ export function batch({ module, raw }, staging, { HeapArray }) {
       const Kind = v.kind === 'f32' ? Float32Array : Float64Array;
       const one = { kind: v.kind, length: 4, pointer: -1, array: new Kind([q.w, q.x, q.y, q.z]), heap: null };
       // q is an object, staged w x y z: its kernel order is wxyz whatever `options.order` says.
-      return run(fn, [['vectors', v, 3]], 3, o.out, (k, [pq, pv], pout, n) => k.rotateVectors(pq, pv, pout, n, 0), [one]);
+      return run(fn, [['vectors', v, 3]], 3, o.out, (k, [pq, pv], pout, n) => k.rotateVectors(pq, pv, pout, n, orderValue[0]), [one]);
     },
     rotateVectorsEach(quats, vectors, options) {
       const fn = 'rotateVectorsEach';

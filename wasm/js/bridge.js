@@ -1,5 +1,7 @@
 // The bridge to one instantiated module: its raw exports, the output area
-// results are read from, and the core's errors as QuatkitError.
+// results are read from, and the core's errors as QuatkitError.  (The
+// module's embind functions — text, enums, errors, mean — are properties of
+// `module`: see wasm/src/embind_surface.cpp.)
 //
 // Calling convention (wasm/src/scratch.hpp): operands go in as arguments,
 // results come back in a static area of doubles; an export returns 0 or
@@ -7,7 +9,7 @@
 // with the raw wasm function on its first call, so `raw` calls each export
 // once (harmless: with no arguments every export is a no-op or an error) and
 // keeps the raw function: the hot paths then pay one wasm call, nothing else.
-import { QuatkitError, errorCodes } from './errors.js';
+import { QuatkitError } from './errors.js';
 import { isOut, badOut } from './validate.js';
 
 export function createBridge(module) {
@@ -22,19 +24,19 @@ export function createBridge(module) {
   /** The output area; re-made when memory growth detached the old view (length 0). */
   const out = () => (view.length !== 0 ? view : (view = new Float64Array(module.HEAPF64.buffer, outAt, 32)));
 
-  const errorMessage = raw('error_message');
-  const errorPosition = raw('error_position');
   /**
-   * The QuatkitError for a failed export: the core's message, with its
-   * function name replaced by the JS name `fn`, the errc name as `code`, and
-   * the core's position (parse offset or array index).
+   * The QuatkitError for a core error {code, message, position} (an embind
+   * CoreError): the core's message with its function name replaced by the JS
+   * name `fn`, the errc name as `code`, and the position (parse offset or
+   * array index).
    */
-  function coreError(fn, status) {
-    const message = module.UTF8ToString(errorMessage());
+  function fromCore(fn, { code, message, position }) {
     const colon = message.indexOf(': ');
     const text = colon > 0 && colon < 40 ? message.slice(colon + 2) : message;
-    return new QuatkitError(`${fn}: ${text}`, errorCodes[status - 1] ?? 'unknown', errorPosition());
+    return new QuatkitError(`${fn}: ${text}`, code, position);
   }
+  /** The QuatkitError for a raw export that returned a non-zero status. */
+  const coreError = (fn) => fromCore(fn, module.lastError());
 
   /** The quaternion result: a new {w, x, y, z}, or written into `o` (checked) and returned. */
   function quatResult(fn, o, at = 0) {
@@ -58,5 +60,5 @@ export function createBridge(module) {
     return o;
   }
 
-  return { module, raw, out, coreError, quatResult, vecResult };
+  return { module, raw, out, coreError, fromCore, quatResult, vecResult };
 }

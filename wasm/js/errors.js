@@ -1,7 +1,8 @@
 // The errors the package throws.  Argument problems are TypeError (wrong
 // type) or RangeError (wrong length, non-finite, out of range); failures of
 // the math itself (zero quaternion, zero axis, parse failure, ...) are
-// QuatkitError carrying the core's error code.
+// QuatkitError carrying the core's error code (the errc's name, which
+// comes from the core through embind's lastError / CoreError).
 
 /** A degenerate-math failure reported by the C++ core (`try_*` forms). */
 export class QuatkitError extends Error {
@@ -18,13 +19,3 @@ export class QuatkitError extends Error {
   }
 }
 
-/** The core's errc values, in order (core/include/quatkit/result.hpp). */
-export const errorCodes = Object.freeze([
-  'zero_norm',
-  'non_finite',
-  'parallel_vectors',
-  'not_a_rotation',
-  'empty_input',
-  'parse_error',
-  'invalid_argument',
-]);

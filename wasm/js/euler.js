@@ -2,15 +2,14 @@
 // "xyz" … "zyz" extrinsic (fixed axes), "XYZ" … "ZYZ" intrinsic (moving
 // axes); angle n is about axis letter n, radians.  The names and their order
 // come from the core (all_euler_conventions); a name not among them is
-// judged by the core's parser, whose message the RangeError carries.
+// judged by the core's parser, whose message the RangeError carries — both
+// through embind (wasm/src/embind_surface.cpp); the conversions themselves
+// are raw exports taking the convention's index.
 import { isQuat, badQuat, num, describe } from './validate.js';
 
-export function euler({ module, raw, out, coreError, quatResult }, staging) {
+export function euler({ module, raw, out, coreError, fromCore, quatResult }) {
   const fromEuler = raw('from_euler'), toEuler = raw('to_euler');
-  const name = raw('euler_convention_name'), parse = raw('parse_euler_convention');
-  const conventions = Object.freeze(
-    Array.from({ length: raw('euler_convention_count')() }, (_, i) => module.UTF8ToString(name(i))),
-  );
+  const conventions = Object.freeze(module.eulerConventionNames().split(' '));
   const index = new Map(conventions.map((c, i) => [c, i]));
 
   /** The index of convention `seq`; TypeError / RangeError (the core's words) otherwise. */
@@ -18,11 +17,9 @@ export function euler({ module, raw, out, coreError, quatResult }, staging) {
     const i = index.get(seq);
     if (i !== undefined) return i;
     if (typeof seq !== 'string') throw new TypeError(`${fn}: \`seq\` must be a string such as 'xyz' (extrinsic) or 'XYZ' (intrinsic), got ${describe(seq)}`);
-    const length = staging.text(seq);
-    const r = parse(staging.pointer(), length, caller);
-    staging.done();
-    if (r >= 0) return r;
-    throw new RangeError(`${coreError(fn, -r).message}, got ${describe(seq)}`);
+    const r = module.parseEulerConvention(seq, caller);
+    if (r.ok) return r.index;
+    throw new RangeError(`${fromCore(fn, r.error).message}, got ${describe(seq)}`);
   }
 
   const A = new Float64Array(3);
@@ -35,13 +32,13 @@ export function euler({ module, raw, out, coreError, quatResult }, staging) {
       if (angles.length !== 3) throw new RangeError(`fromEuler: \`angles\` must have 3 angles, got ${angles.length}`);
       for (let i = 0; i < 3; ++i) A[i] = num('fromEuler', `angles[${i}]`, angles[i]);
       const status = fromEuler(A[0], A[1], A[2], convention('fromEuler', 1, seq));
-      if (status !== 0) throw coreError('fromEuler', status);
+      if (status !== 0) throw coreError('fromEuler');
       return quatResult('fromEuler');
     },
     toEuler(q, seq) {
       if (!isQuat(q)) badQuat('toEuler', 'q', q);
       const status = toEuler(q.w, q.x, q.y, q.z, convention('toEuler', 2, seq));
-      if (status !== 0) throw coreError('toEuler', status);
+      if (status !== 0) throw coreError('toEuler');
       const s = out();
       return { angles: [s[0], s[1], s[2]], gimbalLock: s[3] !== 0 };
     },

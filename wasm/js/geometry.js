@@ -16,14 +16,14 @@ export function geometry({ raw, out, coreError, quatResult }) {
       if (!isQuat(a)) badQuat('angularDistance', 'a', a);
       if (!isQuat(b)) badQuat('angularDistance', 'b', b);
       const status = angularDistance(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z);
-      if (status !== 0) throw coreError('angularDistance', status);
+      if (status !== 0) throw coreError('angularDistance');
       return out()[0];
     },
     fromTwoVectors(from, to) {
       vec('fromTwoVectors', 'from', from, V, 0);
       vec('fromTwoVectors', 'to', to, V, 3);
       const status = fromTwoVectors(V[0], V[1], V[2], V[3], V[4], V[5]);
-      if (status !== 0) throw coreError('fromTwoVectors', status);
+      if (status !== 0) throw coreError('fromTwoVectors');
       return quatResult('fromTwoVectors');
     },
     lookRotation(forward, up, forwardAxis) {
@@ -31,14 +31,14 @@ export function geometry({ raw, out, coreError, quatResult }) {
       vec('lookRotation', 'up', up, V, 3);
       const axis = choice('lookRotation', 'forwardAxis', forwardAxis, forwardAxes, 0);
       const status = lookRotation(V[0], V[1], V[2], V[3], V[4], V[5], axis);
-      if (status !== 0) throw coreError('lookRotation', status);
+      if (status !== 0) throw coreError('lookRotation');
       return quatResult('lookRotation');
     },
     swingTwist(q, axis) {
       if (!isQuat(q)) badQuat('swingTwist', 'q', q);
       vec('swingTwist', 'axis', axis, V, 0);
       const status = swingTwist(q.w, q.x, q.y, q.z, V[0], V[1], V[2]);
-      if (status !== 0) throw coreError('swingTwist', status);
+      if (status !== 0) throw coreError('swingTwist');
       return { swing: quatResult('swingTwist', undefined, 0), twist: quatResult('swingTwist', undefined, 4) };
     },
   };

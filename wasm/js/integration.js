@@ -17,7 +17,7 @@ export function integration({ raw, coreError, quatResult, vecResult }) {
       num('integrate', 'dt', dt);
       const f = choice('integrate', 'frame', frame, frames);
       const status = integrate(q.w, q.x, q.y, q.z, V[0], V[1], V[2], dt, f);
-      if (status !== 0) throw coreError('integrate', status);
+      if (status !== 0) throw coreError('integrate');
       return quatResult('integrate');
     },
     angularVelocity(q0, q1, dt, frame) {
@@ -26,7 +26,7 @@ export function integration({ raw, coreError, quatResult, vecResult }) {
       num('angularVelocity', 'dt', dt);
       const f = choice('angularVelocity', 'frame', frame, frames);
       const status = angularVelocity(q0.w, q0.x, q0.y, q0.z, q1.w, q1.x, q1.y, q1.z, dt, f);
-      if (status !== 0) throw coreError('angularVelocity', status);
+      if (status !== 0) throw coreError('angularVelocity');
       return vecResult('angularVelocity');
     },
   };

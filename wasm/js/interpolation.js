@@ -22,14 +22,14 @@ export function interpolation({ module, raw, coreError, quatResult }, staging) {
     const status = f(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z, t, which);
     if (status !== 0) {
       recheck(fn, 'a', a, 'b', b);
-      throw coreError(fn, status);
+      throw coreError(fn);
     }
     return quatResult(fn, o);
   };
   const unary = (fn, f) => (q) => {
     if (!isQuat(q)) badQuat(fn, 'q', q);
     const status = f(q.w, q.x, q.y, q.z);
-    if (status !== 0) throw coreError(fn, status);
+    if (status !== 0) throw coreError(fn);
     return quatResult(fn);
   };
 
@@ -43,7 +43,7 @@ export function interpolation({ module, raw, coreError, quatResult }, staging) {
       if (!isQuat(s2)) badQuat('squad', 's2', s2);
       num('squad', 't', t);
       const status = squad(q1.w, q1.x, q1.y, q1.z, q2.w, q2.x, q2.y, q2.z, s1.w, s1.x, s1.y, s1.z, s2.w, s2.x, s2.y, s2.z, t);
-      if (status !== 0) throw coreError('squad', status);
+      if (status !== 0) throw coreError('squad');
       return quatResult('squad');
     },
     squadControlPoint(prev, q, next) {
@@ -51,7 +51,7 @@ export function interpolation({ module, raw, coreError, quatResult }, staging) {
       if (!isQuat(q)) badQuat('squadControlPoint', 'q', q);
       if (!isQuat(next)) badQuat('squadControlPoint', 'next', next);
       const status = squadControlPoint(prev.w, prev.x, prev.y, prev.z, q.w, q.x, q.y, q.z, next.w, next.x, next.y, next.z);
-      if (status !== 0) throw coreError('squadControlPoint', status);
+      if (status !== 0) throw coreError('squadControlPoint');
       return quatResult('squadControlPoint');
     },
     squadKeys(keys, i, t) {
@@ -63,7 +63,7 @@ export function interpolation({ module, raw, coreError, quatResult }, staging) {
       const p = staging.commit();
       const status = squadKeys(p, keys.length, keys.length > 0 ? i : 0, t);
       staging.done();
-      if (status !== 0) throw coreError('squadKeys', status);
+      if (status !== 0) throw coreError('squadKeys');
       return quatResult('squadKeys');
     },
     makeSignConsistent(keys) {
@@ -83,7 +83,7 @@ export function interpolation({ module, raw, coreError, quatResult }, staging) {
     pow(q, t) {
       if (!isQuat(q)) badQuat('pow', 'q', q);
       const status = pow(q.w, q.x, q.y, q.z, num('pow', 't', t));
-      if (status !== 0) throw coreError('pow', status);
+      if (status !== 0) throw coreError('pow');
       return quatResult('pow');
     },
   };

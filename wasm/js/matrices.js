@@ -19,7 +19,7 @@ export function matrices({ raw, out, coreError, quatResult }) {
   const toMatrix = (fn, f, size) => (q) => {
     if (!isQuat(q)) badQuat(fn, 'q', q);
     const status = f(q.w, q.x, q.y, q.z);
-    if (status !== 0) throw coreError(fn, status);
+    if (status !== 0) throw coreError(fn);
     return matrixResult(size);
   };
   /** Calls f with the nine entries of the 3×3 block of `m` (read into M), then `extra`. */
@@ -27,7 +27,7 @@ export function matrices({ raw, out, coreError, quatResult }) {
   const measure = (fn, f) => (m) => {
     mat(fn, 'm', m, 9, M);
     const status = block(f);
-    if (status !== 0) throw coreError(fn, status);
+    if (status !== 0) throw coreError(fn);
     return out()[0];
   };
 
@@ -39,26 +39,26 @@ export function matrices({ raw, out, coreError, quatResult }) {
       if (translation === undefined) V.fill(0);
       else vec('toMat4', 'translation', translation, V, 0);
       const status = toMat4(q.w, q.x, q.y, q.z, V[0], V[1], V[2]);
-      if (status !== 0) throw coreError('toMat4', status);
+      if (status !== 0) throw coreError('toMat4');
       return matrixResult(16);
     },
     fromMat3(m, tol) {
       mat('fromMat3', 'm', m, 9, M);
       const status = block(fromMat3, tolerance('fromMat3', 'tol', tol, true));
-      if (status !== 0) throw coreError('fromMat3', status);
+      if (status !== 0) throw coreError('fromMat3');
       return quatResult('fromMat3');
     },
     fromMat3Orthogonalized(m) {
       mat('fromMat3Orthogonalized', 'm', m, 9, M);
       const status = block(fromMat3Orthogonalized);
-      if (status !== 0) throw coreError('fromMat3Orthogonalized', status);
+      if (status !== 0) throw coreError('fromMat3Orthogonalized');
       return quatResult('fromMat3Orthogonalized');
     },
     fromMat4(m, tol) {
       mat('fromMat4', 'm', m, 16, M);
       const t = tolerance('fromMat4', 'tol', tol, true);
       const status = fromMat4(M[0], M[1], M[2], M[3], M[4], M[5], M[6], M[7], M[8], M[9], M[10], M[11], M[12], M[13], M[14], M[15], t);
-      if (status !== 0) throw coreError('fromMat4', status);
+      if (status !== 0) throw coreError('fromMat4');
       return quatResult('fromMat4');
     },
     orthogonalityError: measure('orthogonalityError', orthogonalityError),

@@ -12,7 +12,7 @@ export function rotation({ raw, out, coreError, quatResult, vecResult }) {
     if (!isQuat(q)) badQuat(fn, 'q', q);
     vec(fn, 'v', v, V, 0);
     const status = f(q.w, q.x, q.y, q.z, V[0], V[1], V[2]);
-    if (status !== 0) throw coreError(fn, status);
+    if (status !== 0) throw coreError(fn);
     return vecResult(fn, o);
   };
 
@@ -23,7 +23,7 @@ export function rotation({ raw, out, coreError, quatResult, vecResult }) {
       const status = rotate(q.w, q.x, q.y, q.z, V[0], V[1], V[2]);
       if (status !== 0) {
         recheck('rotate', 'q', q);
-        throw coreError('rotate', status);
+        throw coreError('rotate');
       }
       return vecResult('rotate', o);
     },
@@ -32,7 +32,7 @@ export function rotation({ raw, out, coreError, quatResult, vecResult }) {
     fromAxisAngle(axis, a) {
       vec('fromAxisAngle', 'axis', axis, V, 0);
       const status = fromAxisAngle(V[0], V[1], V[2], num('fromAxisAngle', 'angle', a));
-      if (status !== 0) throw coreError('fromAxisAngle', status);
+      if (status !== 0) throw coreError('fromAxisAngle');
       return quatResult('fromAxisAngle');
     },
     toAxisAngle(q) {
@@ -49,13 +49,13 @@ export function rotation({ raw, out, coreError, quatResult, vecResult }) {
     fromRotationVector(r) {
       vec('fromRotationVector', 'r', r, V, 0);
       const status = fromRotationVector(V[0], V[1], V[2]);
-      if (status !== 0) throw coreError('fromRotationVector', status);
+      if (status !== 0) throw coreError('fromRotationVector');
       return quatResult('fromRotationVector');
     },
     toRotationVector(q) {
       if (!isQuat(q)) badQuat('toRotationVector', 'q', q);
       const status = toRotationVector(q.w, q.x, q.y, q.z);
-      if (status !== 0) throw coreError('toRotationVector', status);
+      if (status !== 0) throw coreError('toRotationVector');
       return vecResult('toRotationVector');
     },
   };

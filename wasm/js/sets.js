@@ -25,21 +25,23 @@ function weightList(fn, weights, n) {
   return true;
 }
 
-export function sets({ raw, coreError, quatResult }, staging) {
-  const mean = raw('mean'), alignVectors = raw('align_vectors');
+export function sets({ module, raw, coreError, fromCore, quatResult }, staging) {
+  const alignVectors = raw('align_vectors');
 
   return {
     mean(quats, weights) {
       list('mean', 'quats', quats);
       const weighted = weightList('mean', weights, quats.length);
+      // Staged in the heap like alignVectors's sets; the outcome (value or
+      // error) comes back by value through embind.
       staging.begin();
       staging.quats('mean', 'quats', quats);
       const w = weighted ? staging.weights('mean', 'weights', weights) : 0;
       const p = staging.commit();
-      const status = mean(p, weighted ? p + 8 * w : 0, quats.length);
+      const r = module.meanOf(p, weighted ? p + 8 * w : 0, quats.length);
       staging.done();
-      if (status !== 0) throw naming(coreError('mean', status), { q: 'quats', weights: 'weights' });
-      return quatResult('mean');
+      if (!r.ok) throw naming(fromCore('mean', r.error), { q: 'quats', weights: 'weights' });
+      return r.value;
     },
     alignVectors(from, to, weights) {
       list('alignVectors', 'from', from);
@@ -53,7 +55,7 @@ export function sets({ raw, coreError, quatResult }, staging) {
       const p = staging.commit();
       const status = alignVectors(p, p + 8 * t, weighted ? p + 8 * w : 0, from.length);
       staging.done();
-      if (status !== 0) throw naming(coreError('alignVectors', status), { from: 'from', to: 'to', weights: 'weights' });
+      if (status !== 0) throw naming(coreError('alignVectors'), { from: 'from', to: 'to', weights: 'weights' });
       return quatResult('alignVectors');
     },
   };

@@ -1,6 +1,6 @@
 // The heap staging buffer: one malloc'd region through which ordinary
-// arrays and strings reach the exports that take pointers (sets, squad keys,
-// batches, text).  It grows to the largest request (freeing the old region
+// arrays reach the functions that take pointers (mean, alignVectors, squad keys,
+// batches).  It grows to the largest request (freeing the old region
 // first, so there is only ever one) and is given back after a call that
 // needed more than `keep` bytes, so one huge batch does not pin its memory.
 //
@@ -96,15 +96,5 @@ export function createStaging(module) {
     return p;
   }
 
-  const encoder = new TextEncoder();
-  /** Writes `s` as UTF-8 (NUL-terminated) at `pointer()`; returns its byte length. */
-  function text(s) {
-    const bytes = encoder.encode(s);
-    const p = reserve(bytes.length + 1);
-    module.HEAPU8.set(bytes, p);
-    module.HEAPU8[p + bytes.length] = 0;
-    return bytes.length;
-  }
-
-  return { reserve, done, begin, quats, vectors, weights, commit, text, pointer: () => at };
+  return { reserve, done, begin, quats, vectors, weights, commit };
 }

@@ -1,41 +1,30 @@
 // Quaternions as text (quatkit/text.hpp): format in three notations, exact
-// round trip by default, and parse any of them.  The text crosses the
-// boundary as UTF-8 in the heap.
+// round trip by default, and parse any of them.  Both go through embind
+// (wasm/src/embind_surface.cpp): strings and the parse outcome cross by
+// value; the core reports a parse error's position in UTF-16 code units.
 import { isQuat, badQuat, choice, describe } from './validate.js';
-import { QuatkitError } from './errors.js';
 
 const notations = ['sheet', 'hamilton', 'array_wxyz'];
 
-export function text({ module, raw, coreError, quatResult }, staging) {
-  const format = raw('format'), textAt = raw('text'), parse = raw('parse');
-  const decoder = new TextDecoder();
+export function text({ module, fromCore }) {
+  // The core's enum values, by the names the API takes.
+  const notation = notations.map((n) => module.Notation[n]);
 
   return {
-    format(q, notation, digits = 0) {
+    format(q, n, digits = 0) {
       if (!isQuat(q)) badQuat('format', 'q', q);
-      const n = choice('format', 'notation', notation, notations, 0);
+      const i = choice('format', 'notation', n, notations, 0);
       if (typeof digits !== 'number') throw new TypeError(`format: \`digits\` must be a number, got ${describe(digits)}`);
       if (!Number.isInteger(digits) || digits < 0 || digits > 17) {
         throw new RangeError(`format: \`digits\` must be an integer in [0, 17] (0: the shortest exact text), got ${digits}`);
       }
-      const length = format(q.w, q.x, q.y, q.z, n, digits);
-      const p = textAt();
-      return decoder.decode(module.HEAPU8.subarray(p, p + length));
+      return module.formatQuat({ w: q.w, x: q.x, y: q.y, z: q.z }, notation[i], digits);
     },
     parse(s) {
       if (typeof s !== 'string') throw new TypeError(`parse: \`text\` must be a string, got ${describe(s)}`);
-      const length = staging.text(s);
-      const p = staging.pointer();
-      const status = parse(p, length);
-      if (status !== 0) {
-        const e = coreError('parse', status);
-        // The core counts UTF-8 bytes; JS strings count UTF-16 code units.
-        const position = decoder.decode(module.HEAPU8.subarray(p, p + e.position)).length;
-        staging.done();
-        throw new QuatkitError(e.message, e.code, position);
-      }
-      staging.done();
-      return quatResult('parse');
+      const r = module.parseQuat(s);
+      if (!r.ok) throw fromCore('parse', r.error);
+      return r.value;
     },
   };
 }

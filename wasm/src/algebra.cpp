@@ -12,8 +12,6 @@ namespace qk = quatkit;
 extern "C" {
 
 EMSCRIPTEN_KEEPALIVE double* qk_out() { return out; }
-EMSCRIPTEN_KEEPALIVE const char* qk_error_message() { return last_error_message; }
-EMSCRIPTEN_KEEPALIVE int qk_error_position() { return static_cast<int>(last_error_position); }
 
 EMSCRIPTEN_KEEPALIVE int qk_add(QUAT(a), QUAT(b)) { return store_finite(Q_(a) + Q_(b), "add: the result overflows"); }
 EMSCRIPTEN_KEEPALIVE int qk_subtract(QUAT(a), QUAT(b)) { return store_finite(Q_(a) - Q_(b), "subtract: the result overflows"); }

@@ -5,9 +5,9 @@
 // arguments (doubles; ints for enums, indices and pointers), results leave
 // through `out`, a static area of doubles that JavaScript reads through one
 // Float64Array.  Each export returns a status: 0 for success, otherwise
-// 1 + the quatkit::errc value, with the core's message and position kept for
-// qk_error_message() / qk_error_position().  Arrays (sets, batches, text)
-// live in heap buffers the JavaScript layer allocates and passes by pointer.
+// 1 + the quatkit::errc value, with the core's code, message and position
+// kept for lastError() (embind_surface.cpp).  Arrays (sets, batches) live in
+// heap buffers the JavaScript layer allocates and passes by pointer.
 //
 // Thin by design: no math here or in the .cpp files, only loads, stores, one
 // core call and, for the core's unchecked forms (which have no `try_`), a
@@ -31,11 +31,13 @@ using M4 = quatkit::mat4d;
 
 inline constexpr int out_size = 32;
 alignas(16) inline double out[out_size];
+inline quatkit::errc last_error_code = quatkit::errc::invalid_argument;
 inline const char* last_error_message = "";
 inline std::size_t last_error_position = 0;
 
 /// Records the error; returns its status, 1 + errc.
 inline int fail(const quatkit::error& e) noexcept {
+  last_error_code = e.code;
   last_error_message = e.message;
   last_error_position = e.position;
   return 1 + static_cast<int>(e.code);
