@@ -202,6 +202,7 @@ function specs(qk) {
     toMat4Array: batch([[0, 4]], 16, ['quats']),
     allocF32: [param('length', heapLength(4))], allocF64: [param('length', heapLength(8))],
     HeapArray: [oneOf('kind', ['f32', 'f64'], false), param('length', (n, args) => heapLength(args[0] === 'f32' ? 4 : 8)(n))],
+    heapBytes: [],
   };
 }
 
@@ -229,7 +230,7 @@ function validArgs(name, rng) {
     angularVelocity: [u(), u(), 0.5, 'world'], format: [g(), 'hamilton'], parse: ['[0.5, (0.5, -0.5, 0.5)]'],
     rotateVectors: [u(), f64(6)], rotateVectorsEach: [rng.unitQuats(2), f64(6)], multiplyPairs: [rng.unitQuats(2), rng.unitQuats(2)],
     slerpPairs: [rng.unitQuats(2), rng.unitQuats(2), 0.25], normalizeArray: [f64(8)], toMat3Array: [rng.unitQuats(2)],
-    toMat4Array: [rng.unitQuats(2), { order: 'xyzw' }], allocF32: [3], allocF64: [4], HeapArray: ['f64', 2],
+    toMat4Array: [rng.unitQuats(2), { order: 'xyzw' }], allocF32: [3], allocF64: [4], HeapArray: ['f64', 2], heapBytes: [],
   };
   return table[name];
 }
@@ -455,11 +456,11 @@ test('seeded hostile sweep: 300 calls per function, each checked, the instance s
       assert.deepStrictEqual(knownGood(qk), expected, `after ${c.describe}`);
     }
   }
-  // Both sides of every function were exercised (identity takes no arguments: extra ones are ignored),
+  // Both sides of every function were exercised (identity and heapBytes take no arguments: extra ones are ignored),
   // acceptable calls other than the valid one included.
   for (const [name, t] of Object.entries(tally)) {
     assert.ok(t.ok > 1, `${name}: no acceptable hostile call`);
-    if (name !== 'identity') assert.ok(t.bad > 0, `${name}: no refused call`);
+    if (!(Array.isArray(all[name]) && all[name].length === 0)) assert.ok(t.bad > 0, `${name}: no refused call`);
   }
   const sum = (k) => Object.values(tally).reduce((s, t) => s + t[k], 0);
   console.log(`hostile sweep: ${sum('ok')} accepted, ${sum('bad')} refused, ${sum('own')} with a throwing getter, over ${Object.keys(tally).length} functions`);
