@@ -90,7 +90,11 @@ export interface HeapArrayConstructor {
   readonly prototype: HeapArray;
 }
 
-/** Data the batch functions accept: Float32Array (float kernels), Float64Array (double kernels), or a HeapArray of either. */
+/**
+ * Data the batch functions accept: Float32Array (float kernels), Float64Array (double kernels), or a HeapArray of either.
+ * A typed array over the wasm memory itself must lie inside a live HeapArray (it is used in place), and an
+ * `out` in the heap must be exactly an input or not overlap it (RangeError otherwise).
+ */
 export type BatchArray = Float32Array | Float64Array | HeapArray;
 /**
  * What a batch function returns for first input A when no `options.out` is
@@ -284,9 +288,9 @@ export interface Quatkit {
   toMat4Array<A extends BatchArray, O extends BatchArray = BatchResult<A>>(quats: A, options?: BatchOptions<O>): O;
 
   // ---- heap arrays ----
-  /** `length` floats in the wasm heap. */
+  /** `length` floats in the wasm heap (RangeError when it cannot hold them; never more than 2 GiB). */
   allocF32(length: number): HeapArray<'f32'>;
-  /** `length` doubles in the wasm heap. */
+  /** `length` doubles in the wasm heap (RangeError when it cannot hold them; never more than 2 GiB). */
   allocF64(length: number): HeapArray<'f64'>;
   /** The HeapArray class of this module. */
   readonly HeapArray: HeapArrayConstructor;
@@ -300,7 +304,7 @@ export interface Quatkit {
   heapBytes(): number;
 }
 
-/** Loads the WebAssembly module once (later calls return the same promise) and resolves to the API. Options force a build or pass the .wasm bytes (then a new instance). */
+/** Loads the WebAssembly module once (later calls return the same promise) and resolves to the API. Options force a build or pass the .wasm bytes (then a new instance); options it cannot use reject with a TypeError or RangeError naming them. */
 export function createQuatkit(options?: { simd?: boolean; wasmBinary?: Uint8Array }): Promise<Quatkit>;
 export default createQuatkit;
 /** True when the engine supports WebAssembly SIMD (the SIMD build is then used). */
