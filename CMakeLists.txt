@@ -15,12 +15,17 @@ cmake_dependent_option(QUATKIT_BUILD_TESTS "Build the Catch2 suite and compile c
 option(QUATKIT_INSTALL "Generate the install rules (headers, CMake package, pkg-config)" ${QUATKIT_IS_TOP_LEVEL})
 cmake_dependent_option(QUATKIT_BUILD_WASM "Build the WebAssembly module (wasm/)" ON "EMSCRIPTEN" OFF)
 option(QUATKIT_SANITIZE "Build the tests with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(QUATKIT_BENCHMARKS "Build the native benchmarks (bench/; needs Google Benchmark, Eigen 3.4, GLM)" OFF)
 
 add_subdirectory(core)
 
 if(QUATKIT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(QUATKIT_BENCHMARKS AND NOT EMSCRIPTEN)
+  add_subdirectory(bench)
 endif()
 
 if(QUATKIT_BUILD_WASM AND EXISTS "${PROJECT_SOURCE_DIR}/wasm/CMakeLists.txt")

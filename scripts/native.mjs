@@ -30,6 +30,8 @@ export const nativeBuilds = {
   native: ['-DCMAKE_BUILD_TYPE=RelWithDebInfo', '-DCMAKE_CXX_COMPILER=g++'],
   // clang++ with AddressSanitizer + UndefinedBehaviorSanitizer: the same suite.
   sanitize: ['-DCMAKE_BUILD_TYPE=Debug', '-DCMAKE_CXX_COMPILER=clang++', '-DQUATKIT_SANITIZE=ON'],
+  // g++ -O3 -march=native: the benchmarks only (bench/; `npm run bench`, tests/bench/).
+  bench: ['-DCMAKE_BUILD_TYPE=Release', '-DCMAKE_CXX_COMPILER=g++', '-DQUATKIT_BENCHMARKS=ON', '-DQUATKIT_BUILD_TESTS=OFF', '-DQUATKIT_INSTALL=OFF'],
 };
 
 /** Configures (first time only) and builds build/<name>. */

@@ -37,3 +37,6 @@ export const wasmPackages = ['emscripten'];
 
 /** Debian packages for the browser tests (playwright-core drives Debian's Chromium). */
 export const browserPackages = ['chromium'];
+
+/** Debian packages for the native benchmarks (`npm run bench`, and their build check in `npm test`). */
+export const benchPackages = ['libbenchmark-dev', 'libeigen3-dev', 'libglm-dev'];

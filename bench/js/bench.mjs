@@ -1,0 +1,430 @@
+// The JavaScript benchmarks: quatkit's npm package (dist/, WebAssembly)
+// against gl-matrix and three.js, the same data in the same process.
+//
+// Batch rows: N elements interleaved in x y z w order (what gl-matrix,
+// three.js and glTF store; quatkit's `order: 'xyzw'`), Float32Array or
+// Float64Array.  quatkit runs twice: on library-owned heap buffers
+// (qk.allocF32/allocF64, zero-copy) and on ordinary typed arrays (copied in
+// and out of the heap on every call).  The peers run their usual code on
+// the same flat arrays: gl-matrix on a scratch vector/quaternion per element
+// (its functions take no offset), three.js through fromArray/toArray, or its
+// *Flat functions where it has them (slerpFlat, multiplyQuaternionsFlat).
+//
+// Single-operation rows: one call per operation on {w, x, y, z} objects
+// (quatkit), gl-matrix quats (Float32Array(4), its default) and three.js
+// Quaternion objects, results written into a reused output object.
+//
+// Every row checks its output against a double-precision reference from the
+// same inputs and reports the max absolute component error.  Times: the
+// median, min and max of `reps` samples, each long enough (≥ 10 ms) that the
+// clock does not matter.
+import { createQuatkit } from 'quatkit';
+import { quat, vec3, mat3, glMatrix } from 'gl-matrix';
+import * as THREE from 'three';
+
+// ---- inputs and the reference (double, plain formulas in x y z w) ----
+
+/** Seeded xorshift, uniform in [0, 1). */
+function rng(seed) {
+  let s = seed >>> 0 || 1;
+  return () => {
+    s ^= s << 13;
+    s >>>= 0;
+    s ^= s >>> 17;
+    s ^= s << 5;
+    s >>>= 0;
+    return s / 4294967296;
+  };
+}
+function gaussian(u) {
+  return () => Math.sqrt(-2 * Math.log(1 - u())) * Math.cos(2 * Math.PI * u());
+}
+
+const shapes = { rotate: [3, 0, 3], multiply: [4, 4, 4], slerp: [4, 4, 4], normalize: [4, 0, 4], toMat3: [4, 0, 9] };
+const T = 0.3;
+
+function randomQuat(g, target, at, k = 1) {
+  const c = [g(), g(), g(), g()];
+  const n = Math.hypot(...c);
+  for (let i = 0; i < 4; ++i) target[at + i] = (k * c[i]) / n;
+}
+
+const ref = {
+  mul(a, i, b, j, o, k) {
+    const ax = a[i], ay = a[i + 1], az = a[i + 2], aw = a[i + 3], bx = b[j], by = b[j + 1], bz = b[j + 2], bw = b[j + 3];
+    o[k] = aw * bx + ax * bw + ay * bz - az * by;
+    o[k + 1] = aw * by - ax * bz + ay * bw + az * bx;
+    o[k + 2] = aw * bz + ax * by - ay * bx + az * bw;
+    o[k + 3] = aw * bw - ax * bx - ay * by - az * bz;
+  },
+  rotate(q, v, i, o, k) {
+    const p = [v[i], v[i + 1], v[i + 2], 0], c = [-q[0], -q[1], -q[2], q[3]], t = [0, 0, 0, 0], r = [0, 0, 0, 0];
+    ref.mul(q, 0, p, 0, t, 0);
+    ref.mul(t, 0, c, 0, r, 0);
+    o[k] = r[0];
+    o[k + 1] = r[1];
+    o[k + 2] = r[2];
+  },
+  unit(a, i) {
+    const n = Math.sqrt(a[i] ** 2 + a[i + 1] ** 2 + a[i + 2] ** 2 + a[i + 3] ** 2);
+    return [a[i] / n, a[i + 1] / n, a[i + 2] / n, a[i + 3] / n];
+  },
+  slerp(a0, i, b0, j, t, o, k) {
+    const a = ref.unit(a0, i), b = ref.unit(b0, j);
+    if (a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3] < 0) for (let m = 0; m < 4; ++m) b[m] = -b[m];
+    const s = Math.hypot(a[0] + b[0], a[1] + b[1], a[2] + b[2], a[3] + b[3]);
+    const d = Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2], a[3] - b[3]);
+    const theta = 2 * Math.atan2(d, s);
+    const ka = theta < 1e-9 ? 1 - t : Math.sin((1 - t) * theta) / Math.sin(theta);
+    const kb = theta < 1e-9 ? t : Math.sin(t * theta) / Math.sin(theta);
+    for (let m = 0; m < 4; ++m) o[k + m] = ka * a[m] + kb * b[m];
+  },
+  toMat3(q0, i, m, k) {
+    const [x, y, z, w] = ref.unit(q0, i);
+    m.set([1 - 2 * (y * y + z * z), 2 * (x * y + w * z), 2 * (x * z - w * y),
+      2 * (x * y - w * z), 1 - 2 * (x * x + z * z), 2 * (y * z + w * x),
+      2 * (x * z + w * y), 2 * (y * z - w * x), 1 - 2 * (x * x + y * y)], k);
+  },
+};
+
+/** Inputs (rounded to the array type) and the reference output, for one operation, type and N. */
+export function dataset(op, Kind, n) {
+  const [sa, sb, so] = shapes[op];
+  const u = rng(0x5eed + Object.keys(shapes).indexOf(op)), g = gaussian(u);
+  const q = new Kind(4);
+  randomQuat(g, q, 0);
+  const a = new Kind(sa * n), b = new Kind(sb * n);
+  for (let i = 0; i < n; ++i) {
+    if (sa === 3) for (let c = 0; c < 3; ++c) a[3 * i + c] = 2 * u() - 1;
+    else randomQuat(g, a, 4 * i, op === 'normalize' ? 0.5 + 1.5 * u() : 1);
+    if (sb === 4) randomQuat(g, b, 4 * i);
+  }
+  const expected = new Float64Array(so * n);
+  const t = Kind === Float32Array ? Math.fround(T) : T;
+  for (let i = 0; i < n; ++i) {
+    if (op === 'rotate') ref.rotate(q, a, 3 * i, expected, 3 * i);
+    if (op === 'multiply') ref.mul(a, 4 * i, b, 4 * i, expected, 4 * i);
+    if (op === 'slerp') ref.slerp(a, 4 * i, b, 4 * i, t, expected, 4 * i);
+    if (op === 'normalize') expected.set(ref.unit(a, 4 * i), 4 * i);
+    if (op === 'toMat3') ref.toMat3(a, 4 * i, expected, 9 * i);
+  }
+  return { op, Kind, n, q, a, b, expected, out: new Kind(so * n) };
+}
+
+function maxError(out, expected) {
+  let e = 0;
+  for (let k = 0; k < expected.length; ++k) {
+    const d = Math.abs(out[k] - expected[k]);
+    if (!(d <= e)) e = Number.isNaN(d) ? Infinity : d;
+  }
+  return e;
+}
+
+// ---- the batch kernels of each library, on one dataset ----
+
+/** quatkit on heap arrays: inputs copied into HeapArrays once, outside the timing. */
+function quatkitHeap(qk, d) {
+  const alloc = d.Kind === Float32Array ? qk.allocF32 : qk.allocF64;
+  const heap = (x) => {
+    const h = alloc(x.length);
+    h.array.set(x);
+    return h;
+  };
+  const a = heap(d.a), b = d.b.length > 0 ? heap(d.b) : null, out = alloc(d.out.length);
+  const q = { x: d.q[0], y: d.q[1], z: d.q[2], w: d.q[3] };
+  const o = { order: 'xyzw', out };
+  const run = {
+    rotate: () => qk.rotateVectors(q, a, o),
+    multiply: () => qk.multiplyPairs(a, b, o),
+    slerp: () => qk.slerpPairs(a, b, T, o),
+    normalize: () => qk.normalizeArray(a, o),
+    toMat3: () => qk.toMat3Array(a, o),
+  }[d.op];
+  return {
+    run,
+    result: () => out.array,
+    dispose: () => [a, b, out].forEach((h) => h?.dispose()),
+  };
+}
+
+/** quatkit on ordinary typed arrays (copy in, copy out on each call). */
+function quatkitTyped(qk, d) {
+  const q = { x: d.q[0], y: d.q[1], z: d.q[2], w: d.q[3] };
+  const o = { order: 'xyzw', out: d.out };
+  const run = {
+    rotate: () => qk.rotateVectors(q, d.a, o),
+    multiply: () => qk.multiplyPairs(d.a, d.b, o),
+    slerp: () => qk.slerpPairs(d.a, d.b, T, o),
+    normalize: () => qk.normalizeArray(d.a, o),
+    toMat3: () => qk.toMat3Array(d.a, o),
+  }[d.op];
+  return { run, result: () => d.out };
+}
+
+function glmatrix(d) {
+  const { a, b, out, n } = d;
+  const Scratch = d.Kind; // gl-matrix's scratch objects in the data's precision
+  const q = Scratch.from(d.q), v = new Scratch(3), p = new Scratch(4), r = new Scratch(4), m = new Scratch(9);
+  const run = {
+    rotate() {
+      for (let i = 0, k = 0; i < n; ++i, k += 3) {
+        v[0] = a[k]; v[1] = a[k + 1]; v[2] = a[k + 2];
+        vec3.transformQuat(v, v, q);
+        out[k] = v[0]; out[k + 1] = v[1]; out[k + 2] = v[2];
+      }
+    },
+    multiply() {
+      for (let i = 0, k = 0; i < n; ++i, k += 4) {
+        p[0] = a[k]; p[1] = a[k + 1]; p[2] = a[k + 2]; p[3] = a[k + 3];
+        r[0] = b[k]; r[1] = b[k + 1]; r[2] = b[k + 2]; r[3] = b[k + 3];
+        quat.multiply(p, p, r);
+        out[k] = p[0]; out[k + 1] = p[1]; out[k + 2] = p[2]; out[k + 3] = p[3];
+      }
+    },
+    slerp() {
+      for (let i = 0, k = 0; i < n; ++i, k += 4) {
+        p[0] = a[k]; p[1] = a[k + 1]; p[2] = a[k + 2]; p[3] = a[k + 3];
+        r[0] = b[k]; r[1] = b[k + 1]; r[2] = b[k + 2]; r[3] = b[k + 3];
+        quat.slerp(p, p, r, T);
+        out[k] = p[0]; out[k + 1] = p[1]; out[k + 2] = p[2]; out[k + 3] = p[3];
+      }
+    },
+    normalize() {
+      for (let i = 0, k = 0; i < n; ++i, k += 4) {
+        p[0] = a[k]; p[1] = a[k + 1]; p[2] = a[k + 2]; p[3] = a[k + 3];
+        quat.normalize(p, p);
+        out[k] = p[0]; out[k + 1] = p[1]; out[k + 2] = p[2]; out[k + 3] = p[3];
+      }
+    },
+    toMat3() {
+      for (let i = 0; i < n; ++i) {
+        const k = 4 * i;
+        p[0] = a[k]; p[1] = a[k + 1]; p[2] = a[k + 2]; p[3] = a[k + 3];
+        mat3.fromQuat(m, p);
+        out.set(m, 9 * i);
+      }
+    },
+  }[d.op];
+  return { run, result: () => out };
+}
+
+function three(d) {
+  const { a, b, out, n } = d;
+  const q = new THREE.Quaternion().fromArray(d.q), v = new THREE.Vector3(), p = new THREE.Quaternion();
+  const m4 = new THREE.Matrix4(), m3 = new THREE.Matrix3();
+  const run = {
+    rotate() {
+      for (let i = 0, k = 0; i < n; ++i, k += 3) v.fromArray(a, k).applyQuaternion(q).toArray(out, k);
+    },
+    multiply() {
+      for (let k = 0; k < 4 * n; k += 4) THREE.Quaternion.multiplyQuaternionsFlat(out, k, a, k, b, k);
+    },
+    slerp() {
+      for (let k = 0; k < 4 * n; k += 4) THREE.Quaternion.slerpFlat(out, k, a, k, b, k, T);
+    },
+    normalize() {
+      for (let k = 0; k < 4 * n; k += 4) p.fromArray(a, k).normalize().toArray(out, k);
+    },
+    toMat3() {
+      for (let i = 0; i < n; ++i) m3.setFromMatrix4(m4.makeRotationFromQuaternion(p.fromArray(a, 4 * i))).toArray(out, 9 * i);
+    },
+  }[d.op];
+  return { run, result: () => out };
+}
+
+// ---- single-operation API: one call per operation ----
+
+const M = 1024; // inputs cycled through per sample: in cache, not constant-foldable
+
+function singleInputs() {
+  const u = rng(0x51), g = gaussian(u);
+  const A = new Float64Array(4 * M), B = new Float64Array(4 * M), V = new Float64Array(3 * M), q = new Float64Array(4);
+  randomQuat(g, q, 0);
+  for (let i = 0; i < M; ++i) {
+    randomQuat(g, A, 4 * i, 0.5 + 1.5 * u()); // non-unit: normalize has work to do; the others normalize first
+    randomQuat(g, B, 4 * i);
+    for (let c = 0; c < 3; ++c) V[3 * i + c] = 2 * u() - 1;
+  }
+  for (let i = 0; i < 4 * M; i += 4) { // the unit inputs of multiply, rotate and slerp
+    const un = ref.unit(A, i);
+    for (let c = 0; c < 4; ++c) A[i + c] = un[c];
+  }
+  return { A, B, V, q };
+}
+
+/** The single-op cases of one library: op → { run() (M calls), results() (M outputs, flat x y z w / x y z) }. */
+function singleCases(lib, qk, s, normInputs) {
+  const { A, B, V, q } = s;
+  const rows = {};
+  const N = normInputs; // normalize's non-unit inputs
+  if (lib === 'quatkit') {
+    const obj = (F, i) => ({ w: F[i + 3], x: F[i], y: F[i + 1], z: F[i + 2] });
+    const a = [], b = [], v = [], nq = [], qq = obj(q, 0);
+    for (let i = 0; i < M; ++i) {
+      a.push(obj(A, 4 * i));
+      b.push(obj(B, 4 * i));
+      nq.push(obj(N, 4 * i));
+      v.push({ x: V[3 * i], y: V[3 * i + 1], z: V[3 * i + 2] });
+    }
+    const o = { w: 0, x: 0, y: 0, z: 0 }, ov = { x: 0, y: 0, z: 0 };
+    rows.multiply = { run: () => { for (let i = 0; i < M; ++i) qk.multiply(a[i], b[i], o); }, one: (i) => (qk.multiply(a[i], b[i], o), [o.x, o.y, o.z, o.w]) };
+    rows.rotate = { run: () => { for (let i = 0; i < M; ++i) qk.rotate(qq, v[i], ov); }, one: (i) => (qk.rotate(qq, v[i], ov), [ov.x, ov.y, ov.z]) };
+    rows.normalize = { run: () => { for (let i = 0; i < M; ++i) qk.normalize(nq[i], o); }, one: (i) => (qk.normalize(nq[i], o), [o.x, o.y, o.z, o.w]) };
+    rows.slerp = { run: () => { for (let i = 0; i < M; ++i) qk.slerp(a[i], b[i], T, o); }, one: (i) => (qk.slerp(a[i], b[i], T, o), [o.x, o.y, o.z, o.w]) };
+  } else if (lib === 'gl-matrix') {
+    const a = [], b = [], v = [], nq = [], qq = quat.fromValues(q[0], q[1], q[2], q[3]);
+    for (let i = 0; i < M; ++i) {
+      a.push(quat.fromValues(A[4 * i], A[4 * i + 1], A[4 * i + 2], A[4 * i + 3]));
+      b.push(quat.fromValues(B[4 * i], B[4 * i + 1], B[4 * i + 2], B[4 * i + 3]));
+      nq.push(quat.fromValues(N[4 * i], N[4 * i + 1], N[4 * i + 2], N[4 * i + 3]));
+      v.push(vec3.fromValues(V[3 * i], V[3 * i + 1], V[3 * i + 2]));
+    }
+    const o = quat.create(), ov = vec3.create();
+    rows.multiply = { run: () => { for (let i = 0; i < M; ++i) quat.multiply(o, a[i], b[i]); }, one: (i) => [...quat.multiply(o, a[i], b[i])] };
+    rows.rotate = { run: () => { for (let i = 0; i < M; ++i) vec3.transformQuat(ov, v[i], qq); }, one: (i) => [...vec3.transformQuat(ov, v[i], qq)] };
+    rows.normalize = { run: () => { for (let i = 0; i < M; ++i) quat.normalize(o, nq[i]); }, one: (i) => [...quat.normalize(o, nq[i])] };
+    rows.slerp = { run: () => { for (let i = 0; i < M; ++i) quat.slerp(o, a[i], b[i], T); }, one: (i) => [...quat.slerp(o, a[i], b[i], T)] };
+  } else {
+    const a = [], b = [], v = [], nq = [], qq = new THREE.Quaternion().fromArray(q);
+    for (let i = 0; i < M; ++i) {
+      a.push(new THREE.Quaternion().fromArray(A, 4 * i));
+      b.push(new THREE.Quaternion().fromArray(B, 4 * i));
+      nq.push(new THREE.Quaternion().fromArray(N, 4 * i));
+      v.push(new THREE.Vector3().fromArray(V, 3 * i));
+    }
+    const o = new THREE.Quaternion(), ov = new THREE.Vector3();
+    rows.multiply = { run: () => { for (let i = 0; i < M; ++i) o.multiplyQuaternions(a[i], b[i]); }, one: (i) => o.multiplyQuaternions(a[i], b[i]).toArray() };
+    rows.rotate = { run: () => { for (let i = 0; i < M; ++i) ov.copy(v[i]).applyQuaternion(qq); }, one: (i) => ov.copy(v[i]).applyQuaternion(qq).toArray() };
+    rows.normalize = { run: () => { for (let i = 0; i < M; ++i) o.copy(nq[i]).normalize(); }, one: (i) => o.copy(nq[i]).normalize().toArray() };
+    rows.slerp = { run: () => { for (let i = 0; i < M; ++i) o.slerpQuaternions(a[i], b[i], T); }, one: (i) => o.slerpQuaternions(a[i], b[i], T).toArray() };
+  }
+  return rows;
+}
+
+function singleExpected(s, N) {
+  const { A, B, V, q } = s;
+  const e = { multiply: new Float64Array(4 * M), rotate: new Float64Array(3 * M), normalize: new Float64Array(4 * M), slerp: new Float64Array(4 * M) };
+  for (let i = 0; i < M; ++i) {
+    ref.mul(A, 4 * i, B, 4 * i, e.multiply, 4 * i);
+    ref.rotate(q, V, 3 * i, e.rotate, 3 * i);
+    e.normalize.set(ref.unit(N, 4 * i), 4 * i);
+    ref.slerp(A, 4 * i, B, 4 * i, T, e.slerp, 4 * i);
+  }
+  return e;
+}
+
+// ---- timing ----
+
+// Process CPU time, not wall time: the machine is shared (2 cores, other
+// jobs), and time spent descheduled is not the library's.  Samples of 10 ms
+// or more make its microsecond resolution irrelevant.
+const now = () => {
+  const u = process.cpuUsage();
+  return BigInt(u.user + u.system) * 1000n;
+};
+
+/** ns per element: median, min and max of `reps` samples of ≥ `sampleNs` each. */
+function measure(run, elements, reps, sampleNs = 10e6) {
+  // Warm-up: the JIT optimizes each library's loop before anything counts.
+  for (let k = 0, t0 = now(); k < 5 || Number(now() - t0) < 50e6; ++k) run();
+  let iters = 1;
+  for (;;) {
+    const t0 = now();
+    for (let k = 0; k < iters; ++k) run();
+    const dt = Number(now() - t0);
+    if (dt >= sampleNs) break;
+    iters = dt > 0 ? Math.max(iters * 2, Math.ceil((iters * sampleNs * 1.2) / dt)) : iters * 8;
+  }
+  const samples = [];
+  for (let r = 0; r < reps; ++r) {
+    const t0 = now();
+    for (let k = 0; k < iters; ++k) run();
+    samples.push(Number(now() - t0) / (iters * elements));
+  }
+  samples.sort((x, y) => x - y);
+  return { median: samples[samples.length >> 1], min: samples[0], max: samples[samples.length - 1], reps };
+}
+
+/** Error bounds: quatkit's stated accuracy, looser for the peers (they still catch a wrong layout). */
+export function bound(lib, kind) {
+  if (lib.startsWith('quatkit')) return kind === 'f32' ? 1e-6 : 1e-14;
+  return kind === 'f32' ? 1e-4 : 1e-10;
+}
+
+/**
+ * Runs the JS benchmarks.  `check`: no timing, only the error of every row
+ * (tiny N).  Returns rows {group, op, kind, n, lib, median, min, max, reps, error, bound}.
+ */
+export async function runJsBench({ sizes = [1000, 1000000], reps = 7, check = false, groups = ['f32', 'f64', 'single'], log = () => {} } = {}) {
+  const qk = await createQuatkit();
+  const rows = [];
+  const record = (row, run, result, expected, elements) => {
+    run();
+    const error = maxError(result(), expected);
+    const timing = check ? {} : measure(run, elements, reps);
+    const r = { ...row, ...timing, error, bound: bound(row.lib, row.kind) };
+    rows.push(r);
+    log(r);
+  };
+  for (const [kind, Kind] of [['f32', Float32Array], ['f64', Float64Array]]) {
+    if (!groups.includes(kind)) continue;
+    glMatrix.setMatrixArrayType(Kind);
+    for (const op of Object.keys(shapes)) {
+      for (const n of sizes) {
+        const d = dataset(op, Kind, n);
+        const libs = [['quatkit heap', () => quatkitHeap(qk, d)], ['quatkit typed', () => quatkitTyped(qk, d)], ['gl-matrix', () => glmatrix(d)], ['three', () => three(d)]];
+        for (const [lib, make] of libs) {
+          const c = make();
+          d.out.fill(NaN);
+          record({ group: 'batch', op, kind, n, lib }, c.run, c.result, d.expected, n);
+          c.dispose?.();
+        }
+      }
+    }
+  }
+  if (!groups.includes('single')) return { rows, build: qk.build };
+  glMatrix.setMatrixArrayType(Float32Array);
+  const s = singleInputs();
+  const normInputs = new Float64Array(4 * M);
+  { const u = rng(0x52), g = gaussian(u); for (let i = 0; i < M; ++i) randomQuat(g, normInputs, 4 * i, 0.5 + 1.5 * u()); }
+  const expected = singleExpected(s, normInputs);
+  for (const lib of ['quatkit', 'gl-matrix', 'three']) {
+    const cases = singleCases(lib, qk, s, normInputs);
+    for (const op of ['multiply', 'rotate', 'normalize', 'slerp']) {
+      const c = cases[op];
+      const width = op === 'rotate' ? 3 : 4;
+      const got = new Float64Array(width * M);
+      const result = () => {
+        for (let i = 0; i < M; ++i) got.set(c.one(i), width * i);
+        return got;
+      };
+      // gl-matrix's single-op rows store Float32Array quats (its default): judged by the float bound.
+      const kind = lib === 'gl-matrix' ? 'f32' : 'f64';
+      record({ group: 'single', op, kind, n: 1, lib }, c.run, result, expected[op], M);
+    }
+  }
+  return { rows, build: qk.build };
+}
+
+// CLI: `node bench/js/bench.mjs [--check] [--only=f32,f64,single] [--reps=N]`;
+// prints JSON rows (or, with --check, one line per row and exit status 1 on
+// an error above its bound).  bench/run.mjs runs each group in its own
+// process, so one library's types do not make another's code polymorphic.
+if (import.meta.url === `file://${process.argv[1]}`) {
+  const arg = (name) => process.argv.find((a) => a.startsWith(`--${name}=`))?.slice(name.length + 3);
+  const check = process.argv.includes('--check');
+  const options = { check, sizes: check ? [7] : [1000, 1000000] };
+  if (arg('only')) options.groups = arg('only').split(',');
+  if (arg('reps')) options.reps = Number(arg('reps'));
+  const { rows, build } = await runJsBench(options);
+  if (check) {
+    let failed = 0;
+    for (const r of rows) {
+      const ok = r.error <= r.bound;
+      failed += !ok;
+      console.log(`${r.group} ${r.op} ${r.kind} ${r.lib}: max error ${r.error.toExponential(2)} (bound ${r.bound}) ${ok ? 'ok' : 'FAIL'}`);
+    }
+    process.exit(failed === 0 ? 0 : 1);
+  }
+  console.log(JSON.stringify({ build, rows }));
+}

@@ -1,0 +1,186 @@
+// `npm run bench`: installs what the benchmarks need, builds the native
+// benchmark (build/bench, -O3 -march=native) and the npm package (dist/),
+// runs both suites, and prints the tables and writes them to bench/results.md.
+//
+//   node bench/run.mjs [--quick]   (--quick: 3 repetitions, no N sweep; for trying changes)
+//
+// Times are CPU time of the benchmarking process (Google Benchmark's
+// cpu_time; process.cpuUsage() in Node): the machine is shared, and time
+// spent descheduled is nobody's kernel.  Every figure is the median of
+// repeated samples, shown with its min–max spread.
+import { execFileSync, spawnSync } from 'node:child_process';
+import { readFileSync, writeFileSync, existsSync } from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { ensureSystemPackages, nativePackages, wasmPackages, benchPackages } from '../scripts/system-packages.mjs';
+import { ensureNpmDependencies } from '../scripts/npm-dependencies.mjs';
+import { buildNative, root } from '../scripts/native.mjs';
+import { buildWasm } from '../scripts/wasm.mjs';
+
+const quick = process.argv.includes('--quick');
+const reps = quick ? 3 : 7;
+
+ensureSystemPackages([...nativePackages, ...wasmPackages, ...benchPackages], 'the benchmarks');
+ensureNpmDependencies();
+const benchDir = buildNative('bench');
+buildWasm();
+
+const sh = (cmd, args) => {
+  try {
+    return execFileSync(cmd, args, { encoding: 'utf8', stdio: ['ignore', 'pipe', 'ignore'] }).trim();
+  } catch {
+    return 'unknown';
+  }
+};
+const dpkgVersion = (pkg) => sh('dpkg-query', ['-W', '-f=${Version}', pkg]);
+const npmVersion = (pkg) => JSON.parse(readFileSync(path.join(root, 'node_modules', pkg, 'package.json'), 'utf8')).version;
+
+const machine = {
+  cpu: sh('sh', ['-c', "lscpu | sed -n 's/^Model name: *//p' | head -1"]),
+  cores: os.cpus().length,
+  memory: `${Math.round(os.totalmem() / 2 ** 30)} GiB`,
+  loadBefore: os.loadavg().map((x) => x.toFixed(2)).join(', '),
+  os: sh('sh', ['-c', ". /etc/os-release && echo \"$PRETTY_NAME\""]),
+  gxx: sh('g++', ['-dumpfullversion']),
+  node: process.version,
+  emcc: sh('sh', ['-c', 'emcc --version 2>/dev/null | head -1']),
+  versions: `Eigen ${dpkgVersion('libeigen3-dev')}, GLM ${dpkgVersion('libglm-dev')}, Google Benchmark ${dpkgVersion('libbenchmark-dev')}, gl-matrix ${npmVersion('gl-matrix')}, three ${npmVersion('three')}`,
+};
+
+// ---- native ----
+const exe = path.join(root, benchDir, 'bench', 'quatkit_batch_bench');
+console.log('\n[bench] native: correctness at N = 1000');
+if (spawnSync(exe, ['--check=1000'], { stdio: 'inherit' }).status !== 0) {
+  console.error('[bench] a native kernel gives a wrong answer: not timing it');
+  process.exit(1);
+}
+console.log('[bench] native: timing (a few minutes)');
+const nativeArgs = ['--benchmark_format=json', `--benchmark_repetitions=${reps}`, '--benchmark_min_time=0.05'];
+if (quick) nativeArgs.push('--no-sweep');
+const nativeRun = spawnSync(exe, nativeArgs, { encoding: 'utf8', maxBuffer: 1 << 28, stdio: ['ignore', 'pipe', 'inherit'] });
+if (nativeRun.status !== 0) process.exit(1);
+const nativeJson = JSON.parse(nativeRun.stdout);
+
+const stats = (xs) => {
+  const s = [...xs].sort((a, b) => a - b);
+  return { median: s[s.length >> 1], min: s[0], max: s[s.length - 1], reps: s.length };
+};
+/** name "op/type/lib/n" → {median, min, max, error}, ns per element. */
+const native = new Map();
+{
+  const samples = new Map();
+  for (const b of nativeJson.benchmarks) {
+    if (b.run_type !== 'iteration') continue;
+    const entry = samples.get(b.run_name) ?? { times: [], error: b.max_err, n: b.n };
+    entry.times.push(b.cpu_time / b.n);
+    samples.set(b.run_name, entry);
+  }
+  for (const [name, e] of samples) native.set(name, { ...stats(e.times), error: e.error });
+}
+
+// ---- JavaScript: one process per group (see bench/js/bench.mjs) ----
+const js = [];
+let wasmBuild = '';
+for (const group of ['f32', 'f64', 'single']) {
+  console.log(`[bench] JavaScript: ${group}`);
+  const r = spawnSync(process.execPath, [path.join(root, 'bench', 'js', 'bench.mjs'), `--only=${group}`, `--reps=${reps}`],
+    { encoding: 'utf8', maxBuffer: 1 << 26, cwd: root, stdio: ['ignore', 'pipe', 'inherit'] });
+  if (r.status !== 0) process.exit(1);
+  const out = JSON.parse(r.stdout);
+  wasmBuild = out.build;
+  js.push(...out.rows);
+}
+machine.loadAfter = os.loadavg().map((x) => x.toFixed(2)).join(', ');
+
+// ---- tables ----
+const fmt = (x) => (x >= 100 ? x.toFixed(0) : x >= 10 ? x.toFixed(1) : x.toFixed(2));
+const cell = (m) => (m ? `${fmt(m.median)} (${fmt(m.min)}–${fmt(m.max)})` : '–');
+const err = (e) => (e === undefined || e < 0 ? '–' : e === 0 ? '0' : e.toExponential(1));
+const ratio = (a, b) => (a && b ? (a.median / b.median).toFixed(2) : '–');
+const best = (...ms) => ms.filter(Boolean).reduce((x, y) => (y.median < x.median ? y : x));
+
+const lines = [];
+const out = (s = '') => lines.push(s);
+out('# quatkit benchmark results');
+out();
+out('Generated by `npm run bench` (bench/run.mjs); method and notes in bench/README.md.');
+out(`Run: ${new Date().toISOString()}, ${reps} repetitions per row; each cell is the median ns per element with the (min–max) over the repetitions.`);
+out('Ratios: quatkit / the faster peer (below 1 = quatkit is faster); floor = a copy of the same bytes in and out.');
+out('max err: the largest absolute component error against a double-precision reference computed from the same inputs.');
+out();
+out('## Machine');
+out();
+out(`- CPU: ${machine.cpu}, ${machine.cores} cores, ${machine.memory}; load average before ${machine.loadBefore}, after ${machine.loadAfter} (shared machine: times are process CPU time)`);
+out(`- ${machine.os}; g++ ${machine.gxx} -O3 -march=native; Node ${machine.node}; ${machine.emcc}; wasm build: ${wasmBuild}`);
+out(`- ${machine.versions}`);
+out();
+out('## Native batch kernels (C++, x y z w arrays)');
+out();
+out('| op | type | N | quatkit | Eigen | GLM | floor | quatkit / best peer | quatkit / floor | max err quatkit | Eigen | GLM |');
+out('|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|');
+const ops = ['rotate', 'multiply', 'slerp', 'normalize', 'to_mat3'];
+for (const type of ['f32', 'f64']) {
+  for (const op of ops) {
+    for (const n of [1000, 1000000]) {
+      const g = (lib) => native.get(`${op}/${type}/${lib}/${n}`);
+      const q = g('quatkit'), e = g('eigen'), m = g('glm'), f = g('floor');
+      out(`| ${op} | ${type} | ${n.toLocaleString('en')} | ${cell(q)} | ${cell(e)} | ${cell(m)} | ${cell(f)} | ${ratio(q, best(e, m))} | ${ratio(q, f)} | ${err(q?.error)} | ${err(e?.error)} | ${err(m?.error)} |`);
+    }
+  }
+}
+if (!quick) {
+  out();
+  out('### Sweep: float rotate, ns per element against N');
+  out();
+  out('| N | quatkit | Eigen | GLM | floor | quatkit / floor |');
+  out('|---:|---:|---:|---:|---:|---:|');
+  for (const n of [1, 10, 100, 1000, 10000, 100000, 1000000, 10000000]) {
+    const g = (lib) => native.get(`rotate/f32/${lib}/${n}`);
+    out(`| ${n.toLocaleString('en')} | ${cell(g('quatkit'))} | ${cell(g('eigen'))} | ${cell(g('glm'))} | ${cell(g('floor'))} | ${ratio(g('quatkit'), g('floor'))} |`);
+  }
+}
+
+const jsRow = (group, op, kind, n, lib) => js.find((r) => r.group === group && r.op === op && r.kind === kind && r.n === n && r.lib === lib);
+out();
+out('## JavaScript batch (Node, x y z w typed arrays)');
+out();
+out('quatkit heap: HeapArrays from qk.allocF32/allocF64 (zero-copy); quatkit typed: ordinary typed arrays, copied in and out on each call.');
+out();
+out('| op | type | N | quatkit heap | quatkit typed | gl-matrix | three.js | heap / best peer | typed / best peer | heap / gl-matrix | max err quatkit | gl-matrix | three.js |');
+out('|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|');
+for (const kind of ['f32', 'f64']) {
+  for (const op of ['rotate', 'multiply', 'slerp', 'normalize', 'toMat3']) {
+    for (const n of [1000, 1000000]) {
+      const g = (lib) => jsRow('batch', op, kind, n, lib);
+      const h = g('quatkit heap'), t = g('quatkit typed'), gl = g('gl-matrix'), th = g('three');
+      out(`| ${op} | ${kind} | ${n.toLocaleString('en')} | ${cell(h)} | ${cell(t)} | ${cell(gl)} | ${cell(th)} | ${ratio(h, best(gl, th))} | ${ratio(t, best(gl, th))} | ${ratio(h, gl)} | ${err(h?.error)} | ${err(gl?.error)} | ${err(th?.error)} |`);
+    }
+  }
+}
+out();
+out('## JavaScript single-operation API (ns per call)');
+out();
+out('quatkit: {w, x, y, z} objects, result into a reused `out`; gl-matrix: its Float32Array quats; three.js: Quaternion / Vector3 objects.');
+out();
+out('| op | quatkit | gl-matrix | three.js | quatkit / gl-matrix | quatkit / best peer | max err quatkit | gl-matrix | three.js |');
+out('|---|---:|---:|---:|---:|---:|---:|---:|---:|');
+for (const op of ['multiply', 'rotate', 'normalize', 'slerp']) {
+  const q = js.find((r) => r.group === 'single' && r.op === op && r.lib === 'quatkit');
+  const gl = js.find((r) => r.group === 'single' && r.op === op && r.lib === 'gl-matrix');
+  const th = js.find((r) => r.group === 'single' && r.op === op && r.lib === 'three');
+  out(`| ${op} | ${cell(q)} | ${cell(gl)} | ${cell(th)} | ${ratio(q, gl)} | ${ratio(q, best(gl, th))} | ${err(q?.error)} | ${err(gl?.error)} | ${err(th?.error)} |`);
+}
+
+const notes = path.join(root, 'bench', 'notes.md');
+if (existsSync(notes)) {
+  out();
+  out(readFileSync(notes, 'utf8').trim());
+}
+const text = lines.join('\n') + '\n';
+console.log('\n' + text);
+if (!quick) {
+  writeFileSync(path.join(root, 'bench', 'results.md'), text);
+  console.log('[bench] written to bench/results.md');
+} else {
+  console.log('[bench] --quick: bench/results.md not rewritten');
+}
