@@ -1,0 +1,40 @@
+// The benchmark programs build and give correct answers (npm test never
+// times anything: `npm run bench` does).  Each kernel — quatkit's and every
+// peer's — runs once on a tiny N and its output is compared with the
+// benchmarks' double-precision reference, so a wrong layout, convention or
+// kernel fails here before it could be timed.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { spawnSync } from 'node:child_process';
+import { existsSync } from 'node:fs';
+import path from 'node:path';
+import { nativeBuilds, root } from '../../scripts/native.mjs';
+import { runJsBench } from '../../bench/js/bench.mjs';
+
+const dir = path.join(root, 'build', 'bench');
+
+function cmake(args) {
+  const r = spawnSync('cmake', args, { cwd: root, encoding: 'utf8' });
+  assert.equal(r.status, 0, `cmake ${args.join(' ')}\n${r.stdout}\n${r.stderr}`);
+}
+
+test('native: the benchmark builds (-O3 -march=native) and every kernel matches the reference at N = 7', () => {
+  if (!existsSync(path.join(dir, 'CMakeCache.txt'))) cmake(['-S', '.', '-B', dir, ...nativeBuilds.bench]);
+  cmake(['--build', dir, '--parallel', '2']);
+  const r = spawnSync(path.join(dir, 'bench', 'quatkit_batch_bench'), ['--check=7'], { encoding: 'utf8' });
+  const rows = r.stdout.split('\n').filter((l) => / (ok|FAIL)$/.test(l));
+  // 5 operations × float, double × quatkit, Eigen, GLM.
+  assert.equal(rows.length, 30, r.stdout);
+  assert.deepEqual(rows.filter((l) => l.endsWith('FAIL')), [], r.stdout);
+  assert.equal(r.status, 0, r.stdout + r.stderr);
+});
+
+test('JavaScript: every batch and single-op row matches the reference at N = 7', async () => {
+  const { rows } = await runJsBench({ sizes: [7], check: true });
+  // batch: 5 operations × 2 types × 4 (quatkit heap, quatkit typed, gl-matrix, three); single: 4 operations × 3 libraries.
+  assert.equal(rows.filter((r) => r.group === 'batch').length, 40);
+  assert.equal(rows.filter((r) => r.group === 'single').length, 12);
+  for (const r of rows) {
+    assert.ok(r.error <= r.bound, `${r.group} ${r.op} ${r.kind} ${r.lib}: max error ${r.error} > ${r.bound}`);
+  }
+});
