@@ -3,6 +3,7 @@
 #include <quatkit/algebra.hpp>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "catch.hpp"
@@ -118,6 +119,26 @@ TEMPLATE_TEST_CASE("normalization, checked and unchecked", "[algebra][edge]", fl
   CHECK(try_normalized(Q::from_wxyz(nan, 0, 0, 0)).error().code == errc::non_finite);
   CHECK(try_normalized(Q::from_wxyz(inf, 0, 0, 0)).error().code == errc::non_finite);
   CHECK(std::isnan(normalized(Q::from_wxyz(nan, 1, 0, 0)).w));
+}
+
+TEMPLATE_TEST_CASE("try_normalized agrees with normalized bit for bit wherever it succeeds", "[algebra][edge]", float, double) {
+  using Q = quaternion<TestType>;
+  using T = TestType;
+  quatkit_test::rng r(0x7E57A11);
+  // Scales from subnormal to near overflow: both the one-multiply path and the rescaling path.
+  const T scales[] = {std::numeric_limits<T>::denorm_min() * 3, std::numeric_limits<T>::min(), T(1e-20), T(1), T(1e20),
+                      std::numeric_limits<T>::max() / 8};
+  std::size_t compared = 0;
+  for (const T s : scales)
+    for (int i = 0; i < 500; ++i) {
+      const Q q = s * r.any_quaternion<T>(1.0);
+      const auto checked = try_normalized(q);
+      if (!checked.has_value()) continue;
+      const Q u = normalized(q);
+      ++compared;
+      CHECK(std::memcmp(&*checked, &u, sizeof u) == 0);
+    }
+  CHECK(compared > 2500);
 }
 
 TEMPLATE_TEST_CASE("conjugate and inverse", "[algebra][edge]", float, double) {

@@ -82,12 +82,17 @@ template <class T> quaternion<T> rescaled(const quaternion<T>& q) noexcept {
 
 /// q / ‖q‖, checked: errc::zero_norm for the zero quaternion (and for one so
 /// tiny that it is zero in every component), errc::non_finite for NaN/inf.
+/// Where `normalized` succeeds the two agree bit for bit: the common case (a
+/// sum of squares in the normal range) is the same one multiply, and only a
+/// tiny, huge or non-finite q takes the slower checked path.
 template <class T> result<quaternion<T>> try_normalized(const quaternion<T>& q) noexcept {
+  const T s2 = squared_norm(q);
+  if (std::isnormal(s2)) return q * (T(1) / std::sqrt(s2));
   if (!is_finite(q)) return error{errc::non_finite, "normalized: q has a NaN or infinite component"};
   const quaternion<T> u = detail::rescaled(q);
-  const T s2 = squared_norm(u);
-  if (s2 == 0) return error{errc::zero_norm, "normalized: q is the zero quaternion"};
-  return u * (T(1) / std::sqrt(s2));
+  const T u2 = squared_norm(u);
+  if (u2 == 0) return error{errc::zero_norm, "normalized: q is the zero quaternion"};
+  return u * (T(1) / std::sqrt(u2));
 }
 
 /// q / ‖q‖ (sheet: "Normalisation").  Precondition: q ≠ 0.  Fallback: the zero
