@@ -274,7 +274,7 @@ export interface Quatkit {
   rotateVectorsEach<A extends BatchArray, O extends BatchArray = BatchResult<A>>(quats: A, vectors: BatchArray, options?: BatchOptions<O>): O;
   /** out[i] = a[i]·b[i]. */
   multiplyPairs<A extends BatchArray, O extends BatchArray = BatchResult<A>>(a: A, b: BatchArray, options?: BatchOptions<O>): O;
-  /** out[i] = slerp(a[i], b[i], t or t[i]), shortest arc. */
+  /** out[i] ≈ slerp(a[i], b[i], t or t[i]), shortest arc: a vectorized polynomial slerp, within 4 ulp of 1 of the exact result for t in (0, 1) (not bit-identical with slerp); exactly slerp at t = 0, t = 1, outside [0, 1] and for zero, tiny, huge or non-finite inputs. */
   slerpPairs<A extends BatchArray, O extends BatchArray = BatchResult<A>>(a: A, b: BatchArray, t: number | BatchArray, options?: BatchOptions<O>): O;
   /** out[i] = normalize(quats[i]) (zero quaternions become the identity, as the core's batch kernel does). */
   normalizeArray<A extends BatchArray, O extends BatchArray = BatchResult<A>>(quats: A, options?: BatchOptions<O>): O;

@@ -320,11 +320,28 @@ TEMPLATE_TEST_CASE("to_mat3 and to_mat4 equal the scalar M_q, column-major", "[b
   print_accuracy<T>("to_mat3_to_mat4", cmp.worst);
 }
 
-TEMPLATE_TEST_CASE("slerp_pairs equals slerp(a_i, b_i, t, arc::shortest), one t or one per pair", "[batch]", float,
+// slerp_pairs is the one kernel that is not bit-identical with its scalar
+// function inside (0, 1) (a polynomial body, detail/slerp_block.hpp): there it
+// is held to 8 ulp of 1 from the scalar slerp; its own accuracy against a
+// long-double reference is the next test.  Everywhere else (t = 0, t = 1, t
+// outside [0, 1]) it is the scalar slerp, so bitwise.
+template <class T> struct slerp_comparison {
+  T tol = eps<T>(8);
+  T worst = 0;
+  std::size_t mismatches = 0;
+  void operator()(T got, T want, T t) {
+    const T d = std::fabs(got - want);
+    if (d > worst || d != d) worst = d;
+    const bool scalar_path = !(t > 0 && t < 1);
+    if (scalar_path ? !matches(got, want, tol) : !(d <= tol)) ++mismatches;
+  }
+};
+
+TEMPLATE_TEST_CASE("slerp_pairs equals slerp(a_i, b_i, t, arc::shortest) to 8 ulp (bitwise outside (0, 1)), one t or one per pair", "[batch]", float,
                    double) {
   using T = TestType;
   quatkit_test::rng r(0xB47C4008);
-  comparison<T> cmp{eps<T>(8)};
+  slerp_comparison<T> cmp;
   const T shared_ts[] = {T(0.5), T(0.3), 0, 1, T(-0.25), T(1.5), T(0.999), T(1e-3)};
   std::size_t which_t = 0;
   for (component_order o : orders)
@@ -349,14 +366,14 @@ TEMPLATE_TEST_CASE("slerp_pairs equals slerp(a_i, b_i, t, arc::shortest), one t 
           const quaternion<T> qa = unpack(o, a.data() + 4 * i), qb = unpack(o, b.data() + 4 * i);
           const quaternion<T> want = slerp(qa, qb, t, arc::shortest), want_each = slerp(qa, qb, ts[i], arc::shortest);
           const quaternion<T> got = unpack(o, out.data() + 4 * i), got_each = unpack(o, out_each.data() + 4 * i);
-          cmp(got.w, want.w);
-          cmp(got.x, want.x);
-          cmp(got.y, want.y);
-          cmp(got.z, want.z);
-          cmp(got_each.w, want_each.w);
-          cmp(got_each.x, want_each.x);
-          cmp(got_each.y, want_each.y);
-          cmp(got_each.z, want_each.z);
+          cmp(got.w, want.w, t);
+          cmp(got.x, want.x, t);
+          cmp(got.y, want.y, t);
+          cmp(got.z, want.z, t);
+          cmp(got_each.w, want_each.w, ts[i]);
+          cmp(got_each.x, want_each.x, ts[i]);
+          cmp(got_each.y, want_each.y, ts[i]);
+          cmp(got_each.z, want_each.z, ts[i]);
         }
         CHECK(cmp.mismatches == before);
         CHECK(out.guards_intact());
@@ -378,7 +395,163 @@ TEMPLATE_TEST_CASE("slerp_pairs equals slerp(a_i, b_i, t, arc::shortest), one t 
         CHECK(same_payload(io, out_each, cmp.tol));
         CHECK(io.guards_intact());
       }
-  print_accuracy<T>("slerp_pairs", cmp.worst);
+  print_accuracy<T>("slerp_pairs vs scalar slerp", cmp.worst);
+}
+
+namespace {
+
+// The slerp from â to b̂ (flip: to −b̂) in long double, from the definition:
+// θ by atan2 (accurate at every angle), sin((1−t)θ)/sin θ · â + sin(tθ)/sin θ · b̂,
+// and the chord (error O(θ²) ≈ 1e-20) where θ is too small to divide by.
+template <class T>
+quaternion<quatkit_test::LD> slerp_reference(const quaternion<T>& a, const quaternion<T>& b, T t, bool flip) {
+  using quatkit_test::LD;
+  using quatkit_test::unit_ld;
+  using quatkit_test::norm_ld;
+  const quaternion<LD> x = unit_ld(quatkit_test::ld(a));
+  quaternion<LD> y = unit_ld(quatkit_test::ld(b));
+  if (flip) y = -y;
+  const LD th = 2 * std::atan2(norm_ld(x - y), norm_ld(x + y)), lt = t;
+  if (th < 1e-10L) return unit_ld((1 - lt) * x + lt * y);
+  return (std::sin((1 - lt) * th) / std::sin(th)) * x + (std::sin(lt * th) / std::sin(th)) * y;
+}
+
+// The scalar path's result: the same bits (within 8 ulp where bit_exact is
+// off), NaN where the scalar gives NaN.
+template <class T> bool same_result(const quaternion<T>& got, const quaternion<T>& want) {
+  const T g[4] = {got.w, got.x, got.y, got.z}, w[4] = {want.w, want.x, want.y, want.z};
+  for (int k = 0; k < 4; ++k)
+    if (!(std::isnan(g[k]) && std::isnan(w[k])) && !matches(g[k], w[k], eps<T>(8))) return false;
+  return true;
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE("slerp_pairs: error at most 4 ulp of 1 (5e-7 float, 9e-16 double) on unit pairs, edge cases included", "[batch][accuracy]",
+                   float, double) {
+  using T = TestType;
+  using quatkit_test::LD;
+  quatkit_test::rng r(0x51E4B10C);
+  // Pairs (a, b): random; b near a at θ from 1e-1 down to 1e-15 and 0
+  // (identical); b near −a (the shortest arc flips it: the same small θ);
+  // exactly −a; dot(a, b) = 0 exactly (θ = π/2, the largest angle on the
+  // shortest arc: a 180° rotation) and just either side of it.
+  std::vector<std::pair<quaternion<T>, quaternion<T>>> pairs;
+  for (int i = 0; i < 2000; ++i) pairs.emplace_back(r.unit_quaternion<T>(), r.unit_quaternion<T>());
+  for (int e = 1; e <= 15; ++e)
+    for (int k = 0; k < 40; ++k) {
+      const quaternion<T> a = r.unit_quaternion<T>();
+      const quaternion<T> g = r.unit_quaternion<T>();
+      const T s = static_cast<T>(std::pow(10.0, -e));
+      const quaternion<T> b = normalized(a + s * g);
+      pairs.emplace_back(a, b);
+      pairs.emplace_back(a, -b);
+    }
+  for (int k = 0; k < 100; ++k) {
+    const quaternion<T> a = r.unit_quaternion<T>();
+    pairs.emplace_back(a, a);
+    pairs.emplace_back(a, -a);
+    // Gram–Schmidt in long double, then rounded: dot(a, b) ≈ 0 to an ulp, either sign.
+    const quaternion<LD> la = quatkit_test::ld(a), lg = quatkit_test::ld(r.unit_quaternion<T>());
+    const quaternion<LD> lp = quatkit_test::unit_ld(lg - dot(lg, la) * la);
+    const quaternion<T> p = quaternion<T>::from_wxyz(static_cast<T>(lp.w), static_cast<T>(lp.x), static_cast<T>(lp.y), static_cast<T>(lp.z));
+    pairs.emplace_back(a, p);
+    pairs.emplace_back(a, normalized(p + T(1e-4) * a));
+    pairs.emplace_back(a, normalized(p - T(1e-4) * a));
+  }
+  const T axis_pairs[][8] = {{1, 0, 0, 0, 0, 1, 0, 0}, {0, 0, 0, 1, 0, 0, 1, 0}, {1, 0, 0, 0, -1, 0, 0, 0}};
+  for (const auto& p : axis_pairs)
+    pairs.emplace_back(quaternion<T>::from_wxyz(p[0], p[1], p[2], p[3]), quaternion<T>::from_wxyz(p[4], p[5], p[6], p[7]));
+
+  const std::size_t n = pairs.size();
+  std::vector<T> a(4 * n), b(4 * n), out(4 * n), ts(n), out_each(4 * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    pack(component_order::xyzw, pairs[i].first, &a[4 * i]);
+    pack(component_order::xyzw, pairs[i].second, &b[4 * i]);
+    ts[i] = static_cast<T>(r.uniform());
+  }
+  const T shared_ts[] = {T(0.3), T(0.5), T(1e-6), T(1) - T(1e-6), T(0.999), T(0.001), std::nextafter(T(0), T(1)),
+                         std::nextafter(T(1), T(0))};
+  const T bound = sizeof(T) == 4 ? T(1e-6) : T(1e-14);  // what the issue asks; the stated accuracy is tighter:
+  const T stated = eps<T>(4);
+  LD worst = 0, worst_unit = 0;
+  auto check = [&](const std::vector<T>& got, std::size_t i, T t) {
+    const quaternion<T> q = unpack(component_order::xyzw, &got[4 * i]);
+    const quaternion<LD> lq = quatkit_test::ld(q);
+    auto error_to = [&](bool flip) {
+      const quaternion<LD> want = slerp_reference(pairs[i].first, pairs[i].second, t, flip);
+      return std::fmax(std::fmax(std::fabs(lq.w - want.w), std::fabs(lq.x - want.x)),
+                       std::fmax(std::fabs(lq.y - want.y), std::fabs(lq.z - want.z)));
+    };
+    // The shortest arc: −b̂ when dot(â, b̂) < 0.  Within rounding of 0 (both
+    // arcs 90°, i.e. 180° rotations either way) T's dot may take the other sign: either arc is right.
+    const LD d = dot(quatkit_test::unit_ld(quatkit_test::ld(pairs[i].first)), quatkit_test::unit_ld(quatkit_test::ld(pairs[i].second)));
+    const LD e = std::fabs(d) <= 8 * std::numeric_limits<T>::epsilon() ? std::fmin(error_to(false), error_to(true)) : error_to(d < 0);
+    if (!(e <= worst)) worst = std::isnan(static_cast<double>(e)) ? INFINITY : e;
+    worst_unit = std::fmax(worst_unit, std::fabs(quatkit_test::norm_ld(lq) - 1));
+  };
+  for (const T t : shared_ts) {
+    CAPTURE(t);
+    slerp_pairs(a.data(), b.data(), t, out.data(), n, component_order::xyzw);
+    for (std::size_t i = 0; i < n; ++i) check(out, i, t);
+  }
+  slerp_pairs(a.data(), b.data(), ts.data(), out_each.data(), n, component_order::xyzw);
+  for (std::size_t i = 0; i < n; ++i) check(out_each, i, ts[i]);
+  std::printf("accuracy batch slerp_pairs vs long double %s: %.3g (%.2f ulp of 1), unit to %.3g\n", type_name<T>(),
+              static_cast<double>(worst), static_cast<double>(worst / std::numeric_limits<T>::epsilon()),
+              static_cast<double>(worst_unit));
+  CHECK(worst <= bound);
+  CHECK(worst <= stated);
+  CHECK(worst_unit <= eps<T>(2));
+}
+
+TEMPLATE_TEST_CASE("slerp_pairs outside its polynomial domain is the scalar slerp, bitwise", "[batch][edge]", float, double) {
+  using T = TestType;
+  quatkit_test::rng r(0x0DD5107);
+  const T nan = std::numeric_limits<T>::quiet_NaN(), inf = std::numeric_limits<T>::infinity();
+  const T tiny = std::numeric_limits<T>::denorm_min() * 8, big = std::numeric_limits<T>::max() / 4;
+  // One unusual element (zero, tiny, huge, NaN, infinite input) among ordinary ones, and t outside (0, 1).
+  const quaternion<T> odd[] = {quaternion<T>::zero(), quaternion<T>::from_wxyz(tiny, 0, tiny, 0),
+                               quaternion<T>::from_wxyz(big, big, 0, -big), quaternion<T>::from_wxyz(nan, 0, 0, 1),
+                               quaternion<T>::from_wxyz(0, inf, 0, 0)};
+  const std::size_t n = 150;  // more than two blocks
+  for (const quaternion<T>& q : odd)
+    for (const std::size_t at : {std::size_t(0), std::size_t(63), std::size_t(64), std::size_t(149)})
+      for (const bool in_b : {false, true}) {
+        std::vector<T> a(4 * n), b(4 * n), out(4 * n), ts(n);
+        for (std::size_t i = 0; i < n; ++i) {
+          pack(component_order::wxyz, r.unit_quaternion<T>(), &a[4 * i]);
+          pack(component_order::wxyz, r.unit_quaternion<T>(), &b[4 * i]);
+          const T choices[] = {T(0), T(1), T(-0.5), T(1.75), static_cast<T>(r.uniform())};
+          ts[i] = choices[i % 5];
+        }
+        pack(component_order::wxyz, q, (in_b ? b.data() : a.data()) + 4 * at);
+        slerp_pairs(a.data(), b.data(), ts.data(), out.data(), n, component_order::wxyz);
+        for (std::size_t i = 0; i < n; ++i) {
+          const bool scalar_path = i == at || !(ts[i] > 0 && ts[i] < 1);
+          if (!scalar_path) continue;
+          const quaternion<T> want =
+              slerp(unpack(component_order::wxyz, &a[4 * i]), unpack(component_order::wxyz, &b[4 * i]), ts[i], arc::shortest);
+          const quaternion<T> got = unpack(component_order::wxyz, &out[4 * i]);
+          CAPTURE(i, at, in_b, ts[i]);
+          CHECK(same_result(got, want));
+        }
+      }
+  // A shared t outside [0, 1] extrapolates exactly as the scalar slerp.
+  std::vector<T> a(4 * 7), b(4 * 7), out(4 * 7);
+  for (std::size_t i = 0; i < 7; ++i) {
+    pack(component_order::xyzw, r.unit_quaternion<T>(), &a[4 * i]);
+    pack(component_order::xyzw, r.unit_quaternion<T>(), &b[4 * i]);
+  }
+  for (const T t : {T(-1), T(2), T(1.5), T(0), T(1)}) {
+    slerp_pairs(a.data(), b.data(), t, out.data(), 7, component_order::xyzw);
+    for (std::size_t i = 0; i < 7; ++i) {
+      const quaternion<T> want =
+          slerp(unpack(component_order::xyzw, &a[4 * i]), unpack(component_order::xyzw, &b[4 * i]), t, arc::shortest);
+      const quaternion<T> got = unpack(component_order::xyzw, &out[4 * i]);
+      CHECK(same_result(got, want));
+    }
+  }
 }
 
 // ---------------------------------------------------------------------------

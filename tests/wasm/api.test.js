@@ -512,9 +512,12 @@ test('batch over Float64Array: the same numbers as the single operations', () =>
   assert.deepEqual([...qk.rotateVectorsEach(flatQ(quats), flatV)], vectors.flatMap((v, i) => Object.values(api.rotate(quats[i], v))));
   const b = [ry(0.1), rz(0.2), rx(0.3), q90z];
   assert.deepEqual([...qk.multiplyPairs(flatQ(quats), flatQ(b))], quats.flatMap((a, i) => api.toArray(hamilton(a, b[i]))));
-  assert.deepEqual([...qk.slerpPairs(flatQ(quats), flatQ(b), 0.3)], quats.flatMap((a, i) => api.toArray(api.slerp(a, b[i], 0.3))));
+  // slerpPairs inside (0, 1) is the polynomial batch slerp (within 8 ulp of slerp); at t = 0 and 1 exactly slerp.
+  closeArray(qk.slerpPairs(flatQ(quats), flatQ(b), 0.3), quats.flatMap((a, i) => api.toArray(api.slerp(a, b[i], 0.3))), 8 * 2 ** -52);
   const ts = new Float64Array([0, 0.25, 0.5, 1]);
-  assert.deepEqual([...qk.slerpPairs(flatQ(quats), flatQ(b), ts)], quats.flatMap((a, i) => api.toArray(api.slerp(a, b[i], ts[i]))));
+  const each = qk.slerpPairs(flatQ(quats), flatQ(b), ts), eachWant = quats.flatMap((a, i) => api.toArray(api.slerp(a, b[i], ts[i])));
+  closeArray(each, eachWant, 8 * 2 ** -52);
+  for (const i of [0, 1, 2, 3, 12, 13, 14, 15]) assert.equal(each[i], eachWant[i], `t = ${ts[i >> 2]}: bitwise [${i}]`);
   const raw = [Q(1, 2, 3, 4), Q(0, 0, 0, 0), Q(-3, 0, 4, 0)];
   // Bit-identical to normalize; the zero quaternion becomes the identity (the batch kernel's documented fallback).
   assert.deepEqual([...qk.normalizeArray(flatQ(raw))], [...api.toArray(api.normalize(raw[0])), 1, 0, 0, 0, ...api.toArray(api.normalize(raw[2]))]);

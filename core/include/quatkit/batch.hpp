@@ -14,8 +14,8 @@
 //
 // Semantics.  Each kernel applies a scalar quatkit function element by element
 // and gives the same results: bit for bit, since it performs the same
-// operations (all kernels today), so the batch and scalar APIs can be mixed
-// freely.  (Only a compiler that fuses a*b + c into an FMA in one place and
+// operations (every kernel but slerp_pairs, whose polynomial body is stated
+// to a few ulp below), so the batch and scalar APIs can be mixed freely.  (Only a compiler that fuses a*b + c into an FMA in one place and
 // not the other breaks this, by an ulp or so: any build with FMA contraction
 // on, and GCC's vectorizer with FMA enabled even under -ffp-contract=off.)  The conventions are those of the scalar functions: Hamilton
 // product, right-handed axes, active rotations of column vectors.
@@ -50,6 +50,7 @@
 #include <cstddef>
 
 #include "algebra.hpp"
+#include "detail/slerp_block.hpp"
 #include "matrix.hpp"
 #include "quaternion.hpp"
 #include "rotate.hpp"
@@ -163,43 +164,54 @@ void normalize(const T* in, T* out, std::size_t n, component_order order) noexce
   });
 }
 
-/// out[i] = slerp(a[i], b[i], t, arc::shortest), bit-identical to the scalar
-/// `slerp` (slerp.hpp; Shoemake 1985, with Kahan's atan2 angle): the shortest
-/// arc (b[i] or −b[i], whichever has dot(a[i], ·) ≥ 0, so the rotation swept
-/// is at most 180°), θ from atan2 (accurate at every angle),
-/// a series where θ is tiny, so identical, nearly identical and antipodal
-/// pairs are all handled; t outside [0, 1] extrapolates.  No unit
-/// assumption: like `slerp`, the inputs are normalized first and the results
-/// are unit quaternions (a zero input is taken as the identity).  NaN/inf
-/// propagates.  4n scalars each, all in `order`; out may be a or b.
+/// out[i] ≈ slerp(a[i], b[i], t, arc::shortest) (slerp.hpp; Shoemake 1985,
+/// with Kahan's atan2 angle): the shortest arc (b[i] or −b[i], whichever has
+/// dot(a[i], ·) ≥ 0, so the rotation swept is at most 180°), at constant
+/// angular speed; identical, nearly identical and opposite (b = −a) pairs are
+/// all handled.  No unit assumption: like `slerp`, the inputs are normalized
+/// first and the results are unit quaternions.  4n scalars each, all in
+/// `order`; out may be a or b.
 ///
-/// The loop calls the scalar slerp per element for now; a vectorized body (a
-/// polynomial slerp) is planned and must keep these results to a few ulps.
+/// Not bit-identical with the scalar `slerp`: for t ∈ [0, 1] the body is a
+/// vectorizable polynomial evaluation with no libm call
+/// (detail/slerp_block.hpp), several times faster.  Accuracy there, against a
+/// long-double reference over seeded random unit pairs and the edge cases
+/// (θ from 1e-1 to 1e-15 and 0, identical, opposite, dot(a, b) = 0 and near
+/// it; tests/core/test_batch.cpp): max |component error| 1.5 ulp of 1
+/// measured (1.7e-7 float, 3.4e-16 double), asserted ≤ 4 ulp (4.8e-7,
+/// 8.9e-16); within 8 ulp of the scalar `slerp` (2.3 measured); unit to
+/// ~1 ulp.  Where dot(a[i], b[i]) is within rounding of 0 (both arcs are 180°
+/// rotations) the sign test may pick the other arc than `slerp` does.  t = 0
+/// gives normalized(a[i]) and t = 1 the chosen end, bitwise, as in `slerp`.
+/// Every other element — t outside [0, 1] (extrapolation) or NaN, an input
+/// that is zero (taken as the identity), tiny, huge, NaN or infinite — gets
+/// exactly the scalar `slerp` result.
 template <class T>
 void slerp_pairs(const T* a, const T* b, typename quaternion<T>::value_type t, T* out, std::size_t n,
                  component_order order) noexcept {
   detail::with_layout(order, [=](auto lay) noexcept {
     using L = decltype(lay);
-    for (std::size_t i = 0; i < n; ++i) {
-      const quaternion<T> qa = L::load(a + 4 * i);
-      const quaternion<T> qb = L::load(b + 4 * i);
-      L::store(out + 4 * i, quatkit::slerp(qa, qb, t, arc::shortest));
+    if constexpr (detail::slerp_block_supported<T>) {
+      detail::slerp_blocks<L>(a, b, [t](std::size_t) noexcept { return t; }, out, n);
+    } else {
+      for (std::size_t i = 0; i < n; ++i)
+        L::store(out + 4 * i, quatkit::slerp(L::load(a + 4 * i), L::load(b + 4 * i), t, arc::shortest));
     }
   });
 }
 
-/// out[i] = slerp(a[i], b[i], t[i], arc::shortest): as above with one
-/// parameter per pair (t: n scalars; t[i] = 0 gives normalized(a[i]) and
-/// t[i] = 1 the chosen end, bitwise).  out may be a or b; t must not overlap out.
+/// out[i] ≈ slerp(a[i], b[i], t[i], arc::shortest): as above (same accuracy,
+/// same bitwise endpoints and scalar fallback) with one parameter per pair
+/// (t: n scalars).  out may be a or b; t must not overlap out.
 template <class T>
 void slerp_pairs(const T* a, const T* b, const T* t, T* out, std::size_t n, component_order order) noexcept {
   detail::with_layout(order, [=](auto lay) noexcept {
     using L = decltype(lay);
-    for (std::size_t i = 0; i < n; ++i) {
-      const quaternion<T> qa = L::load(a + 4 * i);
-      const quaternion<T> qb = L::load(b + 4 * i);
-      const T ti = t[i];
-      L::store(out + 4 * i, quatkit::slerp(qa, qb, ti, arc::shortest));
+    if constexpr (detail::slerp_block_supported<T>) {
+      detail::slerp_blocks<L>(a, b, [t](std::size_t i) noexcept { return t[i]; }, out, n);
+    } else {
+      for (std::size_t i = 0; i < n; ++i)
+        L::store(out + 4 * i, quatkit::slerp(L::load(a + 4 * i), L::load(b + 4 * i), t[i], arc::shortest));
     }
   });
 }

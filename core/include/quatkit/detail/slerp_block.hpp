@@ -1,0 +1,197 @@
+// quatkit/detail/slerp_block.hpp — the vectorizable slerp behind
+// `slerp_pairs` (batch.hpp).  Internal: the public API is slerp_pairs.
+//
+// The scalar slerp (slerp.hpp) calls atan2, sin and cos per element; libm
+// calls do not vectorize, and they cost 15–40 ns.  Here the same formula,
+//     q(t) = cos φ · (a+b)/‖a+b‖ + sin φ/‖b−a‖ · (b−a),   φ = (2t−1)·θ/2,
+// θ/2 = atan(‖b−a‖/‖a+b‖), is evaluated with polynomials only, so a plain
+// loop over structure-of-arrays blocks is vectorized by the compiler:
+//  - atan: the ratio r ∈ [0, 1] (the shortest arc makes ‖b−a‖ ≤ ‖a+b‖) is
+//    reduced about 0, π/8 or π/4 by atan r = c + atan((r − tan c)/(1 + r tan c)),
+//    chosen by selects, to |u| ≤ tan(π/16), where its Taylor series converges
+//    fast (12 terms for double, 5 for float);
+//  - sin φ and cos φ: |φ| ≤ π/4 for t ∈ [0, 1], Taylor series (9 / 10 terms
+//    for double, 5 / 6 for float), no range reduction;
+//  - sin φ/‖b−a‖ = (2t−1)·(atan r / r)·(sin φ / φ)/‖a+b‖, so θ → 0 divides by
+//    nothing small: identical and nearly identical pairs need no branch;
+//  - square roots are Newton reciprocal square roots (slerp_block_rsqrt);
+//  - the shortest-arc flip of b is a select of ±1/‖b‖.
+// Elements outside that domain — t outside (0, 1) or NaN, an input whose
+// squared norm is zero, subnormal, huge or not finite — are recomputed with
+// the scalar slerp, so their results (extrapolation, the identity fallback,
+// NaN propagation, the endpoints t = 0 and 1 bitwise) are exactly the scalar ones.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <type_traits>
+
+#include "../quaternion.hpp"
+#include "../slerp.hpp"
+
+namespace quatkit {
+namespace detail {
+
+/// The scalar types with tuned series; others (long double) use the scalar slerp.
+template <class T> constexpr bool slerp_block_supported = std::is_same_v<T, float> || std::is_same_v<T, double>;
+
+/// Series lengths for float and double (truncation below 1e-8 and 1e-18
+/// relative on the reduced ranges).
+template <class T> struct slerp_block_terms;
+template <> struct slerp_block_terms<float> {
+  static constexpr int atan = 5, sin = 5, cos = 6;
+};
+template <> struct slerp_block_terms<double> {
+  static constexpr int atan = 12, sin = 9, cos = 10;
+};
+
+constexpr double slerp_block_factorial(int n) noexcept { return n <= 1 ? 1.0 : n * slerp_block_factorial(n - 1); }
+
+/// The coefficients c_k = (−1)^k / denominator(k), k < K, of one series:
+/// computed in double at compile time (exact integer denominators, so each is
+/// correctly rounded) and rounded once to T.
+enum class slerp_block_kind { atanc, sinc, cos };
+template <class T, slerp_block_kind S, int K> struct slerp_block_coefficients {
+  T c[K];
+  constexpr slerp_block_coefficients() noexcept : c{} {
+    for (int k = 0; k < K; ++k) {
+      const double denom = S == slerp_block_kind::atanc ? 2.0 * k + 1
+                           : S == slerp_block_kind::sinc ? slerp_block_factorial(2 * k + 1)
+                                                         : slerp_block_factorial(2 * k);
+      c[k] = static_cast<T>((k % 2 == 0 ? 1.0 : -1.0) / denom);
+    }
+  }
+};
+
+/// Σ_{k<K} c_k x^k by Horner, with constant coefficients.
+template <class T, slerp_block_kind S, int K> inline T slerp_block_series(T x) noexcept {
+  static constexpr slerp_block_coefficients<T, S, K> p{};
+  T acc = p.c[K - 1];
+  for (int k = K - 2; k >= 0; --k) acc = acc * x + p.c[k];
+  return acc;
+}
+
+/// atan(u)/u for |u| ≤ tan(π/16), in u².
+template <class T> T slerp_block_atanc(T u2) noexcept {
+  return slerp_block_series<T, slerp_block_kind::atanc, slerp_block_terms<T>::atan>(u2);
+}
+/// sin(x)/x for |x| ≤ π/4, in x².
+template <class T> T slerp_block_sinc(T x2) noexcept {
+  return slerp_block_series<T, slerp_block_kind::sinc, slerp_block_terms<T>::sin>(x2);
+}
+/// cos(x) for |x| ≤ π/4, in x².
+template <class T> T slerp_block_cos(T x2) noexcept {
+  return slerp_block_series<T, slerp_block_kind::cos, slerp_block_terms<T>::cos>(x2);
+}
+
+/// 1/√x for normal x > 0 to ~1 ulp, with no libm call: std::sqrt keeps a
+/// loop scalar wherever errno is on (GCC's and Clang's default on Linux), as
+/// it may call libm to set errno.  The classic bit-level first guess (within
+/// 3.5 %), then Newton steps, each squaring the relative error (3 steps for
+/// float, 4 for double).  x = 0 gives a large finite value, so 0 · (1/√0) = 0.
+template <class T> T slerp_block_rsqrt(T x) noexcept {
+  using U = std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>;
+  constexpr U magic = sizeof(T) == 4 ? U(0x5F375A86u) : U(0x5FE6EB50C7B537A9ull);
+  constexpr int steps = sizeof(T) == 4 ? 3 : 4;
+  U bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  bits = magic - (bits >> 1);
+  T y;
+  std::memcpy(&y, &bits, sizeof y);
+  const T half_x = T(0.5) * x;
+  for (int k = 0; k < steps; ++k) y = y * (T(1.5) - half_x * y * y);
+  return y;
+}
+
+/// Elements per block: the structure-of-arrays scratch of one block (14
+/// arrays) stays in L1, and the loop over it is long enough to vectorize.
+constexpr std::size_t slerp_block_size = 256;
+
+/// out[i] = slerp(a[i], b[i], t(i), arc::shortest) for i < n, in blocks.
+/// t_of(i) gives the parameter of element i.  Layout L as in batch.hpp.
+template <class L, class T, class TOf>
+void slerp_blocks(const T* a, const T* b, TOf t_of, T* out, std::size_t n) noexcept {
+  constexpr std::size_t B = slerp_block_size;
+  constexpr T tiny = std::numeric_limits<T>::min(), huge = std::numeric_limits<T>::max();
+  // tan(π/16), tan(3π/16): where the atan reduction switches centre; tan(π/8) = √2 − 1.
+  constexpr T switch1 = T(0.19891236737965800691), switch2 = T(0.66817863791929891999);
+  constexpr T tan_pi8 = T(0.41421356237309504880), pi8 = T(0.39269908169872415481), pi4 = T(0.78539816339744830962);
+  T aw[B], ax[B], ay[B], az[B], bw[B], bx[B], by[B], bz[B], tt[B];
+  T ow[B], ox[B], oy[B], oz[B], bad[B];
+  for (std::size_t base = 0; base < n; base += B) {
+    const std::size_t m = n - base < B ? n - base : B;
+    const T* pa = a + 4 * base;
+    const T* pb = b + 4 * base;
+    for (std::size_t i = 0; i < m; ++i) {
+      aw[i] = pa[4 * i + L::iw];
+      ax[i] = pa[4 * i + L::ix];
+      ay[i] = pa[4 * i + L::iy];
+      az[i] = pa[4 * i + L::iz];
+      bw[i] = pb[4 * i + L::iw];
+      bx[i] = pb[4 * i + L::ix];
+      by[i] = pb[4 * i + L::iy];
+      bz[i] = pb[4 * i + L::iz];
+      tt[i] = t_of(base + i);
+    }
+    T any_bad = 0;
+    for (std::size_t i = 0; i < m; ++i) {
+      const T t = tt[i];
+      const T sa = aw[i] * aw[i] + ax[i] * ax[i] + ay[i] * ay[i] + az[i] * az[i];
+      const T sb = bw[i] * bw[i] + bx[i] * bx[i] + by[i] * by[i] + bz[i] * bz[i];
+      const T ka = slerp_block_rsqrt(sa), kb0 = slerp_block_rsqrt(sb);
+      const T a0 = aw[i] * ka, a1 = ax[i] * ka, a2 = ay[i] * ka, a3 = az[i] * ka;
+      const T kb = a0 * bw[i] + a1 * bx[i] + a2 * by[i] + a3 * bz[i] < 0 ? -kb0 : kb0;  // the shortest arc
+      const T b0 = bw[i] * kb, b1 = bx[i] * kb, b2 = by[i] * kb, b3 = bz[i] * kb;
+      const T s0 = a0 + b0, s1 = a1 + b1, s2 = a2 + b2, s3 = a3 + b3;
+      const T d0 = b0 - a0, d1 = b1 - a1, d2 = b2 - a2, d3 = b3 - a3;
+      const T ss = s0 * s0 + s1 * s1 + s2 * s2 + s3 * s3;  // ‖a+b‖² ∈ [2, 4] on the shortest arc
+      const T dd = d0 * d0 + d1 * d1 + d2 * d2 + d3 * d3;  // ‖b−a‖² ∈ [0, 2]
+      const T inv_ns = slerp_block_rsqrt(ss);
+      const T r = dd * slerp_block_rsqrt(dd) * inv_ns;  // tan(θ/2) ∈ [0, 1]; dd = 0 gives 0
+      const T tc = r > switch2 ? T(1) : r > switch1 ? tan_pi8 : T(0);
+      const T c = r > switch2 ? pi4 : r > switch1 ? pi8 : T(0);
+      const T u = (r - tc) / (T(1) + r * tc);
+      const T pu = slerp_block_atanc(u * u);
+      const T h = c + u * pu;                       // θ/2
+      const T h_over_r = r > switch1 ? h / r : pu;  // atan(r)/r (below switch1, u = r): no 0/0 at r = 0
+      const T tau = 2 * t - 1;
+      const T phi = tau * h;  // (t − ½)θ, |φ| ≤ π/4
+      const T phi2 = phi * phi;
+      const T km = slerp_block_cos(phi2) * inv_ns;
+      const T kd = tau * h_over_r * slerp_block_sinc(phi2) * inv_ns;  // sin φ/‖b−a‖
+      const T q0 = km * s0 + kd * d0, q1 = km * s1 + kd * d1, q2 = km * s2 + kd * d2, q3 = km * s3 + kd * d3;
+      // ‖q‖² = 1 + ε with |ε| a few ulp: one Newton step from 1, (3 − ‖q‖²)/2, is
+      // 1/‖q‖ to O(ε²), so the result is unit to ~1 ulp.
+      const T kq = (T(3) - (q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3)) * T(0.5);
+      ow[i] = q0 * kq;
+      ox[i] = q1 * kq;
+      oy[i] = q2 * kq;
+      oz[i] = q3 * kq;
+      // Strictly inside (0, 1): the endpoints go to the scalar path, which returns them bitwise.
+      const bool fast = (sa >= tiny) & (sa <= huge) & (sb >= tiny) & (sb <= huge) & (t > 0) & (t < 1);
+      bad[i] = fast ? T(0) : T(1);
+      any_bad += bad[i];
+    }
+    T* po = out + 4 * base;
+    for (std::size_t i = 0; i < m; ++i) {
+      po[4 * i + L::iw] = ow[i];
+      po[4 * i + L::ix] = ox[i];
+      po[4 * i + L::iy] = oy[i];
+      po[4 * i + L::iz] = oz[i];
+    }
+    if (any_bad == 0) continue;
+    // From the block's copies of the inputs: out may be a or b, already overwritten.
+    for (std::size_t i = 0; i < m; ++i) {
+      if (bad[i] == 0) continue;
+      const quaternion<T> qa = quaternion<T>::from_wxyz(aw[i], ax[i], ay[i], az[i]);
+      const quaternion<T> qb = quaternion<T>::from_wxyz(bw[i], bx[i], by[i], bz[i]);
+      L::store(po + 4 * i, quatkit::slerp(qa, qb, tt[i], arc::shortest));
+    }
+  }
+}
+
+}  // namespace detail
+}  // namespace quatkit
