@@ -64,9 +64,10 @@ export async function ensureDist({ force = false } = {}) {
 }
 
 // ---- build/web: the page ----
-const webInputs = () => [webSource, distDir, path.join(root, 'package.json')];
+// bench/js: the benchmark page (web/bench.html) bundles it.
+const webInputs = () => [webSource, distDir, path.join(root, 'bench', 'js'), path.join(root, 'package.json')];
 
-/** True when build/web is missing or older than web/, dist/ or package.json. */
+/** True when build/web is missing or older than web/, dist/, bench/js or package.json. */
 export function webIsStale() {
   const out = path.join(webOut, 'index.html');
   if (!existsSync(out)) return true;

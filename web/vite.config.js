@@ -15,6 +15,14 @@ export default defineConfig({
     emptyOutDir: true,
     target: 'es2022',
     reportCompressedSize: false,
+    // Two pages: the playground and the benchmark page (bench.html), which
+    // bundles bench/js (the code `npm run bench` runs in Node) with gl-matrix and three.js.
+    rollupOptions: {
+      input: {
+        index: fileURLToPath(new URL('./index.html', import.meta.url)),
+        bench: fileURLToPath(new URL('./bench.html', import.meta.url)),
+      },
+    },
   },
   server: { port: 5173 },
 });

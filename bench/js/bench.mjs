@@ -315,23 +315,27 @@ function singleExpected(s, N) {
 
 // ---- timing ----
 
-// Process CPU time, not wall time: the machine is shared (2 cores, other
-// jobs), and time spent descheduled is not the library's.  Samples of 10 ms
-// or more make its microsecond resolution irrelevant.
-const now = () => {
-  const u = process.cpuUsage();
-  return BigInt(u.user + u.system) * 1000n;
-};
+// In Node, process CPU time, not wall time: the machine is shared (2 cores,
+// other jobs), and time spent descheduled is not the library's.  A browser
+// has no CPU clock: there, performance.now() (wall time; its coarsened
+// resolution, 0.1 ms in Chromium, is why samples last ≥ 10 ms).  Nanoseconds.
+export const defaultClock =
+  typeof process !== 'undefined' && typeof process.cpuUsage === 'function'
+    ? () => {
+        const u = process.cpuUsage();
+        return (u.user + u.system) * 1000;
+      }
+    : () => performance.now() * 1e6;
 
 /** ns per element: median, min and max of `reps` samples of ≥ `sampleNs` each. */
-function measure(run, elements, reps, sampleNs = 10e6) {
+function measure(run, elements, reps, now, sampleNs = 10e6) {
   // Warm-up: the JIT optimizes each library's loop before anything counts.
-  for (let k = 0, t0 = now(); k < 5 || Number(now() - t0) < 50e6; ++k) run();
+  for (let k = 0, t0 = now(); k < 5 || now() - t0 < 50e6; ++k) run();
   let iters = 1;
   for (;;) {
     const t0 = now();
     for (let k = 0; k < iters; ++k) run();
-    const dt = Number(now() - t0);
+    const dt = now() - t0;
     if (dt >= sampleNs) break;
     iters = dt > 0 ? Math.max(iters * 2, Math.ceil((iters * sampleNs * 1.2) / dt)) : iters * 8;
   }
@@ -339,7 +343,7 @@ function measure(run, elements, reps, sampleNs = 10e6) {
   for (let r = 0; r < reps; ++r) {
     const t0 = now();
     for (let k = 0; k < iters; ++k) run();
-    samples.push(Number(now() - t0) / (iters * elements));
+    samples.push((now() - t0) / (iters * elements));
   }
   samples.sort((x, y) => x - y);
   return { median: samples[samples.length >> 1], min: samples[0], max: samples[samples.length - 1], reps };
@@ -353,18 +357,29 @@ export function bound(lib, kind) {
 
 /**
  * Runs the JS benchmarks.  `check`: no timing, only the error of every row
- * (tiny N).  Returns rows {group, op, kind, n, lib, median, min, max, reps, error, bound}.
+ * (tiny N).  `clock`: ns now (defaultClock); `yieldEvery`: awaited after each
+ * row (a page uses it to repaint).  Returns rows {group, op, kind, n, lib,
+ * median, min, max, reps, error, bound}.
  */
-export async function runJsBench({ sizes = [1000, 1000000], reps = 7, check = false, groups = ['f32', 'f64', 'single'], log = () => {} } = {}) {
+export async function runJsBench({
+  sizes = [1000, 1000000],
+  reps = 7,
+  check = false,
+  groups = ['f32', 'f64', 'single'],
+  log = () => {},
+  clock = defaultClock,
+  yieldEvery = async () => {},
+} = {}) {
   const qk = await createQuatkit();
   const rows = [];
-  const record = (row, run, result, expected, elements) => {
+  const record = async (row, run, result, expected, elements) => {
     run();
     const error = maxError(result(), expected);
-    const timing = check ? {} : measure(run, elements, reps);
+    const timing = check ? {} : measure(run, elements, reps, clock);
     const r = { ...row, ...timing, error, bound: bound(row.lib, row.kind) };
     rows.push(r);
     log(r);
+    await yieldEvery();
   };
   for (const [kind, Kind] of [['f32', Float32Array], ['f64', Float64Array]]) {
     if (!groups.includes(kind)) continue;
@@ -376,7 +391,7 @@ export async function runJsBench({ sizes = [1000, 1000000], reps = 7, check = fa
         for (const [lib, make] of libs) {
           const c = make();
           d.out.fill(NaN);
-          record({ group: 'batch', op, kind, n, lib }, c.run, c.result, d.expected, n);
+          await record({ group: 'batch', op, kind, n, lib }, c.run, c.result, d.expected, n);
           c.dispose?.();
         }
       }
@@ -400,7 +415,7 @@ export async function runJsBench({ sizes = [1000, 1000000], reps = 7, check = fa
       };
       // gl-matrix's single-op rows store Float32Array quats (its default): judged by the float bound.
       const kind = lib === 'gl-matrix' ? 'f32' : 'f64';
-      record({ group: 'single', op, kind, n: 1, lib }, c.run, result, expected[op], M);
+      await record({ group: 'single', op, kind, n: 1, lib }, c.run, result, expected[op], M);
     }
   }
   return { rows, build: qk.build };
@@ -410,7 +425,7 @@ export async function runJsBench({ sizes = [1000, 1000000], reps = 7, check = fa
 // prints JSON rows (or, with --check, one line per row and exit status 1 on
 // an error above its bound).  bench/run.mjs runs each group in its own
 // process, so one library's types do not make another's code polymorphic.
-if (import.meta.url === `file://${process.argv[1]}`) {
+if (typeof process !== 'undefined' && import.meta.url === `file://${process.argv[1]}`) {
   const arg = (name) => process.argv.find((a) => a.startsWith(`--${name}=`))?.slice(name.length + 3);
   const check = process.argv.includes('--check');
   const options = { check, sizes: check ? [7] : [1000, 1000000] };

@@ -7,6 +7,7 @@ export default {
   language: 'Language',
   keepNormalized: 'Keep normalized',
   showMat4: 'Show 4×4 matrices',
+  benchmarks: 'Benchmarks',
   editorsTitle: 'The two quaternions',
   eulerSequence: 'Euler sequence',
   intrinsic: 'intrinsic (moving axes)',

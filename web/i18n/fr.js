@@ -7,6 +7,7 @@ export default {
   language: 'Langue',
   keepNormalized: 'Garder normalisé',
   showMat4: 'Afficher les matrices 4×4',
+  benchmarks: 'Mesures de vitesse',
   editorsTitle: 'Les deux quaternions',
   eulerSequence: 'Séquence d\'Euler',
   intrinsic: 'intrinsèque (axes mobiles)',

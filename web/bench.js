@@ -1,0 +1,86 @@
+// The benchmark page: runs bench/js/bench.mjs — the same code `npm run bench`
+// runs in Node — in the visitor's browser and shows its tables
+// (bench/js/table.mjs).  Query: ?sizes=1000,1000000&reps=7&only=f32,f64,single
+// &check=1 (no timing, correctness only) &autorun=1 (start on load).  The
+// finished rows are left in #bench-rows (JSON) and body[data-state="done"]
+// for bench/run.mjs and tests/web/bench.test.js.
+import { runJsBench } from '../bench/js/bench.mjs';
+import { batchTable, singleTable } from '../bench/js/table.mjs';
+
+const $ = (id) => document.getElementById(id);
+const status = $('bench-status');
+const query = new URLSearchParams(location.search);
+const list = (s) => s.split(',').map((x) => x.trim()).filter(Boolean);
+
+function render(container, { headers, rows }) {
+  const table = document.createElement('table');
+  const head = table.createTHead().insertRow();
+  for (const h of headers) head.appendChild(Object.assign(document.createElement('th'), { textContent: h }));
+  const body = table.createTBody();
+  for (const r of rows) {
+    const tr = body.insertRow();
+    r.forEach((c, i) => {
+      const td = tr.insertCell();
+      td.textContent = c;
+      if (i >= 2) td.className = 'num';
+    });
+  }
+  container.replaceChildren(table);
+}
+
+function show(rows) {
+  render($('bench-batch'), batchTable(rows));
+  render($('bench-single'), singleTable(rows));
+}
+
+async function run({ sizes, reps, groups, check }) {
+  document.body.dataset.state = 'running';
+  $('bench-run').disabled = true;
+  const rows = [];
+  const started = performance.now();
+  try {
+    const result = await runJsBench({
+      sizes,
+      reps,
+      groups,
+      check,
+      log: (r) => {
+        rows.push(r);
+        status.textContent = `Running… ${rows.length} rows (${r.group} ${r.op} ${r.kind} N = ${r.n} ${r.lib})`;
+      },
+      // Lets the page repaint between rows.
+      yieldEvery: () => new Promise((resolve) => setTimeout(resolve, 0)),
+    });
+    show(result.rows);
+    const wrong = result.rows.filter((r) => !(r.error <= r.bound));
+    $('bench-rows').textContent = JSON.stringify({ build: result.build, userAgent: navigator.userAgent, rows: result.rows });
+    status.textContent = `${result.rows.length} rows in ${((performance.now() - started) / 1000).toFixed(1)} s, wasm build: ${result.build}` +
+      (wrong.length ? `; ${wrong.length} rows above their error bound` : '; every result within its error bound');
+    document.body.dataset.state = wrong.length ? 'wrong' : 'done';
+  } catch (error) {
+    status.textContent = `Failed: ${error.message}`;
+    document.body.dataset.state = 'error';
+    throw error;
+  } finally {
+    $('bench-run').disabled = false;
+  }
+}
+
+const rowsOut = Object.assign(document.createElement('script'), { type: 'application/json', id: 'bench-rows' });
+document.body.appendChild(rowsOut);
+if (query.has('sizes')) $('bench-sizes').value = query.get('sizes');
+if (query.has('reps')) $('bench-reps').value = query.get('reps');
+const options = () => ({
+  sizes: list(query.get('sizes') ?? $('bench-sizes').value).map(Number),
+  reps: Math.max(1, Number($('bench-reps').value) || 7),
+  groups: list(query.get('only') ?? 'f32,f64,single'),
+  check: query.get('check') === '1',
+});
+$('bench-form').addEventListener('submit', (event) => {
+  event.preventDefault();
+  run(options());
+});
+$('bench-run').disabled = false;
+status.textContent = 'Ready: choose N and press Run.';
+document.body.dataset.state = 'ready';
+if (query.get('autorun') === '1') run(options());
