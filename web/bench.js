@@ -52,10 +52,14 @@ async function run({ sizes, reps, groups, check }) {
       yieldEvery: () => new Promise((resolve) => setTimeout(resolve, 0)),
     });
     show(result.rows);
-    const wrong = result.rows.filter((r) => !(r.error <= r.bound));
+    // quatkit is held to its stated accuracy; a peer's larger error is reported, not a failure of the page.
+    const above = result.rows.filter((r) => !(r.error <= r.bound));
+    const wrong = above.filter((r) => r.lib.startsWith('quatkit'));
+    const peers = above.filter((r) => !r.lib.startsWith('quatkit')).map((r) => `${r.lib} ${r.op} ${r.kind} N = ${r.n}`);
     $('bench-rows').textContent = JSON.stringify({ build: result.build, userAgent: navigator.userAgent, rows: result.rows });
     status.textContent = `${result.rows.length} rows in ${((performance.now() - started) / 1000).toFixed(1)} s, wasm build: ${result.build}` +
-      (wrong.length ? `; ${wrong.length} rows above their error bound` : '; every result within its error bound');
+      (wrong.length ? `; ${wrong.length} quatkit rows above quatkit's error bound` : '; every quatkit result within its error bound') +
+      (peers.length ? `; above the peers' bound: ${peers.join(', ')}` : '');
     document.body.dataset.state = wrong.length ? 'wrong' : 'done';
   } catch (error) {
     status.textContent = `Failed: ${error.message}`;

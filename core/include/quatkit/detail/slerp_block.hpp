@@ -120,7 +120,11 @@ void slerp_blocks(const T* a, const T* b, TOf t_of, T* out, std::size_t n) noexc
   constexpr T switch1 = T(0.19891236737965800691), switch2 = T(0.66817863791929891999);
   constexpr T tan_pi8 = T(0.41421356237309504880), pi8 = T(0.39269908169872415481), pi4 = T(0.78539816339744830962);
   T aw[B], ax[B], ay[B], az[B], bw[B], bx[B], by[B], bz[B], tt[B];
-  T ow[B], ox[B], oy[B], oz[B], bad[B];
+  // The flags are integers of T's width: an OR reduction needs no reassociation
+  // of floating-point adds (which Clang, unlike GCC, will not vectorize).
+  using flag = std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>;
+  T ow[B], ox[B], oy[B], oz[B];
+  flag bad[B];
   for (std::size_t base = 0; base < n; base += B) {
     const std::size_t m = n - base < B ? n - base : B;
     const T* pa = a + 4 * base;
@@ -136,7 +140,7 @@ void slerp_blocks(const T* a, const T* b, TOf t_of, T* out, std::size_t n) noexc
       bz[i] = pb[4 * i + L::iz];
       tt[i] = t_of(base + i);
     }
-    T any_bad = 0;
+    flag any_bad = 0;
     for (std::size_t i = 0; i < m; ++i) {
       const T t = tt[i];
       const T sa = aw[i] * aw[i] + ax[i] * ax[i] + ay[i] * ay[i] + az[i] * az[i];
@@ -172,8 +176,8 @@ void slerp_blocks(const T* a, const T* b, TOf t_of, T* out, std::size_t n) noexc
       oz[i] = q3 * kq;
       // Strictly inside (0, 1): the endpoints go to the scalar path, which returns them bitwise.
       const bool fast = (sa >= tiny) & (sa <= huge) & (sb >= tiny) & (sb <= huge) & (t > 0) & (t < 1);
-      bad[i] = fast ? T(0) : T(1);
-      any_bad += bad[i];
+      bad[i] = fast ? flag(0) : flag(1);
+      any_bad |= bad[i];
     }
     T* po = out + 4 * base;
     for (std::size_t i = 0; i < m; ++i) {
