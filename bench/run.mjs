@@ -97,9 +97,10 @@ for (const group of ['f32', 'f64', 'single']) {
 }
 console.log('[bench] JavaScript in Chromium: web/bench.html (a few minutes)');
 const browserRun = await runBenchPage({ reps, sizes: [1000, 1000000] });
-const wrongInBrowser = browserRun.rows.filter((r) => !(r.error <= r.bound));
+// quatkit's rows must be within its stated accuracy; a peer's error is its own and is shown in the table.
+const wrongInBrowser = browserRun.rows.filter((r) => r.lib.startsWith('quatkit') && !(r.error <= r.bound));
 if (wrongInBrowser.length > 0) {
-  console.error('[bench] Chromium rows above their error bound:', wrongInBrowser.map((r) => `${r.op} ${r.kind} ${r.lib}`).join(', '));
+  console.error('[bench] quatkit rows above their error bound in Chromium:', wrongInBrowser.map((r) => `${r.op} ${r.kind} ${r.lib}`).join(', '));
   process.exit(1);
 }
 machine.loadAfter = os.loadavg().map((x) => x.toFixed(2)).join(', ');
