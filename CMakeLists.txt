@@ -16,6 +16,7 @@ option(QUATKIT_INSTALL "Generate the install rules (headers, CMake package, pkg-
 cmake_dependent_option(QUATKIT_BUILD_WASM "Build the WebAssembly module (wasm/)" ON "EMSCRIPTEN" OFF)
 option(QUATKIT_SANITIZE "Build the tests with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(QUATKIT_FUZZ "Build the libFuzzer targets in tests/fuzz (clang++ only; run them with scripts/fuzz.mjs)" OFF)
+option(QUATKIT_BENCHMARKS "Build the native benchmarks (bench/; needs Google Benchmark, Eigen 3.4, GLM)" OFF)
 
 add_subdirectory(core)
 
@@ -26,6 +27,10 @@ endif()
 
 if(QUATKIT_FUZZ)
   add_subdirectory(tests/fuzz)
+endif()
+
+if(QUATKIT_BENCHMARKS AND NOT EMSCRIPTEN)
+  add_subdirectory(bench)
 endif()
 
 if(QUATKIT_BUILD_WASM AND EXISTS "${PROJECT_SOURCE_DIR}/wasm/CMakeLists.txt")

@@ -1,0 +1,184 @@
+// `npm run bench`: installs what the benchmarks need, builds the native
+// benchmark (build/bench, -O3 -march=native) and the npm package (dist/),
+// runs the native suite, the JavaScript suite in Node, and the same
+// JavaScript suite in Chromium (the playground's benchmark page,
+// web/bench.html), and prints the tables and writes them to bench/results.md.
+//
+//   node bench/run.mjs [--quick]   (--quick: 3 repetitions, no N sweep; for trying changes)
+//
+// Times are CPU time of the benchmarking process (Google Benchmark's
+// cpu_time; process.cpuUsage() in Node): the machine is shared, and time
+// spent descheduled is nobody's kernel.  In Chromium: wall time
+// (performance.now(); a page has no CPU clock).  Every figure is the median of
+// repeated samples, shown with its min–max spread.
+import { execFileSync, spawnSync } from 'node:child_process';
+import { readFileSync, writeFileSync, existsSync } from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { ensureSystemPackages, nativePackages, wasmPackages, browserPackages, benchPackages } from '../scripts/system-packages.mjs';
+import { ensureNpmDependencies } from '../scripts/npm-dependencies.mjs';
+import { buildNative, root } from '../scripts/native.mjs';
+import { buildWasm } from '../scripts/wasm.mjs';
+import { runBenchPage } from './js/browser.mjs';
+import { cell, err, ratio, best, batchTable, singleTable, markdown } from './js/table.mjs';
+
+const quick = process.argv.includes('--quick');
+const reps = quick ? 3 : 7;
+
+ensureSystemPackages([...nativePackages, ...wasmPackages, ...browserPackages, ...benchPackages], 'the benchmarks');
+ensureNpmDependencies();
+const benchDir = buildNative('bench');
+buildWasm();
+
+const sh = (cmd, args) => {
+  try {
+    return execFileSync(cmd, args, { encoding: 'utf8', stdio: ['ignore', 'pipe', 'ignore'] }).trim();
+  } catch {
+    return 'unknown';
+  }
+};
+const dpkgVersion = (pkg) => sh('dpkg-query', ['-W', '-f=${Version}', pkg]);
+const npmVersion = (pkg) => JSON.parse(readFileSync(path.join(root, 'node_modules', pkg, 'package.json'), 'utf8')).version;
+
+const machine = {
+  cpu: sh('sh', ['-c', "lscpu | sed -n 's/^Model name: *//p' | head -1"]),
+  cores: os.cpus().length,
+  memory: `${Math.round(os.totalmem() / 2 ** 30)} GiB`,
+  loadBefore: os.loadavg().map((x) => x.toFixed(2)).join(', '),
+  os: sh('sh', ['-c', ". /etc/os-release && echo \"$PRETTY_NAME\""]),
+  gxx: sh('g++', ['-dumpfullversion']),
+  node: process.version,
+  emcc: sh('sh', ['-c', 'emcc --version 2>/dev/null | head -1']),
+  versions: `Eigen ${dpkgVersion('libeigen3-dev')}, GLM ${dpkgVersion('libglm-dev')}, Google Benchmark ${dpkgVersion('libbenchmark-dev')}, gl-matrix ${npmVersion('gl-matrix')}, three ${npmVersion('three')}`,
+};
+
+// ---- native ----
+const exe = path.join(root, benchDir, 'bench', 'quatkit_batch_bench');
+console.log('\n[bench] native: correctness at N = 1000');
+if (spawnSync(exe, ['--check=1000'], { stdio: 'inherit' }).status !== 0) {
+  console.error('[bench] a native kernel gives a wrong answer: not timing it');
+  process.exit(1);
+}
+console.log('[bench] native: timing (a few minutes)');
+const nativeArgs = ['--benchmark_format=json', `--benchmark_repetitions=${reps}`, '--benchmark_min_time=0.05'];
+if (quick) nativeArgs.push('--no-sweep');
+const nativeRun = spawnSync(exe, nativeArgs, { encoding: 'utf8', maxBuffer: 1 << 28, stdio: ['ignore', 'pipe', 'inherit'] });
+if (nativeRun.status !== 0) process.exit(1);
+const nativeJson = JSON.parse(nativeRun.stdout);
+
+const stats = (xs) => {
+  const s = [...xs].sort((a, b) => a - b);
+  return { median: s[s.length >> 1], min: s[0], max: s[s.length - 1], reps: s.length };
+};
+/** name "op/type/lib/n" → {median, min, max, error}, ns per element. */
+const native = new Map();
+{
+  const samples = new Map();
+  for (const b of nativeJson.benchmarks) {
+    if (b.run_type !== 'iteration') continue;
+    const entry = samples.get(b.run_name) ?? { times: [], error: b.max_err, n: b.n };
+    entry.times.push(b.cpu_time / b.n);
+    samples.set(b.run_name, entry);
+  }
+  for (const [name, e] of samples) native.set(name, { ...stats(e.times), error: e.error });
+}
+
+// ---- JavaScript: one process per group (see bench/js/bench.mjs) ----
+const js = [];
+let wasmBuild = '';
+for (const group of ['f32', 'f64', 'single']) {
+  console.log(`[bench] JavaScript: ${group}`);
+  const r = spawnSync(process.execPath, [path.join(root, 'bench', 'js', 'bench.mjs'), `--only=${group}`, `--reps=${reps}`],
+    { encoding: 'utf8', maxBuffer: 1 << 26, cwd: root, stdio: ['ignore', 'pipe', 'inherit'] });
+  if (r.status !== 0) process.exit(1);
+  const out = JSON.parse(r.stdout);
+  wasmBuild = out.build;
+  js.push(...out.rows);
+}
+console.log('[bench] JavaScript in Chromium: web/bench.html (a few minutes)');
+const browserRun = await runBenchPage({ reps, sizes: [1000, 1000000] });
+// quatkit's rows must be within its stated accuracy; a peer's error is its own and is shown in the table.
+const wrongInBrowser = browserRun.rows.filter((r) => r.lib.startsWith('quatkit') && !(r.error <= r.bound));
+if (wrongInBrowser.length > 0) {
+  console.error('[bench] quatkit rows above their error bound in Chromium:', wrongInBrowser.map((r) => `${r.op} ${r.kind} ${r.lib}`).join(', '));
+  process.exit(1);
+}
+machine.loadAfter = os.loadavg().map((x) => x.toFixed(2)).join(', ');
+
+// ---- tables ----
+
+const lines = [];
+const out = (s = '') => lines.push(s);
+out('# quatkit benchmark results');
+out();
+out('Generated by `npm run bench` (bench/run.mjs); the method is described at the top of bench/run.mjs, bench/native/batch_bench.cpp and bench/js/bench.mjs.');
+out(`Run: ${new Date().toISOString()}, ${reps} repetitions per row; each cell is the median ns per element with the (min–max) over the repetitions.`);
+out('Ratios: quatkit / the faster peer (below 1 = quatkit is faster); floor = a copy of the same bytes in and out.');
+out('max err: the largest absolute component error against a double-precision reference computed from the same inputs.');
+out();
+out('## Machine');
+out();
+out(`- CPU: ${machine.cpu}, ${machine.cores} cores, ${machine.memory}; load average before ${machine.loadBefore}, after ${machine.loadAfter} (shared machine: times are process CPU time)`);
+out(`- ${machine.os}; g++ ${machine.gxx} -O3 -march=native; Node ${machine.node}; ${machine.emcc}; wasm build: ${wasmBuild}`);
+out(`- ${machine.versions}`);
+out();
+out('## Native batch kernels (C++, x y z w arrays)');
+out();
+out('| op | type | N | quatkit | Eigen | GLM | floor | quatkit / best peer | quatkit / floor | max err quatkit | Eigen | GLM |');
+out('|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|');
+const ops = ['rotate', 'multiply', 'slerp', 'normalize', 'to_mat3'];
+for (const type of ['f32', 'f64']) {
+  for (const op of ops) {
+    for (const n of [1000, 1000000]) {
+      const g = (lib) => native.get(`${op}/${type}/${lib}/${n}`);
+      const q = g('quatkit'), e = g('eigen'), m = g('glm'), f = g('floor');
+      out(`| ${op} | ${type} | ${n.toLocaleString('en')} | ${cell(q)} | ${cell(e)} | ${cell(m)} | ${cell(f)} | ${ratio(q, best(e, m))} | ${ratio(q, f)} | ${err(q?.error)} | ${err(e?.error)} | ${err(m?.error)} |`);
+    }
+  }
+}
+if (!quick) {
+  out();
+  out('### Sweep: float rotate, ns per element against N');
+  out();
+  out('| N | quatkit | Eigen | GLM | floor | quatkit / floor |');
+  out('|---:|---:|---:|---:|---:|---:|');
+  for (const n of [1, 10, 100, 1000, 10000, 100000, 1000000, 10000000]) {
+    const g = (lib) => native.get(`rotate/f32/${lib}/${n}`);
+    out(`| ${n.toLocaleString('en')} | ${cell(g('quatkit'))} | ${cell(g('eigen'))} | ${cell(g('glm'))} | ${cell(g('floor'))} | ${ratio(g('quatkit'), g('floor'))} |`);
+  }
+}
+
+out();
+out('## JavaScript batch (Node, x y z w typed arrays)');
+out();
+out('quatkit heap: HeapArrays from qk.allocF32/allocF64 (zero-copy); quatkit typed: ordinary typed arrays, copied in and out on each call.');
+out();
+markdown(batchTable(js), 2).forEach((l) => out(l));
+out();
+out('## JavaScript single-operation API (Node, ns per call)');
+out();
+out('quatkit: {w, x, y, z} objects, result into a reused `out`; gl-matrix: its Float32Array quats; three.js: Quaternion / Vector3 objects.');
+out();
+markdown(singleTable(js), 1).forEach((l) => out(l));
+out();
+out('## JavaScript in Chromium (the playground page web/bench.html, same code and data)');
+out();
+out(`${browserRun.userAgent}; wasm build: ${browserRun.build}.  Wall time (performance.now()): a page has no CPU clock, so on this shared machine these cells also contain time the browser was descheduled.`);
+out();
+markdown(batchTable(browserRun.rows), 2).forEach((l) => out(l));
+out();
+markdown(singleTable(browserRun.rows), 1).forEach((l) => out(l));
+out();
+const notes = path.join(root, 'bench', 'notes.md');
+if (existsSync(notes)) {
+  out();
+  out(readFileSync(notes, 'utf8').trim());
+}
+const text = lines.join('\n') + '\n';
+console.log('\n' + text);
+if (!quick) {
+  writeFileSync(path.join(root, 'bench', 'results.md'), text);
+  console.log('[bench] written to bench/results.md');
+} else {
+  console.log('[bench] --quick: bench/results.md not rewritten');
+}
