@@ -2,7 +2,7 @@
 // (buffers one or more scalars off any SIMD alignment), both component
 // orders, in place or not, float and double.
 // Invariants: each kernel equals its scalar function element by element bit
-// for bit (NaN as NaN); reads and writes stay within [0, n) (each buffer is
+// for bit (NaN as NaN), slerp_pairs within its documented 8 ulp of slerp; reads and writes stay within [0, n) (each buffer is
 // its own heap block of exactly the size needed, so AddressSanitizer sees
 // any overrun); an out-of-range component_order leaves the output untouched.
 #include <vector>
@@ -43,8 +43,30 @@ template <class T> void check(fuzz::fuzz_reader& in) {
   const std::vector<T> a0(a.p, a.p + 4 * n), v0(vin.p, vin.p + 3 * n);
   const T sentinel = T(12345);
 
+  using Q = quatkit::quaternion<T>;
+  const auto max_diff = [](const Q& u, const Q& v) {
+    return std::fmax(std::fmax(std::fabs(u.w - v.w), std::fabs(u.x - v.x)), std::fmax(std::fabs(u.y - v.y), std::fabs(u.z - v.z)));
+  };
+  // Every kernel but slerp_pairs: bit for bit the scalar function.
+  const auto exact = [](std::size_t, const Q& got, const Q& want) { return fuzz::same_value(got, want); };
+  // slerp_pairs (batch.hpp): bitwise at t = 0 and 1 and wherever it takes the
+  // scalar slerp; for t in (0, 1) its polynomial body is within 8 ulp of slerp,
+  // on the other arc only where dot(â, b̂) is within rounding of 0.
+  const auto slerp_close = [&](T ti, const Q& qa, const Q& qb, const Q& got, const Q& want) {
+    if (fuzz::same_value(got, want)) return true;
+    if (!(ti > 0 && ti < 1) || !quatkit::is_finite(got) || !quatkit::is_finite(want)) return false;
+    const T tol = 8 * std::numeric_limits<T>::epsilon();
+    if (max_diff(got, want) <= tol) return true;
+    const T d = quatkit::dot(quatkit::normalized(qa), quatkit::normalized(qb));
+    if (!(std::fabs(d) <= 16 * std::numeric_limits<T>::epsilon())) return false;
+    // Both arcs are 180° rotations (at d = 0 exactly slerp keeps b as given): either sign of b.
+    const T other = std::fmin(max_diff(got, quatkit::slerp(qa, qb, ti, quatkit::arc::as_given)),
+                              max_diff(got, quatkit::slerp(qa, -qb, ti, quatkit::arc::as_given)));
+    return other <= tol;
+  };
+
   // Quaternion → quaternion kernels, out of place or in place (out == a).
-  const auto quat_kernel = [&](auto kernel, auto scalar) {
+  const auto quat_kernel = [&](auto kernel, auto scalar, auto close) {
     std::copy(a0.begin(), a0.end(), a.p);
     buffer<T> separate(offset + 2, 4 * n);
     std::fill(separate.p, separate.p + 4 * n, sentinel);
@@ -55,17 +77,24 @@ template <class T> void check(fuzz::fuzz_reader& in) {
         for (int k = 0; k < 4; ++k) FUZZ_CHECK(fuzz::same_bits(out[4 * i + k], in_place ? a0[4 * i + k] : sentinel));
         continue;
       }
-      FUZZ_CHECK(fuzz::same_value(load(out + 4 * i, order), scalar(i, load(a0.data() + 4 * i, order))));
+      const Q qa = load(a0.data() + 4 * i, order);
+      FUZZ_CHECK(close(i, load(out + 4 * i, order), scalar(i, qa)));
     }
   };
   quat_kernel([&](T* out) { quatkit::multiply_pairs(a.p, b.p, out, n, order); },
-              [&](std::size_t i, const quatkit::quaternion<T>& qa) { return qa * load(b.p + 4 * i, order); });
+              [&](std::size_t i, const Q& qa) { return qa * load(b.p + 4 * i, order); }, exact);
   quat_kernel([&](T* out) { quatkit::normalize(a.p, out, n, order); },
-              [&](std::size_t, const quatkit::quaternion<T>& qa) { return quatkit::normalized(qa); });
+              [&](std::size_t, const Q& qa) { return quatkit::normalized(qa); }, exact);
   quat_kernel([&](T* out) { quatkit::slerp_pairs(a.p, b.p, t, out, n, order); },
-              [&](std::size_t i, const quatkit::quaternion<T>& qa) { return quatkit::slerp(qa, load(b.p + 4 * i, order), t); });
+              [&](std::size_t i, const Q& qa) { return quatkit::slerp(qa, load(b.p + 4 * i, order), t); },
+              [&](std::size_t i, const Q& got, const Q& want) {
+                return slerp_close(t, load(a0.data() + 4 * i, order), load(b.p + 4 * i, order), got, want);
+              });
   quat_kernel([&](T* out) { quatkit::slerp_pairs(a.p, b.p, ts.p, out, n, order); },
-              [&](std::size_t i, const quatkit::quaternion<T>& qa) { return quatkit::slerp(qa, load(b.p + 4 * i, order), ts.p[i]); });
+              [&](std::size_t i, const Q& qa) { return quatkit::slerp(qa, load(b.p + 4 * i, order), ts.p[i]); },
+              [&](std::size_t i, const Q& got, const Q& want) {
+                return slerp_close(ts.p[i], load(a0.data() + 4 * i, order), load(b.p + 4 * i, order), got, want);
+              });
 
   // Vector kernels, out of place or in place (vectors_out == vectors_in).
   std::copy(a0.begin(), a0.end(), a.p);
