@@ -41,7 +41,7 @@ export function sets({ module, raw, coreError, fromCore, quatResult }, staging) 
       const r = module.meanOf(p, weighted ? p + 8 * w : 0, quats.length);
       staging.done();
       if (!r.ok) throw naming(fromCore('mean', r.error), { q: 'quats', weights: 'weights' });
-      return r.value;
+      return { w: r.w, x: r.x, y: r.y, z: r.z };
     },
     alignVectors(from, to, weights) {
       list('alignVectors', 'from', from);

@@ -18,13 +18,13 @@ export function text({ module, fromCore }) {
       if (!Number.isInteger(digits) || digits < 0 || digits > 17) {
         throw new RangeError(`format: \`digits\` must be an integer in [0, 17] (0: the shortest exact text), got ${digits}`);
       }
-      return module.formatQuat({ w: q.w, x: q.x, y: q.y, z: q.z }, notation[i], digits);
+      return module.formatQuat(q.w, q.x, q.y, q.z, notation[i], digits);
     },
     parse(s) {
       if (typeof s !== 'string') throw new TypeError(`parse: \`text\` must be a string, got ${describe(s)}`);
       const r = module.parseQuat(s);
       if (!r.ok) throw fromCore('parse', r.error);
-      return r.value;
+      return { w: r.w, x: r.x, y: r.y, z: r.z };
     },
   };
 }

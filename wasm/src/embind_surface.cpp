@@ -45,16 +45,27 @@ core_error from_core(const qk::error& e, std::size_t position) {
   return {qk::to_string(e.code), e.message, static_cast<double>(position)};
 }
 
-/// A quaternion, or the error that prevented it.
+/// A quaternion (flat: w, x, y, z beside `ok`), or the error that prevented it.
+///
+/// Why flat, and why no value_object for the quaternion itself: embind keeps
+/// each value_object's fields in a plain object keyed by field name, whose
+/// values are {read, write} objects.  Built key by key from {}, that object
+/// shares V8's hidden-class tree with every `{w, x, y, z}` literal in the
+/// program, so its object-valued fields would turn the `w, x, y, z` fields
+/// of all the user's quaternions from unboxed doubles into tagged values:
+/// each store of a number into them would then allocate (measured: a
+/// single-op multiply into an `out` object went from 12 to 38 ns).  The
+/// records here start with `ok` or `code`, keys no quaternion or vector has.
+/// tests/wasm/engine_shapes.test.js keeps it so.
 struct quat_outcome {
   bool ok = false;
-  Q value;
+  double w = 1, x = 0, y = 0, z = 0;
   core_error error;
 };
 
 quat_outcome outcome(const qk::result<Q>& r, std::size_t position) {
-  if (r) return {true, *r, {}};
-  return {false, Q::identity(), from_core(r.error(), position)};
+  if (r) return {true, r->w, r->x, r->y, r->z, {}};
+  return {false, 1, 0, 0, 0, from_core(r.error(), position)};
 }
 
 /// A convention's index in quatkit::all_euler_conventions, or the error.
@@ -77,7 +88,8 @@ std::size_t utf16_units(const std::string& utf8, std::size_t bytes) noexcept {
 }
 
 /// digits 0: the shortest exact text; 1…17: significant digits (the JS layer checks the range).
-std::string format_quat(const Q& q, qk::notation n, int digits) {
+std::string format_quat(double w, double x, double y, double z, qk::notation n, int digits) {
+  const Q q = Q::from_wxyz(w, x, y, z);
   return digits > 0 ? qk::format(q, n, digits) : qk::format(q, n);
 }
 
@@ -137,14 +149,16 @@ double heap_bytes() {
 }  // namespace
 
 EMSCRIPTEN_BINDINGS(quatkit) {
-  em::value_object<Q>("Quat").field("w", &Q::w).field("x", &Q::x).field("y", &Q::y).field("z", &Q::z);
   em::value_object<core_error>("CoreError")
       .field("code", &core_error::code)
       .field("message", &core_error::message)
       .field("position", &core_error::position);
   em::value_object<quat_outcome>("QuatOutcome")
       .field("ok", &quat_outcome::ok)
-      .field("value", &quat_outcome::value)
+      .field("w", &quat_outcome::w)
+      .field("x", &quat_outcome::x)
+      .field("y", &quat_outcome::y)
+      .field("z", &quat_outcome::z)
       .field("error", &quat_outcome::error);
   em::value_object<euler_outcome>("EulerOutcome")
       .field("ok", &euler_outcome::ok)
