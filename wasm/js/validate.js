@@ -148,9 +148,12 @@ export function list(fn, name, a) {
 
 /**
  * True when `out` can receive a result: an object without a `length` (so
- * not an array or typed array, whose order would be ambiguous).
+ * not an array or typed array, whose order would be ambiguous).  Every
+ * single operation asks, so it stays cheap: a frozen `out` is found when the
+ * result is written (bridge.js turns the engine's TypeError into one naming
+ * `out`), not here — Object.isFrozen took a multiply from 14 to 46 ns.
  */
-export const isOut = (out) => typeof out === 'object' && out !== null && out.length === undefined && !Object.isFrozen(out);
+export const isOut = (out) => typeof out === 'object' && out !== null && out.length === undefined;
 export function badOut(fn, out) {
   throw new TypeError(`${fn}: \`out\` must be an object to write the result into, got ${typeof out === 'object' && out !== null && Object.isFrozen(out) ? 'a frozen object' : describe(out)}`);
 }
