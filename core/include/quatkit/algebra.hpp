@@ -78,6 +78,22 @@ template <class T> quaternion<T> rescaled(const quaternion<T>& q) noexcept {
   const T m = std::fmax(std::fmax(std::fabs(q.w), std::fabs(q.x)), std::fmax(std::fabs(q.y), std::fabs(q.z)));
   return m > 0 ? q / m : q;
 }
+
+// `normalized` off its common path (a sum of squares that is zero, subnormal,
+// infinite or NaN), kept out of line so that the common path stays small
+// enough to inline into the batch loops (in wasm, the call per element cost
+// more than the arithmetic).
+template <class T>
+#if defined(__GNUC__)
+__attribute__((noinline))
+#endif
+quaternion<T> normalized_rare(const quaternion<T>& q, T s2) noexcept {
+  if (!is_finite(q)) return q * s2;  // NaN/inf propagate as NaN
+  const quaternion<T> u = rescaled(q);
+  const T u2 = squared_norm(u);
+  if (u2 == 0) return quaternion<T>::identity();
+  return u * (T(1) / std::sqrt(u2));
+}
 }  // namespace detail
 
 /// q / ‖q‖, checked: errc::zero_norm for the zero quaternion (and for one so
@@ -101,11 +117,7 @@ template <class T> result<quaternion<T>> try_normalized(const quaternion<T>& q) 
 template <class T> quaternion<T> normalized(const quaternion<T>& q) noexcept {
   const T s2 = squared_norm(q);
   if (std::isnormal(s2)) return q * (T(1) / std::sqrt(s2));
-  if (!is_finite(q)) return q * s2;  // NaN/inf propagate as NaN
-  const quaternion<T> u = detail::rescaled(q);
-  const T u2 = squared_norm(u);
-  if (u2 == 0) return quaternion<T>::identity();
-  return u * (T(1) / std::sqrt(u2));
+  return detail::normalized_rare(q, s2);
 }
 
 /// q⁻¹ = (1/‖q‖)² [s, −v], checked: errc::zero_norm for q = 0, errc::non_finite
