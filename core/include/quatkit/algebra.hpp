@@ -80,11 +80,12 @@ template <class T> quaternion<T> rescaled(const quaternion<T>& q) noexcept {
 }
 
 // `normalized` off its common path (a sum of squares that is zero, subnormal,
-// infinite or NaN), kept out of line so that the common path stays small
-// enough to inline into the batch loops (in wasm, the call per element cost
-// more than the arithmetic).
+// infinite or NaN).  Out of line under Clang, which otherwise declined to
+// inline `normalized` into the batch loops at all (in wasm the call per
+// element cost 5× the arithmetic: normalizeArray 21 -> 4.2 ns per element);
+// GCC inlines the whole function, and is faster left to do so.
 template <class T>
-#if defined(__GNUC__)
+#if defined(__clang__)
 __attribute__((noinline))
 #endif
 quaternion<T> normalized_rare(const quaternion<T>& q, T s2) noexcept {
