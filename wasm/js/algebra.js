@@ -13,7 +13,7 @@ function fromArray(fn, order, a) {
   for (let i = 0; i < 4; ++i) num(fn, `array[${i}]`, a[i]);
 }
 
-export function algebra({ raw, out, coreError, quatResult }) {
+export function algebra({ raw, out, coreError, quatResult, pairScalar }) {
   const add = raw('add'), subtract = raw('subtract'), negate = raw('negate'), scale = raw('scale'), divide = raw('divide');
   const multiply = raw('multiply'), compose = raw('compose'), dot = raw('dot'), norm = raw('norm');
   const squaredNorm = raw('squared_norm'), conjugate = raw('conjugate'), inverse = raw('inverse');
@@ -21,6 +21,12 @@ export function algebra({ raw, out, coreError, quatResult }) {
   const sameRotation = raw('same_rotation'), canonical = raw('canonical');
   const V = new Float64Array(3);
 
+  /** One-quaternion export that cannot fail (finite input, finite result), quaternion result. */
+  const total = (fn, f) => (q, o) => {
+    if (!isQuat(q)) badQuat(fn, 'q', q);
+    f(q.w, q.x, q.y, q.z);
+    return quatResult(fn, o);
+  };
   /** Two-quaternion export with a quaternion result. */
   const pair = (fn, f) => (a, b, o) => {
     if (!isQuat(a)) badQuat(fn, 'a', a);
@@ -73,11 +79,7 @@ export function algebra({ raw, out, coreError, quatResult }) {
 
     add: pair('add', add),
     subtract: pair('subtract', subtract),
-    negate(q, o) {
-      if (!isQuat(q)) badQuat('negate', 'q', q);
-      negate(q.w, q.x, q.y, q.z);
-      return quatResult('negate', o);
-    },
+    negate: total('negate', negate),
     scale: scaled('scale', scale, false),
     divide: scaled('divide', divide, true),
     multiply(a, b, o) {
@@ -99,13 +101,7 @@ export function algebra({ raw, out, coreError, quatResult }) {
       if (status !== 0) throw coreError('compose');
       return quatResult('compose', o);
     },
-    dot(a, b) {
-      if (!isQuat(a)) badQuat('dot', 'a', a);
-      if (!isQuat(b)) badQuat('dot', 'b', b);
-      const status = dot(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z);
-      if (status !== 0) throw coreError('dot');
-      return out()[0];
-    },
+    dot: pairScalar('dot', dot),
     norm: measure('norm', norm),
     squaredNorm: measure('squaredNorm', squaredNorm),
     conjugate(q, o) {
@@ -136,10 +132,6 @@ export function algebra({ raw, out, coreError, quatResult }) {
     },
     approxEqual: compare('approxEqual', approxEqual),
     sameRotation: compare('sameRotation', sameRotation),
-    canonical(q, o) {
-      if (!isQuat(q)) badQuat('canonical', 'q', q);
-      canonical(q.w, q.x, q.y, q.z);
-      return quatResult('canonical', o);
-    },
+    canonical: total('canonical', canonical),
   };
 }

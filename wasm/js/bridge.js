@@ -10,7 +10,7 @@
 // once (harmless: with no arguments every export is a no-op or an error) and
 // keeps the raw function: the hot paths then pay one wasm call, nothing else.
 import { QuatkitError } from './errors.js';
-import { isOut, badOut } from './validate.js';
+import { isOut, badOut, isQuat, badQuat } from './validate.js';
 
 /** A frozen `out`, or one whose setter throws: the engine's TypeError would not say which argument. */
 function unwritable(fn, error) {
@@ -73,5 +73,13 @@ export function createBridge(module) {
     return o;
   }
 
-  return { module, raw, out, coreError, fromCore, quatResult, vecResult };
+  /** An export of two quaternions `a`, `b` with a scalar result (dot, angularDistance). */
+  const pairScalar = (fn, f) => (a, b) => {
+    if (!isQuat(a)) badQuat(fn, 'a', a);
+    if (!isQuat(b)) badQuat(fn, 'b', b);
+    if (f(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z) !== 0) throw coreError(fn);
+    return out()[0];
+  };
+
+  return { module, raw, out, coreError, fromCore, quatResult, vecResult, pairScalar };
 }

@@ -6,19 +6,13 @@ import { isQuat, badQuat, vec, choice } from './validate.js';
 
 const forwardAxes = ['-z', '+z'];
 
-export function geometry({ raw, out, coreError, quatResult }) {
+export function geometry({ raw, coreError, quatResult, pairScalar }) {
   const angularDistance = raw('angular_distance'), fromTwoVectors = raw('from_two_vectors');
   const lookRotation = raw('look_rotation'), swingTwist = raw('swing_twist');
   const V = new Float64Array(6);
 
   return {
-    angularDistance(a, b) {
-      if (!isQuat(a)) badQuat('angularDistance', 'a', a);
-      if (!isQuat(b)) badQuat('angularDistance', 'b', b);
-      const status = angularDistance(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z);
-      if (status !== 0) throw coreError('angularDistance');
-      return out()[0];
-    },
+    angularDistance: pairScalar('angularDistance', angularDistance),
     fromTwoVectors(from, to) {
       vec('fromTwoVectors', 'from', from, V, 0);
       vec('fromTwoVectors', 'to', to, V, 3);
