@@ -4,7 +4,7 @@
 // file only moves values between the state, the package and the views.
 import { createQuatkit } from 'quatkit';
 import { createI18n, languages, preferredLanguage } from './ui/i18n.js';
-import { createEditor } from './ui/editor.js';
+import { createEditor, sameQuat } from './ui/editor.js';
 import { createReadout } from './ui/readout.js';
 import { createAnimationControls } from './ui/animation.js';
 import { createAlgebra } from './ui/algebra.js';
@@ -18,6 +18,9 @@ import { measure, usable } from './model/measure.js';
 import { methods, arcOf, interpolate, samplePaths, attempt } from './model/interpolate.js';
 import { advance } from './model/timeline.js';
 import { toQuery, fromQuery } from './model/url-state.js';
+import { createHistory } from './model/history.js';
+import { libraryCalls } from './model/euler-names.js';
+import { transpose } from './model/matrix-layout.js';
 import { draw as drawScene } from './render/scene.js';
 import { draw as drawPlot } from './render/plot.js';
 import { defaultCamera } from './render/camera.js';
@@ -57,6 +60,9 @@ const defaults = {
   camera: { ...defaultCamera },
   lang: i18n.lang,
   copySource: 'current',
+  order: 'wxyz', // component order of text and arrays
+  angleUnit: 'deg',
+  matrixLayout: 'column', // or 'row': matrices shown (and copied) for row vectors, transposed
 };
 
 /** The one state object.  A quaternion the page cannot show (zero, or too large) is refused like any malformed value. */
@@ -68,8 +74,14 @@ if (location.hash !== '') ignoredInUrl.push('#');
 i18n.set(state.lang);
 
 let dirty = true; // repaint needed
-let forceInputs = true; // rewrite fields even when focused (after a commit)
+let forceInputs = true; // rewrite every field, the focused one included (undo, redo, keep-normalized)
 let urlTimer = null;
+
+// Undo / redo over every state change but the animation's own (playing, its direction, t while playing).
+const notRecorded = new Set(['playing', 'direction']);
+const snapshot = () => structuredClone(Object.fromEntries(Object.entries(state).filter(([k]) => !notRecorded.has(k))));
+const undoHistory = createHistory(snapshot);
+const differs = (a, b) => JSON.stringify(a) !== JSON.stringify(b);
 
 const editors = {};
 const app = {
@@ -77,10 +89,18 @@ const app = {
   i18n,
   state,
   createReadout,
-  measure: (q) => measure(qk, q),
+  /** What the readouts show of q, its matrices in the chosen layout (row vectors: transposed). */
+  measure: (q) => {
+    const m = measure(qk, q);
+    return state.matrixLayout === 'row' ? { ...m, m3: transpose(m.m3, 3), m4: transpose(m.m4, 4) } : m;
+  },
   usable: (q) => usable(qk, q),
   /** Merges `patch` into the state and schedules a repaint (and a URL update). */
   update(patch) {
+    const changed = Object.keys(patch).filter((k) => differs(state[k], patch[k]));
+    if (changed.length === 0) return; // nothing changes: no repaint, no URL, no undo step
+    const recorded = changed.filter((k) => !notRecorded.has(k) && !(k === 't' && state.playing));
+    if (recorded.length > 0) undoHistory.before(recorded.join());
     Object.assign(state, patch);
     if ('lang' in patch) {
       i18n.set(state.lang);
@@ -99,15 +119,18 @@ const app = {
     dirty = true;
     if (!state.playing || Object.keys(patch).some((k) => k !== 't')) scheduleUrl();
   },
-  setQuat(key, q) {
+  /** q₁ or q₂ edited (by `how`: an editor group, 'negate', …); the same bits change nothing. */
+  setQuat(key, q, how = 'set') {
+    if (sameQuat(state[key], q)) return;
+    undoHistory.before(`${key}:${how}`);
     state[key] = q;
     editors[key]?.clearErrors();
     dirty = true;
     scheduleUrl();
   },
-  /** An edit was committed: refill every field, the edited one included. */
+  /** An edit was committed (Enter, a field left, a slider released): the next change is a new undo step. */
   commit() {
-    forceInputs = true;
+    undoHistory.settle();
     dirty = true;
   },
   /** 'q1', 'q2' or 'current' (the quaternion the view shows). */
@@ -115,6 +138,34 @@ const app = {
     return name === 'current' ? subjectQuat() : state[name];
   },
 };
+
+/** Goes back to (or forward to) a recorded state; every field is rewritten from it. */
+function restore(snap) {
+  if (snap === null) return;
+  const langChanged = snap.lang !== state.lang;
+  Object.assign(state, snap);
+  if (langChanged) {
+    i18n.set(state.lang);
+    i18n.apply();
+  }
+  forceInputs = true;
+  dirty = true;
+  scheduleUrl();
+}
+const undo = () => restore(undoHistory.undo());
+const redo = () => restore(undoHistory.redo());
+document.addEventListener(
+  'keydown',
+  (e) => {
+    if (!(e.ctrlKey || e.metaKey) || e.altKey) return;
+    const k = e.key.toLowerCase();
+    if (k === 'z' && !e.shiftKey) undo();
+    else if ((k === 'z' && e.shiftKey) || k === 'y') redo();
+    else return;
+    e.preventDefault(); // the page's history, not the field's own
+  },
+  true,
+);
 
 function scheduleUrl() {
   urlNote.hidden = true; // the URL is the page's own again
@@ -150,6 +201,35 @@ const mat4 = document.getElementById('show-mat4');
 mat4.addEventListener('change', () => app.update({ show4x4: mat4.checked }));
 const lang = document.getElementById('lang');
 lang.addEventListener('change', () => app.update({ lang: lang.value }));
+const angleUnit = document.getElementById('angle-unit');
+angleUnit.addEventListener('change', () => app.update({ angleUnit: angleUnit.value }));
+const matrixLayout = document.getElementById('matrix-layout');
+matrixLayout.addEventListener('change', () => app.update({ matrixLayout: matrixLayout.value }));
+const undoButton = document.getElementById('undo');
+const redoButton = document.getElementById('redo');
+undoButton.addEventListener('click', undo);
+redoButton.addEventListener('click', redo);
+const eulerNames = document.getElementById('euler-names-list');
+let eulerNamesKey = '';
+/** Other libraries' names for the chosen sequence (model/euler-names.js), angles a₁ a₂ a₃ in the sequence's order. */
+function renderEulerNames() {
+  const key = `${state.eulerSeq} ${state.lang}`;
+  if (key === eulerNamesKey) return;
+  eulerNamesKey = key;
+  const calls = libraryCalls(state.eulerSeq, ['a₁', 'a₂', 'a₃']);
+  eulerNames.replaceChildren(
+    ...(calls.length === 0
+      ? [Object.assign(document.createElement('li'), { textContent: i18n.t('noLibraryName', { seq: state.eulerSeq }) })]
+      : calls.map((c) => {
+          const li = document.createElement('li');
+          const code = document.createElement('code');
+          code.textContent = c.code;
+          const unit = i18n.t(c.unit === 'rad' ? 'unitNameRad' : 'unitNameDeg');
+          li.append(`${c.library} (${unit}): `, code, c.leftHanded ? ` ${i18n.t('leftHanded')}` : '');
+          return li;
+        })),
+  );
+}
 
 status.hidden = true;
 document.getElementById('app').hidden = false;
@@ -208,6 +288,11 @@ function paint() {
   mat4.checked = state.show4x4;
   lang.value = state.lang;
   euler.value = state.eulerSeq;
+  angleUnit.value = state.angleUnit;
+  matrixLayout.value = state.matrixLayout;
+  undoButton.disabled = !undoHistory.canUndo;
+  redoButton.disabled = !undoHistory.canRedo;
+  renderEulerNames();
   editors.q1.render(force);
   editors.q2.render(force);
   animation.render(force);
@@ -221,7 +306,7 @@ function paint() {
   currentReadout.root.hidden = subjectQ === null;
   if (subjectQ === null) setText(currentUndefined, i18n.t('undefinedHere', { method: state.subject }));
   else {
-    currentReadout.render(measure(qk, subjectQ), {
+    currentReadout.render(app.measure(subjectQ), {
       i18n,
       text: qk.format(subjectQ, 'sheet', 6),
       show4x4: state.show4x4,

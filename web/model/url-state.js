@@ -1,5 +1,7 @@
 // The page's state in the URL query, so a view can be shared:
 //   ?q1=1,0,0,0&q2=0.5,0.5,0.5,0.5&t=0.25&seq=ZYX&norm=1&arc=shortest…
+// (order: the component order of text and arrays, unit: deg or rad,
+// mat: column- or row-vector matrices).
 // Quaternions are written by quatkit's format (shortest exact text) and read
 // back by quatkit's parse, so a shared link reproduces the same doubles.
 
@@ -20,6 +22,9 @@ export function toQuery(qk, state) {
   p.set('show', state.subject);
   p.set('paths', Object.keys(state.paths).filter((k) => state.paths[k]).join('.'));
   p.set('text', state.notation);
+  p.set('order', state.order);
+  p.set('unit', state.angleUnit);
+  p.set('mat', state.matrixLayout);
   p.set('cam', `${state.camera.yaw},${state.camera.pitch}`);
   p.set('lang', state.lang);
   return p.toString();
@@ -34,7 +39,7 @@ export function toQuery(qk, state) {
 export function fromQuery(qk, search, defaults, choices, ignored = [], usable = () => true) {
   const p = new URLSearchParams(search);
   const s = structuredClone(defaults);
-  const known = new Set(['q1', 'q2', 't', 'speed', 'seq', 'mode', 'show', 'text', 'lang', 'norm', 'm4', 'short', 'paths', 'cam']);
+  const known = new Set(['q1', 'q2', 't', 'speed', 'seq', 'mode', 'show', 'text', 'lang', 'norm', 'm4', 'short', 'paths', 'cam', 'order', 'unit', 'mat']);
   for (const name of new Set(p.keys())) if (!known.has(name)) ignored.push(name);
   const quat = (name) => {
     if (!p.has(name)) return;
@@ -72,6 +77,9 @@ export function fromQuery(qk, search, defaults, choices, ignored = [], usable = 
   oneOf('show', 'subject', ['slerp', 'nlerp', 'lerp', 'q1', 'q2']);
   oneOf('text', 'notation', ['sheet', 'hamilton', 'array_wxyz']);
   oneOf('lang', 'lang', choices.languages);
+  oneOf('order', 'order', ['wxyz', 'xyzw']);
+  oneOf('unit', 'angleUnit', ['deg', 'rad']);
+  oneOf('mat', 'matrixLayout', ['column', 'row']);
   bool('norm', 'keepNormalized');
   bool('m4', 'show4x4');
   bool('short', 'shortest');

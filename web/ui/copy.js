@@ -1,11 +1,27 @@
 // The copy panel: q₁, q₂ or the quaternion in the view, as a wxyz or xyzw
-// array, in the sheet's notation, or as a C++ or JavaScript snippet using
-// quatkit (model/snippets.js).  The text is shown, then put on the
+// array, in the sheet's notation, as a C++ or JavaScript snippet using
+// quatkit, as its matrix (flat row- or column-major, GLSL, numpy, in the
+// chosen layout), as Euler angles or axis–angle (in the chosen sequence and
+// unit), or the page's link (model/snippets.js).  The text is shown, then put on the
 // clipboard when the browser allows it.
 import { h, setText } from './dom.js';
 import { copyFormats, snippet } from '../model/snippets.js';
+import { toUnit } from './angles.js';
 
-const labels = { wxyz: 'copyWxyz', xyzw: 'copyXyzw', sheet: 'copySheet', cpp: 'copyCpp', js: 'copyJs' };
+const labels = {
+  wxyz: 'copyWxyz',
+  xyzw: 'copyXyzw',
+  sheet: 'copySheet',
+  cpp: 'copyCpp',
+  js: 'copyJs',
+  matRow: 'copyMatRow',
+  matCol: 'copyMatCol',
+  glsl: 'copyGlsl',
+  numpy: 'copyNumpy',
+  euler: 'copyEuler',
+  axisAngle: 'copyAxisAngle',
+  link: 'copyLink',
+};
 
 export function createCopy(container, app) {
   const { qk } = app;
@@ -28,7 +44,9 @@ export function createCopy(container, app) {
 
   const text = (f) => {
     const q = app.quatOf(app.state.copySource);
-    return q === null ? '—' : snippet(qk, q, f);
+    const { state } = app;
+    const context = { layout: state.matrixLayout, seq: state.eulerSeq, unit: state.angleUnit, toUnit: (a) => toUnit(qk, a, state.angleUnit), link: location.href };
+    return q === null ? '—' : snippet(qk, q, f, context);
   };
 
   async function copy(f) {
