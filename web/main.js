@@ -237,10 +237,10 @@ document.getElementById('app').hidden = false;
 // A link that was not fully understood: say so, and put the state actually
 // shown in the URL (so it is never left holding values the page refused).
 const urlNote = document.getElementById('url-error');
-if (ignoredInUrl.length > 0) {
-  urlNote.hidden = false;
-  history.replaceState(null, '', `?${toQuery(qk, state)}`);
-}
+if (ignoredInUrl.length > 0) urlNote.hidden = false;
+// The URL spells the whole state from the start, so an edit that changes
+// nothing leaves it exactly as it was.
+if (location.search.slice(1) !== toQuery(qk, state)) history.replaceState(null, '', `?${toQuery(qk, state)}`);
 
 editors.q1 = createEditor(document.getElementById('editor-q1'), app, 'q1');
 editors.q2 = createEditor(document.getElementById('editor-q2'), app, 'q2');

@@ -14,6 +14,8 @@ import { createRng } from '../wasm/support/rng.js';
 import { fromQuery } from '../../web/model/url-state.js';
 import { usable } from '../../web/model/measure.js';
 import { languages } from '../../web/ui/i18n.js';
+import { parseNumber } from '../../web/ui/numbers.js';
+import { readQuaternion } from '../../web/model/quat-text.js';
 
 let qk;
 const { open } = servedPlayground();
@@ -73,12 +75,17 @@ async function enter(page, selector, text, typed) {
   }
   await frame(page);
 }
-/** Whether the field now holds something its editor can take: a finite number, or text quatkit parses. */
+/**
+ * Whether the field now holds something its editor can take: a number the
+ * page's reader takes (decimal comma, both minus signs: web/ui/numbers.js),
+ * or text the page's quaternion reader takes (web/model/quat-text.js).
+ */
 const holdsAcceptable = async (page, selector) => {
-  const { type, value, n } = await page.$eval(selector, (el) => ({ type: el.type, value: el.value, n: el.valueAsNumber }));
+  const { type, mode, value, n } = await page.$eval(selector, (el) => ({ type: el.type, mode: el.inputMode, value: el.value, n: el.valueAsNumber }));
   if (type === 'number') return Number.isFinite(n);
+  if (mode === 'decimal') return Number.isFinite(parseNumber(value));
   try {
-    qk.parse(value);
+    readQuaternion(qk, value, 'wxyz');
     return true;
   } catch {
     return false;

@@ -181,11 +181,12 @@ export function createEditor(container, app, key) {
   }
   for (const c of comps) {
     const { num, range } = comp[c];
+    // Typed: the four fields as they stand (the others are not rewritten while the group is in use).
     num.addEventListener('input', () =>
       accept('components', () => {
-        const v = read(num);
-        if (!Number.isFinite(v)) throw new RangeError('not a number');
-        return qk.fromWXYZ(comps.map((o) => (o === c ? v : app.state[key][o])));
+        const v = comps.map((o) => read(comp[o].num));
+        if (!v.every(Number.isFinite)) throw new RangeError('not a number');
+        return qk.fromWXYZ(v);
       }),
     );
     const fromSlider = (v) =>
@@ -287,6 +288,7 @@ export function createEditor(container, app, key) {
         field.dispatchEvent(new Event('input', { bubbles: true }));
       }
       if (!groups[g].contains(e.relatedTarget)) commitGroup(g);
+      else app.commit(); // each field left is an undo step of its own
     });
     for (const f of typedFields[g]) {
       f.addEventListener('input', () => {
@@ -324,6 +326,53 @@ export function createEditor(container, app, key) {
     return { angles: a, gimbalLock: e.gimbalLock };
   }
 
+  /** Writes a group from q (the page's display: it gives back q sign included). */
+  const showGroup = {
+    components(q) {
+      for (const c of comps) display(comp[c].num, q[c], 6);
+      base.components = q;
+      entry.components = null;
+    },
+    axis(q) {
+      const u = unit();
+      const aa = axisAngleOf(q);
+      axes.forEach((c, i) => display(axis[c], aa.axis[i], 4));
+      const angle = toUnit(qk, aa.angle, u);
+      display(angleNum, angle, angleDecimals(u));
+      angleRange.value = String(angle);
+      base.axis = q;
+      entry.axis = null;
+      zeroAxisPending = false;
+      if (pending.axis !== null) setError('axis', null);
+    },
+    euler(q) {
+      const u = unit();
+      const e = eulerOf(q, app.state.eulerSeq);
+      e.angles.forEach((a, i) => display(euler[i], toUnit(qk, a, u), angleDecimals(u)));
+      base.euler = q;
+      entry.euler = null;
+      if (pending.euler !== null) setError('euler', null);
+    },
+    text(q) {
+      // One minus sign on display, and never "−0" (a component −0 reads as 0 anyway).
+      const text = writeQuaternion(qk, q, app.state.notation, app.state.order)
+        .replaceAll('-', '−')
+        .replace(/−0(?![\d.e])/gi, '0');
+      shown.set(s.text, { text, value: q });
+      if (s.text.value !== text) s.text.value = text;
+      base.text = q;
+      if (!sameQuat(entry.text, q)) readAs = null;
+    },
+  };
+  // Entering a group that q has moved away from since the last paint (keys
+  // typed faster than frames): it shows q before the user types in it.
+  for (const g of textGroups) {
+    groups[g].addEventListener('focusin', (e) => {
+      if (groups[g].contains(e.relatedTarget) || holds(g, app.state[key]) || pending[g] !== null) return;
+      showGroup[g](app.state[key]);
+    });
+  }
+
   let shownWith = ''; // the sequence and unit the angle groups were last written in
   return {
     /** Refills the groups that follow q; `force` (undo, redo, the page's switches) rewrites every group. */
@@ -343,7 +392,10 @@ export function createEditor(container, app, key) {
       }
       setText(s.title, i18n.t(`${key}Title`));
       s.negate.title = i18n.t('negateTitle');
-      // components: every field but the one in use follows q
+      // components: the sliders follow q (but the one in use); the number
+      // fields too, except while the user types in them
+      const inComponents = focusIn('components');
+      const rewriteNumbers = force || !inComponents || document.activeElement.type === 'range' || !holds('components', q);
       const lim = state.keepNormalized ? '1' : '2';
       for (const c of comps) {
         const { range, num } = comp[c];
@@ -353,12 +405,14 @@ export function createEditor(container, app, key) {
         }
         num.setAttribute('aria-label', i18n.t('componentAria', { name, c }));
         range.setAttribute('aria-label', i18n.t('componentSliderAria', { name, c }));
-        if (force || document.activeElement !== num) display(num, q[c], 6);
         if (force || document.activeElement !== range) {
           if (range.value !== String(q[c])) range.value = String(q[c]);
         }
       }
-      base.components = q;
+      if (rewriteNumbers) {
+        showGroup.components(q);
+        if (pending.components !== null && !force) setError('components', null);
+      }
       // axis + angle (of q/‖q‖; quatkit's toAxisAngle normalizes)
       setText(angleLabel, i18n.t('angleIn', { unit: uText }));
       for (const c of axes) axis[c].setAttribute('aria-label', i18n.t('axisAria', { name, c }));
@@ -370,30 +424,14 @@ export function createEditor(container, app, key) {
         angleRange.max = String(turn);
         angleRange.step = u === 'rad' ? '0.001' : '1';
       }
-      if (rewriteAngles || (!focusIn('axis') && !holds('axis', q))) {
-        const aa = axisAngleOf(q);
-        axes.forEach((c, i) => display(axis[c], aa.axis[i], 4));
-        const angle = toUnit(qk, aa.angle, u);
-        display(angleNum, angle, angleDecimals(u));
-        angleRange.value = String(angle);
-        base.axis = q;
-        entry.axis = null;
-        zeroAxisPending = false;
-        if (pending.axis !== null) setError('axis', null);
-      }
+      if (rewriteAngles || (!focusIn('axis') && !holds('axis', q))) showGroup.axis(q);
       // Euler
       const seq = state.eulerSeq;
       const kind = i18n.t(seq === seq.toUpperCase() ? 'intrinsic' : 'extrinsic');
       setText(s['euler-legend'], i18n.t('eulerLegendIn', { seq, kind, unit: i18n.t(u === 'rad' ? 'unitNameRad' : 'unitNameDeg') }));
       eulerLabels.forEach((l, i) => setText(l, i18n.t('eulerAngleIn', { i: i + 1, axis: seq[i], unit: uText })));
       euler.forEach((input, i) => input.setAttribute('aria-label', `${name}, ${i18n.t('eulerAngleIn', { i: i + 1, axis: seq[i], unit: uText })}`));
-      if (rewriteAngles || (!focusIn('euler') && !holds('euler', q))) {
-        const e = eulerOf(q, seq);
-        e.angles.forEach((a, i) => display(euler[i], toUnit(qk, a, u), angleDecimals(u)));
-        base.euler = q;
-        entry.euler = null;
-        if (pending.euler !== null) setError('euler', null);
-      }
+      if (rewriteAngles || (!focusIn('euler') && !holds('euler', q))) showGroup.euler(q);
       show(s.gimbal, qk.toEuler(q, seq).gimbalLock);
       setText(s.gimbal, i18n.t('gimbalLock'));
       // text
@@ -405,13 +443,7 @@ export function createEditor(container, app, key) {
       for (const o of s.notation.options) setText(o, i18n.t(labels[o.value]));
       if (s.notation.value !== state.notation) s.notation.value = state.notation;
       if (s.order.value !== state.order) s.order.value = state.order;
-      if (force || (!focusIn('text') && pending.text === null)) {
-        const text = writeQuaternion(qk, q, state.notation, state.order).replaceAll('-', '−');
-        shown.set(s.text, { text, value: q });
-        if (s.text.value !== text) s.text.value = text;
-        base.text = q;
-        if (!sameQuat(entry.text, q)) readAs = null;
-      }
+      if (force || (!focusIn('text') && pending.text === null)) showGroup.text(q);
       const readKeys = { wxyz: 'readWxyz', xyzw: 'readXyzw', names: 'readNames', sheet: 'readSheet', hamilton: 'readHamilton' };
       show(s['text-read'], readAs !== null && pending.text === null);
       if (readAs !== null) setText(s['text-read'], i18n.t(readKeys[readAs], { w: fieldText(q.w, 6) }));
