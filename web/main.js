@@ -128,6 +128,10 @@ const app = {
     dirty = true;
     scheduleUrl();
   },
+  /** Repaint without a change of state (an editor's own messages changed). */
+  repaint() {
+    dirty = true;
+  },
   /** An edit was committed (Enter, a field left, a slider released): the next change is a new undo step. */
   commit() {
     undoHistory.settle();

@@ -6,39 +6,18 @@
 // here from their definitions (support/rotations.js), not by quatkit.
 import { test, before } from 'node:test';
 import assert from 'node:assert/strict';
-import { mkdirSync } from 'node:fs';
-import path from 'node:path';
 import { createQuatkit } from 'quatkit';
 import { servedPlayground } from './support/served-playground.js';
+import { frame, rawQ, readQ, value, hidden, search, screenshot as shot, assertQuiet as quiet } from './support/page-reading.js';
 import { deg, euler, axisAngle, difference, rotationAngle } from './support/rotations.js';
 import { createRng } from '../wasm/support/rng.js';
-import { root } from '../../scripts/native.mjs';
 
-const shots = path.join(root, 'build', 'screenshots');
 let qk;
 const playground = servedPlayground();
 before(async () => {
-  mkdirSync(shots, { recursive: true });
   qk = await createQuatkit();
 });
 
-const frame = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
-const readQ = async (page, k = 'q1') => {
-  const [w, x, y, z] = JSON.parse(await page.$eval(`#${k}-readout`, (el) => el.dataset.q));
-  return { w, x, y, z };
-};
-const rawQ = (page, k = 'q1') => page.$eval(`#${k}-readout`, (el) => el.dataset.q);
-const value = (page, selector) => page.$eval(selector, (el) => el.value);
-const hidden = (page, selector) => page.$eval(selector, (el) => el.hidden);
-const search = async (page) => {
-  await page.waitForTimeout(200); // the URL is written 150 ms after a change
-  return page.evaluate(() => location.search);
-};
-const shot = (page, name) => page.screenshot({ path: path.join(shots, name), fullPage: true });
-const quiet = (seen) => {
-  assert.deepEqual(seen.errors, [], 'console errors');
-  assert.deepEqual(seen.console.filter((m) => /^(warning|warn|error)\b/.test(m)), [], 'console warnings');
-};
 const closeQ = (a, b, tol, what) => assert.ok(difference(a, b) <= tol, `${what}: ${JSON.stringify(a)} vs ${JSON.stringify(b)} (sign included)`);
 
 /** Clicks a field, selects what it holds and types `text` key by key. */

@@ -40,7 +40,7 @@ export function asIntrinsic(seq) {
  * The calls of the libraries that name `seq` (scipy's notation), with the
  * angles `angles` (three strings, seq's order, already in each library's
  * unit when `angles` is a function of the unit: unit => [a1, a2, a3]).
- * Returns [{ library, unit, leftHanded, code }].
+ * Returns [{ library, unit, leftHanded, order (the intrinsic sequence), args ({ x, y, z }: the angle about each axis), code }].
  */
 export function libraryCalls(seq, angles) {
   const { seq: intrinsic, from } = asIntrinsic(seq);
@@ -50,7 +50,7 @@ export function libraryCalls(seq, angles) {
     const values = typeof angles === 'function' ? angles(lib.unit) : angles;
     const byAxis = {};
     from.forEach((k, i) => (byAxis[intrinsic[i].toLowerCase()] = values[k]));
-    out.push({ library: lib.name, unit: lib.unit, leftHanded: lib.leftHanded === true, code: lib.call(intrinsic, byAxis) });
+    out.push({ library: lib.name, unit: lib.unit, leftHanded: lib.leftHanded === true, order: intrinsic, args: byAxis, code: lib.call(intrinsic, byAxis) });
   }
   return out;
 }

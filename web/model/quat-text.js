@@ -12,7 +12,9 @@ import { parseNumber } from '../ui/numbers.js';
 export const componentOrders = ['wxyz', 'xyzw'];
 
 const number = String.raw`[+-]?(?:\d+(?:[.,]\d+)?\.?|[.,]\d+)(?:e[+-]?\d+)?`;
-const named = new RegExp(String.raw`(?:^|[^\w])_?([wxyz])\s*[:=]\s*(${number})`, 'gi');
+// A name not inside a word ("dtype=" is not y): after a non-letter, digits
+// included, since a single-line field joins pasted lines ("0.0y: 0.0").
+const named = new RegExp(String.raw`(?:^|[^a-z_])_?([wxyz])\s*[:=]\s*(${number})`, 'gi');
 
 /** {w, x, y, z} from four named components, or null when the text does not name each exactly once. */
 function byName(text) {

@@ -3,7 +3,7 @@
 // and which quaternion the object shows.
 import { setText, setValue } from './dom.js';
 import { showError } from './errors.js';
-import { fixed } from './numbers.js';
+import { fixed, parseNumber } from './numbers.js';
 
 export function createAnimationControls(app) {
   const $ = (id) => document.getElementById(id);
@@ -21,8 +21,9 @@ export function createAnimationControls(app) {
   play.addEventListener('click', () => app.update({ playing: !app.state.playing }));
   const tError = $('t-error');
   let tInvalid = false; // the message is re-rendered in the current language
+  // The number field reads a decimal comma too (0,25) and, emptied, gets t back when left.
   const setT = (input) => () => {
-    const t = input.valueAsNumber;
+    const t = input === tNumber ? parseNumber(input.value) : input.valueAsNumber;
     tInvalid = !Number.isFinite(t);
     showError(tError, tInvalid ? app.i18n.t('notANumber') : null, [tNumber]);
     if (!tInvalid) app.update({ t: Math.min(1, Math.max(0, t)) });
@@ -30,6 +31,13 @@ export function createAnimationControls(app) {
   tRange.addEventListener('input', setT(tRange));
   tNumber.addEventListener('input', setT(tNumber));
   tNumber.addEventListener('change', () => app.commit());
+  tNumber.addEventListener('blur', () => {
+    if (tNumber.value.trim() !== '') return;
+    tNumber.value = fixed(app.state.t, 3);
+    tInvalid = false;
+    showError(tError, null, [tNumber]);
+  });
+  tRange.addEventListener('change', () => app.commit());
   speed.addEventListener('input', () => app.update({ speed: speed.valueAsNumber }));
   mode.addEventListener('change', () => app.update({ mode: mode.value }));
   shortest.addEventListener('change', () => app.update({ shortest: shortest.checked }));
@@ -45,7 +53,7 @@ export function createAnimationControls(app) {
       if (tInvalid) showError(tError, i18n.t('notANumber'), [tNumber]);
       play.setAttribute('aria-pressed', String(state.playing));
       setValue(tRange, String(state.t), true);
-      setValue(tNumber, fixed(state.t, 3).replace('−', '-'), force);
+      setValue(tNumber, fixed(state.t, 3), force);
       setValue(speed, String(state.speed), force);
       setText(speedOut, i18n.t('speedOut', { speed: state.speed.toFixed(1) }));
       setValue(mode, state.mode, true);

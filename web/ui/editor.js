@@ -151,6 +151,7 @@ export function createEditor(container, app, key) {
     setError(group, null);
     entry[group] = q;
     app.setQuat(key, q, group);
+    app.repaint(); // the same q still repaints this editor's notes (how the text was read)
   }
 
   function normalizeNow() {
@@ -259,6 +260,7 @@ export function createEditor(container, app, key) {
   s.text.addEventListener('input', () =>
     accept('text', () => {
       const text = s.text.value;
+      readAs = null;
       const r = readQuaternion(qk, text, app.state.order);
       readAs = r.read;
       return r.q;

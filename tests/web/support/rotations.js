@@ -36,7 +36,8 @@ export function euler(angles, seq) {
 }
 
 export const dot = (a, b) => a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z;
-/** The rotation angle (radians, in [0, π]) between two unit quaternions, sign ignored. */
-export const rotationAngle = (a, b) => 2 * Math.acos(Math.min(1, Math.abs(dot(a, b))));
+const distance = (a, b, sign) => Math.hypot(a.w - sign * b.w, a.x - sign * b.x, a.y - sign * b.y, a.z - sign * b.z);
+/** The rotation angle (radians, in [0, π]) between two unit quaternions, sign ignored (by chords: exact near 0, unlike acos). */
+export const rotationAngle = (a, b) => 4 * Math.asin(Math.min(1, Math.min(distance(a, b, 1), distance(a, b, -1)) / 2));
 /** max |a − b| over the components: sign included. */
 export const difference = (a, b) => Math.max(...['w', 'x', 'y', 'z'].map((c) => Math.abs(a[c] - b[c])));
