@@ -8,7 +8,7 @@ import { test, before } from 'node:test';
 import assert from 'node:assert/strict';
 import { createQuatkit } from 'quatkit';
 import { servedPlayground } from './support/served-playground.js';
-import { frame, rawQ, readQ, value, hidden, search, screenshot as shot, assertQuiet as quiet } from './support/page-reading.js';
+import { frame, rawQ, readQ, value, shownNumber, hidden, search, screenshot as shot, assertQuiet as quiet } from './support/page-reading.js';
 import { deg, euler, axisAngle, difference, rotationAngle } from './support/rotations.js';
 import { createRng } from '../wasm/support/rng.js';
 
@@ -165,6 +165,11 @@ test('for random q and every editor group, typing the displayed values back one 
       const { page, seen } = await playground.open(`?norm=${norm}&seq=${seq}&q1=${qk.toArray(q).join(',')}`);
       const start = await rawQ(page);
       const url = await search(page);
+      // What the angle groups show describes q/‖q‖ itself, sign included (to the shown rounding).
+      const shown = await Promise.all([...groups.axis('q1'), ...groups.euler('q1')].map((sel) => shownNumber(page, sel)));
+      const unitQ = qk.scale(q, 1 / Math.hypot(q.w, q.x, q.y, q.z));
+      closeQ(axisAngle(shown.slice(0, 3), deg(shown[3])), unitQ, 1e-4, `axis and angle shown for ${start}`);
+      closeQ(euler(shown.slice(4).map(deg), seq), unitQ, 1e-4, `Euler angles (${seq}) shown for ${start}`);
       for (const [name, selectors] of Object.entries(groups)) {
         for (const selector of selectors('q1')) {
           const shown = await value(page, selector);
@@ -242,6 +247,10 @@ test('a decimal comma is read in every field, in English and in French (45,5 is 
     await page.keyboard.press('Tab');
     await frame(page);
     assert.equal((await readQ(page)).w, 1.5, `${lang}: w 1,5`);
+    await typeInto(page, '#t-number', '0,25');
+    await page.keyboard.press('Tab');
+    await frame(page);
+    assert.equal(await page.$eval('#t-range', (el) => el.value), '0.25', `${lang}: t 0,25`);
     quiet(seen);
     await page.close();
   }
@@ -340,6 +349,41 @@ test('undo and redo (Ctrl+Z, Ctrl+Shift+Z and the buttons) over every state chan
   await typeInto(page, '#q1-angle', '10');
   await page.keyboard.press('Control+Z');
   assert.deepEqual(await now(), states[3], 'Ctrl+Z in a field');
+  quiet(seen);
+  await page.close();
+});
+
+test('undo and redo cover the switches too: keep normalized, the arc, t and the language', async () => {
+  const { page, seen } = await playground.open('?norm=0&q1=2,0,0,0');
+  const now = async () => {
+    await frame(page);
+    return {
+      q: await rawQ(page),
+      norm: await page.isChecked('#keep-normalized'),
+      short: await page.isChecked('#shortest'),
+      t: await value(page, '#t-range'),
+      lang: await page.getAttribute('html', 'lang'),
+    };
+  };
+  const states = [await now()];
+  await page.check('#keep-normalized'); // normalizes q₁ too: one step
+  states.push(await now());
+  await page.uncheck('#shortest');
+  states.push(await now());
+  await typeInto(page, '#t-number', '0.75');
+  await page.keyboard.press('Enter');
+  states.push(await now());
+  await page.selectOption('#lang', 'fr');
+  states.push(await now());
+  assert.equal(states[1].q, '[1,0,0,0]');
+  for (let i = states.length - 2; i >= 0; --i) {
+    await page.click('#undo');
+    assert.deepEqual(await now(), states[i], `undo to state ${i}`);
+  }
+  for (let i = 1; i < states.length; ++i) {
+    await page.click('#redo');
+    assert.deepEqual(await now(), states[i], `redo to state ${i}`);
+  }
   quiet(seen);
   await page.close();
 });

@@ -154,4 +154,5 @@ export default {
   copyEuler: 'Euler angles',
   copyAxisAngle: 'axis–angle',
   copyLink: 'link',
+  gimbalLockTyped: 'Gimbal lock: the first and third axes line up, so only their combination is defined. The angles as typed give this rotation; shown by the page, the third angle would be 0.',
 };

@@ -154,4 +154,5 @@ export default {
   copyEuler: 'angles d\'Euler',
   copyAxisAngle: 'axe–angle',
   copyLink: 'lien',
+  gimbalLockTyped: 'Blocage de cardan : le premier et le troisième axe sont alignés, seule leur combinaison est définie. Les angles tels que saisis donnent cette rotation ; affiché par la page, le troisième angle serait 0.',
 };

@@ -435,7 +435,7 @@ export function createEditor(container, app, key) {
       euler.forEach((input, i) => input.setAttribute('aria-label', `${name}, ${i18n.t('eulerAngleIn', { i: i + 1, axis: seq[i], unit: uText })}`));
       if (rewriteAngles || (!focusIn('euler') && !holds('euler', q))) showGroup.euler(q);
       show(s.gimbal, qk.toEuler(q, seq).gimbalLock);
-      setText(s.gimbal, i18n.t('gimbalLock'));
+      setText(s.gimbal, i18n.t(sameQuat(entry.euler, q) ? 'gimbalLockTyped' : 'gimbalLock'));
       // text
       s.text.setAttribute('aria-label', i18n.t('textAria', { name }));
       s.notation.setAttribute('aria-label', i18n.t('notationAria'));
