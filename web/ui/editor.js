@@ -270,12 +270,12 @@ export function createEditor(container, app, key) {
   s.order.addEventListener('change', () => app.update({ order: s.order.value }));
 
   // ---- commits: Enter, slider release, leaving a group ----
-  const textGroups = ['components', 'axis', 'euler', 'text'];
+  const groupNames = ['components', 'axis', 'euler', 'text'];
   function commitGroup(g) {
     if (g === 'axis' && zeroAxisPending) setError('axis', (i18n) => i18n.t('zeroAxis'));
     app.commit();
   }
-  for (const g of textGroups) {
+  for (const g of groupNames) {
     groups[g].addEventListener('keydown', (e) => {
       if (e.key === 'Enter' && e.target.tagName === 'INPUT') commitGroup(g);
     });
@@ -368,7 +368,7 @@ export function createEditor(container, app, key) {
   };
   // Entering a group that q has moved away from since the last paint (keys
   // typed faster than frames): it shows q before the user types in it.
-  for (const g of textGroups) {
+  for (const g of groupNames) {
     groups[g].addEventListener('focusin', (e) => {
       if (groups[g].contains(e.relatedTarget) || holds(g, app.state[key]) || pending[g] !== null) return;
       showGroup[g](app.state[key]);
