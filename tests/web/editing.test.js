@@ -130,7 +130,7 @@ test('from the identity, an axis typed while the angle is 0 stays the editor\'s 
   await page.close();
 });
 
-test('re-typing the displayed angle changes nothing: not q, its sign, q₁·q₂, nor the URL', async () => {
+test('re-typing the displayed angle changes nothing: not q, its sign, q₁·q₂, the paths drawn, nor the URL', async () => {
   // w < 0: the 0–180° form would describe −q.
   const { page, seen } = await playground.open('?q1=-0.5,0.5,0.5,0.5');
   const q = await readQ(page);
@@ -138,11 +138,12 @@ test('re-typing the displayed angle changes nothing: not q, its sign, q₁·q₂
   const shownAxis = await Promise.all(['x', 'y', 'z'].map(async (c) => Number((await value(page, `#q1-axis-${c}`)).replace('−', '-'))));
   closeQ(axisAngle(shownAxis, deg(Number(angle))), q, 1e-4, 'the axis and angle shown describe q itself');
   assert.ok(Number(angle) > 180, `the angle shown for w < 0 is over 180° (${angle})`);
-  const before = { q: await rawQ(page), dot: await page.$eval('#algebra [data-role="dot"]', (e) => e.dataset.value), url: await search(page) };
+  const drawn = () => page.evaluate(() => [document.getElementById('view').toDataURL(), document.getElementById('plot').toDataURL()]);
+  const before = { q: await rawQ(page), dot: await page.$eval('#algebra [data-role="dot"]', (e) => e.dataset.value), url: await search(page), drawn: await drawn() };
   await typeInto(page, '#q1-angle', angle);
   await page.keyboard.press('Tab');
   await frame(page);
-  const after = { q: await rawQ(page), dot: await page.$eval('#algebra [data-role="dot"]', (e) => e.dataset.value), url: await search(page) };
+  const after = { q: await rawQ(page), dot: await page.$eval('#algebra [data-role="dot"]', (e) => e.dataset.value), url: await search(page), drawn: await drawn() };
   assert.deepEqual(after, before);
   quiet(seen);
   await page.close();
@@ -215,12 +216,12 @@ test('component sliders: the dragged component stays under the pointer, the othe
 
 test('component sliders by keyboard move by a visible step (0.01 an arrow, 0.1 with Shift)', async () => {
   const { page, seen } = await playground.open();
-  const w0 = (await readQ(page)).w; // 0.966 (30° about x)
+  const w0 = (await readQ(page)).w; // 0.966 (30° about x): 100 × ArrowLeft used to end at 0.954
   await page.focus('#q1-w-range');
-  for (let i = 0; i < 10; ++i) await page.keyboard.press('ArrowLeft');
+  for (let i = 0; i < 100; ++i) await page.keyboard.press('ArrowLeft');
   await frame(page);
   const w1 = (await readQ(page)).w;
-  assert.ok(Math.abs(w0 - 0.1 - w1) <= 0.01, `10 × ArrowLeft: ${w0} → ${w1}`);
+  assert.ok(Math.abs(w0 - 1 - w1) <= 0.01, `100 × ArrowLeft: ${w0} → ${w1}`);
   await page.keyboard.press('Shift+ArrowRight');
   await frame(page);
   const w2 = (await readQ(page)).w;
