@@ -292,10 +292,10 @@ function paint() {
   mat4.checked = state.show4x4;
   lang.value = state.lang;
   euler.value = state.eulerSeq;
-  angleUnit.value = state.angleUnit;
-  matrixLayout.value = state.matrixLayout;
-  undoButton.disabled = !undoHistory.canUndo;
-  redoButton.disabled = !undoHistory.canRedo;
+  if (angleUnit.value !== state.angleUnit) angleUnit.value = state.angleUnit;
+  if (matrixLayout.value !== state.matrixLayout) matrixLayout.value = state.matrixLayout;
+  if (undoButton.disabled === undoHistory.canUndo) undoButton.disabled = !undoHistory.canUndo;
+  if (redoButton.disabled === undoHistory.canRedo) redoButton.disabled = !undoHistory.canRedo;
   renderEulerNames();
   editors.q1.render(force);
   editors.q2.render(force);
