@@ -2,7 +2,9 @@
 // benchmark (build/bench, -O3 -march=native) and the npm package (dist/),
 // runs the native suite, the JavaScript suite in Node, and the same
 // JavaScript suite in Chromium (the playground's benchmark page,
-// web/bench.html), and prints the tables and writes them to bench/results.md.
+// web/bench.html), the playground's animation frame rate at 1× and 4× CPU
+// throttle (bench/web/fps.mjs), and prints the tables and writes them to
+// bench/results.md.
 //
 //   node bench/run.mjs [--quick]   (--quick: 3 repetitions, no N sweep; for trying changes)
 //
@@ -20,6 +22,7 @@ import { ensureNpmDependencies } from '../scripts/npm-dependencies.mjs';
 import { buildNative, root } from '../scripts/native.mjs';
 import { buildWasm } from '../scripts/wasm.mjs';
 import { runBenchPage } from './js/browser.mjs';
+import { measureFps, fpsTable } from './web/fps.mjs';
 import { cell, err, ratio, best, batchTable, singleTable, markdown } from './js/table.mjs';
 
 const quick = process.argv.includes('--quick');
@@ -103,6 +106,8 @@ if (wrongInBrowser.length > 0) {
   console.error('[bench] quatkit rows above their error bound in Chromium:', wrongInBrowser.map((r) => `${r.op} ${r.kind} ${r.lib}`).join(', '));
   process.exit(1);
 }
+console.log('[bench] the playground\'s animation in Chromium: frames per second at 1× and 4× CPU throttle');
+const fps = await measureFps({ rates: [1, 4], seconds: quick ? 2 : 4 });
 machine.loadAfter = os.loadavg().map((x) => x.toFixed(2)).join(', ');
 
 // ---- tables ----
@@ -168,6 +173,12 @@ out();
 markdown(batchTable(browserRun.rows), 2).forEach((l) => out(l));
 out();
 markdown(singleTable(browserRun.rows), 1).forEach((l) => out(l));
+out();
+out('## The playground\'s animation in Chromium (bench/web/fps.mjs)');
+out();
+out('The default state playing at 1440 × 900, with Chromium\'s CPU throttle (CDP Emulation.setCPUThrottlingRate) at 1× and 4×: frames painted per second, and the cost of one paint() (JavaScript only; style, layout, raster and compositing come on top). Headless Chromium with --disable-gpu (software raster) on this shared machine: the load average above limits what these show. Target: ≥ 50 frames/s at 4×.');
+out();
+fpsTable(fps).forEach((l) => out(l));
 out();
 const notes = path.join(root, 'bench', 'notes.md');
 if (existsSync(notes)) {

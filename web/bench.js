@@ -1,21 +1,32 @@
 // The benchmark page: runs bench/js/bench.mjs — the same code `npm run bench`
 // runs in Node — in the visitor's browser and shows its tables
 // (bench/js/table.mjs).  Query: ?sizes=1000,1000000&reps=7&only=f32,f64,single
-// &check=1 (no timing, correctness only) &autorun=1 (start on load).  The
+// &check=1 (no timing, correctness only) &autorun=1 (start on load)
+// &lang=fr (else the browser's language, as on the playground).  The
 // finished rows are left in #bench-rows (JSON) and body[data-state="done"]
 // for bench/run.mjs and tests/web/bench.test.js.
 import { runJsBench } from '../bench/js/bench.mjs';
 import { batchTable, singleTable } from '../bench/js/table.mjs';
+import { createI18n, languages, preferredLanguage } from './ui/i18n.js';
 
 const $ = (id) => document.getElementById(id);
 const status = $('bench-status');
 const query = new URLSearchParams(location.search);
 const list = (s) => s.split(',').map((x) => x.trim()).filter(Boolean);
+const i18n = createI18n(languages.includes(query.get('lang')) ? query.get('lang') : preferredLanguage(navigator.languages));
+i18n.apply();
+if (i18n.lang !== 'en') $('playground-link').href = `./index.html?lang=${i18n.lang}`;
+/** A column title of bench/js/table.mjs in the page's language (the English title when it has no translation). */
+const header = (h) => {
+  const key = `benchHeader:${h}`;
+  const text = i18n.t(key);
+  return text === key ? h : text;
+};
 
 function render(container, { headers, rows }) {
   const table = document.createElement('table');
   const head = table.createTHead().insertRow();
-  for (const h of headers) head.appendChild(Object.assign(document.createElement('th'), { textContent: h }));
+  for (const h of headers) head.appendChild(Object.assign(document.createElement('th'), { textContent: header(h) }));
   const body = table.createTBody();
   for (const r of rows) {
     const tr = body.insertRow();
@@ -46,7 +57,7 @@ async function run({ sizes, reps, groups, check }) {
       check,
       log: (r) => {
         rows.push(r);
-        status.textContent = `Running… ${rows.length} rows (${r.group} ${r.op} ${r.kind} N = ${r.n} ${r.lib})`;
+        status.textContent = i18n.t('benchRunning', { count: rows.length, what: `${r.group} ${r.op} ${r.kind} N = ${r.n} ${r.lib}` });
       },
       // Lets the page repaint between rows.
       yieldEvery: () => new Promise((resolve) => setTimeout(resolve, 0)),
@@ -57,12 +68,14 @@ async function run({ sizes, reps, groups, check }) {
     const wrong = above.filter((r) => r.lib.startsWith('quatkit'));
     const peers = above.filter((r) => !r.lib.startsWith('quatkit')).map((r) => `${r.lib} ${r.op} ${r.kind} N = ${r.n}`);
     $('bench-rows').textContent = JSON.stringify({ build: result.build, userAgent: navigator.userAgent, rows: result.rows });
-    status.textContent = `${result.rows.length} rows in ${((performance.now() - started) / 1000).toFixed(1)} s, wasm build: ${result.build}` +
-      (wrong.length ? `; ${wrong.length} quatkit rows above quatkit's error bound` : '; every quatkit result within its error bound') +
-      (peers.length ? `; above the peers' bound: ${peers.join(', ')}` : '');
+    const seconds = ((performance.now() - started) / 1000).toFixed(1);
+    status.textContent =
+      i18n.t('benchDone', { count: result.rows.length, seconds, build: result.build }) +
+      (wrong.length ? i18n.t('benchWrong', { count: wrong.length }) : i18n.t('benchRight')) +
+      (peers.length ? i18n.t('benchPeers', { list: peers.join(', ') }) : '');
     document.body.dataset.state = wrong.length ? 'wrong' : 'done';
   } catch (error) {
-    status.textContent = `Failed: ${error.message}`;
+    status.textContent = i18n.t('benchFailed', { message: error.message });
     document.body.dataset.state = 'error';
     throw error;
   } finally {
@@ -85,6 +98,6 @@ $('bench-form').addEventListener('submit', (event) => {
   run(options());
 });
 $('bench-run').disabled = false;
-status.textContent = 'Ready: choose N and press Run.';
+status.textContent = i18n.t('benchReady');
 document.body.dataset.state = 'ready';
 if (query.get('autorun') === '1') run(options());

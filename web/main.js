@@ -11,7 +11,7 @@ import { createAlgebra } from './ui/algebra.js';
 import { createCopy } from './ui/copy.js';
 import { bindOrbit } from './ui/orbit.js';
 import { fitCanvas } from './ui/canvas.js';
-import { setText } from './ui/dom.js';
+import { setText, show } from './ui/dom.js';
 import { fixed } from './ui/numbers.js';
 import { degrees, radians } from './ui/angles.js';
 import { measure, usable } from './model/measure.js';
@@ -68,6 +68,10 @@ if (location.hash !== '') ignoredInUrl.push('#');
 i18n.set(state.lang);
 
 let dirty = true; // repaint needed
+// The editors and the algebra panel show q₁, q₂ and the settings, not t or the camera:
+// while only those move (playing, scrubbing, orbiting) they are not refilled.
+const motionOnly = new Set(['t', 'direction', 'camera', 'playing', 'speed']);
+let panelsDirty = true;
 let forceInputs = true; // rewrite fields even when focused (after a commit)
 let urlTimer = null;
 
@@ -97,18 +101,21 @@ const app = {
       forceInputs = true;
     }
     dirty = true;
+    if (Object.keys(patch).some((k) => !motionOnly.has(k))) panelsDirty = true;
     if (!state.playing || Object.keys(patch).some((k) => k !== 't')) scheduleUrl();
   },
   setQuat(key, q) {
     state[key] = q;
     editors[key]?.clearErrors();
     dirty = true;
+    panelsDirty = true;
     scheduleUrl();
   },
   /** An edit was committed: refill every field, the edited one included. */
   commit() {
     forceInputs = true;
     dirty = true;
+    panelsDirty = true;
   },
   /** 'q1', 'q2' or 'current' (the quaternion the view shows). */
   quatOf(name) {
@@ -126,13 +133,21 @@ function scheduleUrl() {
 }
 
 // ---- the interpolation, cached while q₁, q₂ and the arc stay the same ----
+// (the same arrays while nothing changed, so the view and the plot keep what
+// they projected and drew from them)
 let sampled = null;
-let sampledKey = '';
+const sampledFor = { q1: null, q2: null, shortest: null };
+const sameQuat = (a, b) => b !== null && ['w', 'x', 'y', 'z'].every((c) => Object.is(a[c], b[c]));
 function paths() {
-  const key = JSON.stringify([state.q1, state.q2, state.shortest]);
-  if (key !== sampledKey) {
+  if (!sameQuat(state.q1, sampledFor.q1) || !sameQuat(state.q2, sampledFor.q2) || sampledFor.shortest !== state.shortest) {
     sampled = samplePaths(qk, state.q1, state.q2, arcOf(state.shortest));
-    sampledKey = key;
+    // Angular speed in ° per unit t: the angle of step i (radians) times the steps per unit t.
+    sampled.speeds = Object.fromEntries(methods.map((m) => [m, sampled[m].steps.map((v) => (v === null ? null : degrees(qk, v * sampled.n)))]));
+    sampled.ghosts = [
+      { m: qk.toMat3(state.q1), label: 'q₁' },
+      { m: qk.toMat3(state.q2), label: 'q₂' },
+    ];
+    Object.assign(sampledFor, { q1: { ...state.q1 }, q2: { ...state.q2 }, shortest: state.shortest });
   }
   return sampled;
 }
@@ -150,6 +165,7 @@ const mat4 = document.getElementById('show-mat4');
 mat4.addEventListener('change', () => app.update({ show4x4: mat4.checked }));
 const lang = document.getElementById('lang');
 lang.addEventListener('change', () => app.update({ lang: lang.value }));
+const benchLink = document.querySelector('a.bench-link');
 
 status.hidden = true;
 document.getElementById('app').hidden = false;
@@ -157,10 +173,11 @@ document.getElementById('app').hidden = false;
 // A link that was not fully understood: say so, and put the state actually
 // shown in the URL (so it is never left holding values the page refused).
 const urlNote = document.getElementById('url-error');
-if (ignoredInUrl.length > 0) {
-  urlNote.hidden = false;
-  history.replaceState(null, '', `?${toQuery(qk, state)}`);
-}
+urlNote.hidden = ignoredInUrl.length === 0;
+history.replaceState(null, '', `?${toQuery(qk, state)}`); // always the state shown, from the first frame
+/** The names the link held that were not used, as the note shows them: each cut to 24 characters, at most 6. */
+const shortName = (name) => (name.length > 24 ? `${name.slice(0, 23)}…` : name);
+const ignoredNames = [...new Set(ignoredInUrl)].slice(0, 6).map(shortName).join(', ') + (new Set(ignoredInUrl).size > 6 ? ', …' : '');
 
 editors.q1 = createEditor(document.getElementById('editor-q1'), app, 'q1');
 editors.q2 = createEditor(document.getElementById('editor-q2'), app, 'q2');
@@ -174,7 +191,7 @@ const currentTitle = document.createElement('h2');
 const currentAt = document.createElement('p');
 currentAt.className = 'hint';
 const currentUndefined = document.createElement('p');
-currentUndefined.className = 'error';
+currentUndefined.className = 'note';
 currentUndefined.hidden = true;
 currentCard.append(currentTitle, currentAt, currentUndefined);
 const currentReadout = createReadout(currentCard, { id: 'current-readout' });
@@ -186,6 +203,12 @@ const plotSize = fitCanvas(plotCanvas, () => (dirty = true));
 const viewCtx = viewCanvas.getContext('2d');
 const plotCtx = plotCanvas.getContext('2d');
 bindOrbit(viewCanvas, app);
+// The skip link focuses the view itself (and leaves the URL alone: it holds the state, not a fragment).
+document.querySelector('.skip-link').addEventListener('click', (e) => {
+  e.preventDefault();
+  viewCanvas.focus();
+  viewCanvas.scrollIntoView({ block: 'nearest' });
+});
 document.addEventListener('keydown', (e) => {
   // Space on the view toggles play, as on a video.
   if (e.key === ' ' && e.target === viewCanvas) {
@@ -194,7 +217,19 @@ document.addEventListener('keydown', (e) => {
   }
 });
 
+/** The speeds of the paths shown, the same object while they stay the same (the plot caches its drawing on it). */
+let plotInput = { sampled: null, shown: '', speeds: null };
+function plotSpeeds(sampledPaths, shown) {
+  const key = shown.join();
+  if (plotInput.sampled !== sampledPaths || plotInput.shown !== key) {
+    plotInput = { sampled: sampledPaths, shown: key, speeds: Object.fromEntries(shown.map((m) => [m, sampledPaths.speeds[m]])) };
+  }
+  return plotInput.speeds;
+}
+
 const subjectKeys = { slerp: 'subjectSlerp', nlerp: 'subjectNlerp', lerp: 'subjectLerp', q1: 'subjectQ1', q2: 'subjectQ2' };
+
+let lastText = -Infinity; // when the t-dependent text was last refreshed
 
 function paint() {
   if (!dirty) return;
@@ -203,30 +238,43 @@ function paint() {
   const force = forceInputs;
   forceInputs = false;
 
-  if (!urlNote.hidden) setText(urlNote, i18n.t('urlIgnored', { names: ignoredInUrl.join(', ') }));
+  if (!urlNote.hidden) setText(urlNote, i18n.t('urlIgnored', { names: ignoredNames }));
   keep.checked = state.keepNormalized;
   mat4.checked = state.show4x4;
   lang.value = state.lang;
+  const benchHref = state.lang === 'en' ? './bench.html' : `./bench.html?lang=${state.lang}`;
+  if (benchLink.getAttribute('href') !== benchHref) benchLink.setAttribute('href', benchHref);
   euler.value = state.eulerSeq;
-  editors.q1.render(force);
-  editors.q2.render(force);
+  if (panelsDirty || force) {
+    panelsDirty = false;
+    editors.q1.render(force);
+    editors.q2.render(force);
+    algebra.render();
+  }
+  // While playing, the text that follows t (the readout of the quaternion in
+  // the view, the copy panel) is refreshed ten times a second, not every
+  // frame: numbers changing at 60 Hz cannot be read, and each change costs a
+  // layout and a paint of the page.  Paused, every frame is exact.
+  const now = performance.now();
+  const textDue = !state.playing || force || now - lastText >= 100;
   animation.render(force);
-  algebra.render();
-  copy.render();
-
   const subjectQ = subjectQuat();
-  setText(currentTitle, i18n.t('currentTitle', { subject: i18n.t(subjectKeys[state.subject]) }));
-  setText(currentAt, methods.includes(state.subject) ? i18n.t('atT', { t: fixed(state.t, 3) }) : '');
-  currentUndefined.hidden = subjectQ !== null;
-  currentReadout.root.hidden = subjectQ === null;
-  if (subjectQ === null) setText(currentUndefined, i18n.t('undefinedHere', { method: state.subject }));
-  else {
-    currentReadout.render(measure(qk, subjectQ), {
-      i18n,
-      text: qk.format(subjectQ, 'sheet', 6),
-      show4x4: state.show4x4,
-      kind: state.subject === 'lerp' ? 'lerp' : 'quat',
-    });
+  if (textDue) {
+    lastText = now;
+    copy.render();
+    setText(currentTitle, i18n.t('currentTitle', { subject: i18n.t(subjectKeys[state.subject]) }));
+    setText(currentAt, methods.includes(state.subject) ? i18n.t('atT', { t: fixed(state.t, 3) }) : '');
+    show(currentUndefined, subjectQ === null);
+    show(currentReadout.root, subjectQ !== null);
+    if (subjectQ === null) setText(currentUndefined, i18n.t(state.subject === 'lerp' ? 'lerpUndefined' : 'undefinedHere', { method: state.subject }));
+    else {
+      currentReadout.render(measure(qk, subjectQ), {
+        i18n,
+        text: qk.format(subjectQ, 'sheet', 6),
+        show4x4: state.show4x4,
+        kind: state.subject === 'lerp' ? 'lerp' : 'quat',
+      });
+    }
   }
 
   const sampledPaths = paths();
@@ -236,25 +284,27 @@ function paint() {
     camera: state.camera,
     t: state.t,
     subject: { m: subjectQ && qk.toMat3(subjectQ) },
-    ghosts: [
-      { m: qk.toMat3(state.q1), label: 'q₁' },
-      { m: qk.toMat3(state.q2), label: 'q₂' },
-    ],
+    ghosts: sampledPaths.ghosts,
     paths: shown.map((method) => {
       const q = currentOf(method);
       return { method, mats: sampledPaths[method].mats, current: q && qk.toMat3(q) };
     }),
   });
-  drawPlot(plotCtx, {
+  const scale = drawPlot(plotCtx, {
     ...plotSize,
     t: state.t,
     n: sampledPaths.n,
-    steps: Object.fromEntries(shown.map((m) => [m, sampledPaths[m].steps])),
+    speeds: plotSpeeds(sampledPaths, shown),
+    reference: sampledPaths.speeds.slerp.reduce((m, v) => Math.max(m, v ?? 0), 0),
     lerpNorms: state.paths.lerp ? sampledPaths.lerp.norms : null,
-    total: sampledPaths.total,
-    totalText: `${fixed(degrees(qk, sampledPaths.total), 1)}°`,
-    labels: { speed: i18n.t('plotSpeed'), norm: i18n.t('plotNorm') },
+    labels: { speed: i18n.t('plotSpeed'), norm: i18n.t('plotNorm'), peak: i18n.t('plotPeak') },
   });
+  // The scale drawn, for the tests and anyone inspecting the page (° per unit t; CSS pixels).
+  const box = scale.box;
+  const plotData = `${scale.top} ${scale.step} ${box.left} ${box.top} ${box.right} ${box.bottom}`;
+  if (plotCanvas.dataset.scale !== plotData) plotCanvas.dataset.scale = plotData;
+  const plotLabel = `${i18n.t('plotAria')} ${i18n.t('plotScale', { top: scale.top, step: scale.step })}`;
+  if (plotCanvas.getAttribute('aria-label') !== plotLabel) plotCanvas.setAttribute('aria-label', plotLabel);
   // For anyone measuring (the browser tests do): frames painted, last paint's cost.
   document.body.dataset.frame = String(Number(document.body.dataset.frame ?? 0) + 1);
   document.body.dataset.paintMs = (performance.now() - started).toFixed(2);

@@ -239,24 +239,8 @@ test('animation: pixels change while playing and stop when paused', async () => 
   const b = await pixels(page);
   assert.notEqual(a, b, 'frames differ while playing');
   assert.notEqual(Number(await value(page, '#t-range')), ta, 't moves');
-  // Frame budget while playing: frames painted per second and the cost of one paint.
-  const perf = await page.evaluate(
-    () =>
-      new Promise((resolve) => {
-        const costs = [];
-        const first = Number(document.body.dataset.frame);
-        const start = performance.now();
-        const sample = () => {
-          costs.push(Number(document.body.dataset.paintMs));
-          if (performance.now() - start < 1000) requestAnimationFrame(sample);
-          else resolve({ fps: ((Number(document.body.dataset.frame) - first) * 1000) / (performance.now() - start), costs });
-        };
-        requestAnimationFrame(sample);
-      }),
-  );
-  const mean = perf.costs.reduce((s, x) => s + x, 0) / perf.costs.length;
-  console.log(`# playing: ${perf.fps.toFixed(1)} frames/s painted, paint ${mean.toFixed(2)} ms mean, ${Math.max(...perf.costs).toFixed(2)} ms max`);
-  assert.ok(mean < 8, `a paint fits a 60 fps frame (${mean.toFixed(2)} ms)`);
+  // (Frames per second are measured by `npm run bench` — bench/web/fps.mjs — not asserted here: a timed
+  // assertion fails on a loaded machine whatever the code does.)
   await shot(page, '04-playing.png');
   await page.click('#play');
   await frame(page);

@@ -16,12 +16,17 @@ export function lerpTarget(qk, q1, q2, arc) {
   return arc === 'shortest' && qk.dot(q1, q2) < 0 ? qk.negate(q2) : q2;
 }
 
-/** q(t) by one of the three methods. */
+/**
+ * q(t) by one of the three methods, or null where lerp reaches the zero
+ * quaternion (q₂ = −q₁ followed as given, t = ½): zero is no rotation, and
+ * its M_q (the identity, formally) must not be drawn as one.
+ */
 export function interpolate(qk, method, q1, q2, t, arc) {
   if (method === 'slerp') return qk.slerp(q1, q2, t, arc);
   if (method === 'nlerp') return qk.nlerp(q1, q2, t, arc);
   const b = lerpTarget(qk, q1, q2, arc);
-  return qk.add(q1, qk.scale(qk.subtract(b, q1), t));
+  const q = qk.add(q1, qk.scale(qk.subtract(b, q1), t));
+  return qk.squaredNorm(q) === 0 ? null : q;
 }
 
 /**
@@ -34,6 +39,7 @@ export function samplePaths(qk, q1, q2, arc, n = 64) {
   for (const method of methods) {
     const qs = [];
     for (let i = 0; i <= n; ++i) qs.push(attempt(() => interpolate(qk, method, q1, q2, i / n, arc)));
+    // (attempt: nlerp through the zero quaternion is a QuatkitError; lerp there is null)
     const mats = qs.map((q) => (q ? qk.toMat3(q) : null));
     const norms = qs.map((q) => (q ? qk.norm(q) : null));
     const steps = [];

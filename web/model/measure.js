@@ -17,12 +17,27 @@ export function usable(qk, q) {
   }
 }
 
+/**
+ * "Unit" on the page means |‖q‖ − 1| ≤ 1e-6: a unit quaternion written with
+ * float32 precision (components rounded to 24 bits, ‖q‖ off by up to a few
+ * 1e-8, e.g. [0.70710677, (0, 0, 0.70710677)]) is a rotation to that
+ * precision, and the page must not call it a stretch.  (quatkit's default,
+ * 16 ε, is the double-precision test.)
+ */
+export const unitTolerance = 1e-6;
+
+/** Angle (radians) below which q/‖q‖ counts as the identity rotation in the note-8 explanation. */
+const identityAngle = 1e-12;
+
 export function measure(qk, q) {
   const m3 = qk.toMat3(q);
+  const norm = qk.norm(q);
   return {
     q,
-    norm: qk.norm(q),
-    unit: qk.isUnit(q),
+    norm,
+    unit: qk.isUnit(q, unitTolerance),
+    /** q/‖q‖ is the identity (so M_q = I whatever ‖q‖): decided on the rotation, not on M_q looking orthogonal. */
+    identity: norm > 0 && qk.angularDistance(q, qk.identity()) <= identityAngle,
     m3,
     m4: qk.toMat4(q),
     det: qk.determinant(m3),

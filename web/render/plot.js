@@ -1,56 +1,88 @@
-// The angular-speed plot: draw(ctx, plot) is pure.
+// The angular-speed plot: draw(ctx, plot) is pure, and returns the scale
+// it used (so the page can state it and the tests can check the picture).
 //
 // plot = {
 //   width, height, dpr, t,
 //   n,                         samples per unit t
-//   steps: { slerp, nlerp, lerp } | subset,  angle turned per step (rad, from quatkit's angularDistance)
-//   lerpNorms: [‖lerp(i/n)‖] | null,         from quatkit's norm
-//   total,                     angularDistance(q₁, q₂): slerp's constant speed per unit t
-//   totalText,                 that speed, written for the axis ("150°")
-//   labels: { speed, norm }
+//   speeds: { slerp, nlerp, lerp } | subset,  speed of step i (° per unit t: quatkit's
+//                              angularDistance between samples i and i + 1, times n), null where undefined
+//   lerpNorms: [‖lerp(i/n)‖] | null,          from quatkit's norm, null where undefined
+//   reference,                 slerp's speed (° per unit t), shown or not: the scale never hides it
+//   labels: { speed, norm, peak }             axis titles; peak: "{value}" → text for a clipped peak
 // }
+//
+// The vertical scale comes from the curves drawn: the largest speed shown,
+// rounded up to a 1-2-5 step, but at most 4× slerp's speed so that a spike
+// (nlerp or lerp close to the zero quaternion) does not flatten slerp to
+// the floor; a spike above the top is clipped and its peak written there.
+// Everything but the t cursor is drawn once into a cached bitmap and
+// copied each frame.
 import { palette } from './palette.js';
 
 const dashes = { slerp: [], nlerp: [10, 4], lerp: [4, 4] };
+const margins = { left: 58, right: 34, top: 24, bottom: 26 };
 
-export function draw(ctx, plot) {
+/** The smallest 1-2-5 × 10ᵏ step with at most `count` steps up to `max`, and the top: a multiple of it. */
+export function niceScale(max, count = 4) {
+  if (!(max > 0) || !Number.isFinite(max)) return { step: 45, top: 180 };
+  const raw = max / count;
+  const p = 10 ** Math.floor(Math.log10(raw));
+  const step = [1, 2, 2.5, 5, 10].map((m) => m * p).find((s) => s >= raw);
+  return { step, top: Math.ceil(max / step - 1e-9) * step };
+}
+
+const finiteMax = (xs) => xs.reduce((m, v) => (v !== null && Number.isFinite(v) && v > m ? v : m), 0);
+
+/** The speed axis for the curves drawn: { step, top } in ° per unit t, and the cap applied to spikes. */
+export function speedScale(speeds, reference) {
+  const drawn = Math.max(0, ...Object.values(speeds).map(finiteMax));
+  const cap = reference > 0 ? 4 * reference : Infinity;
+  const wanted = Math.max(reference, Math.min(drawn, cap));
+  return niceScale(wanted * 1.08);
+}
+
+const trimZeros = (x) => String(Number(x.toPrecision(6)));
+
+function layout(plot) {
+  const { width, height } = plot;
+  return { left: margins.left, right: width - margins.right, top: margins.top, bottom: height - margins.bottom };
+}
+
+function paintStatic(ctx, plot, box, scale) {
   const { width, height, dpr, n } = plot;
+  const { left, right, top, bottom } = box;
+  const xOf = (t) => left + (right - left) * t;
+  const yOf = (v) => bottom - (bottom - top) * Math.min(1, v / scale.top);
   ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
   ctx.fillStyle = palette.background;
   ctx.fillRect(0, 0, width, height);
-  const left = 52;
-  const right = width - 30;
-  const top = 24;
-  const bottom = height - 26;
-  const xOf = (t) => left + (right - left) * t;
 
-  // Vertical scale: slerp's constant speed at 1/2.2 of the height, others clipped at the top.
-  const slerpStep = plot.total / n;
-  const ymax = slerpStep > 0 ? slerpStep * 2.2 : 1;
-  const yOf = (v) => bottom - (bottom - top) * Math.min(1.04, v / ymax);
-
-  // Frame, t ticks.
-  ctx.strokeStyle = palette.grid;
   ctx.lineWidth = 1;
   ctx.setLineDash([]);
-  ctx.strokeRect(left, top, right - left, bottom - top);
-  ctx.fillStyle = palette.text;
   ctx.font = '12px system-ui, sans-serif';
+  ctx.fillStyle = palette.text;
+  // t ticks and vertical grid.
   ctx.textAlign = 'center';
   ctx.textBaseline = 'top';
+  ctx.strokeStyle = palette.gridBack;
+  ctx.beginPath();
   for (const t of [0, 0.25, 0.5, 0.75, 1]) {
     ctx.fillText(String(t), xOf(t), bottom + 6);
-    ctx.strokeStyle = palette.gridBack;
-    ctx.beginPath();
     ctx.moveTo(xOf(t), top);
     ctx.lineTo(xOf(t), bottom);
-    ctx.stroke();
   }
-  // Left axis: ω, with slerp's value marked.
+  // Speed ticks (°/unit t) and horizontal grid.
   ctx.textAlign = 'right';
   ctx.textBaseline = 'middle';
-  ctx.fillText('0', left - 6, bottom);
-  if (slerpStep > 0) ctx.fillText(plot.totalText, left - 6, yOf(slerpStep));
+  for (let k = 0; k * scale.step <= scale.top + 1e-9; ++k) {
+    const v = k * scale.step;
+    ctx.fillText(`${trimZeros(v)}°`, left - 6, yOf(v));
+    ctx.moveTo(left, yOf(v));
+    ctx.lineTo(right, yOf(v));
+  }
+  ctx.stroke();
+  ctx.strokeStyle = palette.grid;
+  ctx.strokeRect(left, top, right - left, bottom - top);
   ctx.textAlign = 'left';
   ctx.fillText(plot.labels.speed, 8, 11);
 
@@ -59,23 +91,28 @@ export function draw(ctx, plot) {
   ctx.beginPath();
   ctx.rect(left, top - 2, right - left, bottom - top + 4);
   ctx.clip();
-  for (const [method, steps] of Object.entries(plot.steps)) {
+  const peaks = [];
+  for (const [method, speeds] of Object.entries(plot.speeds)) {
     ctx.strokeStyle = palette.methods[method];
     ctx.lineWidth = method === 'slerp' ? 3 : 2;
     ctx.setLineDash(dashes[method]);
     ctx.beginPath();
-    steps.forEach((v, i) => {
-      if (v === null) return; // undefined there (lerp through 0): a gap
+    let peak = null;
+    speeds.forEach((v, i) => {
+      if (v === null || !Number.isFinite(v)) return; // undefined there (through the zero quaternion): a gap
       const x = xOf((i + 0.5) / n);
-      const y = yOf(v);
-      if (i === 0 || steps[i - 1] === null) ctx.moveTo(x, y);
-      else ctx.lineTo(x, y);
+      if (v > scale.top && (peak === null || v > peak.v)) peak = { v, x };
+      if (i === 0 || speeds[i - 1] === null) ctx.moveTo(x, yOf(v));
+      else ctx.lineTo(x, yOf(v));
     });
     ctx.stroke();
+    if (peak) peaks.push({ method, ...peak });
   }
-  // ‖lerp(t)‖ on the right axis (0…1).
+  // ‖lerp(t)‖ on the right axis, 0 to at least 1.
+  let normTop = null;
   if (plot.lerpNorms) {
-    const nOf = (v) => bottom - (bottom - top) * Math.min(1.04, v / 1.1);
+    normTop = Math.max(1.1, finiteMax(plot.lerpNorms) * 1.08);
+    const nOf = (v) => bottom - (bottom - top) * (v / normTop);
     ctx.strokeStyle = palette.methods.lerp;
     ctx.lineWidth = 1.5;
     ctx.setLineDash([1, 3]);
@@ -98,12 +135,47 @@ export function draw(ctx, plot) {
   } else {
     ctx.restore();
   }
+  // A clipped spike: its peak, written at the top.
+  ctx.setLineDash([]);
+  ctx.textBaseline = 'top';
+  for (const p of peaks) {
+    ctx.fillStyle = palette.methods[p.method];
+    ctx.textAlign = p.x > (left + right) / 2 ? 'right' : 'left';
+    ctx.fillText(plot.labels.peak.replace('{value}', `${Math.round(p.v)}°`), p.x, top + 3);
+  }
+  return { normTop, peaks };
+}
+
+const cache = { key: null, canvas: null, result: null };
+
+/**
+ * Draws the plot; returns { top, step, box, normTop, peaks } — the speed at
+ * the top of the frame and between grid lines (° per unit t), the frame in
+ * CSS pixels, the top of the norm axis, the clipped peaks.
+ */
+export function draw(ctx, plot) {
+  const { width, height, dpr } = plot;
+  const box = layout(plot);
+  const scale = speedScale(plot.speeds, plot.reference);
+  const key = [plot.speeds, plot.lerpNorms, width, height, dpr, plot.labels.speed, plot.labels.norm, plot.labels.peak];
+  if (!cache.key || key.some((k, i) => k !== cache.key[i])) {
+    const canvas = cache.canvas ?? document.createElement('canvas');
+    canvas.width = Math.round(width * dpr);
+    canvas.height = Math.round(height * dpr);
+    const result = paintStatic(canvas.getContext('2d'), plot, box, scale);
+    Object.assign(cache, { key, canvas, result });
+  }
+  ctx.setTransform(1, 0, 0, 1, 0, 0);
+  ctx.drawImage(cache.canvas, 0, 0);
   // Current t.
+  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+  const x = box.left + (box.right - box.left) * plot.t;
   ctx.setLineDash([]);
   ctx.strokeStyle = '#ffffff';
   ctx.lineWidth = 1.5;
   ctx.beginPath();
-  ctx.moveTo(xOf(plot.t), top);
-  ctx.lineTo(xOf(plot.t), bottom);
+  ctx.moveTo(x, box.top);
+  ctx.lineTo(x, box.bottom);
   ctx.stroke();
+  return { ...scale, box, ...cache.result };
 }

@@ -1,16 +1,23 @@
-// The 3-D view, drawn on a 2-D canvas: draw(ctx, view) is pure — it paints
-// exactly what `view` describes (built by main.js from the state through
-// quatkit) and nothing else, so an unchanged view gives identical pixels.
+// The 3-D view, drawn on a 2-D canvas: draw(ctx, view) paints exactly what
+// `view` describes (built by main.js from the state through quatkit) and
+// nothing else, so an unchanged view gives identical pixels.
 //
 // view = {
 //   width, height, dpr, camera: { yaw, pitch }, t,
-//   subject: { m },                       M_q of the solid object (column-major)
+//   subject: { m },                       M_q of the solid object (column-major), or null where undefined
 //   ghosts:  [{ m, label }],              wireframes for q₁ and q₂
-//   paths:   [{ method, mats, current }]  M_q at t = i/n, and at the current t
+//   paths:   [{ method, mats, current }]  M_q at t = i/n (null where undefined), and at the current t
 // }
 // The object is a box with coloured faces, its body axes x, y, z and a
 // yellow pointer p; every point is moved by M_q (so a non-unit q visibly
 // stretches it), then projected by the orbit camera.
+//
+// Per frame only the moving object is projected anew: the sphere and world
+// axes are projected once per camera and canvas size, a path or a ghost once
+// per camera and per matrices array (main.js keeps those arrays while q₁, q₂
+// and the arc stay the same).  Line segments share their style objects, so
+// consecutive segments of one style (after the depth sort) are stroked as
+// one path: a few dozen strokes a frame instead of several hundred.
 import { makeCamera, transform } from './camera.js';
 import { palette, pointer } from './palette.js';
 
@@ -30,54 +37,104 @@ const faces = [
 const edges = [];
 for (let a = 0; a < 8; ++a) for (let b = a + 1; b < 8; ++b) if ([1, 2, 4].includes(a ^ b)) edges.push([a, b]);
 const circle = (f, n = 96) => Array.from({ length: n + 1 }, (_, i) => f((2 * Math.PI * i) / n));
+const sphereCircles = [
+  circle((a) => [Math.cos(a), Math.sin(a), 0]),
+  circle((a) => [Math.cos(a), 0, Math.sin(a)]),
+  circle((a) => [0, Math.cos(a), Math.sin(a)]),
+];
+const scaled = (v, s) => [v[0] * s, v[1] * s, v[2] * s];
 
-/** Adds a 3-D polyline to the display list, split into depth-sorted pieces. */
-function polyline(list, cam, points, style) {
-  const p = points.map((v) => cam.project(v));
+// Styles are shared objects: equal style ⇔ same object, which is what lets the painter merge strokes.
+const style = (color, width, dash = null, alpha = 1) => ({ color, width, dash: dash ?? [], alpha });
+const styles = {
+  sphereFront: style(palette.grid, 1),
+  sphereBack: style(palette.gridBack, 1),
+  axisBack: style(palette.gridBack, 1, [3, 4]),
+  axisFront: style(palette.world, 1, [5, 4]),
+  ghost: style(palette.ghost, 1),
+  ghostPointer: style(palette.ghost, 1, [2, 3]),
+  body: { x: style(palette.x, 3), y: style(palette.y, 3), z: style(palette.z, 3) },
+  pointer: style(palette.pointer, 2),
+};
+const methodDash = { slerp: null, nlerp: [10, 4], lerp: [4, 4] };
+const pathStyles = Object.fromEntries(
+  Object.keys(methodDash).map((m) => {
+    const width = m === 'slerp' ? 3 : 2;
+    return [m, { done: style(palette.methods[m], width, methodDash[m]), ahead: style(palette.methods[m], 1, methodDash[m], 0.45) }];
+  }),
+);
+
+const cameraKey = (view) => `${view.camera.yaw},${view.camera.pitch},${view.width},${view.height}`;
+
+/** Segments of a 3-D polyline as display items (depth = the mean of its ends); `styleOf(i, depth)` may return null to skip one. */
+function polylineItems(out, cam, points, styleOf) {
+  const p = points.map((v) => (v ? cam.project(v) : null));
   for (let i = 0; i + 1 < p.length; ++i) {
+    if (!p[i] || !p[i + 1]) continue;
     const depth = (p[i].depth + p[i + 1].depth) / 2;
-    const s = typeof style === 'function' ? style(i, depth) : style;
-    if (s) list.push({ depth, kind: 'line', a: p[i], b: p[i + 1], ...s });
+    const s = styleOf(i, depth);
+    if (s) out.push({ depth, kind: 'line', a: p[i], b: p[i + 1], style: s, index: i });
   }
+  return p;
 }
 
-function segment(list, cam, a, b, style, pieces = 6) {
-  const pts = Array.from({ length: pieces + 1 }, (_, i) => {
+function segmentItems(out, cam, a, b, s, pieces = 6) {
+  const pts = [];
+  for (let i = 0; i <= pieces; ++i) {
     const u = i / pieces;
-    return [a[0] + (b[0] - a[0]) * u, a[1] + (b[1] - a[1]) * u, a[2] + (b[2] - a[2]) * u];
-  });
-  polyline(list, cam, pts, style);
-}
-
-function label(list, cam, v, text, color, font = '600 13px system-ui, sans-serif') {
-  const p = cam.project(v);
-  list.push({ depth: p.depth + 0.01, kind: 'text', p, text, color, font });
-}
-
-function dot(list, cam, v, r, fill, stroke = null) {
-  const p = cam.project(v);
-  list.push({ depth: p.depth + 0.005, kind: 'dot', p, r, fill, stroke });
-}
-
-function addSphere(list, cam) {
-  const style = (i, depth) => ({ color: depth >= 0 ? palette.grid : palette.gridBack, width: 1 });
-  polyline(list, cam, circle((a) => [Math.cos(a), Math.sin(a), 0]), style);
-  polyline(list, cam, circle((a) => [Math.cos(a), 0, Math.sin(a)]), style);
-  polyline(list, cam, circle((a) => [0, Math.cos(a), Math.sin(a)]), style);
-}
-
-function addWorldAxes(list, cam) {
-  const axes = [[1, 0, 0, 'X'], [0, 1, 0, 'Y'], [0, 0, 1, 'Z']];
-  for (const [x, y, z, name] of axes) {
-    segment(list, cam, [-1.25 * x, -1.25 * y, -1.25 * z], [0, 0, 0], { color: palette.gridBack, width: 1, dash: [3, 4] });
-    segment(list, cam, [0, 0, 0], [1.25 * x, 1.25 * y, 1.25 * z], { color: palette.world, width: 1, dash: [5, 4] });
-    label(list, cam, [1.36 * x, 1.36 * y, 1.36 * z], name, palette.world, '500 13px system-ui, sans-serif');
+    pts.push([a[0] + (b[0] - a[0]) * u, a[1] + (b[1] - a[1]) * u, a[2] + (b[2] - a[2]) * u]);
   }
+  polylineItems(out, cam, pts, () => s);
 }
 
-function addObject(list, cam, m) {
+function labelItem(out, cam, v, text, color, font = '600 13px system-ui, sans-serif') {
+  const p = cam.project(v);
+  out.push({ depth: p.depth + 0.01, kind: 'text', p, text, color, font });
+}
+
+function dotItem(out, cam, v, r, fill, stroke = null) {
+  const p = cam.project(v);
+  out.push({ depth: p.depth + 0.005, kind: 'dot', p, r, fill, stroke });
+}
+
+/** The sphere's three great circles and the world axes: they move only with the camera. */
+function staticItems(cam) {
+  const out = [];
+  for (const c of sphereCircles) polylineItems(out, cam, c, (i, depth) => (depth >= 0 ? styles.sphereFront : styles.sphereBack));
+  for (const [x, y, z, name] of [[1, 0, 0, 'X'], [0, 1, 0, 'Y'], [0, 0, 1, 'Z']]) {
+    segmentItems(out, cam, [-1.25 * x, -1.25 * y, -1.25 * z], [0, 0, 0], styles.axisBack);
+    segmentItems(out, cam, [0, 0, 0], [1.25 * x, 1.25 * y, 1.25 * z], styles.axisFront);
+    labelItem(out, cam, [1.36 * x, 1.36 * y, 1.36 * z], name, palette.world, '500 13px system-ui, sans-serif');
+  }
+  return out;
+}
+
+/** A path's items for both halves (done before t, ahead after), projected once per camera. */
+function pathItems(cam, path) {
+  const n = path.mats.length - 1;
+  const pts = path.mats.map((m) => (m ? transform(m, pointer) : null));
+  const { done, ahead } = pathStyles[path.method];
+  const lines = [];
+  polylineItems(lines, cam, pts, () => done);
+  const dots = [];
+  const color = palette.methods[path.method];
+  for (let i = 0; i <= n; i += n / 16) if (pts[i]) dotItem(dots, cam, pts[i], path.method === 'slerp' ? 3 : 2.5, color);
+  return { n, lines: lines.map((l) => ({ done: l, ahead: { ...l, style: ahead } })), dots };
+}
+
+function ghostItems(cam, m, name) {
+  const out = [];
   const pts = corners.map((c) => transform(m, c));
-  const proj = pts.map((v) => cam.project(v));
+  for (const [a, b] of edges) segmentItems(out, cam, pts[a], pts[b], styles.ghost, 2);
+  const tip = transform(m, pointer);
+  segmentItems(out, cam, [0, 0, 0], tip, styles.ghostPointer, 4);
+  dotItem(out, cam, tip, 4, palette.background, palette.ghost);
+  labelItem(out, cam, transform(m, scaled(pointer, 1.2)), name, palette.ghost);
+  return out;
+}
+
+function objectItems(out, cam, m) {
+  const proj = corners.map((c) => cam.project(transform(m, c)));
   for (const f of faces) {
     const poly = f.idx.map((i) => proj[i]);
     let area = 0;
@@ -87,138 +144,168 @@ function addObject(list, cam, m) {
       area += a.x * b.y - b.x * a.y;
     }
     if (area >= 0) continue; // back-facing (canvas y points down)
-    const depth = poly.reduce((s, p) => s + p.depth, 0) / 4;
-    list.push({ depth, kind: 'poly', pts: poly, fill: palette.faces[f.name], stroke: 'rgba(15, 23, 42, 0.9)' });
+    const depth = (poly[0].depth + poly[1].depth + poly[2].depth + poly[3].depth) / 4;
+    out.push({ depth, kind: 'poly', pts: poly, fill: palette.faces[f.name], stroke: 'rgba(15, 23, 42, 0.9)' });
   }
-  const body = [[1, 0, 0, 'x', palette.x], [0, 1, 0, 'y', palette.y], [0, 0, 1, 'z', palette.z]];
-  for (const [x, y, z, name, color] of body) {
-    const tip = transform(m, [x, y, z]);
-    segment(list, cam, [0, 0, 0], tip, { color, width: 3 }, 10);
-    label(list, cam, transform(m, [1.12 * x, 1.12 * y, 1.12 * z]), name, color, '700 15px system-ui, sans-serif');
+  for (const [x, y, z, name, color] of [[1, 0, 0, 'x', palette.x], [0, 1, 0, 'y', palette.y], [0, 0, 1, 'z', palette.z]]) {
+    segmentItems(out, cam, [0, 0, 0], transform(m, [x, y, z]), styles.body[name], 10);
+    labelItem(out, cam, transform(m, [1.12 * x, 1.12 * y, 1.12 * z]), name, color, '700 15px system-ui, sans-serif');
   }
   const tip = transform(m, pointer);
-  segment(list, cam, [0, 0, 0], tip, { color: palette.pointer, width: 2 }, 10);
-  dot(list, cam, tip, 5, palette.pointer, palette.background);
-  label(list, cam, transform(m, pointer.map((c) => c * 1.13)), 'p', palette.pointer, 'italic 700 14px system-ui, sans-serif');
+  segmentItems(out, cam, [0, 0, 0], tip, styles.pointer, 10);
+  dotItem(out, cam, tip, 5, palette.pointer, palette.background);
+  labelItem(out, cam, transform(m, scaled(pointer, 1.13)), 'p', palette.pointer, 'italic 700 14px system-ui, sans-serif');
 }
 
-function addGhost(list, cam, m, name) {
-  const pts = corners.map((c) => transform(m, c));
-  for (const [a, b] of edges) segment(list, cam, pts[a], pts[b], { color: palette.ghost, width: 1 }, 2);
-  const tip = transform(m, pointer);
-  segment(list, cam, [0, 0, 0], tip, { color: palette.ghost, width: 1, dash: [2, 3] }, 4);
-  dot(list, cam, tip, 4, palette.background, palette.ghost);
-  label(list, cam, transform(m, pointer.map((c) => c * 1.2)), name, palette.ghost, '600 13px system-ui, sans-serif');
+/**
+ * Canvas state is set only when it changes (a font or colour string is
+ * parsed each time it is assigned), and runs of line segments sharing one
+ * style become one path.
+ */
+function createPainter(ctx) {
+  let font = null;
+  let fill = null;
+  let run = null; // the style of the open path of lines
+  const setFont = (f) => {
+    if (f !== font) ctx.font = font = f;
+  };
+  const setFill = (c) => {
+    if (c !== fill) ctx.fillStyle = fill = c;
+  };
+  const flush = () => {
+    if (run) ctx.stroke();
+    run = null;
+  };
+  return {
+    item(item) {
+      if (item.kind === 'line') {
+        if (item.style !== run) {
+          flush();
+          run = item.style;
+          ctx.globalAlpha = run.alpha;
+          ctx.strokeStyle = run.color;
+          ctx.lineWidth = run.width;
+          ctx.setLineDash(run.dash);
+          ctx.beginPath();
+        }
+        ctx.moveTo(item.a.x, item.a.y);
+        ctx.lineTo(item.b.x, item.b.y);
+        return;
+      }
+      flush();
+      ctx.globalAlpha = 1;
+      ctx.setLineDash([]);
+      if (item.kind === 'poly') {
+        setFill(item.fill);
+        ctx.strokeStyle = item.stroke;
+        ctx.lineWidth = 1;
+        ctx.beginPath();
+        ctx.moveTo(item.pts[0].x, item.pts[0].y);
+        for (let i = 1; i < item.pts.length; ++i) ctx.lineTo(item.pts[i].x, item.pts[i].y);
+        ctx.closePath();
+        ctx.globalAlpha = 0.92;
+        ctx.fill();
+        ctx.globalAlpha = 1;
+        ctx.stroke();
+      } else if (item.kind === 'dot') {
+        ctx.beginPath();
+        ctx.arc(item.p.x, item.p.y, item.r, 0, 2 * Math.PI);
+        setFill(item.fill);
+        ctx.fill();
+        if (item.stroke) {
+          ctx.strokeStyle = item.stroke;
+          ctx.lineWidth = 1.5;
+          ctx.stroke();
+        }
+      } else if (item.kind === 'text') {
+        setFont(item.font);
+        setFill(item.color);
+        ctx.fillText(item.text, item.p.x, item.p.y);
+      }
+    },
+    flush,
+    setFont,
+    setFill,
+  };
 }
 
-function addPath(list, cam, path, t) {
-  const color = palette.methods[path.method];
-  const n = path.mats.length - 1;
-  // A null matrix is a t where the method is undefined (lerp through 0): a gap.
-  const pts = path.mats.map((m) => (m ? transform(m, pointer) : null));
-  const width = path.method === 'slerp' ? 3 : 2;
-  const dash = path.method === 'lerp' ? [4, 4] : path.method === 'nlerp' ? [10, 4] : null;
-  const solid = pts.map((p) => p ?? [0, 0, 0]);
-  polyline(list, cam, solid, (i) => {
-    if (!pts[i] || !pts[i + 1]) return null;
-    return i / n < t ? { color, width, dash } : { color, width: 1, dash, alpha: 0.45 };
-  });
-  for (let i = 0; i <= n; i += n / 16) if (pts[i]) dot(list, cam, pts[i], path.method === 'slerp' ? 3 : 2.5, color);
-  if (path.current) dot(list, cam, transform(path.current, pointer), 6, color, '#ffffff');
-}
+// What is projected once per camera and canvas size (and per matrices array).
+let projected = { key: '', cam: null, items: null, gradient: null, ctx: null };
+let perArray = new WeakMap(); // mats array or ghost matrix → its items, for projected.key
+const list = []; // the display list, reused from frame to frame
 
-function paint(ctx, item) {
-  ctx.globalAlpha = item.alpha ?? 1;
-  if (item.kind === 'line') {
-    ctx.strokeStyle = item.color;
-    ctx.lineWidth = item.width;
-    ctx.setLineDash(item.dash ?? []);
-    ctx.beginPath();
-    ctx.moveTo(item.a.x, item.a.y);
-    ctx.lineTo(item.b.x, item.b.y);
-    ctx.stroke();
-  } else if (item.kind === 'poly') {
-    ctx.setLineDash([]);
-    ctx.fillStyle = item.fill;
-    ctx.strokeStyle = item.stroke;
-    ctx.lineWidth = 1;
-    ctx.beginPath();
-    item.pts.forEach((p, i) => (i ? ctx.lineTo(p.x, p.y) : ctx.moveTo(p.x, p.y)));
-    ctx.closePath();
-    ctx.globalAlpha = 0.92;
-    ctx.fill();
-    ctx.globalAlpha = 1;
-    ctx.stroke();
-  } else if (item.kind === 'dot') {
-    ctx.setLineDash([]);
-    ctx.beginPath();
-    ctx.arc(item.p.x, item.p.y, item.r, 0, 2 * Math.PI);
-    ctx.fillStyle = item.fill;
-    ctx.fill();
-    if (item.stroke) {
-      ctx.strokeStyle = item.stroke;
-      ctx.lineWidth = 1.5;
-      ctx.stroke();
-    }
-  } else if (item.kind === 'text') {
-    ctx.font = item.font;
-    ctx.fillStyle = item.color;
-    ctx.textAlign = 'center';
-    ctx.textBaseline = 'middle';
-    ctx.fillText(item.text, item.p.x, item.p.y);
-  }
+function cached(source, make) {
+  let entry = perArray.get(source);
+  if (!entry) perArray.set(source, (entry = make()));
+  return entry;
 }
 
 export function draw(ctx, view) {
   const { width, height, dpr } = view;
+  const key = cameraKey(view);
+  if (key !== projected.key || projected.ctx !== ctx) {
+    const cam = makeCamera(view.camera, width, height);
+    const [cx, cy] = cam.center;
+    const r = cam.sphereRadius;
+    const gradient = ctx.createRadialGradient(cx - r * 0.35, cy - r * 0.4, r * 0.1, cx, cy, r);
+    gradient.addColorStop(0, 'rgba(148, 163, 184, 0.20)');
+    gradient.addColorStop(1, 'rgba(148, 163, 184, 0.04)');
+    projected = { key, cam, items: staticItems(cam), gradient, ctx };
+    perArray = new WeakMap();
+  }
+  const { cam } = projected;
   ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
   ctx.globalAlpha = 1;
+  ctx.setLineDash([]);
   ctx.fillStyle = palette.background;
   ctx.fillRect(0, 0, width, height);
-  const cam = makeCamera(view.camera, width, height);
 
   // The unit sphere's disc, lit from the upper left.
   const [cx, cy] = cam.center;
-  const r = cam.sphereRadius;
-  const g = ctx.createRadialGradient(cx - r * 0.35, cy - r * 0.4, r * 0.1, cx, cy, r);
-  g.addColorStop(0, 'rgba(148, 163, 184, 0.20)');
-  g.addColorStop(1, 'rgba(148, 163, 184, 0.04)');
-  ctx.fillStyle = g;
+  ctx.fillStyle = projected.gradient;
   ctx.beginPath();
-  ctx.arc(cx, cy, r, 0, 2 * Math.PI);
+  ctx.arc(cx, cy, cam.sphereRadius, 0, 2 * Math.PI);
   ctx.fill();
   ctx.strokeStyle = palette.grid;
   ctx.lineWidth = 1;
   ctx.stroke();
 
-  const list = [];
-  addSphere(list, cam);
-  addWorldAxes(list, cam);
-  for (const path of view.paths) addPath(list, cam, path, view.t);
-  for (const ghost of view.ghosts) addGhost(list, cam, ghost.m, ghost.label);
-  if (view.subject.m) addObject(list, cam, view.subject.m);
+  list.length = 0;
+  for (const item of projected.items) list.push(item);
+  for (const path of view.paths) {
+    const p = cached(path.mats, () => pathItems(cam, path));
+    for (const l of p.lines) list.push(l.done.index / p.n < view.t ? l.done : l.ahead);
+    for (const d of p.dots) list.push(d);
+    if (path.current) dotItem(list, cam, transform(path.current, pointer), 6, palette.methods[path.method], '#ffffff');
+  }
+  for (const ghost of view.ghosts) for (const item of cached(ghost.m, () => ghostItems(cam, ghost.m, ghost.label))) list.push(item);
+  if (view.subject.m) objectItems(list, cam, view.subject.m);
   list.sort((a, b) => a.depth - b.depth);
-  for (const item of list) paint(ctx, item);
+
+  ctx.textAlign = 'center';
+  ctx.textBaseline = 'middle';
+  const painter = createPainter(ctx);
+  for (const item of list) painter.item(item);
+  painter.flush();
   ctx.globalAlpha = 1;
   ctx.setLineDash([]);
 
   // Legend and t, in screen space.
-  ctx.font = '600 13px system-ui, sans-serif';
+  painter.setFont('600 13px system-ui, sans-serif');
   ctx.textAlign = 'left';
-  ctx.textBaseline = 'middle';
-  ctx.fillStyle = palette.text;
+  painter.setFill(palette.text);
   ctx.fillText(`t = ${view.t.toFixed(3)}`, 12, 18);
   view.paths.forEach((path, i) => {
     const y = 40 + i * 18;
-    ctx.strokeStyle = palette.methods[path.method];
+    const s = pathStyles[path.method].done;
+    ctx.strokeStyle = s.color;
     ctx.lineWidth = 3;
-    ctx.setLineDash(path.method === 'lerp' ? [4, 4] : path.method === 'nlerp' ? [10, 4] : []);
+    ctx.setLineDash(s.dash);
     ctx.beginPath();
     ctx.moveTo(12, y);
     ctx.lineTo(36, y);
     ctx.stroke();
     ctx.setLineDash([]);
-    ctx.fillStyle = palette.text;
     ctx.fillText(path.method, 42, y);
   });
 }

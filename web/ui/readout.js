@@ -1,7 +1,7 @@
 // What one quaternion measures (model/measure.js), shown: its text, ‖q‖,
 // the unit flag, M_q (and the 4×4 form on request), det M_q, the
 // orthogonality error, and — when q is not unit — the sheet's note 8 made
-// explicit.  Exact values are kept in data-value / data-q for tests and
+// explicit (unit within the stated tolerance of model/measure.js).  Exact values are kept in data-value / data-q for tests and
 // for anyone inspecting the page.
 import { h, setText, show } from './dom.js';
 import { fixed, small } from './numbers.js';
@@ -28,6 +28,7 @@ export function createReadout(container, { id, onNormalize } = {}) {
     qtext: h('code', { class: 'qtext' }),
     norm: h('dd', { 'data-role': 'norm' }),
     unit: h('span', { class: 'badge', 'data-role': 'unit' }),
+    unitRule: h('span', { class: 'hint', 'data-role': 'unit-rule' }),
     det: h('dd', { 'data-role': 'det' }),
     ortho: h('dd', { 'data-role': 'ortho' }),
     normLabel: h('dt'),
@@ -52,7 +53,7 @@ export function createReadout(container, { id, onNormalize } = {}) {
   const root = h(
     'div',
     { class: 'readout', id },
-    h('p', { class: 'qline' }, el.qtext, ' ', el.unit),
+    h('p', { class: 'qline' }, el.qtext, ' ', el.unit, ' ', el.unitRule),
     h(
       'dl',
       { class: 'stats' },
@@ -95,6 +96,7 @@ export function createReadout(container, { id, onNormalize } = {}) {
       setText(el.norm, fixed(m.norm, 6));
       el.norm.dataset.value = String(m.norm);
       setText(el.unit, i18n.t(m.unit ? 'unit' : 'notUnit'));
+      setText(el.unitRule, i18n.t('unitRule'));
       el.unit.classList.toggle('bad', !m.unit);
       root.dataset.unit = String(m.unit);
       setText(el.det, fixed(m.det, 6));
@@ -109,9 +111,13 @@ export function createReadout(container, { id, onNormalize } = {}) {
       root.classList.toggle('non-unit', !m.unit);
       if (!m.unit) {
         const params = { norm: fixed(m.norm, 6), det: fixed(m.det, 4), err: small(m.orthoError) };
+        // Which explanation is true here: lerp's norm went below or above 1;
+        // q/‖q‖ is the identity (decided on the rotation, not on M_q looking
+        // orthogonal: [1e-7, (0, 0, 1)] is a half-turn, its M_q diag(−1, −1, 1));
+        // or the general stretch.
         let key = 'stretchText';
-        if (kind === 'lerp') key = 'stretchLerp';
-        else if (m.orthoError < 1e-12) key = 'stretchIdentity';
+        if (kind === 'lerp') key = m.norm < 1 ? 'stretchLerpShrinks' : 'stretchLerpGrows';
+        else if (m.identity) key = 'stretchIdentity';
         setText(el.stretchText, i18n.t(key, params));
         setText(el.stretchView, viewHint ?? '');
         show(el.stretchView, viewHint !== null);

@@ -1,0 +1,87 @@
+// Frames per second of the playground's animation in Debian's Chromium, at
+// 1× and under Chromium's 4× CPU throttle (CDP Emulation.setCPUThrottlingRate),
+// served from the static build (build/web) as `npm start` serves it.  The
+// page counts the frames it paints (body[data-frame]) and the cost of its last
+// paint (body[data-paint-ms]); this script plays the default state for a few
+// seconds at each rate and reports painted frames per second and the mean
+// and worst paint.  Used by bench/run.mjs; alone:
+//
+//   node bench/web/fps.mjs [--seconds=3] [--width=1440 --height=900]
+//
+// A measurement, not a test: the figures depend on the machine and its load.
+import { launchChromium } from '../../tests/browser/chromium.js';
+import { buildWeb, ensureDist, distIsMissing, serveWeb } from '../../scripts/web.mjs';
+
+const arg = (name, fallback) => {
+  const a = process.argv.find((x) => x.startsWith(`--${name}=`));
+  return a ? Number(a.split('=')[1]) : fallback;
+};
+
+/** Plays the page for `seconds` and samples it each frame: { fps, paintMean, paintMax, frames }. */
+async function sample(page, seconds) {
+  return page.evaluate(
+    (ms) =>
+      new Promise((resolve) => {
+        const costs = [];
+        const first = Number(document.body.dataset.frame);
+        const start = performance.now();
+        const tick = () => {
+          costs.push(Number(document.body.dataset.paintMs));
+          if (performance.now() - start < ms) requestAnimationFrame(tick);
+          else {
+            const elapsed = performance.now() - start;
+            const frames = Number(document.body.dataset.frame) - first;
+            resolve({ fps: (frames * 1000) / elapsed, frames, paintMean: costs.reduce((s, x) => s + x, 0) / costs.length, paintMax: Math.max(...costs) });
+          }
+        };
+        requestAnimationFrame(tick);
+      }),
+    seconds * 1000,
+  );
+}
+
+/**
+ * Resolves to [{ rate, fps, frames, paintMean, paintMax }] for each CPU
+ * throttling rate, the page playing its default state at width × height.
+ */
+export async function measureFps({ rates = [1, 4], seconds = 3, width = 1440, height = 900 } = {}) {
+  if (distIsMissing()) await ensureDist({ force: true });
+  await buildWeb({ quiet: true });
+  const server = await serveWeb({ port: 0 });
+  const browser = await launchChromium();
+  const results = [];
+  try {
+    for (const rate of rates) {
+      const page = await browser.newPage();
+      await page.setViewportSize({ width, height });
+      await page.goto(server.url);
+      await page.waitForSelector('body[data-ready="true"]', { timeout: 30_000 });
+      const cdp = await page.context().newCDPSession(page);
+      await cdp.send('Emulation.setCPUThrottlingRate', { rate });
+      await page.click('#play');
+      await page.waitForSelector('#play[aria-pressed="true"]');
+      await page.waitForTimeout(500); // past the first frames (caches warm, layout settled)
+      results.push({ rate, ...(await sample(page, seconds)) });
+      await cdp.send('Emulation.setCPUThrottlingRate', { rate: 1 });
+      await page.close();
+    }
+  } finally {
+    await browser.close();
+    await server.close();
+  }
+  return results;
+}
+
+/** Markdown lines for bench/results.md. */
+export function fpsTable(results) {
+  return [
+    '| CPU throttle | frames/s painted | paint mean (ms) | paint max (ms) |',
+    '|---|---:|---:|---:|',
+    ...results.map((r) => `| ${r.rate}× | ${r.fps.toFixed(1)} | ${r.paintMean.toFixed(2)} | ${r.paintMax.toFixed(2)} |`),
+  ];
+}
+
+if (import.meta.url === `file://${process.argv[1]}`) {
+  const results = await measureFps({ seconds: arg('seconds', 3), width: arg('width', 1440), height: arg('height', 900) });
+  console.log(fpsTable(results).join('\n'));
+}
