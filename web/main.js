@@ -196,10 +196,20 @@ currentUndefined.hidden = true;
 currentCard.append(currentTitle, currentAt, currentUndefined);
 const currentReadout = createReadout(currentCard, { id: 'current-readout' });
 
+const tRange = document.getElementById('t-range');
 const viewCanvas = document.getElementById('view');
 const plotCanvas = document.getElementById('plot');
 const viewSize = fitCanvas(viewCanvas, () => (dirty = true));
-const plotSize = fitCanvas(plotCanvas, () => (dirty = true));
+// The plot's t cursor: an element over the canvas, placed from the canvas's offset in its card.
+const plotCursor = Object.assign(document.createElement('div'), { className: 'plot-cursor' });
+plotCursor.setAttribute('aria-hidden', 'true');
+plotCanvas.after(plotCursor);
+const plotOffset = { left: 0, top: 0 };
+const plotSize = fitCanvas(plotCanvas, () => {
+  Object.assign(plotOffset, { left: plotCanvas.offsetLeft, top: plotCanvas.offsetTop });
+  dirty = true;
+});
+Object.assign(plotOffset, { left: plotCanvas.offsetLeft, top: plotCanvas.offsetTop });
 const viewCtx = viewCanvas.getContext('2d');
 const plotCtx = plotCanvas.getContext('2d');
 bindOrbit(viewCanvas, app);
@@ -250,6 +260,8 @@ function paint() {
     editors.q1.render(force);
     editors.q2.render(force);
     algebra.render();
+    // (text above the plot may have changed height: the t cursor follows the canvas)
+    Object.assign(plotOffset, { left: plotCanvas.offsetLeft, top: plotCanvas.offsetTop });
   }
   // While playing, the text that follows t (the readout of the quaternion in
   // the view, the copy panel) is refreshed ten times a second, not every
@@ -257,7 +269,8 @@ function paint() {
   // layout and a paint of the page.  Paused, every frame is exact.
   const now = performance.now();
   const textDue = !state.playing || force || now - lastText >= 100;
-  animation.render(force);
+  if (textDue) animation.render(force);
+  else tRange.value = String(state.t); // the slider's thumb follows every frame
   const subjectQ = subjectQuat();
   if (textDue) {
     lastText = now;
@@ -298,7 +311,7 @@ function paint() {
     reference: sampledPaths.speeds.slerp.reduce((m, v) => Math.max(m, v ?? 0), 0),
     lerpNorms: state.paths.lerp ? sampledPaths.lerp.norms : null,
     labels: { speed: i18n.t('plotSpeed'), norm: i18n.t('plotNorm'), peak: i18n.t('plotPeak') },
-  });
+  }, plotCursor, plotOffset);
   // The scale drawn, for the tests and anyone inspecting the page (° per unit t; CSS pixels).
   const box = scale.box;
   const plotData = `${scale.top} ${scale.step} ${box.left} ${box.top} ${box.right} ${box.bottom}`;

@@ -60,7 +60,7 @@ export async function measureFps({ rates = [1, 4], seconds = 3, width = 1440, he
       await cdp.send('Emulation.setCPUThrottlingRate', { rate });
       await page.click('#play');
       await page.waitForSelector('#play[aria-pressed="true"]');
-      await page.waitForTimeout(500); // past the first frames (caches warm, layout settled)
+      await page.waitForTimeout(500 * rate); // past the first frames (code optimized, caches warm, layout settled)
       results.push({ rate, ...(await sample(page, seconds)) });
       await cdp.send('Emulation.setCPUThrottlingRate', { rate: 1 });
       await page.close();

@@ -34,7 +34,14 @@ function sheetMatrix({ w: s, x, y, z }) {
 }
 const query = (q) => [q.w, q.x, q.y, q.z].join(',');
 const frame = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
-const shot = (page, name) => page.screenshot({ path: path.join(shots, name), fullPage: true });
+/** A full-page screenshot from the top (the sticky view column would otherwise be caught mid-scroll). */
+async function shot(page, name) {
+  await page.evaluate(() => {
+    scrollTo(0, 0);
+    document.querySelector('.viewer').scrollTop = 0;
+  });
+  await page.screenshot({ path: path.join(shots, name), fullPage: true });
+}
 const readMatrix = (page, id) =>
   page.$$eval(`#${id} table[data-role="m3"] td`, (tds) => {
     const m = [];

@@ -17,7 +17,16 @@ const playground = servedPlayground();
 before(() => mkdirSync(shots, { recursive: true }));
 
 const frame = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
-const shot = (page, name) => page.screenshot({ path: path.join(shots, name), fullPage: true });
+/** A full-page screenshot from the top (the sticky view column would otherwise be caught mid-scroll). */
+async function shot(page, name) {
+  await page.evaluate(() => {
+    scrollTo(0, 0);
+    document.querySelector('.viewer').scrollTop = 0;
+  });
+  await page.screenshot({ path: path.join(shots, name), fullPage: true });
+}
+/** What the window shows, as it is. */
+const windowShot = (page, name) => page.screenshot({ path: path.join(shots, name) });
 function assertQuiet(seen) {
   assert.deepEqual(seen.errors, [], 'console errors');
   assert.deepEqual(seen.failed, [], 'failed requests');
@@ -64,7 +73,7 @@ for (const [width, height] of [[1440, 900], [1280, 720]]) {
       assert.equal(await inView(page, '#view'), true, `editing ${field}: the view`);
       assert.equal(await inView(page, '#plot'), true, `editing ${field}: the plot`);
     }
-    await shot(page, `22-editing-${width}x${height}.png`);
+    await windowShot(page, `22-editing-${width}x${height}.png`);
     assertQuiet(seen);
     await page.close();
   });
@@ -79,7 +88,7 @@ test('on a phone a small view stays in sight while the editors are edited', asyn
     const r = await page.$eval('#view', (c) => c.getBoundingClientRect().toJSON());
     assert.ok(r.height >= 120 && r.height <= 844 / 3, `a small view (${Math.round(r.height)} px high)`);
   }
-  await shot(page, '23-phone-editing.png');
+  await windowShot(page, '23-phone-editing.png');
   assertQuiet(seen);
   await page.close();
 });

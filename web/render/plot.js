@@ -15,8 +15,7 @@
 // rounded up to a 1-2-5 step, but at most 4× slerp's speed so that a spike
 // (nlerp or lerp close to the zero quaternion) does not flatten slerp to
 // the floor; a spike above the top is clipped and its peak written there.
-// Everything but the t cursor is drawn once into a cached bitmap and
-// copied each frame.
+// The current t is an element over the canvas, not a line on it (see draw).
 import { palette } from './palette.js';
 
 const dashes = { slerp: [], nlerp: [10, 4], lerp: [4, 4] };
@@ -146,36 +145,29 @@ function paintStatic(ctx, plot, box, scale) {
   return { normTop, peaks };
 }
 
-const cache = { key: null, canvas: null, result: null };
+const cache = { key: null, result: null, ctx: null };
 
 /**
  * Draws the plot; returns { top, step, box, normTop, peaks } — the speed at
  * the top of the frame and between grid lines (° per unit t), the frame in
- * CSS pixels, the top of the norm axis, the clipped peaks.
+ * CSS pixels, the top of the norm axis, the clipped peaks.  The canvas is
+ * repainted only when what it shows changed; the current t is not on it but
+ * on `cursor`, an element laid over the canvas (at `offset` from the
+ * canvas's corner) that only moves — so playing changes no pixel of the
+ * plot and the browser has nothing to repaint or upload for it.
  */
-export function draw(ctx, plot) {
+export function draw(ctx, plot, cursor, offset = { left: 0, top: 0 }) {
   const { width, height, dpr } = plot;
   const box = layout(plot);
   const scale = speedScale(plot.speeds, plot.reference);
-  const key = [plot.speeds, plot.lerpNorms, width, height, dpr, plot.labels.speed, plot.labels.norm, plot.labels.peak];
-  if (!cache.key || key.some((k, i) => k !== cache.key[i])) {
-    const canvas = cache.canvas ?? document.createElement('canvas');
-    canvas.width = Math.round(width * dpr);
-    canvas.height = Math.round(height * dpr);
-    const result = paintStatic(canvas.getContext('2d'), plot, box, scale);
-    Object.assign(cache, { key, canvas, result });
+  const key = [plot.speeds, plot.lerpNorms, width, height, dpr, plot.labels.speed, plot.labels.norm, plot.labels.peak, scale.top];
+  if (cache.ctx !== ctx || !cache.key || key.some((k, i) => k !== cache.key[i])) {
+    Object.assign(cache, { key, ctx, result: paintStatic(ctx, plot, box, scale) });
   }
-  ctx.setTransform(1, 0, 0, 1, 0, 0);
-  ctx.drawImage(cache.canvas, 0, 0);
-  // Current t.
-  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-  const x = box.left + (box.right - box.left) * plot.t;
-  ctx.setLineDash([]);
-  ctx.strokeStyle = '#ffffff';
-  ctx.lineWidth = 1.5;
-  ctx.beginPath();
-  ctx.moveTo(x, box.top);
-  ctx.lineTo(x, box.bottom);
-  ctx.stroke();
+  const x = offset.left + box.left + (box.right - box.left) * plot.t;
+  const transform = `translate(${x.toFixed(1)}px, ${offset.top + box.top}px)`;
+  if (cursor.style.transform !== transform) cursor.style.transform = transform;
+  const h = `${box.bottom - box.top}px`;
+  if (cursor.style.height !== h) cursor.style.height = h;
   return { ...scale, box, ...cache.result };
 }

@@ -64,6 +64,7 @@ const pathStyles = Object.fromEntries(
   }),
 );
 
+const noDash = [];
 const cameraKey = (view) => `${view.camera.yaw},${view.camera.pitch},${view.width},${view.height}`;
 
 /** Segments of a 3-D polyline as display items (depth = the mean of its ends); `styleOf(i, depth)` may return null to skip one. */
@@ -166,6 +167,7 @@ function createPainter(ctx) {
   let font = null;
   let fill = null;
   let run = null; // the style of the open path of lines
+  let dashed = true; // whether a dash pattern may be set
   const setFont = (f) => {
     if (f !== font) ctx.font = font = f;
   };
@@ -186,6 +188,7 @@ function createPainter(ctx) {
           ctx.strokeStyle = run.color;
           ctx.lineWidth = run.width;
           ctx.setLineDash(run.dash);
+          dashed = run.dash.length > 0;
           ctx.beginPath();
         }
         ctx.moveTo(item.a.x, item.a.y);
@@ -194,7 +197,8 @@ function createPainter(ctx) {
       }
       flush();
       ctx.globalAlpha = 1;
-      ctx.setLineDash([]);
+      if (dashed) ctx.setLineDash(noDash);
+      dashed = false;
       if (item.kind === 'poly') {
         setFill(item.fill);
         ctx.strokeStyle = item.stroke;
@@ -232,13 +236,32 @@ function createPainter(ctx) {
 // What is projected once per camera and canvas size (and per matrices array).
 let projected = { key: '', cam: null, items: null, gradient: null, ctx: null };
 let perArray = new WeakMap(); // mats array or ghost matrix → its items, for projected.key
-const list = []; // the display list, reused from frame to frame
-
 function cached(source, make) {
   let entry = perArray.get(source);
   if (!entry) perArray.set(source, (entry = make()));
   return entry;
 }
+
+// The background — sphere, world axes, paths and ghosts — moves only with the
+// camera or when q₁, q₂ change: its items are depth-sorted once, and each
+// frame only the object's few dozen items are sorted and merged into it.
+// A path segment is stored as its two styles (done before t, ahead after).
+let background = { sources: [], items: [] };
+function backgroundOf(cam, view) {
+  const sources = [projected.key, ...view.paths.map((p) => p.mats), ...view.ghosts.map((g) => g.m)];
+  if (sources.length === background.sources.length && sources.every((x, i) => x === background.sources[i])) return background.items;
+  const items = [...projected.items];
+  for (const path of view.paths) {
+    const p = cached(path.mats, () => pathItems(cam, path));
+    for (const l of p.lines) items.push({ depth: l.done.depth, kind: 'pair', pair: l, at: l.done.index / p.n });
+    items.push(...p.dots);
+  }
+  for (const ghost of view.ghosts) items.push(...cached(ghost.m, () => ghostItems(cam, ghost.m, ghost.label)));
+  items.sort((a, b) => a.depth - b.depth);
+  background = { sources, items };
+  return items;
+}
+const moving = []; // the object's items and the current points, reused from frame to frame
 
 export function draw(ctx, view) {
   const { width, height, dpr } = view;
@@ -252,6 +275,7 @@ export function draw(ctx, view) {
     gradient.addColorStop(1, 'rgba(148, 163, 184, 0.04)');
     projected = { key, cam, items: staticItems(cam), gradient, ctx };
     perArray = new WeakMap();
+    background = { sources: [], items: [] };
   }
   const { cam } = projected;
   ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
@@ -270,22 +294,22 @@ export function draw(ctx, view) {
   ctx.lineWidth = 1;
   ctx.stroke();
 
-  list.length = 0;
-  for (const item of projected.items) list.push(item);
-  for (const path of view.paths) {
-    const p = cached(path.mats, () => pathItems(cam, path));
-    for (const l of p.lines) list.push(l.done.index / p.n < view.t ? l.done : l.ahead);
-    for (const d of p.dots) list.push(d);
-    if (path.current) dotItem(list, cam, transform(path.current, pointer), 6, palette.methods[path.method], '#ffffff');
-  }
-  for (const ghost of view.ghosts) for (const item of cached(ghost.m, () => ghostItems(cam, ghost.m, ghost.label))) list.push(item);
-  if (view.subject.m) objectItems(list, cam, view.subject.m);
-  list.sort((a, b) => a.depth - b.depth);
+  const items = backgroundOf(cam, view);
+  moving.length = 0;
+  for (const path of view.paths) if (path.current) dotItem(moving, cam, transform(path.current, pointer), 6, palette.methods[path.method], '#ffffff');
+  if (view.subject.m) objectItems(moving, cam, view.subject.m);
+  moving.sort((a, b) => a.depth - b.depth);
 
   ctx.textAlign = 'center';
   ctx.textBaseline = 'middle';
   const painter = createPainter(ctx);
-  for (const item of list) painter.item(item);
+  // Merge the two depth-sorted lists, far to near.
+  let j = 0;
+  for (const item of items) {
+    while (j < moving.length && moving[j].depth < item.depth) painter.item(moving[j++]);
+    painter.item(item.kind === 'pair' ? (item.at < view.t ? item.pair.done : item.pair.ahead) : item);
+  }
+  while (j < moving.length) painter.item(moving[j++]);
   painter.flush();
   ctx.globalAlpha = 1;
   ctx.setLineDash([]);
