@@ -196,7 +196,6 @@ currentUndefined.hidden = true;
 currentCard.append(currentTitle, currentAt, currentUndefined);
 const currentReadout = createReadout(currentCard, { id: 'current-readout' });
 
-const tRange = document.getElementById('t-range');
 const viewCanvas = document.getElementById('view');
 const plotCanvas = document.getElementById('plot');
 const viewSize = fitCanvas(viewCanvas, () => (dirty = true));
@@ -210,8 +209,8 @@ const plotSize = fitCanvas(plotCanvas, () => {
   dirty = true;
 });
 Object.assign(plotOffset, { left: plotCanvas.offsetLeft, top: plotCanvas.offsetTop });
-const viewCtx = viewCanvas.getContext('2d');
-const plotCtx = plotCanvas.getContext('2d');
+const viewCtx = viewCanvas.getContext('2d', { alpha: false }); // opaque: nothing to blend behind it
+const plotCtx = plotCanvas.getContext('2d', { alpha: false });
 bindOrbit(viewCanvas, app);
 // The skip link focuses the view itself (and leaves the URL alone: it holds the state, not a fragment).
 document.querySelector('.skip-link').addEventListener('click', (e) => {
@@ -263,14 +262,15 @@ function paint() {
     // (text above the plot may have changed height: the t cursor follows the canvas)
     Object.assign(plotOffset, { left: plotCanvas.offsetLeft, top: plotCanvas.offsetTop });
   }
-  // While playing, the text that follows t (the readout of the quaternion in
-  // the view, the copy panel) is refreshed ten times a second, not every
+  // While playing, the controls and text that follow t (the t slider and
+  // field, the readout of the quaternion in the view, the copy panel) are
+  // refreshed ten times a second, not every
   // frame: numbers changing at 60 Hz cannot be read, and each change costs a
   // layout and a paint of the page.  Paused, every frame is exact.
   const now = performance.now();
   const textDue = !state.playing || force || now - lastText >= 100;
+  // (the slider too: moving its thumb lays out the control; the view and the plot's cursor move every frame)
   if (textDue) animation.render(force);
-  else tRange.value = String(state.t); // the slider's thumb follows every frame
   const subjectQ = subjectQuat();
   if (textDue) {
     lastText = now;

@@ -8,6 +8,13 @@
 //
 //   node bench/web/fps.mjs [--seconds=3] [--width=1440 --height=900]
 //
+// It also reads, from a Chromium trace, the CPU time the renderer's main
+// thread spends per frame (trace events' thread time, so time the process
+// was descheduled on a loaded machine is not in it): the 4× throttle
+// multiplies that time by 4, so a frame fits 60 Hz at 4× when it is under
+// about 4 ms at 1×, and the figure can be compared between runs on a
+// shared machine where frames per second cannot.
+//
 // A measurement, not a test: the figures depend on the machine and its load.
 import { launchChromium } from '../../tests/browser/chromium.js';
 import { buildWeb, ensureDist, distIsMissing, serveWeb } from '../../scripts/web.mjs';
@@ -40,9 +47,30 @@ async function sample(page, seconds) {
   );
 }
 
+/** Main-thread CPU time (ms) per painted frame over `seconds`, from the trace's thread durations. */
+async function mainThreadCpuPerFrame(page, cdp, seconds) {
+  const events = [];
+  const onData = (d) => events.push(...d.value);
+  cdp.on('Tracing.dataCollected', onData);
+  const done = new Promise((resolve) => cdp.once('Tracing.tracingComplete', resolve));
+  await cdp.send('Tracing.start', { categories: 'toplevel,devtools.timeline,disabled-by-default-devtools.timeline', transferMode: 'ReportEvents' });
+  const first = Number(await page.$eval('body', (b) => b.dataset.frame));
+  await page.waitForTimeout(seconds * 1000);
+  const last = Number(await page.$eval('body', (b) => b.dataset.frame));
+  await cdp.send('Tracing.end');
+  await done;
+  cdp.off('Tracing.dataCollected', onData);
+  const main = new Set(events.filter((e) => e.ph === 'M' && e.name === 'thread_name' && e.args.name === 'CrRendererMain').map((e) => `${e.pid}:${e.tid}`));
+  // Top-level tasks only (ThreadControllerImpl::RunTask nests inside RunTask).
+  const cpu = events.filter((e) => e.ph === 'X' && e.name === 'RunTask' && e.tdur !== undefined && main.has(`${e.pid}:${e.tid}`)).reduce((s, e) => s + e.tdur / 1000, 0);
+  return cpu / Math.max(1, last - first);
+}
+
 /**
- * Resolves to [{ rate, fps, frames, paintMean, paintMax }] for each CPU
- * throttling rate, the page playing its default state at width × height.
+ * Resolves to [{ rate, fps, frames, paintMean, paintMax, cpuPerFrame }] for each CPU
+ * throttling rate, the page playing its default state at width × height
+ * (cpuPerFrame: the renderer main thread's CPU time per frame, throttled
+ * time included, in ms).
  */
 export async function measureFps({ rates = [1, 4], seconds = 3, width = 1440, height = 900 } = {}) {
   if (distIsMissing()) await ensureDist({ force: true });
@@ -61,7 +89,8 @@ export async function measureFps({ rates = [1, 4], seconds = 3, width = 1440, he
       await page.click('#play');
       await page.waitForSelector('#play[aria-pressed="true"]');
       await page.waitForTimeout(500 * rate); // past the first frames (code optimized, caches warm, layout settled)
-      results.push({ rate, ...(await sample(page, seconds)) });
+      const measured = await sample(page, seconds);
+      results.push({ rate, ...measured, cpuPerFrame: await mainThreadCpuPerFrame(page, cdp, Math.min(seconds, 2)) });
       await cdp.send('Emulation.setCPUThrottlingRate', { rate: 1 });
       await page.close();
     }
@@ -75,9 +104,9 @@ export async function measureFps({ rates = [1, 4], seconds = 3, width = 1440, he
 /** Markdown lines for bench/results.md. */
 export function fpsTable(results) {
   return [
-    '| CPU throttle | frames/s painted | paint mean (ms) | paint max (ms) |',
-    '|---|---:|---:|---:|',
-    ...results.map((r) => `| ${r.rate}× | ${r.fps.toFixed(1)} | ${r.paintMean.toFixed(2)} | ${r.paintMax.toFixed(2)} |`),
+    '| CPU throttle | frames/s painted | paint() mean (ms) | paint() max (ms) | main-thread CPU per frame (ms) |',
+    '|---|---:|---:|---:|---:|',
+    ...results.map((r) => `| ${r.rate}× | ${r.fps.toFixed(1)} | ${r.paintMean.toFixed(2)} | ${r.paintMax.toFixed(2)} | ${r.cpuPerFrame.toFixed(2)} |`),
   ];
 }
 

@@ -13,7 +13,8 @@
 // stretches it), then projected by the orbit camera.
 //
 // Per frame only the moving object is projected anew: the sphere and world
-// axes are projected once per camera and canvas size, a path or a ghost once
+// axes are projected once per camera and canvas size (their far halves
+// painted once into a backdrop bitmap), a path or a ghost once
 // per camera and per matrices array (main.js keeps those arrays while q₁, q₂
 // and the arc stay the same).  Line segments share their style objects, so
 // consecutive segments of one style (after the depth sort) are stroked as
@@ -234,7 +235,7 @@ function createPainter(ctx) {
 }
 
 // What is projected once per camera and canvas size (and per matrices array).
-let projected = { key: '', cam: null, items: null, gradient: null, ctx: null };
+let projected = { key: '', cam: null, items: null, bitmap: null, ctx: null };
 let perArray = new WeakMap(); // mats array or ghost matrix → its items, for projected.key
 function cached(source, make) {
   let entry = perArray.get(source);
@@ -263,36 +264,58 @@ function backgroundOf(cam, view) {
 }
 const moving = []; // the object's items and the current points, reused from frame to frame
 
-export function draw(ctx, view) {
+/**
+ * The backdrop for one camera and canvas size, painted once into its own
+ * bitmap: the background, the sphere's lit disc, and the far halves of the
+ * sphere's circles and of the world axes (faint lines behind the origin,
+ * drawn under everything).  Returns the bitmap and the near static items,
+ * which stay in the depth-sorted list.
+ */
+function paintBackdrop(view, cam) {
   const { width, height, dpr } = view;
+  const bitmap = document.createElement('canvas');
+  bitmap.width = Math.round(width * dpr);
+  bitmap.height = Math.round(height * dpr);
+  const b = bitmap.getContext('2d', { alpha: false });
+  b.setTransform(dpr, 0, 0, dpr, 0, 0);
+  b.fillStyle = palette.background;
+  b.fillRect(0, 0, width, height);
+  const [cx, cy] = cam.center;
+  const r = cam.sphereRadius;
+  const gradient = b.createRadialGradient(cx - r * 0.35, cy - r * 0.4, r * 0.1, cx, cy, r);
+  gradient.addColorStop(0, 'rgba(148, 163, 184, 0.20)');
+  gradient.addColorStop(1, 'rgba(148, 163, 184, 0.04)');
+  b.fillStyle = gradient;
+  b.beginPath();
+  b.arc(cx, cy, r, 0, 2 * Math.PI);
+  b.fill();
+  b.strokeStyle = palette.grid;
+  b.lineWidth = 1;
+  b.stroke();
+  const all = staticItems(cam);
+  const far = (item) => item.kind === 'line' && (item.style === styles.sphereBack || item.style === styles.axisBack);
+  const painter = createPainter(b);
+  for (const item of all.filter(far).sort((x, y) => x.depth - y.depth)) painter.item(item);
+  painter.flush();
+  return { bitmap, near: all.filter((item) => !far(item)) };
+}
+
+export function draw(ctx, view) {
+  const { dpr } = view;
   const key = cameraKey(view);
   if (key !== projected.key || projected.ctx !== ctx) {
-    const cam = makeCamera(view.camera, width, height);
-    const [cx, cy] = cam.center;
-    const r = cam.sphereRadius;
-    const gradient = ctx.createRadialGradient(cx - r * 0.35, cy - r * 0.4, r * 0.1, cx, cy, r);
-    gradient.addColorStop(0, 'rgba(148, 163, 184, 0.20)');
-    gradient.addColorStop(1, 'rgba(148, 163, 184, 0.04)');
-    projected = { key, cam, items: staticItems(cam), gradient, ctx };
+    const cam = makeCamera(view.camera, view.width, view.height);
+    const { bitmap, near } = paintBackdrop(view, cam);
+    projected = { key, cam, items: near, bitmap, ctx };
     perArray = new WeakMap();
     background = { sources: [], items: [] };
   }
   const { cam } = projected;
-  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+  ctx.setTransform(1, 0, 0, 1, 0, 0);
   ctx.globalAlpha = 1;
-  ctx.setLineDash([]);
-  ctx.fillStyle = palette.background;
-  ctx.fillRect(0, 0, width, height);
-
-  // The unit sphere's disc, lit from the upper left.
-  const [cx, cy] = cam.center;
-  ctx.fillStyle = projected.gradient;
-  ctx.beginPath();
-  ctx.arc(cx, cy, cam.sphereRadius, 0, 2 * Math.PI);
-  ctx.fill();
-  ctx.strokeStyle = palette.grid;
-  ctx.lineWidth = 1;
-  ctx.stroke();
+  ctx.setLineDash(noDash);
+  ctx.drawImage(projected.bitmap, 0, 0);
+  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
 
   const items = backgroundOf(cam, view);
   moving.length = 0;
