@@ -316,6 +316,8 @@ function paint() {
   const box = scale.box;
   const plotData = `${scale.top} ${scale.step} ${box.left} ${box.top} ${box.right} ${box.bottom}`;
   if (plotCanvas.dataset.scale !== plotData) plotCanvas.dataset.scale = plotData;
+  const peaks = scale.peaks.map((p) => `${p.method}:${p.v}`).join(' '); // curves clipped at the top, and their peak
+  if (plotCanvas.dataset.peaks !== peaks) plotCanvas.dataset.peaks = peaks;
   const plotLabel = `${i18n.t('plotAria')} ${i18n.t('plotScale', { top: scale.top, step: scale.step })}`;
   if (plotCanvas.getAttribute('aria-label') !== plotLabel) plotCanvas.setAttribute('aria-label', plotLabel);
   // For anyone measuring (the browser tests do): frames painted, last paint's cost.

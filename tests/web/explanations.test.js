@@ -143,6 +143,29 @@ test('plot, q₂ = −q₁ as given: slerp turns a full 360° per unit t, and th
   await page.close();
 });
 
+test('plot, near q₂ = −q₁ as given: nlerp\'s spike is clipped at 3.5× slerp\'s speed with its peak stated, slerp stays in sight', async () => {
+  const q1 = qk.identity();
+  const q2 = { w: -Math.cos(0.03), x: 0, y: 0, z: Math.sin(0.03) };
+  const { page, seen } = await open(`?q1=${query(q1)}&q2=${query(q2)}&short=0&t=0.05`);
+  const slerpSpeed = toDeg(2 * Math.acos(dot4(q1, q2)));
+  // nlerp by hand at t = i/64, and the angle turned per step (2·acos|q(i)·q(i+1)|), per unit t.
+  const at = (t) => {
+    const q = { w: (1 - t) * q1.w + t * q2.w, x: (1 - t) * q1.x + t * q2.x, y: (1 - t) * q1.y + t * q2.y, z: (1 - t) * q1.z + t * q2.z };
+    const n = norm4(q);
+    return { w: q.w / n, x: q.x / n, y: q.y / n, z: q.z / n };
+  };
+  let peak = 0;
+  for (let i = 0; i < 64; ++i) peak = Math.max(peak, toDeg(2 * Math.acos(Math.min(1, Math.abs(dot4(at(i / 64), at((i + 1) / 64)))))) * 64);
+  assert.ok(peak > 4 * slerpSpeed, `a spike: ${peak}° against slerp's ${slerpSpeed}°`);
+  const s = await plotScale(page);
+  assert.ok(s.top >= slerpSpeed && s.top <= 5 * slerpSpeed, `top ${s.top}°: slerp (${slerpSpeed}°) not flattened by the spike`);
+  assert.ok(await plotHasColourAt(page, 0.3, slerpSpeed, slerpColour), 'slerp drawn at its speed');
+  const peaks = Object.fromEntries((await page.$eval('#plot', (c) => c.dataset.peaks)).split(' ').filter(Boolean).map((p) => p.split(':')));
+  assert.ok(Math.abs(Number(peaks.nlerp) - peak) <= 1e-6 * peak, `the clipped nlerp peak ${peaks.nlerp}° vs ${peak}°`);
+  assertQuiet(seen);
+  await page.close();
+});
+
 test('note 8: a float32-rounded unit quaternion is unit within the stated tolerance, not "not a rotation"', async () => {
   const { page, seen } = await open('?show=q1');
   await page.click('#keep-normalized'); // off: the page keeps exactly what is typed

@@ -12,7 +12,8 @@
 // }
 //
 // The vertical scale comes from the curves drawn: the largest speed shown,
-// rounded up to a 1-2-5 step, but at most 4× slerp's speed so that a spike
+// rounded up to a grid step, but at most 3.5× slerp's speed (under 5× once
+// rounded) so that a spike
 // (nlerp or lerp close to the zero quaternion) does not flatten slerp to
 // the floor; a spike above the top is clipped and its peak written there.
 // The current t is an element over the canvas, not a line on it (see draw).
@@ -21,12 +22,12 @@ import { palette } from './palette.js';
 const dashes = { slerp: [], nlerp: [10, 4], lerp: [4, 4] };
 const margins = { left: 58, right: 34, top: 24, bottom: 26 };
 
-/** The smallest 1-2-5 × 10ᵏ step with at most `count` steps up to `max`, and the top: a multiple of it. */
+/** The smallest round step (1, 1.5, 2, 2.5, 3, 4, 5, 6 or 8 × 10ᵏ) with at most `count` steps up to `max`, and the top: a multiple of it. */
 export function niceScale(max, count = 4) {
   if (!(max > 0) || !Number.isFinite(max)) return { step: 45, top: 180 };
   const raw = max / count;
   const p = 10 ** Math.floor(Math.log10(raw));
-  const step = [1, 2, 2.5, 5, 10].map((m) => m * p).find((s) => s >= raw);
+  const step = [1, 1.5, 2, 2.5, 3, 4, 5, 6, 8, 10].map((m) => m * p).find((s) => s >= raw);
   return { step, top: Math.ceil(max / step - 1e-9) * step };
 }
 
@@ -35,7 +36,7 @@ const finiteMax = (xs) => xs.reduce((m, v) => (v !== null && Number.isFinite(v) 
 /** The speed axis for the curves drawn: { step, top } in ° per unit t, and the cap applied to spikes. */
 export function speedScale(speeds, reference) {
   const drawn = Math.max(0, ...Object.values(speeds).map(finiteMax));
-  const cap = reference > 0 ? 4 * reference : Infinity;
+  const cap = reference > 0 ? 3.5 * reference : Infinity;
   const wanted = Math.max(reference, Math.min(drawn, cap));
   return niceScale(wanted * 1.08);
 }
