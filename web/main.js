@@ -264,12 +264,12 @@ function paint() {
   }
   // While playing, the controls and text that follow t (the t slider and
   // field, the readout of the quaternion in the view, the copy panel) are
-  // refreshed ten times a second, not every
-  // frame: numbers changing at 60 Hz cannot be read, and each change costs a
-  // layout and a paint of the page.  Paused, every frame is exact.
+  // refreshed ten times a second, not every frame: numbers changing at 60 Hz
+  // cannot be read, and each change costs a layout and a paint of the page
+  // (the view, and the plot's cursor, move every frame).  Paused, every
+  // frame is exact.
   const now = performance.now();
   const textDue = !state.playing || force || now - lastText >= 100;
-  // (the slider too: moving its thumb lays out the control; the view and the plot's cursor move every frame)
   if (textDue) animation.render(force);
   const subjectQ = subjectQuat();
   if (textDue) {
