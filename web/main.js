@@ -238,7 +238,11 @@ function plotSpeeds(sampledPaths, shown) {
 
 const subjectKeys = { slerp: 'subjectSlerp', nlerp: 'subjectNlerp', lerp: 'subjectLerp', q1: 'subjectQ1', q2: 'subjectQ2' };
 
-let lastText = -Infinity; // when the t-dependent text was last refreshed
+// When the t-dependent text and the t controls were last refreshed, and how often they are while playing (ms).
+let lastText = -Infinity;
+let lastControls = -Infinity;
+const textInterval = 250;
+const controlsInterval = 100;
 
 function paint() {
   if (!dirty) return;
@@ -262,15 +266,19 @@ function paint() {
     // (text above the plot may have changed height: the t cursor follows the canvas)
     Object.assign(plotOffset, { left: plotCanvas.offsetLeft, top: plotCanvas.offsetTop });
   }
-  // While playing, the controls and text that follow t (the t slider and
-  // field, the readout of the quaternion in the view, the copy panel) are
-  // refreshed ten times a second, not every frame: numbers changing at 60 Hz
-  // cannot be read, and each change costs a layout and a paint of the page
-  // (the view, and the plot's cursor, move every frame).  Paused, every
-  // frame is exact.
+  // While playing, what follows t in the page's text is not refreshed every
+  // frame: the t slider and field ten times a second, the readout of the
+  // quaternion in the view and the copy panel four times — numbers changing
+  // at 60 Hz cannot be read, and each refresh costs a layout and a paint of
+  // the page (measured: about 10 ms of the main thread for the readouts; the
+  // view, and the plot's cursor, move every frame).  Paused, every frame is exact.
   const now = performance.now();
-  const textDue = !state.playing || force || now - lastText >= 100;
-  if (textDue) animation.render(force);
+  const exact = !state.playing || force;
+  const textDue = exact || now - lastText >= textInterval;
+  if (exact || now - lastControls >= controlsInterval) {
+    lastControls = now;
+    animation.render(force);
+  }
   const subjectQ = subjectQuat();
   if (textDue) {
     lastText = now;
