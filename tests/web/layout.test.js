@@ -9,8 +9,10 @@ import { test, before } from 'node:test';
 import assert from 'node:assert/strict';
 import { mkdirSync } from 'node:fs';
 import path from 'node:path';
+import { readFileSync } from 'node:fs';
 import { servedPlayground } from './support/served-playground.js';
 import { root } from '../../scripts/native.mjs';
+import { parseMessages, localizedCoreMessage } from '../../web/i18n/core-messages.js';
 
 const shots = path.join(root, 'build', 'screenshots');
 const playground = servedPlayground();
@@ -247,6 +249,18 @@ test('French: "Changer le signe" for −q, the tab title, and error messages who
   assert.match(await page.textContent('#editor-q1 [data-slot="text-error"]'), /^Not understood at “\)” \(offset 9\): parse: expected ',' after the y component/);
   assertQuiet(seen);
   await page.close();
+});
+
+test('French: every parse message the core can give (core/include/quatkit/text.hpp) has its French form', () => {
+  const source = readFileSync(path.join(root, 'core', 'include', 'quatkit', 'text.hpp'), 'utf8');
+  const messages = [...new Set([...source.matchAll(/"parse_quaternion: ([^"]*)"/g)].map((m) => m[1]))];
+  assert.ok(messages.length >= 20, `${messages.length} messages found`);
+  for (const text of messages) {
+    assert.ok(parseMessages.fr.some(([pattern]) => pattern.test(text)), `no French for the core's "${text}"`);
+    // As the page receives it (the JS layer names the function "parse").
+    const french = localizedCoreMessage('fr', { code: 'parse_error', message: `parse: ${text}` });
+    assert.doesNotMatch(french, /\b(expected|after|the|component|number|term|found|end of text|appears|twice|range|digits?)\b/i, `${text} → ${french}`);
+  }
 });
 
 test('the benchmark page in French: title, labels, the Run button, the status and the column titles', async () => {
