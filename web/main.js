@@ -11,7 +11,7 @@ import { createAlgebra } from './ui/algebra.js';
 import { createCopy } from './ui/copy.js';
 import { bindOrbit } from './ui/orbit.js';
 import { fitCanvas } from './ui/canvas.js';
-import { setText } from './ui/dom.js';
+import { setText, show } from './ui/dom.js';
 import { fixed } from './ui/numbers.js';
 import { degrees, radians } from './ui/angles.js';
 import { measure, usable } from './model/measure.js';
@@ -74,6 +74,10 @@ if (location.hash !== '') ignoredInUrl.push('#');
 i18n.set(state.lang);
 
 let dirty = true; // repaint needed
+// The editors and the algebra panel show q₁, q₂ and the settings, not t or the camera:
+// while only those move (playing, scrubbing, orbiting) they are not refilled.
+const motionOnly = new Set(['t', 'direction', 'camera', 'playing', 'speed']);
+let panelsDirty = true;
 let forceInputs = true; // rewrite every field, the focused one included (undo, redo, keep-normalized)
 let urlTimer = null;
 
@@ -117,6 +121,7 @@ const app = {
       forceInputs = true;
     }
     dirty = true;
+    if (Object.keys(patch).some((k) => !motionOnly.has(k))) panelsDirty = true;
     if (!state.playing || Object.keys(patch).some((k) => k !== 't')) scheduleUrl();
   },
   /** q₁ or q₂ edited (by `how`: an editor group, 'negate', …); the same bits change nothing. */
@@ -126,16 +131,19 @@ const app = {
     state[key] = q;
     editors[key]?.clearErrors();
     dirty = true;
+    panelsDirty = true;
     scheduleUrl();
   },
   /** Repaint without a change of state (an editor's own messages changed). */
   repaint() {
     dirty = true;
+    panelsDirty = true;
   },
   /** An edit was committed (Enter, a field left, a slider released): the next change is a new undo step. */
   commit() {
     undoHistory.settle();
     dirty = true;
+    panelsDirty = true;
   },
   /** 'q1', 'q2' or 'current' (the quaternion the view shows). */
   quatOf(name) {
@@ -153,6 +161,7 @@ function restore(snap) {
     i18n.apply();
   }
   forceInputs = true;
+  panelsDirty = true;
   dirty = true;
   scheduleUrl();
 }
@@ -181,13 +190,20 @@ function scheduleUrl() {
 }
 
 // ---- the interpolation, cached while q₁, q₂ and the arc stay the same ----
+// (the same arrays while nothing changed, so the view and the plot keep what
+// they projected and drew from them)
 let sampled = null;
-let sampledKey = '';
+const sampledFor = { q1: null, q2: null, shortest: null };
 function paths() {
-  const key = JSON.stringify([state.q1, state.q2, state.shortest]);
-  if (key !== sampledKey) {
+  if (!sameQuat(state.q1, sampledFor.q1) || !sameQuat(state.q2, sampledFor.q2) || sampledFor.shortest !== state.shortest) {
     sampled = samplePaths(qk, state.q1, state.q2, arcOf(state.shortest));
-    sampledKey = key;
+    // Angular speed in ° per unit t: the angle of step i (radians) times the steps per unit t.
+    sampled.speeds = Object.fromEntries(methods.map((m) => [m, sampled[m].steps.map((v) => (v === null ? null : degrees(qk, v * sampled.n)))]));
+    sampled.ghosts = [
+      { m: qk.toMat3(state.q1), label: 'q₁' },
+      { m: qk.toMat3(state.q2), label: 'q₂' },
+    ];
+    Object.assign(sampledFor, { q1: { ...state.q1 }, q2: { ...state.q2 }, shortest: state.shortest });
   }
   return sampled;
 }
@@ -234,6 +250,7 @@ function renderEulerNames() {
         })),
   );
 }
+const benchLink = document.querySelector('a.bench-link');
 
 status.hidden = true;
 document.getElementById('app').hidden = false;
@@ -241,10 +258,13 @@ document.getElementById('app').hidden = false;
 // A link that was not fully understood: say so, and put the state actually
 // shown in the URL (so it is never left holding values the page refused).
 const urlNote = document.getElementById('url-error');
-if (ignoredInUrl.length > 0) urlNote.hidden = false;
-// The URL spells the whole state from the start, so an edit that changes
-// nothing leaves it exactly as it was.
+urlNote.hidden = ignoredInUrl.length === 0;
+// The URL spells the whole state shown from the first frame, so an edit that
+// changes nothing leaves it exactly as it was.
 if (location.search.slice(1) !== toQuery(qk, state)) history.replaceState(null, '', `?${toQuery(qk, state)}`);
+/** The names the link held that were not used, as the note shows them: each cut to 24 characters, at most 6. */
+const shortName = (name) => (name.length > 24 ? `${name.slice(0, 23)}…` : name);
+const ignoredNames = [...new Set(ignoredInUrl)].slice(0, 6).map(shortName).join(', ') + (new Set(ignoredInUrl).size > 6 ? ', …' : '');
 
 editors.q1 = createEditor(document.getElementById('editor-q1'), app, 'q1');
 editors.q2 = createEditor(document.getElementById('editor-q2'), app, 'q2');
@@ -258,7 +278,7 @@ const currentTitle = document.createElement('h2');
 const currentAt = document.createElement('p');
 currentAt.className = 'hint';
 const currentUndefined = document.createElement('p');
-currentUndefined.className = 'error';
+currentUndefined.className = 'note';
 currentUndefined.hidden = true;
 currentCard.append(currentTitle, currentAt, currentUndefined);
 const currentReadout = createReadout(currentCard, { id: 'current-readout' });
@@ -266,10 +286,25 @@ const currentReadout = createReadout(currentCard, { id: 'current-readout' });
 const viewCanvas = document.getElementById('view');
 const plotCanvas = document.getElementById('plot');
 const viewSize = fitCanvas(viewCanvas, () => (dirty = true));
-const plotSize = fitCanvas(plotCanvas, () => (dirty = true));
-const viewCtx = viewCanvas.getContext('2d');
-const plotCtx = plotCanvas.getContext('2d');
+// The plot's t cursor: an element over the canvas, placed from the canvas's offset in its card.
+const plotCursor = Object.assign(document.createElement('div'), { className: 'plot-cursor' });
+plotCursor.setAttribute('aria-hidden', 'true');
+plotCanvas.after(plotCursor);
+const plotOffset = { left: 0, top: 0 };
+const plotSize = fitCanvas(plotCanvas, () => {
+  Object.assign(plotOffset, { left: plotCanvas.offsetLeft, top: plotCanvas.offsetTop });
+  dirty = true;
+});
+Object.assign(plotOffset, { left: plotCanvas.offsetLeft, top: plotCanvas.offsetTop });
+const viewCtx = viewCanvas.getContext('2d', { alpha: false }); // opaque: nothing to blend behind it
+const plotCtx = plotCanvas.getContext('2d', { alpha: false });
 bindOrbit(viewCanvas, app);
+// The skip link focuses the view itself (and leaves the URL alone: it holds the state, not a fragment).
+document.querySelector('.skip-link').addEventListener('click', (e) => {
+  e.preventDefault();
+  viewCanvas.focus();
+  viewCanvas.scrollIntoView({ block: 'nearest' });
+});
 document.addEventListener('keydown', (e) => {
   // Space on the view toggles play, as on a video.
   if (e.key === ' ' && e.target === viewCanvas) {
@@ -278,7 +313,23 @@ document.addEventListener('keydown', (e) => {
   }
 });
 
+/** The speeds of the paths shown, the same object while they stay the same (the plot caches its drawing on it). */
+let plotInput = { sampled: null, shown: '', speeds: null };
+function plotSpeeds(sampledPaths, shown) {
+  const key = shown.join();
+  if (plotInput.sampled !== sampledPaths || plotInput.shown !== key) {
+    plotInput = { sampled: sampledPaths, shown: key, speeds: Object.fromEntries(shown.map((m) => [m, sampledPaths.speeds[m]])) };
+  }
+  return plotInput.speeds;
+}
+
 const subjectKeys = { slerp: 'subjectSlerp', nlerp: 'subjectNlerp', lerp: 'subjectLerp', q1: 'subjectQ1', q2: 'subjectQ2' };
+
+// When the t-dependent text and the t controls were last refreshed, and how often they are while playing (ms).
+let lastText = -Infinity;
+let lastControls = -Infinity;
+const textInterval = 250;
+const controlsInterval = 100;
 
 function paint() {
   if (!dirty) return;
@@ -287,35 +338,56 @@ function paint() {
   const force = forceInputs;
   forceInputs = false;
 
-  if (!urlNote.hidden) setText(urlNote, i18n.t('urlIgnored', { names: ignoredInUrl.join(', ') }));
+  if (!urlNote.hidden) setText(urlNote, i18n.t('urlIgnored', { names: ignoredNames }));
   keep.checked = state.keepNormalized;
   mat4.checked = state.show4x4;
   lang.value = state.lang;
+  const benchHref = state.lang === 'en' ? './bench.html' : `./bench.html?lang=${state.lang}`;
+  if (benchLink.getAttribute('href') !== benchHref) benchLink.setAttribute('href', benchHref);
   euler.value = state.eulerSeq;
   if (angleUnit.value !== state.angleUnit) angleUnit.value = state.angleUnit;
   if (matrixLayout.value !== state.matrixLayout) matrixLayout.value = state.matrixLayout;
   if (undoButton.disabled === undoHistory.canUndo) undoButton.disabled = !undoHistory.canUndo;
   if (redoButton.disabled === undoHistory.canRedo) redoButton.disabled = !undoHistory.canRedo;
   renderEulerNames();
-  editors.q1.render(force);
-  editors.q2.render(force);
-  animation.render(force);
-  algebra.render();
-  copy.render();
-
+  if (panelsDirty || force) {
+    panelsDirty = false;
+    editors.q1.render(force);
+    editors.q2.render(force);
+    algebra.render();
+    // (text above the plot may have changed height: the t cursor follows the canvas)
+    Object.assign(plotOffset, { left: plotCanvas.offsetLeft, top: plotCanvas.offsetTop });
+  }
+  // While playing, what follows t in the page's text is not refreshed every
+  // frame: the t slider and field ten times a second, the readout of the
+  // quaternion in the view and the copy panel four times — numbers changing
+  // at 60 Hz cannot be read, and each refresh costs a layout and a paint of
+  // the page (measured: about 10 ms of the main thread for the readouts; the
+  // view, and the plot's cursor, move every frame).  Paused, every frame is exact.
+  const now = performance.now();
+  const exact = !state.playing || force;
+  const textDue = exact || now - lastText >= textInterval;
+  if (exact || now - lastControls >= controlsInterval) {
+    lastControls = now;
+    animation.render(force);
+  }
   const subjectQ = subjectQuat();
-  setText(currentTitle, i18n.t('currentTitle', { subject: i18n.t(subjectKeys[state.subject]) }));
-  setText(currentAt, methods.includes(state.subject) ? i18n.t('atT', { t: fixed(state.t, 3) }) : '');
-  currentUndefined.hidden = subjectQ !== null;
-  currentReadout.root.hidden = subjectQ === null;
-  if (subjectQ === null) setText(currentUndefined, i18n.t('undefinedHere', { method: state.subject }));
-  else {
-    currentReadout.render(app.measure(subjectQ), {
-      i18n,
-      text: qk.format(subjectQ, 'sheet', 6),
-      show4x4: state.show4x4,
-      kind: state.subject === 'lerp' ? 'lerp' : 'quat',
-    });
+  if (textDue) {
+    lastText = now;
+    copy.render();
+    setText(currentTitle, i18n.t('currentTitle', { subject: i18n.t(subjectKeys[state.subject]) }));
+    setText(currentAt, methods.includes(state.subject) ? i18n.t('atT', { t: fixed(state.t, 3) }) : '');
+    show(currentUndefined, subjectQ === null);
+    show(currentReadout.root, subjectQ !== null);
+    if (subjectQ === null) setText(currentUndefined, i18n.t(state.subject === 'lerp' ? 'lerpUndefined' : 'undefinedHere', { method: state.subject }));
+    else {
+      currentReadout.render(app.measure(subjectQ), {
+        i18n,
+        text: qk.format(subjectQ, 'sheet', 6),
+        show4x4: state.show4x4,
+        kind: state.subject === 'lerp' ? 'lerp' : 'quat',
+      });
+    }
   }
 
   const sampledPaths = paths();
@@ -325,25 +397,29 @@ function paint() {
     camera: state.camera,
     t: state.t,
     subject: { m: subjectQ && qk.toMat3(subjectQ) },
-    ghosts: [
-      { m: qk.toMat3(state.q1), label: 'q₁' },
-      { m: qk.toMat3(state.q2), label: 'q₂' },
-    ],
+    ghosts: sampledPaths.ghosts,
     paths: shown.map((method) => {
       const q = currentOf(method);
       return { method, mats: sampledPaths[method].mats, current: q && qk.toMat3(q) };
     }),
   });
-  drawPlot(plotCtx, {
+  const scale = drawPlot(plotCtx, {
     ...plotSize,
     t: state.t,
     n: sampledPaths.n,
-    steps: Object.fromEntries(shown.map((m) => [m, sampledPaths[m].steps])),
+    speeds: plotSpeeds(sampledPaths, shown),
+    reference: sampledPaths.speeds.slerp.reduce((m, v) => Math.max(m, v ?? 0), 0),
     lerpNorms: state.paths.lerp ? sampledPaths.lerp.norms : null,
-    total: sampledPaths.total,
-    totalText: `${fixed(degrees(qk, sampledPaths.total), 1)}°`,
-    labels: { speed: i18n.t('plotSpeed'), norm: i18n.t('plotNorm') },
-  });
+    labels: { speed: i18n.t('plotSpeed'), norm: i18n.t('plotNorm'), peak: i18n.t('plotPeak') },
+  }, plotCursor, plotOffset);
+  // The scale drawn, for the tests and anyone inspecting the page (° per unit t; CSS pixels).
+  const box = scale.box;
+  const plotData = `${scale.top} ${scale.step} ${box.left} ${box.top} ${box.right} ${box.bottom}`;
+  if (plotCanvas.dataset.scale !== plotData) plotCanvas.dataset.scale = plotData;
+  const peaks = scale.peaks.map((p) => `${p.method}:${p.v}`).join(' '); // curves clipped at the top, and their peak
+  if (plotCanvas.dataset.peaks !== peaks) plotCanvas.dataset.peaks = peaks;
+  const plotLabel = `${i18n.t('plotAria')} ${i18n.t('plotScale', { top: scale.top, step: scale.step })}`;
+  if (plotCanvas.getAttribute('aria-label') !== plotLabel) plotCanvas.setAttribute('aria-label', plotLabel);
   // For anyone measuring (the browser tests do): frames painted, last paint's cost.
   document.body.dataset.frame = String(Number(document.body.dataset.frame ?? 0) + 1);
   document.body.dataset.paintMs = (performance.now() - started).toFixed(2);
