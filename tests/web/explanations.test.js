@@ -9,6 +9,7 @@ import { mkdirSync } from 'node:fs';
 import path from 'node:path';
 import { createQuatkit } from 'quatkit';
 import { servedPlayground } from './support/served-playground.js';
+import { readQ } from './support/page-reading.js';
 import { root } from '../../scripts/native.mjs';
 
 const shots = path.join(root, 'build', 'screenshots');
@@ -271,8 +272,8 @@ test('lerp: "drops" below 1 and "grows" above 1 follow the actual norm', async (
 
 test('q₁q₂ ≠ q₂q₁ is shown as information, not as an error', async () => {
   const { page, seen } = await open();
-  const q1 = qk.parse(await page.$eval('#q1-text', (el) => el.value));
-  const q2 = qk.parse(await page.$eval('#q2-text', (el) => el.value));
+  const q1 = await readQ(page, 'q1');
+  const q2 = await readQ(page, 'q2');
   // Hamilton products by hand: different rotations for the default pair.
   const mul = (a, b) => ({
     w: a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z,
