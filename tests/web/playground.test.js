@@ -288,11 +288,13 @@ test('the algebra panel: products both ways, inverse, conjugate, dot, angle, and
   const q1 = await readQ(page, 'q1-readout');
   const q2 = await readQ(page, 'q2-readout');
   const text = (role) => page.$eval(`#algebra [data-role="${role}"]`, (el) => el.textContent);
-  assert.equal(await text('q1q2'), qk.format(qk.multiply(q1, q2), 'sheet', 6));
-  assert.equal(await text('q2q1'), qk.format(qk.multiply(q2, q1), 'sheet', 6));
+  // As displayed: one minus sign (U+2212), never "−0".
+  const shown = (s) => s.replace(/-0(?![\d.eE])/g, '0').replaceAll('-', '−');
+  assert.equal(await text('q1q2'), shown(qk.format(qk.multiply(q1, q2), 'sheet', 6)), 'one minus sign on display');
+  assert.equal(await text('q2q1'), shown(qk.format(qk.multiply(q2, q1), 'sheet', 6)));
   assert.notEqual(await text('q1q2'), await text('q2q1'), 'not commutative for the default pair');
-  assert.equal(await text('inv1'), qk.format(qk.inverse(q1), 'sheet', 5));
-  assert.equal(await text('conj2'), qk.format(qk.conjugate(q2), 'sheet', 5));
+  assert.equal(await text('inv1'), shown(qk.format(qk.inverse(q1), 'sheet', 5)));
+  assert.equal(await text('conj2'), shown(qk.format(qk.conjugate(q2), 'sheet', 5)));
   assert.equal(Number(await page.$eval('#algebra [data-role="dot"]', (e) => e.dataset.value)), qk.dot(q1, q2));
   assert.equal(Number(await page.$eval('#algebra [data-role="angle"]', (e) => e.dataset.value)), qk.angularDistance(q1, q2));
   assert.match(await text('flip-text'), /: same rotation\./, '−q₂ is the same rotation');

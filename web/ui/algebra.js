@@ -4,7 +4,7 @@
 // product, the sheet's θ of section 7 (cos θ = q₁·q₂) beside the rotation
 // angle between them, and the −q flip (the same rotation).
 import { h, setText } from './dom.js';
-import { fixed } from './numbers.js';
+import { fixed, displayMinus } from './numbers.js';
 import { degrees } from './angles.js';
 
 /** Component tolerance for "same rotation" (q ≈ p or q ≈ −p): a few hundred ε for unit quaternions. */
@@ -72,7 +72,7 @@ export function createAlgebra(container, app) {
 
   const text = (f) => {
     try {
-      return qk.format(f(), 'sheet', 5);
+      return displayMinus(qk.format(f(), 'sheet', 5));
     } catch (error) {
       if (error?.name !== 'QuatkitError') throw error;
       return `— (${error.code})`;
@@ -87,8 +87,8 @@ export function createAlgebra(container, app) {
       setText(el.products, i18n.t('products'));
       const p12 = qk.multiply(q1, q2);
       const p21 = qk.multiply(q2, q1);
-      setText(el.q1q2, qk.format(p12, 'sheet', 6));
-      setText(el.q2q1, qk.format(p21, 'sheet', 6));
+      setText(el.q1q2, displayMinus(qk.format(p12, 'sheet', 6)));
+      setText(el.q2q1, displayMinus(qk.format(p21, 'sheet', 6)));
       const same = qk.sameRotation(p12, p21, sameTolerance);
       setText(el.commute, i18n.t(same ? 'sameRotationYes' : 'sameRotationNo'));
       el.commute.classList.toggle('info', !same); // q₁q₂ ≠ q₂q₁ is the rule, not a fault
@@ -122,7 +122,7 @@ export function createAlgebra(container, app) {
       setText(el.thetaWhy, i18n.t(d >= 0 ? 'thetaWhyShort' : 'thetaWhyLong', { theta: fixed(degrees(qk, theta), 1), two: fixed(degrees(qk, 2 * theta), 1), angle: fixed(degrees(qk, a), 1) }));
       setText(el.flipTitle, i18n.t('flipTitle'));
       const sameFlip = qk.sameRotation(q2, qk.negate(q2), sameTolerance);
-      setText(el.flipText, i18n.t('flipText', { neg: qk.format(qk.negate(q2), 'sheet', 6), same: i18n.t(sameFlip ? 'sameRotationYes' : 'sameRotationNo') }));
+      setText(el.flipText, i18n.t('flipText', { neg: displayMinus(qk.format(qk.negate(q2), 'sheet', 6)), same: i18n.t(sameFlip ? 'sameRotationYes' : 'sameRotationNo') }));
       setText(el.flip, i18n.t('flipButton'));
     },
   };

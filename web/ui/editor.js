@@ -370,8 +370,21 @@ export function createEditor(container, app, key) {
   // typed faster than frames): it shows q before the user types in it.
   for (const g of groupNames) {
     groups[g].addEventListener('focusin', (e) => {
-      if (groups[g].contains(e.relatedTarget) || holds(g, app.state[key]) || pending[g] !== null) return;
-      showGroup[g](app.state[key]);
+      if (groups[g].contains(e.relatedTarget) || pending[g] !== null) return;
+      // The Euler sequence or the angle unit changed since the last paint: the
+      // angle groups still show the old ones, so both are written in the new ones now
+      // (and the next paint, seeing them current, leaves the group being typed in alone).
+      const angles = `${app.state.eulerSeq} ${app.state.angleUnit}`;
+      if ((g === 'axis' || g === 'euler') && angles !== shownWith) {
+        showGroup.axis(app.state[key]);
+        showGroup.euler(app.state[key]);
+        shownWith = angles;
+      } else if (!holds(g, app.state[key])) showGroup[g](app.state[key]);
+      else return;
+      // The field's text was just replaced, which drops the selection that focusing
+      // it by Tab (or a tool's fill) made: select it again, so that typing replaces
+      // the new text instead of being appended to it.
+      if (e.target instanceof HTMLInputElement && e.target.type === 'text') e.target.select();
     });
   }
 

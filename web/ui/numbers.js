@@ -7,6 +7,11 @@
 // as well as a point, whatever the language (45,5 is 45.5).
 
 const minus = (s) => s.replaceAll('-', '−');
+/**
+ * Text from quatkit (qk.format) as the page displays it: never "−0" (a negative zero component is
+ * shown as 0), and the one minus sign, U+2212. Copied text keeps quatkit's exact ASCII form.
+ */
+export const displayMinus = (s) => minus(s.replace(/-0(?![\d.eE])/g, '0'));
 const superscripts = { '-': '⁻', 0: '⁰', 1: '¹', 2: '²', 3: '³', 4: '⁴', 5: '⁵', 6: '⁶', 7: '⁷', 8: '⁸', 9: '⁹' };
 
 /** Fixed decimals, without "−0.000". */

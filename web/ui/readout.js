@@ -4,7 +4,7 @@
 // explicit (unit within the stated tolerance of model/measure.js).  Exact values are kept in data-value / data-q for tests and
 // for anyone inspecting the page.
 import { h, setText, show } from './dom.js';
-import { fixed, small } from './numbers.js';
+import { fixed, small, displayMinus } from './numbers.js';
 
 function matrixTable(size) {
   const cells = [];
@@ -91,7 +91,7 @@ export function createReadout(container, { id, onNormalize } = {}) {
       setText(el.m4Caption, i18n.t('matrix4Title'));
       setText(el.stretchTitle, i18n.t('stretchTitle'));
       if (el.normalize) setText(el.normalize, i18n.t('normalize'));
-      setText(el.qtext, text);
+      setText(el.qtext, displayMinus(text));
       root.dataset.q = JSON.stringify([m.q.w, m.q.x, m.q.y, m.q.z]);
       setText(el.norm, fixed(m.norm, 6));
       el.norm.dataset.value = String(m.norm);
