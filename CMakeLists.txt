@@ -11,7 +11,10 @@ else()
   set(QUATKIT_IS_TOP_LEVEL OFF)
 endif()
 include(CMakeDependentOption)
-cmake_dependent_option(QUATKIT_BUILD_TESTS "Build the Catch2 suite and compile checks" ON "QUATKIT_IS_TOP_LEVEL;NOT EMSCRIPTEN" OFF)
+# Tests are off by default even at the top level: `cmake -S . -B build &&
+# cmake --install build` installs a header-only library and compiles nothing.
+# `npm test` (scripts/native.mjs) turns them on.
+cmake_dependent_option(QUATKIT_BUILD_TESTS "Build the Catch2 suite (skipped with a message if Catch2 2.13+ is missing), compile checks and CMake consumer tests" OFF "QUATKIT_IS_TOP_LEVEL;NOT EMSCRIPTEN" OFF)
 option(QUATKIT_INSTALL "Generate the install rules (headers, CMake package, pkg-config)" ${QUATKIT_IS_TOP_LEVEL})
 cmake_dependent_option(QUATKIT_BUILD_WASM "Build the WebAssembly module (wasm/)" ON "EMSCRIPTEN" OFF)
 option(QUATKIT_SANITIZE "Build the tests with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)

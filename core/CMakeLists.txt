@@ -24,6 +24,31 @@ if(QUATKIT_INSTALL)
   install(FILES "${PROJECT_BINARY_DIR}/quatkitConfig.cmake" "${PROJECT_BINARY_DIR}/quatkitConfigVersion.cmake"
     DESTINATION "${quatkit_config_dir}")
 
+  # pkg-config: relocatable (the prefix is found from the .pc file's own
+  # directory) and with normalized paths (no "//" or "/./", whatever the
+  # spelling of CMAKE_INSTALL_INCLUDEDIR / CMAKE_INSTALL_DATADIR).  Absolute
+  # install directories cannot be relocated and are written as they are.
+  set(quatkit_pc_dir "${CMAKE_INSTALL_DATADIR}/pkgconfig")
+  if(IS_ABSOLUTE "${CMAKE_INSTALL_INCLUDEDIR}" OR IS_ABSOLUTE "${quatkit_pc_dir}")
+    get_filename_component(quatkit_pc_prefix "${CMAKE_INSTALL_PREFIX}" ABSOLUTE)
+    get_filename_component(quatkit_pc_includedir "${CMAKE_INSTALL_INCLUDEDIR}" ABSOLUTE BASE_DIR "${quatkit_pc_prefix}")
+    file(RELATIVE_PATH include_rel "${quatkit_pc_prefix}" "${quatkit_pc_includedir}")
+    if(NOT include_rel MATCHES "^\\.\\.")  # under the prefix: say so
+      set(quatkit_pc_includedir "\${prefix}/${include_rel}")
+    endif()
+  else()
+    set(root "/quatkit-install-prefix")  # a stand-in prefix: only the relative paths matter
+    get_filename_component(pc_dir "${quatkit_pc_dir}" ABSOLUTE BASE_DIR "${root}")
+    get_filename_component(include_dir "${CMAKE_INSTALL_INCLUDEDIR}" ABSOLUTE BASE_DIR "${root}")
+    file(RELATIVE_PATH up "${pc_dir}" "${root}")
+    file(RELATIVE_PATH include_rel "${root}" "${include_dir}")
+    string(REGEX REPLACE "/+$" "" up "${up}")  # RELATIVE_PATH may end in a slash
+    set(quatkit_pc_prefix "\${pcfiledir}/${up}")
+    set(quatkit_pc_includedir "\${prefix}/${include_rel}")
+  endif()
   configure_file(quatkit.pc.in "${PROJECT_BINARY_DIR}/quatkit.pc" @ONLY)
-  install(FILES "${PROJECT_BINARY_DIR}/quatkit.pc" DESTINATION "${CMAKE_INSTALL_DATADIR}/pkgconfig")
+  install(FILES "${PROJECT_BINARY_DIR}/quatkit.pc" DESTINATION "${quatkit_pc_dir}")
+
+  # The licence travels with the headers (MIT asks for it in every copy).
+  install(FILES "${PROJECT_SOURCE_DIR}/LICENSE" DESTINATION "${CMAKE_INSTALL_DATADIR}/doc/quatkit")
 endif()

@@ -1,6 +1,6 @@
 // The native build: configures a CMake build tree once, then builds
 // incrementally.  Build trees live under build/, never in the sources.
-import { existsSync } from 'node:fs';
+import { existsSync, readFileSync } from 'node:fs';
 import { spawnSync } from 'node:child_process';
 import { cpus } from 'node:os';
 import path from 'node:path';
@@ -27,17 +27,31 @@ export function runOrExit(command, args, options) {
 /** The native build trees that `npm test` builds and tests. */
 export const nativeBuilds = {
   // g++, optimized, warnings as errors: the main suite, compile checks, consumers.
-  native: ['-DCMAKE_BUILD_TYPE=RelWithDebInfo', '-DCMAKE_CXX_COMPILER=g++'],
+  // (Tests are off in a plain configure, so users' installs compile nothing: turn them on.)
+  native: ['-DCMAKE_BUILD_TYPE=RelWithDebInfo', '-DCMAKE_CXX_COMPILER=g++', '-DQUATKIT_BUILD_TESTS=ON'],
   // clang++ with AddressSanitizer + UndefinedBehaviorSanitizer: the same suite.
-  sanitize: ['-DCMAKE_BUILD_TYPE=Debug', '-DCMAKE_CXX_COMPILER=clang++', '-DQUATKIT_SANITIZE=ON'],
+  sanitize: ['-DCMAKE_BUILD_TYPE=Debug', '-DCMAKE_CXX_COMPILER=clang++', '-DQUATKIT_BUILD_TESTS=ON', '-DQUATKIT_SANITIZE=ON'],
   // g++ -O3 -march=native: the benchmarks only (bench/; `npm run bench`, tests/bench/).
   bench: ['-DCMAKE_BUILD_TYPE=Release', '-DCMAKE_CXX_COMPILER=g++', '-DQUATKIT_BENCHMARKS=ON', '-DQUATKIT_BUILD_TESTS=OFF', '-DQUATKIT_INSTALL=OFF'],
 };
 
-/** Configures (first time only) and builds build/<name>. */
+// True when the CMake cache of `dir` already holds every -DNAME=VALUE of `flags`
+// (a tree configured by hand without, say, -DQUATKIT_BUILD_TESTS=ON is configured again).
+function configuredWith(dir, flags) {
+  const cache = path.join(root, dir, 'CMakeCache.txt');
+  if (!existsSync(cache)) return false;
+  const text = readFileSync(cache, 'utf8');
+  return flags.every((flag) => {
+    const [, name, value] = /^-D([^=:]+)(?::[A-Z]+)?=(.*)$/.exec(flag);
+    if (name === 'CMAKE_CXX_COMPILER') return true;  // cached as a resolved path; changing it needs a fresh tree anyway
+    return new RegExp(`^${name}:[A-Z]+=(.*)$`, 'm').exec(text)?.[1] === value;
+  });
+}
+
+/** Configures (first time, or when the cache lacks one of its flags) and builds build/<name>. */
 export function buildNative(name) {
   const dir = path.join('build', name);
-  if (!existsSync(path.join(root, dir, 'CMakeCache.txt'))) {
+  if (!configuredWith(dir, nativeBuilds[name])) {
     runOrExit('cmake', ['-S', '.', '-B', dir, ...nativeBuilds[name]]);
   }
   runOrExit('cmake', ['--build', dir, '--parallel', jobs]);

@@ -5,6 +5,9 @@
 #   cmake.version_mismatch find_package(quatkit 0.2) must refuse 0.1.x
 #   cmake.pkg_config       compiles against quatkit.pc from the moved prefix
 #   cmake.add_subdirectory the source tree vendored with add_subdirectory
+#   cmake.plain_install    the README's plain `cmake -S . -B build && cmake --install build`
+#                          with Catch2 hidden: compiles nothing, installs LICENSE and a clean .pc
+#   cmake.options_documented every CMake option is in the README
 
 # The README's C++ example, extracted so the README cannot drift from what compiles.
 set(readme "${PROJECT_SOURCE_DIR}/README.md")
@@ -52,3 +55,11 @@ add_test(NAME cmake.add_subdirectory COMMAND ${CMAKE_CTEST_COMMAND}
   --build-generator ${CMAKE_GENERATOR}
   --build-options ${build_options} -DQUATKIT_SOURCE_DIR=${PROJECT_SOURCE_DIR}
   --test-command consumer)
+
+add_test(NAME cmake.plain_install COMMAND ${CMAKE_COMMAND}
+  -DSOURCE=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/plain_install
+  -DGENERATOR=${CMAKE_GENERATOR} -DCXX=${CMAKE_CXX_COMPILER}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/plain_install.cmake)
+
+add_test(NAME cmake.options_documented COMMAND ${CMAKE_COMMAND}
+  -DSOURCE=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/options_documented.cmake)

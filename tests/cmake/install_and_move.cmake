@@ -7,7 +7,7 @@ if(rc)
 endif()
 foreach(required include/quatkit/quatkit.hpp share/cmake/quatkit/quatkitConfig.cmake
                  share/cmake/quatkit/quatkitConfigVersion.cmake share/cmake/quatkit/quatkitTargets.cmake
-                 share/pkgconfig/quatkit.pc)
+                 share/pkgconfig/quatkit.pc share/doc/quatkit/LICENSE)
   if(NOT EXISTS "${STAGING}/${required}")
     message(FATAL_ERROR "install is missing ${required}")
   endif()

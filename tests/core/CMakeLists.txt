@@ -1,6 +1,20 @@
 # The Catch2 suite for core/: one executable per area, each a CTest test.
-# Accepts Catch2 2.x (Debian 12) and 3.x (newer systems).
-find_package(Catch2 REQUIRED)
+# Accepts Catch2 2.13 (Debian 12) and 3.x (newer systems).  Without Catch2
+# the rest of the build still configures (a plain configure must never need
+# an optional dependency), and one failing test says why the suites are
+# missing, so that `ctest` cannot pass with the core suites silently absent.
+find_package(Catch2 QUIET)
+if(NOT Catch2_FOUND OR Catch2_VERSION VERSION_LESS 2.13)
+  set(why "Catch2 2.13 or 3.x was not found (found: ${Catch2_VERSION})")
+  if(NOT Catch2_FOUND)
+    set(why "Catch2 was not found")
+  endif()
+  message(WARNING "quatkit: ${why}: the Catch2 suites (tests/core) are skipped. "
+    "Install Catch2 (Debian: apt-get install catch2) or set Catch2_DIR, or configure with -DQUATKIT_BUILD_TESTS=OFF.")
+  add_test(NAME core.catch2_missing COMMAND ${CMAKE_COMMAND} -E echo "${why}: the core suites were not built")
+  set_tests_properties(core.catch2_missing PROPERTIES FAIL_REGULAR_EXPRESSION "not built")
+  return()
+endif()
 
 add_library(quatkit_catch_main OBJECT catch_main.cpp)
 target_link_libraries(quatkit_catch_main PUBLIC quatkit::quatkit quatkit_warnings)
