@@ -29,8 +29,8 @@ export function ensureSystemPackages(packages, why) {
   process.exit(1);
 }
 
-/** Debian packages for the native build and its test suites. */
-export const nativePackages = ['cmake', 'make', 'g++', 'clang', 'libclang-rt-14-dev', 'catch2', 'pkg-config'];
+/** Debian packages for the native build and its test suites (Eigen and GLM: the interop adapters' tests). */
+export const nativePackages = ['cmake', 'make', 'g++', 'clang', 'libclang-rt-14-dev', 'catch2', 'pkg-config', 'libeigen3-dev', 'libglm-dev'];
 
 /** Debian packages for the hardening stages: valgrind memcheck (libFuzzer comes with clang's libclang-rt-14-dev). */
 export const hardeningPackages = ['valgrind'];

@@ -126,6 +126,8 @@ template <class T> void use_core() {
   q = from_axis_angle(v, T(1)) * try_from_axis_angle(v, T(1)).value_or(b);
   const axis_angle<T> aa = to_axis_angle(q);
   sink = aa.axis.x + aa.angle + angle(q) + radians_from_degrees(T(90)) + degrees_from_radians(T(1));
+  q = from_axis_angle(v, 1) * try_from_axis_angle(v, 0.5L).value_or(b);  // an angle of another type
+  sink = T(radians_from_degrees(90) + degrees_from_radians(1));           // integers give double
 
   // from_matrix.hpp
   q = from_mat3(m) + try_from_mat3(m).value_or(b) + try_from_mat3(m, T(1e-3)).value_or(b);
@@ -180,7 +182,12 @@ template <class T> void use_interpolation_and_geometry() {
   flag = to_string(conv)[0] != 0;
   sink = euler_gimbal_tolerance<T>();
   q = from_euler(angles, conv) + try_from_euler(angles, conv).value_or(a) + try_from_euler(angles, "ZXZ").value_or(a);
+  const T (&braced)[3] = {T(0.1), T(0.2), T(0.3)};  // the braced-list overloads take T[3]
+  q = from_euler(angles, "ZXZ") + from_euler(braced, conv) + from_euler(braced, "xyz") +
+      try_from_euler(braced, conv).value_or(a) + try_from_euler(braced, "XYZ").value_or(a);
+  flag = euler_convention::parse("ZXZ") == conv;
   const euler_angles<T> e = to_euler(q, conv);
+  sink = to_euler(q, "zyx").angles[0];
   sink = e.angles[0] + T(e.gimbal_lock) + try_to_euler(q, conv).value_or(e).angles[1] +
          try_to_euler(q, "zyx").value_or(e).angles[2];
 

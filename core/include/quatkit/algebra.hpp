@@ -20,11 +20,12 @@ template <class T> constexpr quaternion<T> operator-(const quaternion<T>& a, con
 }
 /// −q: the same rotation as q (sheet, section 4), a different quaternion.
 template <class T> constexpr quaternion<T> operator-(const quaternion<T>& q) noexcept { return {-q.w, -q.x, -q.y, -q.z}; }
-/// (k)[s, v] = [ks, kv].
-template <class T> constexpr quaternion<T> operator*(T k, const quaternion<T>& q) noexcept { return {k * q.w, k * q.x, k * q.y, k * q.z}; }
-template <class T> constexpr quaternion<T> operator*(const quaternion<T>& q, T k) noexcept { return k * q; }
+/// (k)[s, v] = [ks, kv].  Scalars are never deduced (`typename quaternion<T>::value_type`):
+/// `2.0 * quatf{...}` is a quatf (the double converted to float), as with `slerp`'s `t`.
+template <class T> constexpr quaternion<T> operator*(typename quaternion<T>::value_type k, const quaternion<T>& q) noexcept { return {k * q.w, k * q.x, k * q.y, k * q.z}; }
+template <class T> constexpr quaternion<T> operator*(const quaternion<T>& q, typename quaternion<T>::value_type k) noexcept { return k * q; }
 /// q / k = [s/k, v/k]; k = 0 gives IEEE infinities (a division you asked for).
-template <class T> constexpr quaternion<T> operator/(const quaternion<T>& q, T k) noexcept { return {q.w / k, q.x / k, q.y / k, q.z / k}; }
+template <class T> constexpr quaternion<T> operator/(const quaternion<T>& q, typename quaternion<T>::value_type k) noexcept { return {q.w / k, q.x / k, q.y / k, q.z / k}; }
 
 /// The Hamilton product [s₁, v₁][s₂, v₂] = [s₁s₂ − v₁·v₂, s₁v₂ + s₂v₁ + v₁×v₂].
 /// Not commutative.  As rotations, a * b applies b first, then a:
@@ -38,8 +39,8 @@ template <class T> constexpr quaternion<T> operator*(const quaternion<T>& a, con
 template <class T> constexpr quaternion<T>& operator+=(quaternion<T>& a, const quaternion<T>& b) noexcept { return a = a + b; }
 template <class T> constexpr quaternion<T>& operator-=(quaternion<T>& a, const quaternion<T>& b) noexcept { return a = a - b; }
 template <class T> constexpr quaternion<T>& operator*=(quaternion<T>& a, const quaternion<T>& b) noexcept { return a = a * b; }
-template <class T> constexpr quaternion<T>& operator*=(quaternion<T>& a, T k) noexcept { return a = a * k; }
-template <class T> constexpr quaternion<T>& operator/=(quaternion<T>& a, T k) noexcept { return a = a / k; }
+template <class T> constexpr quaternion<T>& operator*=(quaternion<T>& a, typename quaternion<T>::value_type k) noexcept { return a = a * k; }
+template <class T> constexpr quaternion<T>& operator/=(quaternion<T>& a, typename quaternion<T>::value_type k) noexcept { return a = a / k; }
 
 /// Composition of rotations, named: `compose(second, first)` = second * first,
 /// the rotation that applies `first`, then `second`.
@@ -153,20 +154,20 @@ template <class T> quaternion<T> inverse(const quaternion<T>& q) noexcept {
 /// True when |‖q‖ − 1| ≤ tol.  The default tolerance suits values that went
 /// through a few dozen operations.  A non-unit q does not describe an
 /// isometry through the sheet's matrix M_q (sheet, note 8).
-template <class T> bool is_unit(const quaternion<T>& q, T tol = T(16) * std::numeric_limits<T>::epsilon()) noexcept {
+template <class T> bool is_unit(const quaternion<T>& q, typename quaternion<T>::value_type tol = T(16) * std::numeric_limits<T>::epsilon()) noexcept {
   return std::fabs(norm(q) - T(1)) <= tol;
 }
 
 /// Component-wise comparison within an absolute tolerance: max |aᵢ − bᵢ| ≤ tol.
 /// Does not treat q and −q as equal; see `same_rotation`.
-template <class T> bool approx_equal(const quaternion<T>& a, const quaternion<T>& b, T tol) noexcept {
+template <class T> bool approx_equal(const quaternion<T>& a, const quaternion<T>& b, typename quaternion<T>::value_type tol) noexcept {
   return std::fabs(a.w - b.w) <= tol && std::fabs(a.x - b.x) <= tol && std::fabs(a.y - b.y) <= tol &&
          std::fabs(a.z - b.z) <= tol;
 }
 
 /// True when a and b describe the same rotation (sheet, section 4: q and −q
 /// do): a ≈ b or a ≈ −b component-wise within tol.  Compare unit quaternions.
-template <class T> bool same_rotation(const quaternion<T>& a, const quaternion<T>& b, T tol) noexcept {
+template <class T> bool same_rotation(const quaternion<T>& a, const quaternion<T>& b, typename quaternion<T>::value_type tol) noexcept {
   return approx_equal(a, b, tol) || approx_equal(a, -b, tol);
 }
 

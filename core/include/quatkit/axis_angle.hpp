@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include "algebra.hpp"
 #include "result.hpp"
@@ -35,6 +36,20 @@ template <class T> result<quaternion<T>> try_from_axis_angle(const vec3<T>& axis
     return error{errc::non_finite, "from_axis_angle: axis or angle has a NaN or infinite component"};
   if (axis.x == 0 && axis.y == 0 && axis.z == 0) return error{errc::zero_norm, "from_axis_angle: axis is the zero vector"};
   return from_axis_angle(axis, angle);
+}
+
+/// `from_axis_angle` / `try_from_axis_angle` with an angle of another
+/// arithmetic type than the axis, e.g. `from_axis_angle(vec3f{0, 0, 1}, 0.5)`:
+/// the angle is converted to the axis's scalar type (the result is a
+/// quaternion of that type, never promoted).  A braced axis,
+/// `from_axis_angle({0, 0, 1}, 0.5f)`, takes the angle's type.
+template <class T, class A, std::enable_if_t<std::is_arithmetic<A>::value && !std::is_same<A, T>::value, int> = 0>
+quaternion<T> from_axis_angle(const vec3<T>& axis, A angle) noexcept {
+  return from_axis_angle(axis, static_cast<T>(angle));
+}
+template <class T, class A, std::enable_if_t<std::is_arithmetic<A>::value && !std::is_same<A, T>::value, int> = 0>
+result<quaternion<T>> try_from_axis_angle(const vec3<T>& axis, A angle) noexcept {
+  return try_from_axis_angle(axis, static_cast<T>(angle));
 }
 
 /// Angle and unit axis of the rotation q (any non-zero q; the norm cancels).
@@ -70,7 +85,14 @@ template <class T> T angle(const quaternion<T>& q) noexcept {
 }
 
 /// Convenience for user interfaces: degrees → radians (the library itself is radians only).
-template <class T> constexpr T radians_from_degrees(T degrees) noexcept { return degrees * (T(3.14159265358979323846264338327950288L) / 180); }
-template <class T> constexpr T degrees_from_radians(T radians) noexcept { return radians * (180 / T(3.14159265358979323846264338327950288L)); }
+/// Floating-point in, the same type out; an integer (`radians_from_degrees(90)`) gives a double.
+template <class T, std::enable_if_t<std::is_floating_point<T>::value, int> = 0>
+constexpr T radians_from_degrees(T degrees) noexcept { return degrees * (T(3.14159265358979323846264338327950288L) / 180); }
+template <class T, std::enable_if_t<std::is_floating_point<T>::value, int> = 0>
+constexpr T degrees_from_radians(T radians) noexcept { return radians * (180 / T(3.14159265358979323846264338327950288L)); }
+template <class I, std::enable_if_t<std::is_integral<I>::value, int> = 0>
+constexpr double radians_from_degrees(I degrees) noexcept { return radians_from_degrees(static_cast<double>(degrees)); }
+template <class I, std::enable_if_t<std::is_integral<I>::value, int> = 0>
+constexpr double degrees_from_radians(I radians) noexcept { return degrees_from_radians(static_cast<double>(radians)); }
 
 }  // namespace quatkit

@@ -22,6 +22,7 @@
 #include <cstddef>
 #include <limits>
 #include <string_view>
+#include <type_traits>
 
 #include "algebra.hpp"
 #include "quaternion.hpp"
@@ -41,6 +42,15 @@ enum class euler_frame { extrinsic, intrinsic };
 struct euler_convention {
   euler_axes axes = euler_axes::xyz;
   euler_frame frame = euler_frame::extrinsic;
+
+  /// The convention named in scipy's notation ("xyz" extrinsic, "ZYX"
+  /// intrinsic, ...), unchecked and constexpr: in a constant expression,
+  /// e.g. `constexpr auto zyx = euler_convention::parse("ZYX");`, a malformed
+  /// string does not compile (the error names
+  /// `euler_convention_string_is_invalid`).  At run time a malformed string
+  /// gives the default convention, extrinsic "xyz" (precondition: `seq` is
+  /// valid); use `try_parse_euler_convention` for strings from users.
+  static constexpr euler_convention parse(std::string_view seq) noexcept;
 
   friend constexpr bool operator==(const euler_convention& a, const euler_convention& b) noexcept {
     return a.axes == b.axes && a.frame == b.frame;
@@ -153,6 +163,10 @@ constexpr result<euler_convention> parse_euler(std::string_view seq, int caller)
   return error{errc::invalid_argument, m.letter, 0};  // unreachable: every valid triple is in the table
 }
 
+// Not constexpr on purpose: reached only for a malformed string, it turns a
+// constant-evaluated euler_convention::parse into a compile error that names it.
+inline void euler_convention_string_is_invalid() noexcept {}
+
 template <class T> constexpr T euler_pi() noexcept { return T(3.14159265358979323846264338327950288L); }
 
 // The rotation by `angle` about basis axis `axis` (0, 1, 2): [cos(θ/2), sin(θ/2) e_axis].
@@ -184,6 +198,12 @@ constexpr result<euler_convention> try_parse_euler_convention(std::string_view s
   return detail::parse_euler(seq, 0);
 }
 
+constexpr euler_convention euler_convention::parse(std::string_view seq) noexcept {
+  const result<euler_convention> c = detail::parse_euler(seq, 0);
+  if (!c) detail::euler_convention_string_is_invalid();
+  return c.value_or(euler_convention{});
+}
+
 /// scipy's notation for a convention: "xyz" for extrinsic, "XYZ" for intrinsic.
 /// Inverse of `try_parse_euler_convention`.
 constexpr const char* to_string(euler_convention c) noexcept {
@@ -197,10 +217,14 @@ constexpr const char* to_string(euler_convention c) noexcept {
 /// as scipy's from_euler, so the same quaternion (including its sign; it is
 /// not canonicalized).  Any angles (no range restriction).  Returns a unit
 /// quaternion to within a few ε.  NaN/inf angles propagate (see `try_from_euler`).
-template <class T> quaternion<T> from_euler(const std::array<T, 3>& angles, euler_convention conv) noexcept {
+///
+/// The angles: a `std::array<T, 3>`, or a braced list — `{0.1f, 0.2f, 0.3f}`
+/// gives a quatf, `{0.1, 0.2, 0.3}` a quatd, a list of mixed types (`{0, 0, 1.5}`)
+/// a quatd; `from_euler<float>({...}, ...)` chooses.
+template <class T = double> quaternion<T> from_euler(const std::array<T, 3>& angles, euler_convention conv) noexcept {
   const int* axis = detail::euler_axis_table[static_cast<int>(conv.axes)];
   quaternion<T> q = detail::elementary_rotation(axis[0], angles[0]);
-  for (int n = 1; n < 3; ++n) {
+  for (std::size_t n = 1; n < 3; ++n) {
     const quaternion<T> e = detail::elementary_rotation(axis[n], angles[n]);
     q = conv.frame == euler_frame::intrinsic ? q * e : e * q;
   }
@@ -208,7 +232,7 @@ template <class T> quaternion<T> from_euler(const std::array<T, 3>& angles, eule
 }
 
 /// `from_euler`, checked: errc::non_finite when an angle is NaN or infinite.
-template <class T>
+template <class T = double>
 result<quaternion<T>> try_from_euler(const std::array<T, 3>& angles, euler_convention conv) noexcept {
   if (!std::isfinite(angles[0]) || !std::isfinite(angles[1]) || !std::isfinite(angles[2]))
     return error{errc::non_finite, "from_euler: `angles` has a NaN or infinite component"};
@@ -217,11 +241,40 @@ result<quaternion<T>> try_from_euler(const std::array<T, 3>& angles, euler_conve
 
 /// `from_euler` with the convention in scipy's notation ("xyz", "ZXZ", ...):
 /// errc::invalid_argument for a malformed `seq`, errc::non_finite for NaN/inf angles.
-template <class T>
+template <class T = double>
 result<quaternion<T>> try_from_euler(const std::array<T, 3>& angles, std::string_view seq) noexcept {
   const result<euler_convention> conv = detail::parse_euler(seq, 1);
   if (!conv) return conv.error();
   return try_from_euler(angles, *conv);
+}
+
+/// `from_euler` with the convention in scipy's notation, unchecked.
+/// Precondition: `seq` is a valid convention.  Fallback: a malformed `seq`
+/// gives the identity (as a zero axis does in `from_axis_angle`); use
+/// `try_from_euler` to detect it, or a `constexpr euler_convention::parse`
+/// to reject it at compile time.
+template <class T = double> quaternion<T> from_euler(const std::array<T, 3>& angles, std::string_view seq) noexcept {
+  const result<euler_convention> conv = detail::parse_euler(seq, 1);
+  return conv ? from_euler(angles, *conv) : quaternion<T>::identity();
+}
+
+// Braced angle lists whose elements share one floating-point type deduce it:
+// `from_euler({0.1f, 0.2f, 0.3f}, "XYZ")` is a quatf.
+template <class T, std::enable_if_t<std::is_floating_point<T>::value, int> = 0>
+quaternion<T> from_euler(const T (&angles)[3], euler_convention conv) noexcept {
+  return from_euler(std::array<T, 3>{angles[0], angles[1], angles[2]}, conv);
+}
+template <class T, std::enable_if_t<std::is_floating_point<T>::value, int> = 0>
+quaternion<T> from_euler(const T (&angles)[3], std::string_view seq) noexcept {
+  return from_euler(std::array<T, 3>{angles[0], angles[1], angles[2]}, seq);
+}
+template <class T, std::enable_if_t<std::is_floating_point<T>::value, int> = 0>
+result<quaternion<T>> try_from_euler(const T (&angles)[3], euler_convention conv) noexcept {
+  return try_from_euler(std::array<T, 3>{angles[0], angles[1], angles[2]}, conv);
+}
+template <class T, std::enable_if_t<std::is_floating_point<T>::value, int> = 0>
+result<quaternion<T>> try_from_euler(const T (&angles)[3], std::string_view seq) noexcept {
+  return try_from_euler(std::array<T, 3>{angles[0], angles[1], angles[2]}, seq);
 }
 
 /// The Euler angles of the rotation q in the given convention, with scipy's
@@ -345,6 +398,15 @@ template <class T> result<euler_angles<T>> try_to_euler(const quaternion<T>& q, 
   const result<euler_convention> conv = detail::parse_euler(seq, 2);
   if (!conv) return conv.error();
   return try_to_euler(q, *conv);
+}
+
+/// `to_euler` with the convention in scipy's notation, unchecked.
+/// Precondition: `seq` is a valid convention.  Fallback: a malformed `seq`
+/// gives the angles {0, 0, 0} without gimbal lock (those of the identity);
+/// use `try_to_euler` to detect it.
+template <class T> euler_angles<T> to_euler(const quaternion<T>& q, std::string_view seq) noexcept {
+  const result<euler_convention> conv = detail::parse_euler(seq, 2);
+  return conv ? to_euler(q, *conv) : euler_angles<T>{};
 }
 
 }  // namespace quatkit

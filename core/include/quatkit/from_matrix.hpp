@@ -164,7 +164,7 @@ template <class T> quaternion<T> from_mat3(const mat3<T>& m) noexcept {
 /// or when orthogonality_error(M) > tol or |det M − 1| > tol (scaled, sheared
 /// or noisy: use `from_mat3_orthogonalized`); errc::invalid_argument when tol
 /// is negative or NaN.  Default tol: √ε (3.5e-4 float, 1.5e-8 double).
-template <class T> result<quaternion<T>> try_from_mat3(const mat3<T>& m, T tol = detail::from_matrix_default_tolerance<T>()) noexcept {
+template <class T> result<quaternion<T>> try_from_mat3(const mat3<T>& m, typename mat3<T>::value_type tol = detail::from_matrix_default_tolerance<T>()) noexcept {
   return detail::try_from_mat3_checked(
       m, tol,
       {"from_mat3: `m` has a NaN or infinite entry", "from_mat3: `tol` is negative or NaN",
@@ -179,7 +179,7 @@ template <class T> quaternion<T> from_mat4(const mat4<T>& m) noexcept { return f
 
 /// Checked `from_mat4`: the checks of `try_from_mat3` on the upper-left 3×3
 /// block (entries outside it are not inspected).
-template <class T> result<quaternion<T>> try_from_mat4(const mat4<T>& m, T tol = detail::from_matrix_default_tolerance<T>()) noexcept {
+template <class T> result<quaternion<T>> try_from_mat4(const mat4<T>& m, typename mat4<T>::value_type tol = detail::from_matrix_default_tolerance<T>()) noexcept {
   return detail::try_from_mat3_checked(
       m.linear(), tol,
       {"from_mat4: the 3x3 block of `m` has a NaN or infinite entry", "from_mat4: `tol` is negative or NaN",

@@ -52,7 +52,7 @@ template <class T> quaternion<T> integrate_start(const quaternion<T>& q) noexcep
 /// q is accepted and the result is always unit (q/‖q‖ advanced).
 /// Fallbacks (finite input): q = 0 gives the identity (as `normalized`);
 /// an ω·dt that overflows is treated as no rotation.  NaN/inf propagate.
-template <class T> quaternion<T> integrate_body(const quaternion<T>& q, const vec3<T>& omega_body, T dt) noexcept {
+template <class T> quaternion<T> integrate_body(const quaternion<T>& q, const vec3<T>& omega_body, typename quaternion<T>::value_type dt) noexcept {
   bool overflow = false;
   const vec3<T> r = detail::integrate_step_vector(omega_body, dt, overflow);
   return normalized(detail::integrate_start(q) * from_rotation_vector(r));
@@ -62,7 +62,7 @@ template <class T> quaternion<T> integrate_body(const quaternion<T>& q, const ve
 /// world frame) over `dt`: from_rotation_vector(ω dt) · q, renormalized.
 /// integrate_world(q, rotate(q, ω_b), dt) = integrate_body(q, ω_b, dt).
 /// Same fallbacks as `integrate_body`.
-template <class T> quaternion<T> integrate_world(const quaternion<T>& q, const vec3<T>& omega_world, T dt) noexcept {
+template <class T> quaternion<T> integrate_world(const quaternion<T>& q, const vec3<T>& omega_world, typename quaternion<T>::value_type dt) noexcept {
   bool overflow = false;
   const vec3<T> r = detail::integrate_step_vector(omega_world, dt, overflow);
   return normalized(from_rotation_vector(r) * detail::integrate_start(q));
@@ -70,14 +70,14 @@ template <class T> quaternion<T> integrate_world(const quaternion<T>& q, const v
 
 /// Either of the two, by frame.
 template <class T>
-quaternion<T> integrate(const quaternion<T>& q, const vec3<T>& omega, T dt, velocity_frame frame) noexcept {
+quaternion<T> integrate(const quaternion<T>& q, const vec3<T>& omega, typename quaternion<T>::value_type dt, velocity_frame frame) noexcept {
   return frame == velocity_frame::body ? integrate_body(q, omega, dt) : integrate_world(q, omega, dt);
 }
 
 /// Checked `integrate`: errc::non_finite for NaN/inf in q, ω or dt, or when
 /// ω·dt overflows; errc::zero_norm for q = 0.
 template <class T>
-result<quaternion<T>> try_integrate(const quaternion<T>& q, const vec3<T>& omega, T dt, velocity_frame frame) noexcept {
+result<quaternion<T>> try_integrate(const quaternion<T>& q, const vec3<T>& omega, typename quaternion<T>::value_type dt, velocity_frame frame) noexcept {
   if (!is_finite(q)) return error{errc::non_finite, "integrate: `q` has a NaN or infinite component"};
   if (!is_finite(omega)) return error{errc::non_finite, "integrate: `omega` has a NaN or infinite component"};
   if (!std::isfinite(dt)) return error{errc::non_finite, "integrate: `dt` is NaN or infinite"};
@@ -99,7 +99,7 @@ result<quaternion<T>> try_integrate(const quaternion<T>& q, const vec3<T>& omega
 /// input): dt = 0 gives ω = 0; a zero quaternion counts as the identity (as
 /// in `normalized`); a subnormal dt may overflow ω to infinity.  NaN/inf propagate.
 template <class T>
-vec3<T> angular_velocity(const quaternion<T>& q0, const quaternion<T>& q1, T dt, velocity_frame frame) noexcept {
+vec3<T> angular_velocity(const quaternion<T>& q0, const quaternion<T>& q1, typename quaternion<T>::value_type dt, velocity_frame frame) noexcept {
   if (dt == 0) return {0, 0, 0};
   const quaternion<T> a = normalized(q0), b = normalized(q1);  // zero → identity: ω = 0 when both are zero
   const quaternion<T> delta = frame == velocity_frame::body ? conjugate(a) * b : b * conjugate(a);
@@ -109,7 +109,7 @@ vec3<T> angular_velocity(const quaternion<T>& q0, const quaternion<T>& q1, T dt,
 /// Checked `angular_velocity`: errc::non_finite for NaN/inf input,
 /// errc::zero_norm for a zero q0 or q1, errc::invalid_argument for dt = 0.
 template <class T>
-result<vec3<T>> try_angular_velocity(const quaternion<T>& q0, const quaternion<T>& q1, T dt, velocity_frame frame) noexcept {
+result<vec3<T>> try_angular_velocity(const quaternion<T>& q0, const quaternion<T>& q1, typename quaternion<T>::value_type dt, velocity_frame frame) noexcept {
   if (!is_finite(q0)) return error{errc::non_finite, "angular_velocity: `q0` has a NaN or infinite component"};
   if (!is_finite(q1)) return error{errc::non_finite, "angular_velocity: `q1` has a NaN or infinite component"};
   if (!std::isfinite(dt)) return error{errc::non_finite, "angular_velocity: `dt` is NaN or infinite"};

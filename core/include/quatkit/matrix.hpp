@@ -18,6 +18,7 @@ namespace quatkit {
 /// A 3×3 matrix, column-major storage.  Default: the identity.
 template <class T>
 struct mat3 {
+  using value_type = T;
   std::array<T, 9> m{1, 0, 0, 0, 1, 0, 0, 0, 1};
 
   /// Element at (row, col), 0-based.
@@ -57,6 +58,7 @@ struct mat3 {
 /// A 4×4 homogeneous matrix, column-major storage (translation in m[12..14]).
 template <class T>
 struct mat4 {
+  using value_type = T;
   std::array<T, 16> m{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
 
   constexpr T& at(std::size_t row, std::size_t col) noexcept { return m[col * 4 + row]; }
@@ -125,7 +127,7 @@ template <class T> T orthogonality_error(const mat3<T>& a) noexcept {
 }
 
 /// True when M is a proper rotation within tol: orthogonality_error ≤ tol and |det − 1| ≤ tol.
-template <class T> bool is_rotation(const mat3<T>& a, T tol) noexcept {
+template <class T> bool is_rotation(const mat3<T>& a, typename mat3<T>::value_type tol) noexcept {
   return orthogonality_error(a) <= tol && std::fabs(determinant(a) - T(1)) <= tol;
 }
 

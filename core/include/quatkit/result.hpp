@@ -15,6 +15,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "detail/fast_math_guard.hpp"
+
 namespace quatkit {
 
 /// What went wrong in a checked (`try_*`) operation.

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <type_traits>
 
+#include "detail/fast_math_guard.hpp"
+
 namespace quatkit {
 
 /// A 3-D vector.  Plain aggregate: `vec3<double>{1, 2, 3}` is (x, y, z).
@@ -27,9 +29,11 @@ static_assert(sizeof(vec3f) == 3 * sizeof(float), "vec3 must be three packed sca
 template <class T> constexpr vec3<T> operator+(const vec3<T>& a, const vec3<T>& b) noexcept { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
 template <class T> constexpr vec3<T> operator-(const vec3<T>& a, const vec3<T>& b) noexcept { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
 template <class T> constexpr vec3<T> operator-(const vec3<T>& a) noexcept { return {-a.x, -a.y, -a.z}; }
-template <class T> constexpr vec3<T> operator*(T k, const vec3<T>& a) noexcept { return {k * a.x, k * a.y, k * a.z}; }
-template <class T> constexpr vec3<T> operator*(const vec3<T>& a, T k) noexcept { return {k * a.x, k * a.y, k * a.z}; }
-template <class T> constexpr vec3<T> operator/(const vec3<T>& a, T k) noexcept { return {a.x / k, a.y / k, a.z / k}; }
+// The scalar is not deduced (`typename vec3<T>::value_type`): `2.0 * vec3f{...}` is a vec3f,
+// the double converted to float, never a conflict or a silent promotion.
+template <class T> constexpr vec3<T> operator*(typename vec3<T>::value_type k, const vec3<T>& a) noexcept { return {k * a.x, k * a.y, k * a.z}; }
+template <class T> constexpr vec3<T> operator*(const vec3<T>& a, typename vec3<T>::value_type k) noexcept { return {k * a.x, k * a.y, k * a.z}; }
+template <class T> constexpr vec3<T> operator/(const vec3<T>& a, typename vec3<T>::value_type k) noexcept { return {a.x / k, a.y / k, a.z / k}; }
 
 /// Dot product a·b.
 template <class T> constexpr T dot(const vec3<T>& a, const vec3<T>& b) noexcept { return a.x * b.x + a.y * b.y + a.z * b.z; }
