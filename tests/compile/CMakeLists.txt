@@ -47,6 +47,20 @@ foreach(adapter eigen glm)
   endif()
 endforeach()
 
+# The README's adapter example, extracted so it cannot drift from what compiles.
+set(readme "${PROJECT_SOURCE_DIR}/README.md")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${readme}")
+file(READ "${readme}" readme_text)
+string(REGEX MATCH "<!-- example: interop.cpp -->[ \t\r\n]*```cpp\n([^`]*)\n```\n<!-- end example -->" _ "${readme_text}")
+if(NOT CMAKE_MATCH_1)
+  message(FATAL_ERROR "README.md has no block between <!-- example: interop.cpp --> and <!-- end example -->")
+endif()
+if(TARGET Eigen3::Eigen AND TARGET glm::glm)
+  file(CONFIGURE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/readme_interop.cpp" CONTENT "${CMAKE_MATCH_1}\n" @ONLY)
+  add_library(quatkit_compile_check_readme_interop OBJECT "${CMAKE_CURRENT_BINARY_DIR}/readme_interop.cpp")
+  target_link_libraries(quatkit_compile_check_readme_interop PRIVATE quatkit::quatkit quatkit_warnings Eigen3::Eigen glm::glm)
+endif()
+
 # Checks whose outcome is a refused compilation, so not a static_assert:
 #   compile.fast_math                 every header stops -ffast-math / -ffinite-math-only /
 #                                     -Ofast unless QUATKIT_ALLOW_FAST_MATH is defined

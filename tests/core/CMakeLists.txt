@@ -41,6 +41,7 @@ set(quatkit_core_test_areas
   random
   text
   batch
+  call_forms         # string conventions, braced lists and mixed scalar types = the typed forms
 )
 foreach(area IN LISTS quatkit_core_test_areas)
   add_executable(test_${area} test_${area}.cpp)
