@@ -10,14 +10,9 @@
 #   cmake.options_documented every CMake option is in the README
 
 # The README's C++ example, extracted so the README cannot drift from what compiles.
-set(readme "${PROJECT_SOURCE_DIR}/README.md")
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${readme}")
-file(READ "${readme}" readme_text)
-string(REGEX MATCH "<!-- example: readme.cpp -->[ \t\r\n]*```cpp\n([^`]*)\n```\n<!-- end example -->" _ "${readme_text}")
-if(NOT CMAKE_MATCH_1)
-  message(FATAL_ERROR "README.md has no block between <!-- example: readme.cpp --> and <!-- end example -->")
-endif()
-file(CONFIGURE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/readme.cpp" CONTENT "${CMAKE_MATCH_1}\n" @ONLY)
+include(readme_example.cmake)
+quatkit_readme_example(readme.cpp "${CMAKE_CURRENT_BINARY_DIR}/readme.cpp")
+file(READ "${PROJECT_SOURCE_DIR}/README.md" readme_text)
 string(REGEX MATCH "<!-- expected output -->[ \t\r\n]*```text\n([^`]*)\n```" _ "${readme_text}")
 set(readme_expected "${CMAKE_MATCH_1}")
 string(REGEX REPLACE "([][().*+?^$|\\\\])" "\\\\\\1" readme_expected_regex "${readme_expected}")
