@@ -71,6 +71,10 @@ static_assert(is<quatf, decltype(from_euler(std::array<float, 3>{}, "ZYX"))>, "f
 static_assert(is<result<quatf>, decltype(try_from_euler({0.1f, 0.2f, 0.3f}, "ZYX"))>, "try_from_euler({float...}, seq)");
 static_assert(is<result<quatd>, decltype(try_from_euler({0, 0, 1.5}, zyx_intrinsic))>, "try_from_euler({mixed}, conv)");
 static_assert(is<euler_angles<float>, decltype(to_euler(qf, "ZYX"))>, "to_euler(quatf, seq)");
+static_assert(is<euler_angles<float>, decltype(to_euler(qf, {euler_axes::zyx, euler_frame::intrinsic}))>,
+              "a braced convention is still a convention, not a string");
+static_assert(is<quatd, decltype(from_euler(std::array<double, 3>{}, {euler_axes::zyx, euler_frame::intrinsic}))>,
+              "from_euler(array, braced convention)");
 
 // Euler conventions named by string at compile time.
 constexpr euler_convention parsed = euler_convention::parse("ZYX");
