@@ -7,7 +7,8 @@ if(rc)
 endif()
 foreach(required include/quatkit/quatkit.hpp share/cmake/quatkit/quatkitConfig.cmake
                  share/cmake/quatkit/quatkitConfigVersion.cmake share/cmake/quatkit/quatkitTargets.cmake
-                 share/pkgconfig/quatkit.pc share/doc/quatkit/LICENSE)
+                 share/pkgconfig/quatkit.pc share/doc/quatkit/LICENSE
+                 include/quatkit/interop/eigen.hpp include/quatkit/interop/glm.hpp)
   if(NOT EXISTS "${STAGING}/${required}")
     message(FATAL_ERROR "install is missing ${required}")
   endif()
