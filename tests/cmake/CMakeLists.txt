@@ -5,16 +5,14 @@
 #   cmake.version_mismatch find_package(quatkit 0.2) must refuse 0.1.x
 #   cmake.pkg_config       compiles against quatkit.pc from the moved prefix
 #   cmake.add_subdirectory the source tree vendored with add_subdirectory
+#   cmake.plain_install    the README's plain `cmake -S . -B build && cmake --install build`
+#                          with Catch2 hidden: compiles nothing, installs LICENSE and a clean .pc
+#   cmake.options_documented every CMake option is in the README
 
 # The README's C++ example, extracted so the README cannot drift from what compiles.
-set(readme "${PROJECT_SOURCE_DIR}/README.md")
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${readme}")
-file(READ "${readme}" readme_text)
-string(REGEX MATCH "<!-- example: readme.cpp -->[ \t\r\n]*```cpp\n([^`]*)\n```\n<!-- end example -->" _ "${readme_text}")
-if(NOT CMAKE_MATCH_1)
-  message(FATAL_ERROR "README.md has no block between <!-- example: readme.cpp --> and <!-- end example -->")
-endif()
-file(CONFIGURE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/readme.cpp" CONTENT "${CMAKE_MATCH_1}\n" @ONLY)
+include(readme_example.cmake)
+quatkit_readme_example(readme.cpp "${CMAKE_CURRENT_BINARY_DIR}/readme.cpp")
+file(READ "${PROJECT_SOURCE_DIR}/README.md" readme_text)
 string(REGEX MATCH "<!-- expected output -->[ \t\r\n]*```text\n([^`]*)\n```" _ "${readme_text}")
 set(readme_expected "${CMAKE_MATCH_1}")
 string(REGEX REPLACE "([][().*+?^$|\\\\])" "\\\\\\1" readme_expected_regex "${readme_expected}")
@@ -52,3 +50,11 @@ add_test(NAME cmake.add_subdirectory COMMAND ${CMAKE_CTEST_COMMAND}
   --build-generator ${CMAKE_GENERATOR}
   --build-options ${build_options} -DQUATKIT_SOURCE_DIR=${PROJECT_SOURCE_DIR}
   --test-command consumer)
+
+add_test(NAME cmake.plain_install COMMAND ${CMAKE_COMMAND}
+  -DSOURCE=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/plain_install
+  -DGENERATOR=${CMAKE_GENERATOR} -DCXX=${CMAKE_CXX_COMPILER}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/plain_install.cmake)
+
+add_test(NAME cmake.options_documented COMMAND ${CMAKE_COMMAND}
+  -DSOURCE=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/options_documented.cmake)

@@ -1,6 +1,20 @@
 # The Catch2 suite for core/: one executable per area, each a CTest test.
-# Accepts Catch2 2.x (Debian 12) and 3.x (newer systems).
-find_package(Catch2 REQUIRED)
+# Accepts Catch2 2.13 (Debian 12) and 3.x (newer systems).  Without Catch2
+# the rest of the build still configures (a plain configure must never need
+# an optional dependency), and one failing test says why the suites are
+# missing, so that `ctest` cannot pass with the core suites silently absent.
+find_package(Catch2 QUIET)
+if(NOT Catch2_FOUND OR Catch2_VERSION VERSION_LESS 2.13)
+  set(why "Catch2 2.13 or 3.x was not found (found: ${Catch2_VERSION})")
+  if(NOT Catch2_FOUND)
+    set(why "Catch2 was not found")
+  endif()
+  message(WARNING "quatkit: ${why}: the Catch2 suites (tests/core) are skipped. "
+    "Install Catch2 (Debian: apt-get install catch2) or set Catch2_DIR, or configure with -DQUATKIT_BUILD_TESTS=OFF.")
+  add_test(NAME core.catch2_missing COMMAND ${CMAKE_COMMAND} -E echo "${why}: the core suites were not built")
+  set_tests_properties(core.catch2_missing PROPERTIES FAIL_REGULAR_EXPRESSION "not built")
+  return()
+endif()
 
 add_library(quatkit_catch_main OBJECT catch_main.cpp)
 target_link_libraries(quatkit_catch_main PUBLIC quatkit::quatkit quatkit_warnings)
@@ -27,9 +41,39 @@ set(quatkit_core_test_areas
   random
   text
   batch
+  call_forms         # string conventions, braced lists and mixed scalar types = the typed forms
 )
 foreach(area IN LISTS quatkit_core_test_areas)
   add_executable(test_${area} test_${area}.cpp)
   target_link_libraries(test_${area} PRIVATE quatkit_catch_main)
   add_test(NAME core.${area} COMMAND test_${area})
 endforeach()
+
+# The Eigen and GLM adapters (quatkit/interop/), against the real libraries
+# (Debian: libeigen3-dev, libglm-dev; `npm test` installs them).  Missing, they
+# are skipped like Catch2 above: with a warning and a failing test.
+find_package(Eigen3 3.3 QUIET NO_MODULE)
+find_package(glm QUIET)
+function(quatkit_interop_missing name why)
+  message(WARNING "quatkit: ${why}: ${name} is not tested")
+  add_test(NAME core.${name}_missing COMMAND ${CMAKE_COMMAND} -E echo "${why}: ${name} was not built")
+  set_tests_properties(core.${name}_missing PROPERTIES FAIL_REGULAR_EXPRESSION "not built")
+endfunction()
+if(TARGET Eigen3::Eigen)
+  add_executable(test_interop_eigen test_interop_eigen.cpp)
+  target_link_libraries(test_interop_eigen PRIVATE quatkit_catch_main Eigen3::Eigen)
+  add_test(NAME core.interop_eigen COMMAND test_interop_eigen)
+else()
+  quatkit_interop_missing(interop_eigen "Eigen 3.3+ was not found")
+endif()
+if(TARGET glm::glm)
+  # Twice: GLM's default storage (x, y, z, w) and GLM_FORCE_QUAT_DATA_WXYZ.
+  foreach(variant glm glm_wxyz)
+    add_executable(test_interop_${variant} test_interop_glm.cpp)
+    target_link_libraries(test_interop_${variant} PRIVATE quatkit_catch_main glm::glm)
+    add_test(NAME core.interop_${variant} COMMAND test_interop_${variant})
+  endforeach()
+  target_compile_definitions(test_interop_glm_wxyz PRIVATE GLM_FORCE_QUAT_DATA_WXYZ)
+else()
+  quatkit_interop_missing(interop_glm "GLM was not found")
+endif()
