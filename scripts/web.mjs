@@ -37,7 +37,7 @@ const stamp = (name) => {
 };
 
 // ---- dist/: the wasm package the page imports ----
-const distOutputs = ['index.js', 'api.js', 'loader.js', 'quatkit_simd.mjs', 'quatkit_simd.wasm', 'quatkit_scalar.mjs', 'quatkit_scalar.wasm'].map(
+const distOutputs = ['index.js', 'create.js', 'index.cjs', 'quatkit.d.ts', 'quatkit_simd.mjs', 'quatkit_simd.wasm', 'quatkit_scalar.mjs', 'quatkit_scalar.wasm'].map(
   (f) => path.join(distDir, f),
 );
 const distInputs = ['wasm', 'core/include', 'CMakeLists.txt'].map((p) => path.join(root, p));

@@ -23,22 +23,27 @@ set(quatkit_wasm_cold_sources ${quatkit_wasm_sources})
 list(REMOVE_ITEM quatkit_wasm_cold_sources ${quatkit_wasm_hot_sources})
 
 # The JS layer (wasm/js/, one module per area of the API; see api.js) is
-# bundled and minified into ${QUATKIT_WASM_DIST}/index.js by bundle.mjs.
-set(quatkit_wasm_js
-  index.js loader.js api.js bridge.js staging.js errors.js validate.js heap_arrays.js
-  algebra.js rotation.js matrices.js interpolation.js euler.js geometry.js sets.js random.js
-  integration.js text.js batch.js)
+# bundled by bundle.mjs into ${QUATKIT_WASM_DIST}: index.js (the main entry,
+# ready on import), create.js (`quatkit/create`), their source maps, and
+# index.cjs (the CommonJS entry).
+# Every module of wasm/js/ (a new one is picked up at the next build).
+file(GLOB quatkit_wasm_js_paths CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/js/*.js" "${CMAKE_CURRENT_SOURCE_DIR}/js/*.cjs")
 find_program(QUATKIT_NODE NAMES node nodejs REQUIRED)
-list(TRANSFORM quatkit_wasm_js PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/js/" OUTPUT_VARIABLE quatkit_wasm_js_paths)
 file(MAKE_DIRECTORY "${QUATKIT_WASM_DIST}")
+set(quatkit_wasm_js_outputs index.js index.js.map create.js create.js.map index.cjs)
+list(TRANSFORM quatkit_wasm_js_outputs PREPEND "${QUATKIT_WASM_DIST}/")
 add_custom_command(
-  OUTPUT "${QUATKIT_WASM_DIST}/index.js"
+  OUTPUT ${quatkit_wasm_js_outputs}
   COMMAND "${QUATKIT_NODE}" "${CMAKE_CURRENT_SOURCE_DIR}/bundle.mjs" "${CMAKE_CURRENT_SOURCE_DIR}/js" "${QUATKIT_WASM_DIST}"
   DEPENDS ${quatkit_wasm_js_paths} bundle.mjs
-  COMMENT "Bundling wasm/js/ into ${QUATKIT_WASM_DIST}/index.js"
+  COMMENT "Bundling wasm/js/ into ${QUATKIT_WASM_DIST}/index.js and create.js"
   VERBATIM)
-add_custom_target(quatkit_wasm_js ALL DEPENDS "${QUATKIT_WASM_DIST}/index.js")
-configure_file(quatkit.d.ts "${QUATKIT_WASM_DIST}/quatkit.d.ts" COPYONLY)
+add_custom_target(quatkit_wasm_js ALL DEPENDS ${quatkit_wasm_js_outputs})
+# The declarations: quatkit.d.ts (the API, and the main entry), create.d.ts
+# (`quatkit/create`), index.d.cts (`require('quatkit')`).
+foreach(declarations quatkit.d.ts create.d.ts index.d.cts)
+  configure_file(${declarations} "${QUATKIT_WASM_DIST}/${declarations}" COPYONLY)
+endforeach()
 
 # Per source, after the build type's -O3.  (Not a target-wide -Oz: emcc keeps
 # the size level of any -Oz it sees, so a later -O3 would not undo it.)

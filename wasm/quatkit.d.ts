@@ -309,3 +309,35 @@ export function createQuatkit(options?: { simd?: boolean; wasmBinary?: Uint8Arra
 export default createQuatkit;
 /** True when the engine supports WebAssembly SIMD (the SIMD build is then used). */
 export const simdSupported: boolean;
+
+/**
+ * The main entry is ready on import: `import { multiply, fromEuler } from 'quatkit'`.
+ * Its top-level await loads the module once (the instance `await createQuatkit()` resolves to),
+ * and each of these is that instance's member of the same name (documented on {@link Quatkit}).
+ * `quatkit/create` exports the loader alone, with nothing loaded on import.
+ */
+export declare const {
+  build,
+  // algebra
+  identity, fromWXYZ, fromXYZW, fromScalarVector, toArray, add, subtract, negate, scale, divide,
+  multiply, compose, dot, norm, squaredNorm, conjugate, inverse, normalize, isUnit, approxEqual,
+  sameRotation, canonical,
+  // rotation
+  rotate, rotateSandwich, rotateInverse, fromAxisAngle, toAxisAngle, angle, fromRotationVector, toRotationVector,
+  // matrices
+  toMat3, toMat3Normalized, toMat4, fromMat3, fromMat3Orthogonalized, fromMat4, orthogonalityError,
+  determinant, isRotation,
+  // interpolation
+  slerp, nlerp, squad, squadControlPoint, squadKeys, makeSignConsistent, exp, log, pow,
+  // Euler angles
+  eulerConventions, fromEuler, toEuler,
+  // geometry and sets of rotations
+  angularDistance, fromTwoVectors, lookRotation, swingTwist, mean, alignVectors, randomRotation,
+  // integration
+  integrate, angularVelocity,
+  // text
+  format, parse,
+  // batches and heap arrays
+  rotateVectors, rotateVectorsEach, multiplyPairs, slerpPairs, normalizeArray, toMat3Array, toMat4Array,
+  heapBytes, allocF32, allocF64, HeapArray,
+}: Quatkit;

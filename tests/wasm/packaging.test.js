@@ -1,8 +1,11 @@
-// The package as a user gets it: `npm pack`, the tarball's file list, an
-// offline `npm install` of the tarball into a fresh project outside the
-// repository, then that install used from Node ESM, from TypeScript (tsc on
-// the declarations through "exports"), from a Vite-built page in Chromium,
-// and dist/ itself from a static server in Chromium (no bundler).
+// The package as a user gets it: `npm pack`, the tarball's file list (the
+// LICENSE and every file the README links to included), an offline
+// `npm install` of the tarball into a fresh project outside the repository,
+// then that install used from Node ESM (ready on import, and the loader
+// alone), from CommonJS (require), from TypeScript (tsc on the declarations
+// through "exports"), from a Vite-built page in Chromium, and dist/ itself
+// from a static server in Chromium (no bundler); an uncaught error's stack;
+// and a git install, which must stop with the way that works.
 // Needs dist/ built (`node scripts/build-wasm.mjs`; `npm test` does it) and
 // Debian's Chromium (/usr/bin/chromium).
 import { test, before, after } from 'node:test';
@@ -109,12 +112,23 @@ after(async () => {
   if (timings.length > 0) console.log(`# packaging timings: ${timings.join(', ')}`);
 });
 
-test('the tarball holds only dist/ files, package.json, README.md and LICENSE', async () => {
-  const extra = packedFiles.filter((f) => !f.startsWith('dist/') && !['package.json', 'README.md', 'LICENSE'].includes(f));
+/** The relative link targets of a Markdown text ([text](target)), without their #anchors. */
+function markdownLinks(text) {
+  return [...text.matchAll(/\]\(([^)\s]+)\)/g)]
+    .map((m) => m[1])
+    .filter((target) => !/^([a-z]+:|#)/i.test(target))
+    .map((target) => decodeURI(target.split('#')[0]));
+}
+
+test('the tarball holds dist/, package.json, README.md, LICENSE and the files the README links to', async () => {
+  const readme = await readFile(path.join(root, 'README.md'), 'utf8');
+  const linked = markdownLinks(readme).map((target) => path.posix.normalize(target));
+  const allowed = new Set(['package.json', 'README.md', 'LICENSE', ...linked]);
+  const extra = packedFiles.filter((f) => !f.startsWith('dist/') && !allowed.has(f));
   assert.deepEqual(extra, [], `files outside dist/ in the tarball: ${extra.join(', ')}`);
-  const sources = packedFiles.filter((f) => /\.(cpp|hpp|h|cmake|txt|o|a)$|(^|\/)(tests?|build|wasm|core|src)\//.test(f));
+  const sources = packedFiles.filter((f) => /\.(cpp|hpp|h|cmake|o|a)$|(^|\/)(tests?|build|wasm|core|src|scripts)\//.test(f));
   assert.deepEqual(sources, [], 'no sources, tests or build products');
-  for (const f of ['package.json', 'README.md', 'LICENSE', 'dist/index.js', 'dist/quatkit.d.ts']) {
+  for (const f of ['package.json', 'README.md', 'LICENSE', 'dist/index.js', 'dist/create.js', 'dist/index.cjs', 'dist/quatkit.d.ts']) {
     assert.ok(packedFiles.includes(f), `${f} is in the tarball`);
   }
   for (const flavour of ['simd', 'scalar']) {
@@ -123,7 +137,8 @@ test('the tarball holds only dist/ files, package.json, README.md and LICENSE', 
   // Every file the package points at is in it.
   const installed = path.join(project, 'node_modules', 'quatkit');
   const manifest = JSON.parse(await readFile(path.join(installed, 'package.json'), 'utf8'));
-  const targets = [manifest.main, manifest.types, ...Object.values(manifest.exports['.'] ?? {})].filter(Boolean);
+  const exportTargets = (entry) => (typeof entry === 'string' ? [entry] : Object.values(entry ?? {}).flatMap(exportTargets));
+  const targets = [manifest.main, manifest.types, ...exportTargets(manifest.exports)].filter((t) => t && t !== './package.json');
   for (const target of targets) assert.ok(packedFiles.includes(path.posix.normalize(target)), `${target} (package.json) is in the tarball`);
   assert.equal(manifest.type, 'module');
   assert.equal(manifest.sideEffects, false);
@@ -143,18 +158,45 @@ test('the tarball holds only dist/ files, package.json, README.md and LICENSE', 
   console.log(`# tarball ${path.basename(tarball)}: ${packedFiles.length} files, ${(size / 1024).toFixed(1)} KiB`);
 });
 
-test('Node ESM: `import { createQuatkit } from "quatkit"` from the installed tarball', async () => {
+test('the README of the installed package: every relative link resolves, the LICENSE is the MIT text', async () => {
+  const installed = path.join(project, 'node_modules', 'quatkit');
+  const markdownFiles = packedFiles.filter((f) => f.endsWith('.md'));
+  assert.ok(markdownFiles.includes('README.md'));
+  const broken = [];
+  for (const file of markdownFiles) {
+    const text = await readFile(path.join(installed, file), 'utf8');
+    for (const target of markdownLinks(text)) {
+      if (!existsSync(path.join(installed, path.dirname(file), target))) broken.push(`${file} → ${target}`);
+    }
+  }
+  assert.deepEqual(broken, [], 'links that do not resolve inside the installed package');
+  const license = await readFile(path.join(installed, 'LICENSE'), 'utf8');
+  assert.equal(license, await readFile(path.join(root, 'LICENSE'), 'utf8'));
+  assert.match(license, /^MIT License/);
+  const manifest = JSON.parse(await readFile(path.join(installed, 'package.json'), 'utf8'));
+  assert.equal(manifest.license, 'MIT');
+});
+
+test('Node ESM: `import { multiply, fromEuler } from "quatkit"` ready on import, and createQuatkit, from the installed tarball', async () => {
   const script = `
-import { createQuatkit, QuatkitError, simdSupported } from 'quatkit';
+import { createQuatkit, QuatkitError, simdSupported, multiply, fromEuler, fromAxisAngle, rotate, toArray, build } from 'quatkit';
 import createDefault from 'quatkit';
+import * as entry from 'quatkit';
+import { createQuatkit as createOnly } from 'quatkit/create';
+const direct = toArray(multiply(fromAxisAngle([0, 0, 1], Math.PI / 2), fromEuler([0, 0, 0], 'XYZ')), 'wxyz');
+const directV = rotate(fromAxisAngle([0, 0, 1], Math.PI / 2), [1, 0, 0]);
 const qk = await createQuatkit();
+const unbound = Object.keys(qk).filter((name) => entry[name] !== qk[name]);
+const loaderNames = ['createQuatkit', 'QuatkitError', 'simdSupported', 'default'];
+const extra = Object.keys(entry).filter((name) => !(name in qk) && !loaderNames.includes(name));
 const q = qk.fromAxisAngle([0, 0, 1], Math.PI / 2);
 const scalar = await createQuatkit({ simd: false });
 let code;
 try { qk.normalize({ w: 0, x: 0, y: 0, z: 0 }); } catch (e) { code = e instanceof QuatkitError ? e.code : String(e); }
 console.log(JSON.stringify({
   resolved: typeof import.meta.resolve === 'function' ? import.meta.resolve('quatkit') : null,
-  sameDefault: createDefault === createQuatkit, simdSupported, build: qk.build,
+  sameDefault: createDefault === createQuatkit, sameLoader: createOnly === createQuatkit, simdSupported, build: qk.build,
+  directBuild: build, direct, directV, unbound, extra,
   q: qk.toArray(q, 'wxyz'), v: qk.rotate(q, [1, 0, 0]),
   scalarBuild: scalar.build, scalarQ: scalar.toArray(scalar.fromAxisAngle([0, 0, 1], Math.PI / 2), 'wxyz'),
   code, text: qk.format(q, 'sheet', 6),
@@ -171,6 +213,12 @@ console.log(JSON.stringify({
     assert.equal(fileURLToPath(r.resolved), path.join(project, 'node_modules', 'quatkit', 'dist', 'index.js'));
   }
   assert.equal(r.sameDefault, true);
+  assert.equal(r.sameLoader, true, "quatkit/create's createQuatkit is the main entry's");
+  assert.deepEqual(r.unbound, [], 'every member of the default instance is a named export of the entry, bound to it');
+  assert.deepEqual(r.extra, [], 'the entry exports the API and the loader, nothing else');
+  assert.equal(r.directBuild, 'simd');
+  assert.deepEqual(r.direct, r.q, 'multiply(q, identity) with the direct imports is q');
+  assert.deepEqual(r.directV, r.v);
   assert.equal(r.simdSupported, true, 'Node ≥ 18 runs WebAssembly SIMD');
   assert.equal(r.build, 'simd');
   assert.equal(r.scalarBuild, 'scalar');
@@ -183,13 +231,93 @@ console.log(JSON.stringify({
   assert.equal(r.text, '[0.707107, (0, 0, 0.707107)]');
 });
 
+test('CommonJS: `require("quatkit")` gives createQuatkit, and names the fix for the rest', async () => {
+  const script = `
+const quatkit = require('quatkit');
+let message = null;
+try { quatkit.multiply; } catch (error) { message = error instanceof TypeError ? error.message : String(error); }
+quatkit.createQuatkit().then(async (qk) => {
+  const esm = await import('quatkit');
+  console.log(JSON.stringify({
+    resolved: require.resolve('quatkit'), keys: Object.keys(quatkit), message, thenable: typeof quatkit.then,
+    build: qk.build, q: qk.toArray(qk.fromAxisAngle([0, 0, 1], Math.PI / 2), 'wxyz'),
+    sameInstance: esm.multiply === qk.multiply, sameDefault: quatkit.default === quatkit.createQuatkit,
+  }));
+});
+`;
+  await writeFile(path.join(project, 'require-check.cjs'), script);
+  const { stdout } = await timed('node CJS check', () =>
+    run(process.execPath, ['require-check.cjs'], { cwd: project, env: { NODE_PATH: '', NODE_OPTIONS: '' } }),
+  );
+  const r = JSON.parse(stdout);
+  assert.equal(r.resolved, path.join(project, 'node_modules', 'quatkit', 'dist', 'index.cjs'));
+  assert.deepEqual(r.keys.sort(), ['createQuatkit', 'default']);
+  assert.equal(r.thenable, 'undefined', 'the CommonJS exports are not mistaken for a promise');
+  assert.match(r.message ?? '', /require\('quatkit'\)\.multiply is not available/);
+  assert.match(r.message, /await require\('quatkit'\)\.createQuatkit\(\)/, 'the message names the fix');
+  assert.equal(r.build, 'simd');
+  if (nodeResult) assert.deepEqual(r.q, nodeResult.q);
+  assert.equal(r.sameInstance, true, 'the same default instance as the ES module');
+  assert.equal(r.sameDefault, true);
+});
+
+test('an uncaught error prints a short line of the bundle, and its source with --enable-source-maps', async () => {
+  // multiply(1, 2) throws a TypeError from the argument checks, uncaught.
+  await writeFile(path.join(project, 'uncaught.mjs'), "import { multiply } from 'quatkit';\nmultiply(1, 2);\n");
+  const failure = (args) =>
+    run(process.execPath, [...args, 'uncaught.mjs'], { cwd: project, env: { NODE_PATH: '', NODE_OPTIONS: '' } }).then(
+      () => assert.fail('multiply(1, 2) did not throw'),
+      (error) => error.message,
+    );
+  const plain = await failure([]);
+  assert.match(plain, /TypeError: multiply/);
+  // Node prints the line of the bundle that threw: a line, not the whole bundle.
+  const longest = Math.max(...plain.split('\n').map((line) => line.length));
+  assert.ok(longest < 400, `the longest line printed is ${longest} characters:\n${plain.slice(0, 2000)}`);
+  assert.match(plain, /node_modules\/quatkit\/dist\/create\.js:\d+:\d+/, 'the stack names the bundle and a line');
+  const mapped = await failure(['--enable-source-maps']);
+  const frame = mapped.match(/wasm\/js\/(\w+)\.js:(\d+):\d+/);
+  assert.ok(frame, `with source maps the stack names one of wasm/js/*.js:\n${mapped.slice(0, 2000)}`);
+  const source = await readFile(path.join(root, 'wasm', 'js', `${frame[1]}.js`), 'utf8');
+  assert.ok(Number(frame[2]) <= source.split('\n').length, `${frame[0]} is a line of wasm/js/${frame[1]}.js`);
+});
+
+test('a git install stops with a message that names the tarball route (dist/ is not in git)', async () => {
+  // A git repository with the package's manifest and prepare script, as a
+  // clone of this repository has them (dist/ ignored); the devDependencies are
+  // left out only so that npm's preparation of the clone needs no download.
+  const repo = path.join(work, 'git-repo');
+  await mkdir(path.join(repo, 'scripts'), { recursive: true });
+  const manifest = JSON.parse(await readFile(path.join(root, 'package.json'), 'utf8'));
+  delete manifest.devDependencies;
+  await writeFile(path.join(repo, 'package.json'), JSON.stringify(manifest, null, 2));
+  for (const f of ['README.md', 'LICENSE', 'scripts/prepare-package.mjs']) await cp(path.join(root, f), path.join(repo, f));
+  const git = (...args) => run('git', ['-c', 'user.name=quatkit', '-c', 'user.email=test@quatkit.invalid', ...args], { cwd: repo });
+  await git('init', '-q');
+  await git('add', '-A');
+  await git('commit', '-q', '-m', 'a clone without dist/');
+  const app = path.join(work, 'git-consumer');
+  await mkdir(app);
+  await writeFile(path.join(app, 'package.json'), JSON.stringify({ name: 'git-consumer', private: true }));
+  const outcome = await timed('npm install <git url>', () =>
+    run('npm', ['install', '--offline', '--no-package-lock', `git+file://${repo}`], { cwd: app, env: npmEnv, timeout: 60_000 }).then(
+      () => null,
+      (error) => error.message,
+    ),
+  );
+  assert.notEqual(outcome, null, 'the git install must fail rather than install a package without dist/');
+  assert.match(outcome, /a git install cannot work/);
+  assert.match(outcome, /npm pack/, 'the message names the tarball route');
+  assert.ok(!existsSync(path.join(app, 'node_modules', 'quatkit')), 'nothing half-installed');
+});
+
 test('TypeScript: the declarations resolve through "exports" (tsc --noEmit, strict)', async () => {
   await writeFile(
     path.join(project, 'tsconfig.json'),
     JSON.stringify(
       {
         compilerOptions: { target: 'es2022', module: 'nodenext', moduleResolution: 'nodenext', strict: true, noEmit: true, skipLibCheck: false, types: [] },
-        files: ['types-check.ts'],
+        files: ['types-check.ts', 'types-check-require.cts'],
       },
       null,
       2,
@@ -197,8 +325,16 @@ test('TypeScript: the declarations resolve through "exports" (tsc --noEmit, stri
   );
   await writeFile(
     path.join(project, 'types-check.ts'),
-    `import { createQuatkit, QuatkitError, simdSupported, type Quat, type Quatkit } from 'quatkit';
+    `import { createQuatkit, QuatkitError, simdSupported, multiply, fromEuler, HeapArray, type Quat, type Quatkit } from 'quatkit';
 import createDefault from 'quatkit';
+import { createQuatkit as createOnly, type Vec3 } from 'quatkit/create';
+
+// Ready on import: the named exports are typed as the members of Quatkit.
+const direct: Quat = multiply(fromEuler([0.1, 0.2, 0.3], 'ZYX'), { w: 1, x: 0, y: 0, z: 0 });
+const sameLoader: typeof createQuatkit = createOnly;
+const heap: boolean = HeapArray.prototype !== undefined;
+// @ts-expect-error fromEuler takes a convention string
+fromEuler([0, 0, 0], 42);
 
 const qk: Quatkit = await createQuatkit();
 const q: Quat = qk.fromAxisAngle([0, 0, 1], Math.PI / 2);
@@ -214,7 +350,21 @@ qk.multiply([1, 0, 0, 0], q);
 qk.rotate(q, [1, 0, 0]).w;
 // @ts-expect-error the order is 'wxyz' or 'xyzw'
 qk.toArray(q, 'zyxw');
-export { x, build, same, flag, isError };
+export { x, build, same, flag, isError, direct, sameLoader, heap };
+const v: Vec3 = qk.rotate(q, [1, 0, 0]);
+export { v };
+`,
+  );
+  // CommonJS: require('quatkit') resolves to index.d.cts (the "require" condition).
+  await writeFile(
+    path.join(project, 'types-check-require.cts'),
+    `import quatkit = require('quatkit');
+import type { Quatkit } from 'quatkit';
+
+const loading: Promise<Quatkit> = quatkit.createQuatkit({ simd: false });
+// @ts-expect-error the API is not on require('quatkit'): it loads asynchronously
+quatkit.multiply;
+export = loading;
 `,
   );
   const result = await timed('tsc --noEmit', () =>

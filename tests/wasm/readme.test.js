@@ -61,7 +61,7 @@ after(async () => {
 });
 
 const readme = await readFile(readmePath, 'utf8');
-const examples = [...readme.matchAll(/<!-- example: ([\w-]+\.js) -->/g)].map((m) => m[1]);
+const examples = [...readme.matchAll(/<!-- example: ([\w-]+\.c?js) -->/g)].map((m) => m[1]);
 
 test('the README has its JavaScript examples', () => {
   assert.ok(examples.includes('readme.js'), 'no `<!-- example: readme.js -->` in README.md');

@@ -1,46 +1,48 @@
-// quatkit for JavaScript: `const qk = await createQuatkit()` loads the
-// WebAssembly build of the C++ core once and returns the API.
-import { loadModule, simdSupported } from './loader.js';
-import { createApi } from './api.js';
-import { describe } from './validate.js';
+// `import { multiply, fromEuler } from 'quatkit'`: the package's main entry,
+// ready on import.  Its top-level await loads the WebAssembly module once (the
+// default instance of create.js's `createQuatkit()`), and every function of
+// the API is exported bound to that instance.  Top-level await, not a
+// synchronous instantiation: browsers refuse to compile a module of more than
+// 4 KB synchronously on the main thread, and Node, browsers and bundlers all
+// support it (README, "Ready on import", gives the measurements).
+// `quatkit/create` is the same without the await, for loading it yourself.
+import { createQuatkit } from './create.js';
 
-export { QuatkitError } from './errors.js';
-export { simdSupported };
-
-let loading = null;
-
-/**
- * Loads quatkit (once: later calls return the same promise).
- * @param {{ simd?: boolean, wasmBinary?: Uint8Array }} [options] force the SIMD or scalar build, or pass the .wasm bytes
- */
-export function createQuatkit(options) {
-  if (options !== undefined) {
-    const bad = badOptions(options);
-    if (bad !== null) return Promise.reject(bad);
-    return loadModule(options).then(({ module, simd }) => createApi(module, simd));
-  }
-  loading ??= loadModule().then(({ module, simd }) => createApi(module, simd));
-  return loading;
-}
-
-/** The error for options createQuatkit cannot use, else null (checked before loading, so no half-made instance). */
-function badOptions(options) {
-  if (typeof options !== 'object' || options === null) {
-    return new TypeError(`createQuatkit: \`options\` must be an object {simd?, wasmBinary?}, got ${describe(options)}`);
-  }
-  const { simd, wasmBinary } = options;
-  if (simd !== undefined && typeof simd !== 'boolean') return new TypeError(`createQuatkit: \`options.simd\` must be a boolean, got ${describe(simd)}`);
-  if (wasmBinary === undefined) return null;
-  if (!(wasmBinary instanceof Uint8Array || wasmBinary instanceof ArrayBuffer)) {
-    return new TypeError(`createQuatkit: \`options.wasmBinary\` must be a Uint8Array of the .wasm file, got ${describe(wasmBinary)}`);
-  }
-  let valid = false;
-  try {
-    valid = WebAssembly.validate(wasmBinary);
-  } catch {
-    /* a detached buffer */
-  }
-  return valid ? null : new RangeError('createQuatkit: `options.wasmBinary` is not a valid WebAssembly module');
-}
-
+export { createQuatkit, QuatkitError, simdSupported } from './create.js';
 export default createQuatkit;
+
+const quatkit = await createQuatkit().catch((error) => {
+  throw new Error(
+    `quatkit: could not load its WebAssembly module on import (${error?.message ?? error}). ` +
+      "To load it yourself (e.g. from bytes you fetched), import { createQuatkit } from 'quatkit/create' " +
+      'and call createQuatkit({ wasmBinary })',
+    { cause: error },
+  );
+});
+
+// Every member of the API (tests/wasm/entry.test.js checks that none is missing).
+export const {
+  build,
+  // algebra
+  identity, fromWXYZ, fromXYZW, fromScalarVector, toArray, add, subtract, negate, scale, divide,
+  multiply, compose, dot, norm, squaredNorm, conjugate, inverse, normalize, isUnit, approxEqual,
+  sameRotation, canonical,
+  // rotation
+  rotate, rotateSandwich, rotateInverse, fromAxisAngle, toAxisAngle, angle, fromRotationVector, toRotationVector,
+  // matrices
+  toMat3, toMat3Normalized, toMat4, fromMat3, fromMat3Orthogonalized, fromMat4, orthogonalityError,
+  determinant, isRotation,
+  // interpolation
+  slerp, nlerp, squad, squadControlPoint, squadKeys, makeSignConsistent, exp, log, pow,
+  // Euler angles
+  eulerConventions, fromEuler, toEuler,
+  // geometry and sets of rotations
+  angularDistance, fromTwoVectors, lookRotation, swingTwist, mean, alignVectors, randomRotation,
+  // integration
+  integrate, angularVelocity,
+  // text
+  format, parse,
+  // batches and heap arrays
+  rotateVectors, rotateVectorsEach, multiplyPairs, slerpPairs, normalizeArray, toMat3Array, toMat4Array,
+  heapBytes, allocF32, allocF64, HeapArray,
+} = quatkit;
