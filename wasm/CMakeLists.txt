@@ -76,4 +76,8 @@ foreach(flavour simd scalar)
   set_target_properties(${target} PROPERTIES
     SUFFIX ".mjs"
     RUNTIME_OUTPUT_DIRECTORY "${QUATKIT_WASM_DIST}")
+  # Emscripten's loader minified further (see minify_glue.mjs), after each link.
+  add_custom_command(TARGET ${target} POST_BUILD
+    COMMAND "${QUATKIT_NODE}" "${CMAKE_CURRENT_SOURCE_DIR}/minify_glue.mjs" "${QUATKIT_WASM_DIST}/${target}.mjs"
+    VERBATIM)
 endforeach()
