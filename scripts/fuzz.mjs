@@ -15,18 +15,19 @@ import { existsSync, mkdirSync, readdirSync, readFileSync, rmSync } from 'node:f
 import path from 'node:path';
 import { spawnSync } from 'node:child_process';
 import { pathToFileURL } from 'node:url';
-import { root, runOrExit } from './native.mjs';
+import { exitOnBuildFailure, root, runBuildStep, runOrExit } from './native.mjs';
 
 export const fuzzTargets = ['text_parse', 'text_format', 'from_matrix', 'euler', 'exp_log', 'batch', 'mean_align'];
 const buildDir = path.join('build', 'fuzz');
 const seedDir = path.join('tests', 'fuzz', 'corpus');
 
+/** Configures (first time only) and builds build/fuzz; throws a BuildFailure when either fails. */
 export function buildFuzz() {
   if (!existsSync(path.join(root, buildDir, 'CMakeCache.txt'))) {
-    runOrExit('cmake', ['-S', '.', '-B', buildDir, '-DCMAKE_BUILD_TYPE=RelWithDebInfo', '-DCMAKE_CXX_COMPILER=clang++',
+    runBuildStep('cmake', ['-S', '.', '-B', buildDir, '-DCMAKE_BUILD_TYPE=RelWithDebInfo', '-DCMAKE_CXX_COMPILER=clang++',
       '-DQUATKIT_FUZZ=ON', '-DQUATKIT_BUILD_TESTS=OFF', '-DQUATKIT_INSTALL=OFF']);
   }
-  runOrExit('cmake', ['--build', buildDir, '--parallel', '2']);
+  runBuildStep('cmake', ['--build', buildDir, '--parallel', '2']);
 }
 
 const exe = (name) => path.join(root, buildDir, 'tests', 'fuzz', name);
@@ -74,9 +75,9 @@ function fuzzOne(target, seconds) {
   return { target, status: r.status ?? 1, runs, seconds: (Date.now() - started) / 1000 };
 }
 
-/** Builds, checks the corpus, fuzzes each target; returns 0 when all pass. */
-export function fuzz({ seconds = 8, targets = fuzzTargets } = {}) {
-  buildFuzz();
+/** Builds (unless `build` is false: the caller did), checks the corpus, fuzzes each target; returns 0 when all pass. */
+export function fuzz({ seconds = 8, targets = fuzzTargets, build = true } = {}) {
+  if (build) buildFuzz();
   const drift = corpusDrift();
   if (drift.length > 0) {
     console.error(`[quatkit] tests/fuzz/corpus is not make_corpus's output:\n  ${drift.join('\n  ')}\n` +
@@ -110,10 +111,10 @@ if (process.argv[1] !== undefined && import.meta.url === pathToFileURL(process.a
     process.exit(2);
   }
   if (writeCorpus) {
-    buildFuzz();
+    await exitOnBuildFailure(buildFuzz);
     rmSync(path.join(root, seedDir), { recursive: true, force: true });
     runOrExit(exe('make_corpus'), [path.join(root, seedDir)]);
     process.exit(0);
   }
-  process.exit(fuzz({ seconds, targets: targets.length > 0 ? targets : fuzzTargets }));
+  process.exit(await exitOnBuildFailure(() => fuzz({ seconds, targets: targets.length > 0 ? targets : fuzzTargets })));
 }

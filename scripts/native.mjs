@@ -16,6 +16,31 @@ export function run(command, args, options = {}) {
   return r.status ?? 1;
 }
 
+/**
+ * A build step that failed.  The stage that needed it stops there: its tests
+ * do not run on what an older build left behind (scripts/stages.mjs).
+ */
+export class BuildFailure extends Error {
+  name = 'BuildFailure';
+}
+
+/** Runs one step of a build; throws a BuildFailure when it fails. */
+export function runBuildStep(command, args, options) {
+  const status = run(command, args, options);
+  if (status !== 0) throw new BuildFailure(`build step failed (exit ${status}): ${command} ${args.join(' ')}`);
+}
+
+/** For a command line: runs `main`; a BuildFailure exits 1 with its message (the build's output is above it). */
+export async function exitOnBuildFailure(main) {
+  try {
+    return await main();
+  } catch (error) {
+    if (!(error instanceof BuildFailure)) throw error;
+    console.error(`[quatkit] ${error.message}`);
+    process.exit(1);
+  }
+}
+
 export function runOrExit(command, args, options) {
   const status = run(command, args, options);
   if (status !== 0) {
@@ -34,13 +59,13 @@ export const nativeBuilds = {
   bench: ['-DCMAKE_BUILD_TYPE=Release', '-DCMAKE_CXX_COMPILER=g++', '-DQUATKIT_BENCHMARKS=ON', '-DQUATKIT_BUILD_TESTS=OFF', '-DQUATKIT_INSTALL=OFF'],
 };
 
-/** Configures (first time only) and builds build/<name>. */
+/** Configures (first time only) and builds build/<name>; throws a BuildFailure when either fails. */
 export function buildNative(name) {
   const dir = path.join('build', name);
   if (!existsSync(path.join(root, dir, 'CMakeCache.txt'))) {
-    runOrExit('cmake', ['-S', '.', '-B', dir, ...nativeBuilds[name]]);
+    runBuildStep('cmake', ['-S', '.', '-B', dir, ...nativeBuilds[name]]);
   }
-  runOrExit('cmake', ['--build', dir, '--parallel', jobs]);
+  runBuildStep('cmake', ['--build', dir, '--parallel', jobs]);
   return dir;
 }
 

@@ -5,10 +5,10 @@
 import path from 'node:path';
 import { ensureNpmDependencies } from './npm-dependencies.mjs';
 import { ensureDist, buildWeb, serveWeb, webOut } from './web.mjs';
-import { root } from './native.mjs';
+import { exitOnBuildFailure, root } from './native.mjs';
 
 ensureNpmDependencies();
-await ensureDist();
+await exitOnBuildFailure(ensureDist);
 await buildWeb();
 const port = Number(process.env.PORT) || 5173;
 const { url } = await serveWeb({ port });

@@ -1,37 +1,61 @@
 // `npm test`: installs what is missing, builds everything, runs every suite.
-//   1. native (g++): Catch2 suite, header compile checks (C++17/20), CMake consumers
-//   2. valgrind: that Catch2 build under memcheck (scripts/valgrind.mjs)
-//   3. sanitize (clang++): the Catch2 suite under ASan + UBSan
-//   4. fuzz (clang++, libFuzzer + ASan + UBSan): every target of tests/fuzz for
-//      8 s from the committed seed corpus (longer: node scripts/fuzz.mjs --seconds 600)
-//   5. wasm (Emscripten): the npm package in dist/, its node:test suites (tests/wasm/)
-//   6. bench: the benchmark programs build and answer correctly on a tiny N (tests/bench/; nothing is timed)
-//   7. web: the playground built with Vite, driven in Debian's Chromium (tests/web/)
+// `npm test -- wasm web` (or `npm run test:wasm`, …) runs only those stages,
+// in this order:
+//   native    (g++): Catch2 suite, header compile checks (C++17/20), CMake consumers
+//   valgrind  that Catch2 build under memcheck (scripts/valgrind.mjs)
+//   sanitize  (clang++): the Catch2 suite under ASan + UBSan
+//   fuzz      (clang++, libFuzzer + ASan + UBSan): every target of tests/fuzz for
+//             8 s from the committed seed corpus (longer: node scripts/fuzz.mjs --seconds 600)
+//   wasm      (Emscripten): the npm package in dist/, its node:test suites (tests/wasm/)
+//   bench     the benchmark programs build and answer correctly on a tiny N (tests/bench/; nothing is timed)
+//   web       the playground built with Vite, driven in Debian's Chromium (tests/web/)
+// A failed build stops the stages that need it (scripts/stages.mjs); the others still run.
 import { ensureSystemPackages, nativePackages, hardeningPackages, wasmPackages, browserPackages, benchPackages } from './system-packages.mjs';
 import { ensureNpmDependencies } from './npm-dependencies.mjs';
 import { buildNative, testNative, run } from './native.mjs';
 import { buildWasm } from './wasm.mjs';
-import { fuzz } from './fuzz.mjs';
+import { buildFuzz, fuzz } from './fuzz.mjs';
 import { valgrindSuite } from './valgrind.mjs';
+import { runStages } from './stages.mjs';
 
-ensureSystemPackages([...nativePackages, ...hardeningPackages, ...wasmPackages, ...browserPackages, ...benchPackages], 'the native, hardening, WebAssembly, benchmark and browser builds and tests');
+const nodeTests = (...dirs) => () => run('node', ['--test', '--test-reporter=spec', ...dirs]);
+
+/** @type {Record<string, import('./stages.mjs').Stage & { packages: string[] }>} */
+const stages = {
+  native: { packages: nativePackages, builds: ['native'], test: () => testNative('build/native') },
+  valgrind: { packages: [...nativePackages, ...hardeningPackages], builds: ['native'], test: () => valgrindSuite() },
+  sanitize: { packages: nativePackages, builds: ['sanitize'], test: () => testNative('build/sanitize') },
+  fuzz: { packages: nativePackages, builds: ['fuzz'], test: () => fuzz({ seconds: 8, build: false }) },
+  // tests/scripts: the orchestration itself (this runner's stage logic), beside the package's suites.
+  wasm: { packages: [...nativePackages, ...wasmPackages, ...browserPackages], builds: ['wasm'], test: nodeTests('tests/wasm/', 'tests/scripts/') },
+  // tests/bench builds build/bench itself; its JS side runs on dist/.
+  bench: { packages: [...nativePackages, ...wasmPackages, ...benchPackages, ...browserPackages], builds: ['wasm'], test: nodeTests('tests/bench/') },
+  web: { packages: [...nativePackages, ...wasmPackages, ...browserPackages], builds: ['wasm'], test: nodeTests('tests/web/') },
+};
+
+const builds = {
+  native: () => buildNative('native'),
+  sanitize: () => buildNative('sanitize'),
+  fuzz: buildFuzz,
+  wasm: buildWasm,
+};
+
+const requested = process.argv.slice(2);
+const unknown = requested.filter((name) => !(name in stages));
+if (unknown.length > 0) {
+  console.error(`[quatkit] unknown stage ${unknown.join(', ')}: the stages are ${Object.keys(stages).join(', ')} (npm test -- wasm web)`);
+  process.exit(2);
+}
+// The given stages in the order above, or all of them.
+const names = Object.keys(stages).filter((name) => requested.length === 0 || requested.includes(name));
+
+const packages = [...new Set(names.flatMap((name) => stages[name].packages))];
+ensureSystemPackages(packages, `the ${names.join(', ')} stage${names.length > 1 ? 's' : ''}`);
 ensureNpmDependencies();
 
-const failures = [];
-for (const name of ['native', 'sanitize']) {
-  const dir = buildNative(name);
-  if (testNative(dir) !== 0) failures.push(name);
-  if (name === 'native' && (await valgrindSuite()) !== 0) failures.push('valgrind');
-}
-if (fuzz({ seconds: 8 }) !== 0) failures.push('fuzz');
-
-buildWasm();
-if (run('node', ['--test', '--test-reporter=spec', 'tests/wasm/']) !== 0) failures.push('wasm');
-if (run('node', ['--test', '--test-reporter=spec', 'tests/bench/']) !== 0) failures.push('bench');
-if (run('node', ['--test', '--test-reporter=spec', 'tests/web/']) !== 0) failures.push('web');
-
+const failures = await runStages(names, stages, builds);
 if (failures.length > 0) {
-  console.error(`\n[quatkit] FAILED suites: ${failures.join(', ')}`);
+  console.error(`\n[quatkit] FAILED: ${failures.join(', ')}`);
   process.exit(1);
 }
-console.log('\n[quatkit] all suites passed');
+console.log(`\n[quatkit] passed: ${names.join(', ')}`);

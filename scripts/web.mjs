@@ -97,7 +97,8 @@ if (import.meta.url === pathToFileURL(process.argv[1] ?? '').href) {
   if (command === 'build') {
     const { ensureNpmDependencies } = await import('./npm-dependencies.mjs');
     ensureNpmDependencies();
-    await ensureDist();
+    const { exitOnBuildFailure } = await import('./native.mjs');
+    await exitOnBuildFailure(ensureDist);
     await buildWeb({ force: true });
     console.log(`[quatkit] playground built in ${path.relative(root, webOut)}/ (static, relative paths)`);
   } else if (command === 'serve') {

@@ -6,4 +6,4 @@ import type { Quatkit } from './quatkit.js';
 /** Loads quatkit and resolves to the API: without options, the instance the ES module's exports are bound to. */
 export declare function createQuatkit(options?: { simd?: boolean; wasmBinary?: Uint8Array }): Promise<Quatkit>;
 export { createQuatkit as default };
-export type * from './quatkit.js';
+export type { Quatkit };

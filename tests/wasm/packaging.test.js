@@ -327,7 +327,7 @@ test('TypeScript: the declarations resolve through "exports" (tsc --noEmit, stri
     path.join(project, 'types-check.ts'),
     `import { createQuatkit, QuatkitError, simdSupported, multiply, fromEuler, HeapArray, type Quat, type Quatkit } from 'quatkit';
 import createDefault from 'quatkit';
-import { createQuatkit as createOnly, type Vec3 } from 'quatkit/create';
+import { createQuatkit as createOnly, type Quatkit as Api } from 'quatkit/create';
 
 // Ready on import: the named exports are typed as the members of Quatkit.
 const direct: Quat = multiply(fromEuler([0.1, 0.2, 0.3], 'ZYX'), { w: 1, x: 0, y: 0, z: 0 });
@@ -351,8 +351,8 @@ qk.rotate(q, [1, 0, 0]).w;
 // @ts-expect-error the order is 'wxyz' or 'xyzw'
 qk.toArray(q, 'zyxw');
 export { x, build, same, flag, isError, direct, sameLoader, heap };
-const v: Vec3 = qk.rotate(q, [1, 0, 0]);
-export { v };
+const api: Api = qk;
+export { api };
 `,
   );
   // CommonJS: require('quatkit') resolves to index.d.cts (the "require" condition).
