@@ -38,9 +38,11 @@ if (rolldown === null) {
   // Two passes: create.js with everything it imports, then index.js with
   // ./create.js kept as an import (one copy of the API for both entries).
   const chunks = [];
-  for (const [entry, external] of [
-    ['create.js', []],
-    ['index.js', [/^\.\/create\.js$/]],
+  // index.js is the list of the API's names: mangled, each would be written
+  // three times (destructured, renamed, exported) instead of twice.
+  for (const [entry, external, mangle] of [
+    ['create.js', [], { keepNames: true }],
+    ['index.js', [/^\.\/create\.js$/], false],
   ]) {
     const bundle = await rolldown({
       input: path.join(jsDir, entry),
@@ -54,7 +56,7 @@ if (rolldown === null) {
       // keepNames: class names appear in messages ("got HeapArray") and stacks.
       minify: {
         compress: { keepNames: { function: true, class: true } },
-        mangle: { keepNames: true },
+        mangle,
         codegen: { removeWhitespace: false },
       },
       comments: false,
