@@ -7,13 +7,14 @@
 set(QUATKIT_WASM_DIST "${PROJECT_BINARY_DIR}/dist" CACHE PATH "Where the npm package's files are assembled")
 
 # One source per area of the core; each holds the raw exports of that area
-# (see src/scratch.hpp for the calling convention).  src/embind_surface.cpp
-# holds what crosses through embind instead: text, enums, errors, the mean
-# of an array — calls whose own work outweighs embind's 100–300 ns.
+# (see src/scratch.hpp for the calling convention).  src/surface.cpp holds
+# those that take or return text (format, parse, error and convention
+# names), the enum values and the mean of an array; wasm/js/surface.js
+# converts their strings.
 set(quatkit_wasm_sources
   src/algebra.cpp src/rotation.cpp src/matrices.cpp src/slerp.cpp src/squad.cpp src/exp_log.cpp
   src/euler.cpp src/geometry.cpp src/sets.cpp src/random.cpp src/integration.cpp src/batch.cpp
-  src/embind_surface.cpp)
+  src/surface.cpp)
 # The hot paths: single operations a frame calls thousands of times, and the
 # batch kernels.  -O3 there (at -Oz a multiply takes 29 ns instead of 6, a
 # batch multiply 31 ns per element instead of 3); everything else is built
@@ -61,11 +62,10 @@ foreach(flavour simd scalar)
     target_compile_options(${target} PRIVATE -msimd128)
     target_link_options(${target} PRIVATE -msimd128)
   endif()
-  # -lembind (Emscripten >= 3.1.6; the older --bind is deprecated): embind's
-  # glue costs some KB gzipped, affordable since text.hpp stopped pulling in
-  # iostreams; the hot paths stay raw exports all the same.
+  # No embind: its JS runtime was 8 of the loader's 10 KB gzipped, for the
+  # seven calls that src/surface.cpp now makes raw exports.
   target_link_options(${target} PRIVATE
-    -Oz -fno-exceptions -lembind
+    -Oz -fno-exceptions
     -sMALLOC=emmalloc            # smaller than dlmalloc; the heap sees few, large allocations
     -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createModule
     -sENVIRONMENT=web            # the loader hands the module its bytes: no Node-only code

@@ -2,16 +2,16 @@
 // built with the same keys in the same order one hidden class, and a field
 // that has only ever held numbers is stored as an unboxed double.  If any
 // object on the same path of keys (w, x, y, z) once held something else —
-// embind's own bookkeeping did, before embind_surface.cpp stopped using a
-// quaternion value_object — the field becomes "tagged" for every such
+// embind's bookkeeping did, when the text functions went through embind and
+// a quaternion value_object — the field becomes "tagged" for every such
 // object in the program, and each store of a number into it allocates (a
 // single-op multiply into an `out` object went from 12 to 38 ns).
 //
 // Checked with V8's --trace-generalization in a child process: load the
-// package, call every part of it that goes through embind and a sample of
+// package, call every part of it that returns a structured outcome
+// (wasm/js/surface.js: text, errors, Euler names, the mean) and a sample of
 // the rest, then build quaternions and vectors the way users do and store
-// doubles into them.  Outside Emscripten's glue (whose embind records,
-// {ok, w, x, y, z, error}, are a hidden-class tree of their own), every
+// doubles into them.  Outside Emscripten's glue, every
 // generalization of a w, x, y or z field must stay within the number
 // representations (none → Smi → double), never a heap object or tagged.
 import { test } from 'node:test';
@@ -24,7 +24,7 @@ const root = fileURLToPath(new URL('../..', import.meta.url));
 const child = `
 import { createQuatkit } from 'quatkit';
 const qk = await createQuatkit();
-// Everything that crosses through embind, successes and errors.
+// Everything that returns a structured outcome, successes and errors.
 const q = qk.fromAxisAngle({ x: 0, y: 0, z: 1 }, 0.5);
 qk.parse(qk.format(q));
 qk.parse(qk.format(q, 'hamilton', 6));
@@ -51,7 +51,7 @@ probe.quatkitProbe = 0.5;
 console.log('done');
 `;
 
-test("embind's bookkeeping leaves the fields of users' {w, x, y, z} and {x, y, z} objects unboxed doubles", () => {
+test("the package's outcome records leave the fields of users' {w, x, y, z} and {x, y, z} objects unboxed doubles", () => {
   const r = spawnSync(process.execPath, ['--trace-generalization', '--input-type=module', '-e', child], {
     cwd: root,
     encoding: 'utf8',

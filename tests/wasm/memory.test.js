@@ -85,7 +85,7 @@ function runMixed(calls, seed, { verify = false } = {}) {
 test('the heap is stable over 1,000,000 mixed calls, error paths included, and the module still works', () => {
   const missing = [...new Set(workload(createRng(0)).map(([name]) => name))].filter((name) => typeof qk[name] !== 'function');
   assert.deepEqual(missing, [], 'API functions of the workload');
-  // warm up (first-use allocations: embind types, staging buffers), checking that every call succeeds or fails as it must
+  // warm up (first-use allocations: staging buffers), checking that every call succeeds or fails as it must
   runMixed(30_000, 1, { verify: true });
   const before = heap();
   const errors = runMixed(1_000_000, 2);

@@ -3,10 +3,10 @@
 // modules (dist/index.js and dist/create.js, which it imports; not the source
 // maps, which only devtools fetch, nor the CommonJS entry). The SIMD set is
 // what current engines load; the scalar set is the fallback. Both must stay
-// under 85 KB (85,000 bytes): a guard against growth. The issue's target is
-// 60 KB, which this build misses (80 KB): the .wasm alone is 60 KB, most of it
-// the -O3 batch kernels (40 KB of the 170 KB raw; -Os makes them 10-50x
-// slower) and embind's share (its JS runtime is most of the glue's 8 KB).
+// under 75 KB (75,000 bytes): a guard against growth. The issue's target is
+// 60 KB, which this build misses (71 KB): the .wasm alone is 56 KB, a quarter
+// of its 162 KB raw the -O3 batch kernels (at -Os they are 10-50x slower), and
+// the C library's printf and strtod that the text functions use.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { existsSync, readdirSync, readFileSync } from 'node:fs';
@@ -15,13 +15,13 @@ import { fileURLToPath } from 'node:url';
 import { gzipSync, constants } from 'node:zlib';
 
 const dist = fileURLToPath(new URL('../../dist/', import.meta.url));
-const limit = 85_000;
+const limit = 75_000;
 
 const gzipped = (file) => gzipSync(readFileSync(path.join(dist, file)), { level: constants.Z_BEST_COMPRESSION }).length;
 const kb = (bytes) => `${(bytes / 1000).toFixed(1)} KB`;
 
 for (const flavour of ['simd', 'scalar']) {
-  test(`gzipped JS + wasm of the ${flavour} build < 85 KB`, () => {
+  test(`gzipped JS + wasm of the ${flavour} build < 75 KB`, () => {
     assert.ok(existsSync(path.join(dist, 'index.js')), 'dist/ is not built: run `node scripts/build-wasm.mjs` first (`npm test` builds it)');
     const ours = readdirSync(dist).filter((f) => f.endsWith('.js')).sort();
     const files = [`quatkit_${flavour}.wasm`, `quatkit_${flavour}.mjs`, ...ours];

@@ -2,6 +2,9 @@
 // when the engine validates SIMD instructions, the scalar one otherwise.
 // The module is handed its bytes (`wasmBinary`), so Emscripten's own file
 // loading — fetch() on a path in Node, __dirname — is never reached.
+// The exports that take or return strings get their JS side here
+// (surface.js), under the names the area modules call.
+import { createSurface } from './surface.js';
 
 // A minimal module using one v128 instruction: (func (result v128) i32.const 0 i32x4.splat)
 const simdProbe = new Uint8Array([
@@ -45,5 +48,6 @@ export async function loadModule(options = {}) {
       simd ? new URL('./quatkit_simd.wasm', import.meta.url) : new URL('./quatkit_scalar.wasm', import.meta.url),
     ));
   const module = await glue.default({ wasmBinary });
+  Object.assign(module, createSurface(module));
   return { module, simd };
 }

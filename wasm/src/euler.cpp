@@ -1,8 +1,7 @@
 // Raw exports: Euler angles in the 24 conventions (quatkit/euler.hpp).
 // A convention crosses as its index in quatkit::all_euler_conventions;
 // JavaScript builds its name → index table from the names and asks the
-// core's parser about any other name, both through embind
-// (embind_surface.cpp).
+// core's parser about any other name, both in surface.cpp.
 #include <emscripten/emscripten.h>
 
 #include <array>

@@ -1,6 +1,6 @@
 // Raw export over sets in the heap: Wahba's problem (quatkit/align.hpp),
 // vectors x y z as packed doubles (the layout of vec3d); `weights` may be
-// null.  (The mean rotation crosses through embind: embind_surface.cpp.)
+// null.  (The mean rotation is in surface.cpp.)
 #include <emscripten/emscripten.h>
 
 #include <cstddef>
