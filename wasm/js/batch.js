@@ -25,7 +25,7 @@ function detached(a) {
 }
 
 export function batch({ module, raw }, staging, { HeapArray, owns }) {
-  // The kernels' component_order values, from the core's enum (embind).
+  // The kernels' component_order values, from the core's enum (surface.js).
   const orderValue = orders.map((name) => module.ComponentOrder[name].value);
   const kernels = {};
   for (const kind of ['f32', 'f64']) {

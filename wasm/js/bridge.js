@@ -1,7 +1,7 @@
 // The bridge to one instantiated module: its raw exports, the output area
 // results are read from, and the core's errors as QuatkitError.  (The
-// module's embind functions — text, enums, errors, mean — are properties of
-// `module`: see wasm/src/embind_surface.cpp.)
+// functions that take or return text — format, parse, errors, Euler names,
+// mean — are properties of `module`: see wasm/js/surface.js.)
 //
 // Calling convention (wasm/src/scratch.hpp): operands go in as arguments,
 // results come back in a static area of doubles; an export returns 0 or
@@ -30,10 +30,10 @@ export function createBridge(module) {
   const out = () => (view.length !== 0 ? view : (view = new Float64Array(module.HEAPF64.buffer, outAt, 32)));
 
   /**
-   * The QuatkitError for a core error {code, message, position} (an embind
-   * CoreError): the core's message with its function name replaced by the JS
-   * name `fn`, the errc name as `code`, and the position (parse offset or
-   * array index).
+   * The QuatkitError for a core error {code, message, position} (as
+   * module.lastError() and the outcomes of surface.js give it): the core's
+   * message with its function name replaced by the JS name `fn`, the errc
+   * name as `code`, and the position (parse offset or array index).
    */
   function fromCore(fn, { code, message, position }) {
     const colon = message.indexOf(': ');

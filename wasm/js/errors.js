@@ -2,7 +2,7 @@
 // type) or RangeError (wrong length, non-finite, out of range); failures of
 // the math itself (zero quaternion, zero axis, parse failure, ...) are
 // QuatkitError carrying the core's error code (the errc's name, which
-// comes from the core through embind's lastError / CoreError).
+// comes from the core through module.lastError(), wasm/js/surface.js).
 
 /** A degenerate-math failure reported by the C++ core (`try_*` forms). */
 export class QuatkitError extends Error {

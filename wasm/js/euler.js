@@ -3,7 +3,7 @@
 // axes); angle n is about axis letter n, radians.  The names and their order
 // come from the core (all_euler_conventions); a name not among them is
 // judged by the core's parser, whose message the RangeError carries — both
-// through embind (wasm/src/embind_surface.cpp); the conversions themselves
+// exports of wasm/src/surface.cpp (wasm/js/surface.js); the conversions themselves
 // are raw exports taking the convention's index.
 import { isQuat, badQuat, num, describe } from './validate.js';
 

@@ -33,7 +33,7 @@ export function sets({ module, raw, coreError, fromCore, quatResult }, staging) 
       list('mean', 'quats', quats);
       const weighted = weightList('mean', weights, quats.length);
       // Staged in the heap like alignVectors's sets; the outcome (value or
-      // error) comes back by value through embind.
+      // error) comes back as an outcome record (surface.js).
       staging.begin();
       staging.quats('mean', 'quats', quats);
       const w = weighted ? staging.weights('mean', 'weights', weights) : 0;

@@ -1,7 +1,7 @@
 // Quaternions as text (quatkit/text.hpp): format in three notations, exact
-// round trip by default, and parse any of them.  Both go through embind
-// (wasm/src/embind_surface.cpp): strings and the parse outcome cross by
-// value; the core reports a parse error's position in UTF-16 code units.
+// round trip by default, and parse any of them.  Both are exports of
+// wasm/src/surface.cpp, whose strings wasm/js/surface.js converts; the core
+// reports a parse error's position in UTF-16 code units.
 import { isQuat, badQuat, choice, describe } from './validate.js';
 
 const notations = ['sheet', 'hamilton', 'array_wxyz'];
