@@ -12,6 +12,7 @@ import { fileURLToPath } from 'node:url';
 
 const dist = new URL('../../dist/', import.meta.url);
 const api = new URL('../../wasm/js/api.js', import.meta.url);
+const surface = new URL('../../wasm/js/surface.js', import.meta.url);
 const runs = 9;
 
 const programs = {
@@ -23,8 +24,8 @@ console.log(performance.now() - start);`,
   sync: `
 import { readFileSync } from 'node:fs';
 const start = performance.now();
-const [{ default: createModule }, { createApi }] = await Promise.all([
-  import(${JSON.stringify(new URL('quatkit_simd.mjs', dist).href)}), import(${JSON.stringify(api.href)})]);
+const [{ default: createModule }, { createApi }, { createSurface }] = await Promise.all([
+  import(${JSON.stringify(new URL('quatkit_simd.mjs', dist).href)}), import(${JSON.stringify(api.href)}), import(${JSON.stringify(surface.href)})]);
 const module = new WebAssembly.Module(readFileSync(new URL('quatkit_simd.wasm', ${JSON.stringify(dist.href)})));
 const emscripten = {
   instantiateWasm(imports, receive) {
@@ -34,6 +35,7 @@ const emscripten = {
   },
 };
 createModule(emscripten); // MODULARIZE fills in the object it is given, synchronously here
+Object.assign(emscripten, createSurface(emscripten));
 const { multiply } = createApi(emscripten, true);
 multiply({ w: 1, x: 0, y: 0, z: 0 }, { w: 1, x: 0, y: 0, z: 0 });
 console.log(performance.now() - start);`,
