@@ -414,12 +414,12 @@ test('Vite: a consumer page built by `vite build` loads the SIMD .wasm in Chromi
   assert.equal(wasm[0].contentType, 'application/wasm');
 });
 
-test('no bundler: dist/ from a static server, `import { createQuatkit } from "./index.js"` in Chromium', async () => {
+test('no bundler: dist/ from a static server, `import { fromAxisAngle, createQuatkit } from "./index.js"` in Chromium', async () => {
   const html = `<!doctype html>
 <html lang="en"><head><meta charset="utf-8"><link rel="icon" href="data:,"><title>quatkit from dist/</title></head>
 <body><pre id="out" data-status="loading">loading…</pre>
 <script type="module">
-import { createQuatkit, simdSupported } from './index.js';
+import { createQuatkit, simdSupported, fromAxisAngle, toArray } from './index.js';
 const out = document.querySelector('#out');
 try {
   const qk = await createQuatkit();
@@ -427,7 +427,8 @@ try {
   const q = qk.fromAxisAngle([0, 0, 1], Math.PI / 2);
   const s = scalar.fromAxisAngle([0, 0, 1], Math.PI / 2);
   out.textContent = JSON.stringify({ simdSupported, build: qk.build, q: qk.toArray(q, 'wxyz'), v: qk.rotate(q, [1, 0, 0]),
-    scalarBuild: scalar.build, scalarQ: scalar.toArray(s, 'wxyz'), text: qk.format(q, 'sheet', 6) });
+    scalarBuild: scalar.build, scalarQ: scalar.toArray(s, 'wxyz'), text: qk.format(q, 'sheet', 6),
+    direct: toArray(fromAxisAngle([0, 0, 1], Math.PI / 2), 'wxyz') });
   out.dataset.status = 'done';
 } catch (error) {
   out.textContent = String(error?.stack ?? error);
@@ -453,6 +454,7 @@ try {
   assert.equal(r.build, 'simd');
   assert.equal(r.scalarBuild, 'scalar');
   assert.deepEqual(r.scalarQ, r.q, 'the scalar build agrees');
+  assert.deepEqual(r.direct, r.q, 'the direct imports, ready on import, give the same');
   if (nodeResult) assert.deepEqual(r.q, nodeResult.q, 'the same bits as in Node');
   assert.equal(r.text, '[0.707107, (0, 0, 0.707107)]');
   assert.deepEqual(seen.errors, [], 'no console errors');
