@@ -20,13 +20,18 @@ const limit = 75_000;
 const gzipped = (file) => gzipSync(readFileSync(path.join(dist, file)), { level: constants.Z_BEST_COMPRESSION }).length;
 const kb = (bytes) => `${(bytes / 1000).toFixed(1)} KB`;
 
+/** The gzipped download of one build: [file, raw bytes, gzipped bytes] each, and the total. */
+function download(flavour) {
+  assert.ok(existsSync(path.join(dist, 'index.js')), 'dist/ is not built: run `node scripts/build-wasm.mjs` first (`npm test` builds it)');
+  const ours = readdirSync(dist).filter((f) => f.endsWith('.js')).sort();
+  const files = [`quatkit_${flavour}.wasm`, `quatkit_${flavour}.mjs`, ...ours];
+  const sizes = files.map((f) => [f, readFileSync(path.join(dist, f)).length, gzipped(f)]);
+  return { ours, sizes, total: sizes.reduce((sum, [, , gz]) => sum + gz, 0) };
+}
+
 for (const flavour of ['simd', 'scalar']) {
   test(`gzipped JS + wasm of the ${flavour} build < 75 KB`, () => {
-    assert.ok(existsSync(path.join(dist, 'index.js')), 'dist/ is not built: run `node scripts/build-wasm.mjs` first (`npm test` builds it)');
-    const ours = readdirSync(dist).filter((f) => f.endsWith('.js')).sort();
-    const files = [`quatkit_${flavour}.wasm`, `quatkit_${flavour}.mjs`, ...ours];
-    const sizes = files.map((f) => [f, readFileSync(path.join(dist, f)).length, gzipped(f)]);
-    const total = sizes.reduce((sum, [, , gz]) => sum + gz, 0);
+    const { ours, sizes, total } = download(flavour);
     const oursTotal = sizes.slice(2).reduce((sum, [, , gz]) => sum + gz, 0);
     console.log(
       `# size (${flavour}), gzip -9: ${sizes[0][0]} ${kb(sizes[0][2])} (raw ${kb(sizes[0][1])}), ` +
@@ -36,3 +41,12 @@ for (const flavour of ['simd', 'scalar']) {
     assert.ok(total < limit, `gzipped total ${total} bytes ≥ ${limit}: ${sizes.map(([f, , gz]) => `${f} ${gz}`).join(', ')}`);
   });
 }
+
+// The issue's target for the default (SIMD) download, reported as a TODO while it is missed.
+const target = 60_000;
+const built = existsSync(path.join(dist, 'index.js'));
+const simdTotal = built ? download('simd').total : Infinity;
+test(`the default download ≤ ${kb(target)} gzipped (the issue's target)`, { todo: built && simdTotal > target ? `missed: ${kb(simdTotal)}` : false }, () => {
+  const { total } = download('simd');
+  assert.ok(total <= target, `${kb(total)} > ${kb(target)}`);
+});
