@@ -37,7 +37,7 @@ const stamp = (name) => {
 };
 
 // ---- dist/: the wasm package the page imports ----
-const distOutputs = ['index.js', 'api.js', 'loader.js', 'quatkit_simd.mjs', 'quatkit_simd.wasm', 'quatkit_scalar.mjs', 'quatkit_scalar.wasm'].map(
+const distOutputs = ['index.js', 'create.js', 'index.cjs', 'quatkit.d.ts', 'quatkit_simd.mjs', 'quatkit_simd.wasm', 'quatkit_scalar.mjs', 'quatkit_scalar.wasm'].map(
   (f) => path.join(distDir, f),
 );
 const distInputs = ['wasm', 'core/include', 'CMakeLists.txt'].map((p) => path.join(root, p));
@@ -97,7 +97,8 @@ if (import.meta.url === pathToFileURL(process.argv[1] ?? '').href) {
   if (command === 'build') {
     const { ensureNpmDependencies } = await import('./npm-dependencies.mjs');
     ensureNpmDependencies();
-    await ensureDist();
+    const { exitOnBuildFailure } = await import('./native.mjs');
+    await exitOnBuildFailure(ensureDist);
     await buildWeb({ force: true });
     console.log(`[quatkit] playground built in ${path.relative(root, webOut)}/ (static, relative paths)`);
   } else if (command === 'serve') {

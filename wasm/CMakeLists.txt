@@ -7,13 +7,14 @@
 set(QUATKIT_WASM_DIST "${PROJECT_BINARY_DIR}/dist" CACHE PATH "Where the npm package's files are assembled")
 
 # One source per area of the core; each holds the raw exports of that area
-# (see src/scratch.hpp for the calling convention).  src/embind_surface.cpp
-# holds what crosses through embind instead: text, enums, errors, the mean
-# of an array — calls whose own work outweighs embind's 100–300 ns.
+# (see src/scratch.hpp for the calling convention).  src/surface.cpp holds
+# those that take or return text (format, parse, error and convention
+# names), the enum values and the mean of an array; wasm/js/surface.js
+# converts their strings.
 set(quatkit_wasm_sources
   src/algebra.cpp src/rotation.cpp src/matrices.cpp src/slerp.cpp src/squad.cpp src/exp_log.cpp
   src/euler.cpp src/geometry.cpp src/sets.cpp src/random.cpp src/integration.cpp src/batch.cpp
-  src/embind_surface.cpp)
+  src/surface.cpp)
 # The hot paths: single operations a frame calls thousands of times, and the
 # batch kernels.  -O3 there (at -Oz a multiply takes 29 ns instead of 6, a
 # batch multiply 31 ns per element instead of 3); everything else is built
@@ -23,22 +24,27 @@ set(quatkit_wasm_cold_sources ${quatkit_wasm_sources})
 list(REMOVE_ITEM quatkit_wasm_cold_sources ${quatkit_wasm_hot_sources})
 
 # The JS layer (wasm/js/, one module per area of the API; see api.js) is
-# bundled and minified into ${QUATKIT_WASM_DIST}/index.js by bundle.mjs.
-set(quatkit_wasm_js
-  index.js loader.js api.js bridge.js staging.js errors.js validate.js heap_arrays.js
-  algebra.js rotation.js matrices.js interpolation.js euler.js geometry.js sets.js random.js
-  integration.js text.js batch.js)
+# bundled by bundle.mjs into ${QUATKIT_WASM_DIST}: index.js (the main entry,
+# ready on import), create.js (`quatkit/create`), their source maps, and
+# index.cjs (the CommonJS entry).
+# Every module of wasm/js/ (a new one is picked up at the next build).
+file(GLOB quatkit_wasm_js_paths CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/js/*.js" "${CMAKE_CURRENT_SOURCE_DIR}/js/*.cjs")
 find_program(QUATKIT_NODE NAMES node nodejs REQUIRED)
-list(TRANSFORM quatkit_wasm_js PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/js/" OUTPUT_VARIABLE quatkit_wasm_js_paths)
 file(MAKE_DIRECTORY "${QUATKIT_WASM_DIST}")
+set(quatkit_wasm_js_outputs index.js index.js.map create.js create.js.map index.cjs)
+list(TRANSFORM quatkit_wasm_js_outputs PREPEND "${QUATKIT_WASM_DIST}/")
 add_custom_command(
-  OUTPUT "${QUATKIT_WASM_DIST}/index.js"
+  OUTPUT ${quatkit_wasm_js_outputs}
   COMMAND "${QUATKIT_NODE}" "${CMAKE_CURRENT_SOURCE_DIR}/bundle.mjs" "${CMAKE_CURRENT_SOURCE_DIR}/js" "${QUATKIT_WASM_DIST}"
   DEPENDS ${quatkit_wasm_js_paths} bundle.mjs
-  COMMENT "Bundling wasm/js/ into ${QUATKIT_WASM_DIST}/index.js"
+  COMMENT "Bundling wasm/js/ into ${QUATKIT_WASM_DIST}/index.js and create.js"
   VERBATIM)
-add_custom_target(quatkit_wasm_js ALL DEPENDS "${QUATKIT_WASM_DIST}/index.js")
-configure_file(quatkit.d.ts "${QUATKIT_WASM_DIST}/quatkit.d.ts" COPYONLY)
+add_custom_target(quatkit_wasm_js ALL DEPENDS ${quatkit_wasm_js_outputs})
+# The declarations: quatkit.d.ts (the API, and the main entry), create.d.ts
+# (`quatkit/create`), index.d.cts (`require('quatkit')`).
+foreach(declarations quatkit.d.ts create.d.ts index.d.cts)
+  configure_file(${declarations} "${QUATKIT_WASM_DIST}/${declarations}" COPYONLY)
+endforeach()
 
 # Per source, after the build type's -O3.  (Not a target-wide -Oz: emcc keeps
 # the size level of any -Oz it sees, so a later -O3 would not undo it.)
@@ -56,11 +62,10 @@ foreach(flavour simd scalar)
     target_compile_options(${target} PRIVATE -msimd128)
     target_link_options(${target} PRIVATE -msimd128)
   endif()
-  # -lembind (Emscripten >= 3.1.6; the older --bind is deprecated): embind's
-  # glue costs some KB gzipped, affordable since text.hpp stopped pulling in
-  # iostreams; the hot paths stay raw exports all the same.
+  # No embind: its JS runtime was 8 of the loader's 10 KB gzipped, for the
+  # seven calls that src/surface.cpp now makes raw exports.
   target_link_options(${target} PRIVATE
-    -Oz -fno-exceptions -lembind
+    -Oz -fno-exceptions
     -sMALLOC=emmalloc            # smaller than dlmalloc; the heap sees few, large allocations
     -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createModule
     -sENVIRONMENT=web            # the loader hands the module its bytes: no Node-only code
@@ -71,4 +76,8 @@ foreach(flavour simd scalar)
   set_target_properties(${target} PROPERTIES
     SUFFIX ".mjs"
     RUNTIME_OUTPUT_DIRECTORY "${QUATKIT_WASM_DIST}")
+  # Emscripten's loader minified further (see minify_glue.mjs), after each link.
+  add_custom_command(TARGET ${target} POST_BUILD
+    COMMAND "${QUATKIT_NODE}" "${CMAKE_CURRENT_SOURCE_DIR}/minify_glue.mjs" "${QUATKIT_WASM_DIST}/${target}.mjs"
+    VERBATIM)
 endforeach()

@@ -1,7 +1,12 @@
-// What a browser downloads, gzipped (zlib level 9): the .wasm the loader
-// picks, its Emscripten glue .mjs, and our JS modules (dist/*.js). The SIMD
-// set is what current engines load; the scalar set is the fallback. Both must
-// stay under 100 KB (100,000 bytes).
+// What a browser downloads for `import … from 'quatkit'`, gzipped (zlib level
+// 9): the .wasm the loader picks, its Emscripten glue .mjs, and our JS
+// modules (dist/index.js and dist/create.js, which it imports; not the source
+// maps, which only devtools fetch, nor the CommonJS entry). The SIMD set is
+// what current engines load; the scalar set is the fallback. Both must stay
+// under 75 KB (75,000 bytes): a guard against growth. The issue's target is
+// 60 KB, which this build misses (71 KB): the .wasm alone is 56 KB, a quarter
+// of its 162 KB raw the -O3 batch kernels (at -Os they are 10-50x slower), and
+// the C library's printf and strtod that the text functions use.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { existsSync, readdirSync, readFileSync } from 'node:fs';
@@ -10,18 +15,23 @@ import { fileURLToPath } from 'node:url';
 import { gzipSync, constants } from 'node:zlib';
 
 const dist = fileURLToPath(new URL('../../dist/', import.meta.url));
-const limit = 100_000;
+const limit = 75_000;
 
 const gzipped = (file) => gzipSync(readFileSync(path.join(dist, file)), { level: constants.Z_BEST_COMPRESSION }).length;
 const kb = (bytes) => `${(bytes / 1000).toFixed(1)} KB`;
 
+/** The gzipped download of one build: [file, raw bytes, gzipped bytes] each, and the total. */
+function download(flavour) {
+  assert.ok(existsSync(path.join(dist, 'index.js')), 'dist/ is not built: run `node scripts/build-wasm.mjs` first (`npm test` builds it)');
+  const ours = readdirSync(dist).filter((f) => f.endsWith('.js')).sort();
+  const files = [`quatkit_${flavour}.wasm`, `quatkit_${flavour}.mjs`, ...ours];
+  const sizes = files.map((f) => [f, readFileSync(path.join(dist, f)).length, gzipped(f)]);
+  return { ours, sizes, total: sizes.reduce((sum, [, , gz]) => sum + gz, 0) };
+}
+
 for (const flavour of ['simd', 'scalar']) {
-  test(`gzipped JS + wasm of the ${flavour} build < 100 KB`, () => {
-    assert.ok(existsSync(path.join(dist, 'index.js')), 'dist/ is not built: run `node scripts/build-wasm.mjs` first (`npm test` builds it)');
-    const ours = readdirSync(dist).filter((f) => f.endsWith('.js')).sort();
-    const files = [`quatkit_${flavour}.wasm`, `quatkit_${flavour}.mjs`, ...ours];
-    const sizes = files.map((f) => [f, readFileSync(path.join(dist, f)).length, gzipped(f)]);
-    const total = sizes.reduce((sum, [, , gz]) => sum + gz, 0);
+  test(`gzipped JS + wasm of the ${flavour} build < 75 KB`, () => {
+    const { ours, sizes, total } = download(flavour);
     const oursTotal = sizes.slice(2).reduce((sum, [, , gz]) => sum + gz, 0);
     console.log(
       `# size (${flavour}), gzip -9: ${sizes[0][0]} ${kb(sizes[0][2])} (raw ${kb(sizes[0][1])}), ` +
@@ -31,3 +41,12 @@ for (const flavour of ['simd', 'scalar']) {
     assert.ok(total < limit, `gzipped total ${total} bytes ≥ ${limit}: ${sizes.map(([f, , gz]) => `${f} ${gz}`).join(', ')}`);
   });
 }
+
+// The issue's target for the default (SIMD) download, reported as a TODO while it is missed.
+const target = 60_000;
+const built = existsSync(path.join(dist, 'index.js'));
+const simdTotal = built ? download('simd').total : Infinity;
+test(`the default download ≤ ${kb(target)} gzipped (the issue's target)`, { todo: built && simdTotal > target ? `missed: ${kb(simdTotal)}` : false }, () => {
+  const { total } = download('simd');
+  assert.ok(total <= target, `${kb(total)} > ${kb(target)}`);
+});
