@@ -25,7 +25,7 @@ list(REMOVE_ITEM quatkit_wasm_cold_sources ${quatkit_wasm_hot_sources})
 # The JS layer (wasm/js/, one module per area of the API; see api.js) is
 # bundled and minified into ${QUATKIT_WASM_DIST}/index.js by bundle.mjs.
 set(quatkit_wasm_js
-  index.js loader.js api.js bridge.js staging.js errors.js validate.js heap_arrays.js
+  index.js loader.js api.js bridge.js staging.js errors.js intrinsics.js validate.js heap_arrays.js
   algebra.js rotation.js matrices.js interpolation.js euler.js geometry.js sets.js random.js
   integration.js text.js batch.js)
 find_program(QUATKIT_NODE NAMES node nodejs REQUIRED)

@@ -109,7 +109,7 @@ test('HeapArray views stay valid after memory growth', () => {
   while (heap() < before + 64 * MiB) big.push(qk.allocF64(4 * MiB / 8));
   assert.ok(heap() > before, 'the heap grew');
   assert.equal(oldView.length, 0, 'a view taken before growth is detached (re-read .array)');
-  assert.deepEqual(qs.array, snapshot, 'the data survived the growth');
+  assert.deepEqual(Float64Array.from(qs.array), snapshot, 'the data survived the growth');
   assert.equal(qs.array.buffer, big[0].array.buffer, 'the fresh view is on the current memory');
   // and it is still usable for zero-copy batch calls
   const q0 = qk.fromXYZW(qs.array.subarray(0, 4));

@@ -1,17 +1,12 @@
 // Construction, component order, and the algebra of the sheet's sections
 // 3–4 (quatkit/algebra.hpp): sums, products, norms, conjugate, inverse,
 // normalization, comparisons, canonical form.
-import { isQuat, isQuatType, badQuat, recheck, num, vec, choice, tolerance, describe, checkOut } from './validate.js';
+import { R, readQuat, badQuat, readVec, readNumbers, num, choice, tolerance, checkOut } from './validate.js';
 
 const orders = ['wxyz', 'xyzw'];
 
-function fromArray(fn, order, a) {
-  if (!Array.isArray(a) && !(ArrayBuffer.isView(a) && !(a instanceof DataView))) {
-    throw new TypeError(`${fn}: \`array\` must be an array [${order.split('').join(', ')}], got ${describe(a)}`);
-  }
-  if (a.length !== 4) throw new RangeError(`${fn}: \`array\` must have 4 components, got ${a.length}`);
-  for (let i = 0; i < 4; ++i) num(fn, `array[${i}]`, a[i]);
-}
+/** Reads an array of 4 components in `order` into R[0..3]. */
+const fromArray = (fn, order, a) => readNumbers(fn, 'array', a, 4, R, `an array [${order.split('').join(', ')}]`, 'components');
 
 export function algebra({ raw, out, coreError, quatResult, pairScalar }) {
   const add = raw('add'), subtract = raw('subtract'), negate = raw('negate'), scale = raw('scale'), divide = raw('divide');
@@ -19,119 +14,111 @@ export function algebra({ raw, out, coreError, quatResult, pairScalar }) {
   const squaredNorm = raw('squared_norm'), conjugate = raw('conjugate'), inverse = raw('inverse');
   const normalize = raw('normalize'), isUnit = raw('is_unit'), approxEqual = raw('approx_equal');
   const sameRotation = raw('same_rotation'), canonical = raw('canonical');
-  const V = new Float64Array(3);
 
-  /** One-quaternion export that cannot fail (finite input, finite result), quaternion result. */
-  const total = (fn, f) => (q, o) => {
-    if (!isQuat(q)) badQuat(fn, 'q', q);
-    f(q.w, q.x, q.y, q.z);
+  /**
+   * One-quaternion export with a quaternion result, written into `o` when
+   * given; `total`: the export cannot fail and returns no status.
+   */
+  const unary = (fn, f, total = false) => (q, o) => {
+    readQuat(fn, 'q', q);
+    const w = R[0], x = R[1], y = R[2], z = R[3];
+    checkOut(fn, o);
+    if (f(w, x, y, z) !== 0 && !total) throw coreError(fn);
     return quatResult(fn, o);
   };
-  /** Two-quaternion export with a quaternion result. */
-  const pair = (fn, f) => (a, b, o) => {
-    if (!isQuat(a)) badQuat(fn, 'a', a);
-    if (!isQuat(b)) badQuat(fn, 'b', b);
+  /** Two-quaternion export with a quaternion result, written into `o` when given. */
+  const pair = (fn, f, first = 'a', second = 'b') => (a, b, o) => {
+    readQuat(fn, first, a);
+    const aw = R[0], ax = R[1], ay = R[2], az = R[3];
+    readQuat(fn, second, b);
+    const bw = R[0], bx = R[1], by = R[2], bz = R[3];
     checkOut(fn, o);
-    const status = f(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z);
-    if (status !== 0) throw coreError(fn);
+    if (f(aw, ax, ay, az, bw, bx, by, bz) !== 0) throw coreError(fn);
     return quatResult(fn, o);
   };
   /** One-quaternion export with a scalar result. */
   const measure = (fn, f) => (q) => {
-    if (!isQuat(q)) badQuat(fn, 'q', q);
-    const status = f(q.w, q.x, q.y, q.z);
-    if (status !== 0) throw coreError(fn);
+    readQuat(fn, 'q', q);
+    if (f(R[0], R[1], R[2], R[3]) !== 0) throw coreError(fn);
     return out()[0];
   };
   const scaled = (fn, f, nonZero) => (q, k) => {
-    if (!isQuat(q)) badQuat(fn, 'q', q);
+    readQuat(fn, 'q', q);
+    const w = R[0], x = R[1], y = R[2], z = R[3];
     num(fn, 'k', k);
     if (nonZero && k === 0) throw new RangeError(`${fn}: \`k\` must be non-zero`);
-    const status = f(q.w, q.x, q.y, q.z, k);
-    if (status !== 0) throw coreError(fn);
+    if (f(w, x, y, z, k) !== 0) throw coreError(fn);
     return quatResult(fn);
   };
   const compare = (fn, f) => (a, b, tol) => {
-    if (!isQuat(a)) badQuat(fn, 'a', a);
-    if (!isQuat(b)) badQuat(fn, 'b', b);
-    return f(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z, tolerance(fn, 'tol', tol, false)) !== 0;
+    readQuat(fn, 'a', a);
+    const aw = R[0], ax = R[1], ay = R[2], az = R[3];
+    readQuat(fn, 'b', b);
+    const bw = R[0], bx = R[1], by = R[2], bz = R[3];
+    return f(aw, ax, ay, az, bw, bx, by, bz, tolerance(fn, 'tol', tol, false)) !== 0;
   };
 
   return {
     identity: () => ({ w: 1, x: 0, y: 0, z: 0 }),
     fromWXYZ(a) {
       fromArray('fromWXYZ', 'wxyz', a);
-      return { w: a[0], x: a[1], y: a[2], z: a[3] };
+      return { w: R[0], x: R[1], y: R[2], z: R[3] };
     },
     fromXYZW(a) {
       fromArray('fromXYZW', 'xyzw', a);
-      return { w: a[3], x: a[0], y: a[1], z: a[2] };
+      return { w: R[3], x: R[0], y: R[1], z: R[2] };
     },
     fromScalarVector(s, v) {
       num('fromScalarVector', 's', s);
-      vec('fromScalarVector', 'v', v, V, 0);
-      return { w: s, x: V[0], y: V[1], z: V[2] };
+      readVec('fromScalarVector', 'v', v);
+      return { w: s, x: R[0], y: R[1], z: R[2] };
     },
     toArray(q, order) {
-      if (!isQuat(q)) badQuat('toArray', 'q', q);
-      return choice('toArray', 'order', order, orders, 0) === 0 ? [q.w, q.x, q.y, q.z] : [q.x, q.y, q.z, q.w];
+      readQuat('toArray', 'q', q);
+      const w = R[0], x = R[1], y = R[2], z = R[3];
+      return choice('toArray', 'order', order, orders, 0) === 0 ? [w, x, y, z] : [x, y, z, w];
     },
 
     add: pair('add', add),
     subtract: pair('subtract', subtract),
-    negate: total('negate', negate),
+    negate: unary('negate', negate, true),
     scale: scaled('scale', scale, false),
     divide: scaled('divide', divide, true),
+    // The hot paths (bench/): their own functions, so each call site in them sees one wasm function,
+    // and their own locals, checked in place
+    // (TurboFan then knows they are numbers: 1-2 ns less per quaternion than readQuat's round trip through R).
     multiply(a, b, o) {
-      if (!isQuatType(a)) badQuat('multiply', 'a', a);
-      if (!isQuatType(b)) badQuat('multiply', 'b', b);
+      if (typeof a !== 'object' || a === null) badQuat('multiply', 'a', a);
+      const aw = a.w, ax = a.x, ay = a.y, az = a.z;
+      if (!(typeof aw === 'number' && typeof ax === 'number' && typeof ay === 'number' && typeof az === 'number' && aw - aw + (ax - ax) + (ay - ay) + (az - az) === 0)) badQuat('multiply', 'a', a, aw, ax, ay, az);
+      if (typeof b !== 'object' || b === null) badQuat('multiply', 'b', b);
+      const bw = b.w, bx = b.x, by = b.y, bz = b.z;
+      if (!(typeof bw === 'number' && typeof bx === 'number' && typeof by === 'number' && typeof bz === 'number' && bw - bw + (bx - bx) + (by - by) + (bz - bz) === 0)) badQuat('multiply', 'b', b, bw, bx, by, bz);
       checkOut('multiply', o);
-      const status = multiply(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z);
-      if (status !== 0) {
-        recheck('multiply', 'a', a, 'b', b);
-        throw coreError('multiply');
-      }
+      if (multiply(aw, ax, ay, az, bw, bx, by, bz) !== 0) throw coreError('multiply');
       return quatResult('multiply', o);
     },
-    compose(second, first, o) {
-      if (!isQuat(second)) badQuat('compose', 'second', second);
-      if (!isQuat(first)) badQuat('compose', 'first', first);
-      checkOut('compose', o);
-      const status = compose(second.w, second.x, second.y, second.z, first.w, first.x, first.y, first.z);
-      if (status !== 0) throw coreError('compose');
-      return quatResult('compose', o);
-    },
+    compose: pair('compose', compose, 'second', 'first'),
     dot: pairScalar('dot', dot),
     norm: measure('norm', norm),
     squaredNorm: measure('squaredNorm', squaredNorm),
-    conjugate(q, o) {
-      if (!isQuatType(q)) badQuat('conjugate', 'q', q);
-      if (conjugate(q.w, q.x, q.y, q.z) !== 0) recheck('conjugate', 'q', q);
-      return quatResult('conjugate', o);
-    },
-    inverse(q, o) {
-      if (!isQuat(q)) badQuat('inverse', 'q', q);
-      checkOut('inverse', o);
-      const status = inverse(q.w, q.x, q.y, q.z);
-      if (status !== 0) throw coreError('inverse');
-      return quatResult('inverse', o);
-    },
+    conjugate: unary('conjugate', conjugate),
+    inverse: unary('inverse', inverse),
     normalize(q, o) {
-      if (!isQuatType(q)) badQuat('normalize', 'q', q);
+      if (typeof q !== 'object' || q === null) badQuat('normalize', 'q', q);
+      const w = q.w, x = q.x, y = q.y, z = q.z;
+      if (!(typeof w === 'number' && typeof x === 'number' && typeof y === 'number' && typeof z === 'number' && w - w + (x - x) + (y - y) + (z - z) === 0)) badQuat('normalize', 'q', q, w, x, y, z);
       checkOut('normalize', o);
-      const status = normalize(q.w, q.x, q.y, q.z);
-      if (status !== 0) {
-        recheck('normalize', 'q', q);
-        throw coreError('normalize');
-      }
+      if (normalize(w, x, y, z) !== 0) throw coreError('normalize');
       return quatResult('normalize', o);
     },
     isUnit(q, tol) {
-      if (!isQuat(q)) badQuat('isUnit', 'q', q);
-      return isUnit(q.w, q.x, q.y, q.z, tolerance('isUnit', 'tol', tol, true)) !== 0;
+      readQuat('isUnit', 'q', q);
+      const w = R[0], x = R[1], y = R[2], z = R[3];
+      return isUnit(w, x, y, z, tolerance('isUnit', 'tol', tol, true)) !== 0;
     },
     approxEqual: compare('approxEqual', approxEqual),
     sameRotation: compare('sameRotation', sameRotation),
-    canonical: total('canonical', canonical),
+    canonical: unary('canonical', canonical, true),
   };
 }

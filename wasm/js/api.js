@@ -16,13 +16,13 @@ import { integration } from './integration.js';
 import { text } from './text.js';
 import { batch } from './batch.js';
 
-export function createApi(module, simd) {
+export function createApi(module) {
   const bridge = createBridge(module);
   const staging = createStaging(module);
   const heapArrays = createHeapArrays(module);
   return Object.freeze({
-    /** Which build is running: 'simd' or 'scalar'. */
-    build: simd ? 'simd' : 'scalar',
+    /** Which build is running: 'simd' or 'scalar', as the loaded binary says (whichever was asked for). */
+    build: module.buildName() === 'simd' ? 'simd' : 'scalar',
     ...algebra(bridge),
     ...rotation(bridge),
     ...matrices(bridge),

@@ -9,22 +9,36 @@
 // ordinary typed arrays, copied in and out through the staging buffer.  The
 // result goes to `options.out` when given, else to a new array of the
 // input's kind — a HeapArray when any operand is one.
-import { isQuat, badQuat, num, choice, describe } from './validate.js';
+//
+// Each function reads its arguments first — `q`, then `options.order` and
+// `options.out`, each once: the only reads that can run user code — then
+// measures the arrays (brand check and the engine's own typed-array
+// getters, no user code), checks every size before allocating anything,
+// and releases whatever it allocated if it fails after that.
+import { R, readQuat, num, choice, describe } from './validate.js';
+import { typedArrayName, typedLength, typedByteOffset, typedBuffer, typedSet, unusable } from './intrinsics.js';
+import { anyHeapArray, lenderOf } from './heap_arrays.js';
+import { maxHeapBytes } from './staging.js';
 
 const orders = ['wxyz', 'xyzw'];
 const typeName = { f32: 'Float32Array', f64: 'Float64Array' };
+const bytesOf = { f32: 4, f64: 8 };
 
-function detached(a) {
-  if (a.length !== 0) return false;
+/** The message for an operand that is not a HeapArray of this instance but is or looks like one; null otherwise. */
+function notOurs(fn, name, value, HeapArray) {
+  const must = `${fn}: \`${name}\` must be a HeapArray of this instance, a Float32Array or a Float64Array`;
+  if (anyHeapArray.has(value)) return `${must}, got a HeapArray of another quatkit instance (each instance has its own heap: copy it with .array.slice())`;
   try {
-    new Uint8Array(a.buffer);
-    return false;
+    if (value instanceof HeapArray || value?.constructor?.name === 'HeapArray') {
+      return `${must}, got an object that only looks like a HeapArray (a Proxy or copy of one, or an object with its prototype): pass the HeapArray itself`;
+    }
   } catch {
-    return true;
+    /* a throwing trap: it is not one */
   }
+  return null;
 }
 
-export function batch({ module, raw }, staging, { HeapArray, owns }) {
+export function batch({ module, raw }, staging, { HeapArray, inspect, owns }) {
   // The kernels' component_order values, from the core's enum (embind).
   const orderValue = orders.map((name) => module.ComponentOrder[name].value);
   const kernels = {};
@@ -42,46 +56,66 @@ export function batch({ module, raw }, staging, { HeapArray, owns }) {
     };
   }
 
-  /** What an argument is: its kind, length, and either a heap pointer or the array to copy. */
+  /** What an argument is: its kind, length, and either a heap pointer or the array to copy.  Runs no user code. */
   function operand(fn, name, value) {
-    if (value instanceof HeapArray) {
-      if (value.disposed) throw new TypeError(`${fn}: \`${name}\` is a HeapArray that was disposed`);
-      return { kind: value.kind, length: value.length, pointer: value.pointer, array: null, heap: value };
+    const h = inspect(value);
+    if (h !== null) {
+      if (h.pointer === 0) throw new TypeError(`${fn}: \`${name}\` is a HeapArray that was disposed`);
+      return { kind: h.kind, length: h.length, pointer: h.pointer, array: null, heap: value };
     }
-    const kind = value instanceof Float32Array ? 'f32' : value instanceof Float64Array ? 'f64' : null;
-    if (kind === null) {
-      throw new TypeError(`${fn}: \`${name}\` must be a Float32Array, a Float64Array or a HeapArray, got ${describe(value)}`);
+    const tag = typedArrayName(value);
+    if (tag !== 'Float32Array' && tag !== 'Float64Array') {
+      throw new TypeError(notOurs(fn, name, value, HeapArray) ?? `${fn}: \`${name}\` must be a Float32Array, a Float64Array or a HeapArray, got ${describe(value)}`);
     }
-    if (detached(value)) {
-      throw new TypeError(`${fn}: \`${name}\`'s buffer is detached (a view of the wasm heap from before it grew? re-read HeapArray.array)`);
+    if (unusable(value)) {
+      throw new TypeError(`${fn}: \`${name}\`'s buffer is detached or was shrunk below it (a view of the wasm heap from before it grew? re-read HeapArray.array)`);
     }
-    const inHeap = value.buffer === module.HEAPU8.buffer;
-    // A view of the wasm memory is used in place: only inside a HeapArray, or
-    // a kernel would write over the module's own data (found by tests/wasm/hostile.test.js).
-    if (inHeap && !owns(value.byteOffset, value.byteLength)) {
-      throw new RangeError(`${fn}: \`${name}\` views wasm memory that no live HeapArray owns (use a HeapArray's .array or a subarray of it)`);
+    const kind = tag === 'Float32Array' ? 'f32' : 'f64';
+    const length = typedLength(value), at = typedByteOffset(value);
+    const inHeap = typedBuffer(value) === typedBuffer(module.HEAPU8);
+    if (inHeap) {
+      const lender = lenderOf(value);
+      if (lender !== undefined && inspect(lender)?.pointer === 0) throw new TypeError(`${fn}: \`${name}\` is a view of a HeapArray that was disposed`);
+      // A view of the wasm memory is used in place: only inside a HeapArray, or
+      // a kernel would write over the module's own data (found by tests/wasm/hostile.test.js).
+      if (!owns(at, length * bytesOf[kind])) {
+        throw new RangeError(`${fn}: \`${name}\` views wasm memory that no live HeapArray owns (use a HeapArray's .array or a subarray of it)`);
+      }
     }
-    return { kind, length: value.length, pointer: inHeap ? value.byteOffset : -1, array: inHeap ? null : value, heap: null };
+    return { kind, length, pointer: inHeap ? at : -1, array: inHeap ? null : value, heap: null };
   }
 
+  /** `options.order` and `options.out`, each read once (their getters run here, before anything is measured). */
   function optionsOf(fn, options) {
     if (options === undefined) return { order: orderValue[0], out: undefined };
     if (typeof options !== 'object' || options === null) throw new TypeError(`${fn}: \`options\` must be an object {order?, out?}, got ${describe(options)}`);
-    return { order: orderValue[choice(fn, 'options.order', options.order, orders, 0)], out: options.out };
+    const order = options.order;
+    const out = options.out;
+    return { order: orderValue[choice(fn, 'options.order', order, orders, 0)], out };
+  }
+
+  /** The output HeapArray of a call, named after `fn` when the heap cannot hold it. */
+  function allocateResult(fn, kind, length) {
+    try {
+      return new HeapArray(kind, length);
+    } catch (error) {
+      throw new RangeError(`${fn}: cannot allocate the result (${length} scalars) in the wasm heap: ${error.message.replace(/^\w+: /, '')}`);
+    }
   }
 
   /**
    * Runs one kernel.  `inputs`: [name, operand, stride] with stride the
    * scalars per element (all must hold the same number of elements n);
    * `extras`: operands staged as they are (rotateVectors's one quaternion);
-   * `outStride`: scalars per result element.  Checks kinds, lengths and
-   * counts, stages what is not in the heap, calls
-   * `call(kernels, pointers of extras then inputs, output pointer, n)`, and
-   * returns the output array.
+   * `outStride`: scalars per result element; `outValue`: options.out.
+   * Checks kinds, lengths, counts and sizes, then stages what is not in the
+   * heap, calls `call(kernels, pointers of extras then inputs, output
+   * pointer, n)`, and returns the output array.
    */
   function run(fn, inputs, outStride, outValue, call, extras = []) {
     const [firstName, first, firstStride] = inputs[0];
     const kind = first.kind;
+    const bytes = bytesOf[kind];
     for (const [name, op, stride] of inputs) {
       if (op.kind !== kind) throw new TypeError(`${fn}: \`${name}\` is a ${typeName[op.kind]} but \`${firstName}\` is a ${typeName[kind]}: use one kind`);
       if (op.length % stride !== 0) throw new RangeError(`${fn}: \`${name}\`'s length must be a multiple of ${stride}, got ${op.length}`);
@@ -97,10 +131,6 @@ export function batch({ module, raw }, staging, { HeapArray, owns }) {
     let out;
     if (outValue === undefined) {
       out = { kind, length: outLength, pointer: -1, array: null, heap: null };
-      if (anyHeap) {
-        out.heap = new HeapArray(kind, outLength);
-        out.pointer = out.heap.pointer;
-      }
     } else {
       out = operand(fn, 'options.out', outValue);
       if (out.kind !== kind) throw new TypeError(`${fn}: \`options.out\` is a ${typeName[out.kind]} but \`${firstName}\` is a ${typeName[kind]}: use one kind`);
@@ -111,10 +141,10 @@ export function batch({ module, raw }, staging, { HeapArray, owns }) {
     // The kernels allow an output that is exactly an input, never a partial
     // overlap (it would read elements already overwritten).
     if (out.pointer >= 0) {
-      const outBytes = out.length * (kind === 'f32' ? 4 : 8);
+      const outBytes = out.length * bytes;
       for (const [name, op] of inputs) {
         if (op.pointer < 0) continue;
-        const opBytes = op.length * (kind === 'f32' ? 4 : 8);
+        const opBytes = op.length * bytes;
         const overlap = op.pointer < out.pointer + outBytes && out.pointer < op.pointer + opBytes;
         if (overlap && !(op.pointer === out.pointer && opBytes === outBytes)) {
           throw new RangeError(`${fn}: \`options.out\` partially overlaps \`${name}\` in the wasm heap: use exactly \`${name}\` (in place) or separate memory`);
@@ -122,41 +152,58 @@ export function batch({ module, raw }, staging, { HeapArray, owns }) {
       }
     }
 
-    // Staging: every operand not in the heap, and the output when it is not.
+    // Sizes, in plain arithmetic (no 32-bit wrap), all checked before anything is allocated.
     const operands = [...extras, ...inputs.map(([, op]) => op)];
-    const bytes = kind === 'f32' ? 4 : 8;
+    const newHeapOut = outValue === undefined && anyHeap;
     const staged = operands.filter((op) => op.pointer < 0);
-    if (out.pointer < 0) staged.push(out);
-    const size = (op) => (op.length * bytes + 7) & ~7;
-    if (staged.length > 0) {
-      let at = staging.reserve(staged.reduce((sum, op) => sum + size(op), 0));
-      for (const op of staged) {
-        op.pointer = at;
-        at += size(op);
-      }
+    if (out.pointer < 0 && !newHeapOut) staged.push(out);
+    const size = (op) => Math.ceil((op.length * bytes) / 8) * 8;
+    const total = staged.reduce((sum, op) => sum + size(op), 0);
+    const resultBytes = newHeapOut ? Math.max(1, outLength) * bytes : 0;
+    if (total > maxHeapBytes || resultBytes > maxHeapBytes || total + resultBytes > maxHeapBytes) {
+      throw new RangeError(`${fn}: ${n} elements need ${total + resultBytes} bytes in the wasm heap, more than it can hold (2 GiB)`);
     }
-    const heap = kind === 'f32' ? module.HEAPF32 : module.HEAPF64;
-    const shift = kind === 'f32' ? 2 : 3;
-    for (const op of operands) if (op.array !== null) heap.set(op.array, op.pointer >> shift);
 
-    call(kernels[kind], operands.map((op) => op.pointer), out.pointer, n);
-
+    if (newHeapOut) {
+      out.heap = allocateResult(fn, kind, outLength);
+      out.pointer = inspect(out.heap).pointer;
+    }
     let result = outValue;
-    if (out.heap !== null) result = out.heap;
-    else if (outValue === undefined) result = heap.slice(out.pointer >> shift, (out.pointer >> shift) + outLength);
-    else if (out.array !== null) out.array.set(heap.subarray(out.pointer >> shift, (out.pointer >> shift) + outLength));
-    if (staged.length > 0) staging.done();
+    try {
+      if (staged.length > 0) {
+        let at = staging.reserve(fn, total);
+        for (const op of staged) {
+          op.pointer = at;
+          at += size(op);
+        }
+      }
+      const heap = kind === 'f32' ? module.HEAPF32 : module.HEAPF64; // after reserve: it may have grown the memory
+      for (const op of operands) if (op.array !== null) typedSet(heap, op.array, op.pointer / bytes);
+
+      call(kernels[kind], operands.map((op) => op.pointer), out.pointer, n);
+
+      const from = out.pointer / bytes;
+      if (out.heap !== null) result = out.heap;
+      else if (outValue === undefined) result = heap.slice(from, from + outLength);
+      else if (out.array !== null) typedSet(out.array, heap.subarray(from, from + outLength));
+    } catch (error) {
+      if (newHeapOut) out.heap.dispose();
+      throw error;
+    } finally {
+      if (staged.length > 0) staging.done();
+    }
     return result;
   }
 
   return {
     rotateVectors(q, vectors, options) {
       const fn = 'rotateVectors';
-      if (!isQuat(q)) badQuat(fn, 'q', q);
+      readQuat(fn, 'q', q);
+      const w = R[0], x = R[1], y = R[2], z = R[3];
       const o = optionsOf(fn, options);
       const v = operand(fn, 'vectors', vectors);
       const Kind = v.kind === 'f32' ? Float32Array : Float64Array;
-      const one = { kind: v.kind, length: 4, pointer: -1, array: new Kind([q.w, q.x, q.y, q.z]), heap: null };
+      const one = { kind: v.kind, length: 4, pointer: -1, array: Kind.of(w, x, y, z), heap: null };
       // q is an object, staged w x y z: its kernel order is wxyz whatever `options.order` says.
       return run(fn, [['vectors', v, 3]], 3, o.out, (k, [pq, pv], pout, n) => k.rotateVectors(pq, pv, pout, n, orderValue[0]), [one]);
     },

@@ -10,12 +10,7 @@
 // once (harmless: with no arguments every export is a no-op or an error) and
 // keeps the raw function: the hot paths then pay one wasm call, nothing else.
 import { QuatkitError } from './errors.js';
-import { isOut, badOut, isQuat, badQuat } from './validate.js';
-
-/** A frozen `out`, or one whose setter throws: the engine's TypeError would not say which argument. */
-function unwritable(fn, error) {
-  throw new TypeError(`${fn}: \`out\` cannot be written (${error?.message ?? String(error)})`);
-}
+import { R, readQuat, writeQuat, writeVec } from './validate.js';
 
 export function createBridge(module) {
   const raw = (name) => {
@@ -43,41 +38,32 @@ export function createBridge(module) {
   /** The QuatkitError for a raw export that returned a non-zero status. */
   const coreError = (fn) => fromCore(fn, module.lastError());
 
-  /** The quaternion result: a new {w, x, y, z}, or written into `o` (checked) and returned. */
+  /**
+   * The quaternion result: a new {w, x, y, z}, or written into `o` (checked
+   * by the export with checkOut before the core ran) and returned.  Read out
+   * of the output area first: an `out` setter may call quatkit, which
+   * overwrites the area (or grows the memory, detaching the view).
+   */
   function quatResult(fn, o, at = 0) {
     const s = out();
-    if (o === undefined) return { w: s[at], x: s[at + 1], y: s[at + 2], z: s[at + 3] };
-    if (!isOut(o)) badOut(fn, o);
-    try {
-      o.w = s[at];
-      o.x = s[at + 1];
-      o.y = s[at + 2];
-      o.z = s[at + 3];
-    } catch (error) {
-      unwritable(fn, error);
-    }
-    return o;
+    const w = s[at], x = s[at + 1], y = s[at + 2], z = s[at + 3];
+    if (o === undefined) return { w, x, y, z };
+    return writeQuat(fn, o, w, x, y, z);
   }
   /** The vector result: a new {x, y, z}, or written into `o` (checked) and returned. */
   function vecResult(fn, o) {
     const s = out();
-    if (o === undefined) return { x: s[0], y: s[1], z: s[2] };
-    if (!isOut(o)) badOut(fn, o);
-    try {
-      o.x = s[0];
-      o.y = s[1];
-      o.z = s[2];
-    } catch (error) {
-      unwritable(fn, error);
-    }
-    return o;
+    const x = s[0], y = s[1], z = s[2];
+    if (o === undefined) return { x, y, z };
+    return writeVec(fn, o, x, y, z);
   }
 
   /** An export of two quaternions `a`, `b` with a scalar result (dot, angularDistance). */
   const pairScalar = (fn, f) => (a, b) => {
-    if (!isQuat(a)) badQuat(fn, 'a', a);
-    if (!isQuat(b)) badQuat(fn, 'b', b);
-    if (f(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z) !== 0) throw coreError(fn);
+    readQuat(fn, 'a', a);
+    const aw = R[0], ax = R[1], ay = R[2], az = R[3];
+    readQuat(fn, 'b', b);
+    if (f(aw, ax, ay, az, R[0], R[1], R[2], R[3]) !== 0) throw coreError(fn);
     return out()[0];
   };
 

@@ -5,7 +5,7 @@
 // judged by the core's parser, whose message the RangeError carries — both
 // through embind (wasm/src/embind_surface.cpp); the conversions themselves
 // are raw exports taking the convention's index.
-import { isQuat, badQuat, num, describe } from './validate.js';
+import { R, readQuat, readNumbers, describe } from './validate.js';
 
 export function euler({ module, raw, out, coreError, fromCore, quatResult }) {
   const fromEuler = raw('from_euler'), toEuler = raw('to_euler');
@@ -17,28 +17,25 @@ export function euler({ module, raw, out, coreError, fromCore, quatResult }) {
     const i = index.get(seq);
     if (i !== undefined) return i;
     if (typeof seq !== 'string') throw new TypeError(`${fn}: \`seq\` must be a string such as 'xyz' (extrinsic) or 'XYZ' (intrinsic), got ${describe(seq)}`);
-    const r = module.parseEulerConvention(seq, caller);
+    // The core counts bytes of UTF-8; a JS string's length is in UTF-16 units.  Every
+    // non-ASCII unit is none of the letters: the core judges one '?' per unit instead.
+    const r = module.parseEulerConvention(seq.replace(/[^\0-\x7f]/g, '?'), caller);
     if (r.ok) return r.index;
     throw new RangeError(`${fromCore(fn, r.error).message}, got ${describe(seq)}`);
   }
 
-  const A = new Float64Array(3);
   return {
     eulerConventions: conventions,
     fromEuler(angles, seq) {
-      if (!Array.isArray(angles) && !(ArrayBuffer.isView(angles) && !(angles instanceof DataView))) {
-        throw new TypeError(`fromEuler: \`angles\` must be an array [a, b, c] (radians), got ${describe(angles)}`);
-      }
-      if (angles.length !== 3) throw new RangeError(`fromEuler: \`angles\` must have 3 angles, got ${angles.length}`);
-      for (let i = 0; i < 3; ++i) A[i] = num('fromEuler', `angles[${i}]`, angles[i]);
-      const status = fromEuler(A[0], A[1], A[2], convention('fromEuler', 1, seq));
-      if (status !== 0) throw coreError('fromEuler');
+      readNumbers('fromEuler', 'angles', angles, 3, R, 'an array [a, b, c] (radians)', 'angles');
+      const a = R[0], b = R[1], c = R[2];
+      if (fromEuler(a, b, c, convention('fromEuler', 1, seq)) !== 0) throw coreError('fromEuler');
       return quatResult('fromEuler');
     },
     toEuler(q, seq) {
-      if (!isQuat(q)) badQuat('toEuler', 'q', q);
-      const status = toEuler(q.w, q.x, q.y, q.z, convention('toEuler', 2, seq));
-      if (status !== 0) throw coreError('toEuler');
+      readQuat('toEuler', 'q', q);
+      const w = R[0], x = R[1], y = R[2], z = R[3];
+      if (toEuler(w, x, y, z, convention('toEuler', 2, seq)) !== 0) throw coreError('toEuler');
       const s = out();
       return { angles: [s[0], s[1], s[2]], gimbalLock: s[3] !== 0 };
     },

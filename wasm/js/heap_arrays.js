@@ -1,14 +1,63 @@
 // Typed arrays that live in the wasm heap, for zero-copy batch calls.
-// A heap array owns `length` scalars of malloc'd memory; its `array` getter
-// returns a view that stays valid after memory growth (re-created when the
-// heap's buffer changes).  Free it with dispose(); a FinalizationRegistry
-// frees forgotten ones when they are garbage-collected (a safety net, not a
-// schedule: call dispose() in loops).
-
+//
+// Ownership.  A HeapArray owns `length` scalars of malloc'd memory.  Its
+// `array` getter lends a view of them — a HeapFloat32Array / HeapFloat64Array,
+// a subclass of Float32Array / Float64Array that holds its HeapArray — and
+// every subarray of a lent view is lent too and holds it as well.  So the
+// memory is freed (by dispose(), or by the FinalizationRegistry once the
+// HeapArray is collected) never while any view it lent is reachable: keeping
+// only `qk.allocF64(n).array`, or only `.array` of a HeapArray a batch
+// function returned, keeps the memory.  Views are re-made after memory
+// growth (the old ones are detached, and still hold their HeapArray, which
+// is harmless).  dispose() is the explicit end: the memory is freed at once
+// and the views lent before must not be used again (a batch call refuses
+// them; reading them shows whatever the heap holds next).  Copies made from
+// a view (slice, map, Float64Array.from) are ordinary typed arrays.
+//
+// Identity.  Only HeapArrays made by this instance are accepted by its batch
+// functions: `inspect` reads the private fields (a brand check no Proxy,
+// subclass getter or forged prototype passes), and `anyHeapArray` knows the
+// HeapArrays of every instance, to say "another instance's" in messages.
 import { describe } from './validate.js';
+import { maxHeapBytes } from './staging.js';
+import { typedSubarray, typedBuffer, typedByteOffset, typedLength } from './intrinsics.js';
 
-/** More bytes than a 32-bit wasm memory can hold: malloc's size_t would wrap such a request to a small one. */
-export const maxHeapBytes = 2 ** 31;
+/** Every HeapArray of every instance of the package. */
+export const anyHeapArray = new WeakSet();
+
+/**
+ * The lent-view class over `Base` (Float32Array or Float64Array): a view
+ * that holds its owner; `ownerOf` reads it (undefined for any other array).
+ */
+function lentViewClass(Base, name) {
+  let ownerOf;
+  class LentView extends Base {
+    #owner;
+    constructor(buffer, byteOffset, length, owner) {
+      super(buffer, byteOffset, length);
+      this.#owner = owner;
+    }
+    // Copies (slice, map, filter) are ordinary typed arrays; they own their memory.
+    static get [Symbol.species]() {
+      return Base;
+    }
+    /** A view of part of this one, lent as well: it holds the same HeapArray. */
+    subarray(begin, end) {
+      const part = typedSubarray(this, begin, end);
+      return new LentView(typedBuffer(part), typedByteOffset(part), typedLength(part), this.#owner);
+    }
+    static {
+      ownerOf = (view) => (#owner in view ? view.#owner : undefined);
+    }
+  }
+  Object.defineProperty(LentView, 'name', { value: name });
+  Object.freeze(LentView.prototype);
+  return { View: Object.freeze(LentView), ownerOf };
+}
+const f32Views = lentViewClass(Float32Array, 'HeapFloat32Array');
+const f64Views = lentViewClass(Float64Array, 'HeapFloat64Array');
+/** The HeapArray that lent `view` (a typed array), or undefined. */
+export const lenderOf = (view) => f32Views.ownerOf(view) ?? f64Views.ownerOf(view);
 
 export function createHeapArrays(module) {
   /** The live heap arrays' regions, pointer → bytes: what a view of the wasm memory may lie in. */
@@ -17,6 +66,7 @@ export function createHeapArrays(module) {
     live.delete(ptr);
     module._free(ptr);
   });
+  let inspect;
 
   class HeapArray {
     #ptr;
@@ -34,23 +84,24 @@ export function createHeapArrays(module) {
       }
       const bytes = Math.max(1, length) * (kind === 'f32' ? 4 : 8);
       // Checked first: 2^32 + 8 bytes would reach malloc as 8 (found by tests/wasm/hostile.test.js).
-      const ptr = bytes <= maxHeapBytes ? module._malloc(bytes) : 0;
-      if (ptr === 0) throw new RangeError(`${fn}: cannot allocate \`length\` = ${length} scalars in the wasm heap`);
+      if (bytes > maxHeapBytes) throw new RangeError(`${fn}: \`length\` = ${length} scalars is ${bytes} bytes, more than the wasm heap can hold (2 GiB)`);
+      const ptr = module._malloc(bytes);
+      if (ptr === 0) throw new RangeError(`${fn}: cannot allocate \`length\` = ${length} scalars (${bytes} bytes) in the wasm heap (out of memory)`);
       live.set(ptr, bytes);
       this.#ptr = ptr;
       this.#length = length;
       this.#kind = kind;
       registry.register(this, ptr, this);
+      anyHeapArray.add(this);
     }
 
-    /** A Float32Array / Float64Array over the heap memory (refreshed after growth). */
+    /** A HeapFloat32Array / HeapFloat64Array over the heap memory (re-made after growth); it keeps this HeapArray alive. */
     get array() {
       if (this.#ptr === 0) throw new TypeError('HeapArray: used after dispose()');
-      const heap = this.#kind === 'f32' ? module.HEAPF32 : module.HEAPF64;
-      if (this.#view === null || this.#view.buffer !== heap.buffer) {
-        this.#view = this.#kind === 'f32'
-          ? new Float32Array(heap.buffer, this.#ptr, this.#length)
-          : new Float64Array(heap.buffer, this.#ptr, this.#length);
+      const buffer = typedBuffer(module.HEAPU8);
+      if (this.#view === null || typedBuffer(this.#view) !== buffer) {
+        const View = this.#kind === 'f32' ? f32Views.View : f64Views.View;
+        this.#view = new View(buffer, this.#ptr, this.#length, this);
       }
       return this.#view;
     }
@@ -64,7 +115,7 @@ export function createHeapArrays(module) {
     }
     get disposed() { return this.#ptr === 0; }
 
-    /** Frees the heap memory now. Idempotent. */
+    /** Frees the heap memory now. Idempotent.  Views lent before must not be used again. */
     dispose() {
       if (this.#ptr === 0) return;
       registry.unregister(this);
@@ -72,6 +123,11 @@ export function createHeapArrays(module) {
       module._free(this.#ptr);
       this.#ptr = 0;
       this.#view = null;
+    }
+
+    static {
+      /** {pointer (0 once disposed), length, kind} of a HeapArray of this instance, else null; runs no user code. */
+      inspect = (h) => (typeof h === 'object' && h !== null && #ptr in h ? { pointer: h.#ptr, length: h.#length, kind: h.#kind } : null);
     }
   }
 
@@ -83,6 +139,7 @@ export function createHeapArrays(module) {
 
   return {
     HeapArray,
+    inspect,
     owns,
     allocF32: (length) => new HeapArray('f32', length),
     allocF64: (length) => new HeapArray('f64', length),

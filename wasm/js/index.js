@@ -17,9 +17,9 @@ export function createQuatkit(options) {
   if (options !== undefined) {
     const bad = badOptions(options);
     if (bad !== null) return Promise.reject(bad);
-    return loadModule(options).then(({ module, simd }) => createApi(module, simd));
+    return loadModule(options).then(createApi);
   }
-  loading ??= loadModule().then(({ module, simd }) => createApi(module, simd));
+  loading ??= loadModule().then(createApi);
   return loading;
 }
 

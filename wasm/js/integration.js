@@ -2,31 +2,32 @@
 // (quatkit/integrate.hpp).  `frame` says which axes ω is expressed in:
 // 'body' (the rotating body's own, what a strapped-on gyroscope measures)
 // or 'world' (the fixed ones).  Radians per second, seconds.
-import { isQuat, badQuat, num, vec, choice } from './validate.js';
+import { R, readQuat, readVec, num, choice } from './validate.js';
 
 const frames = ['body', 'world'];
 
 export function integration({ raw, coreError, quatResult, vecResult }) {
   const integrate = raw('integrate'), angularVelocity = raw('angular_velocity');
-  const V = new Float64Array(3);
 
   return {
     integrate(q, omega, dt, frame) {
-      if (!isQuat(q)) badQuat('integrate', 'q', q);
-      vec('integrate', 'omega', omega, V, 0);
+      readQuat('integrate', 'q', q);
+      const w = R[0], x = R[1], y = R[2], z = R[3];
+      readVec('integrate', 'omega', omega);
+      const ox = R[0], oy = R[1], oz = R[2];
       num('integrate', 'dt', dt);
       const f = choice('integrate', 'frame', frame, frames);
-      const status = integrate(q.w, q.x, q.y, q.z, V[0], V[1], V[2], dt, f);
-      if (status !== 0) throw coreError('integrate');
+      if (integrate(w, x, y, z, ox, oy, oz, dt, f) !== 0) throw coreError('integrate');
       return quatResult('integrate');
     },
     angularVelocity(q0, q1, dt, frame) {
-      if (!isQuat(q0)) badQuat('angularVelocity', 'q0', q0);
-      if (!isQuat(q1)) badQuat('angularVelocity', 'q1', q1);
+      readQuat('angularVelocity', 'q0', q0);
+      const aw = R[0], ax = R[1], ay = R[2], az = R[3];
+      readQuat('angularVelocity', 'q1', q1);
+      const bw = R[0], bx = R[1], by = R[2], bz = R[3];
       num('angularVelocity', 'dt', dt);
       const f = choice('angularVelocity', 'frame', frame, frames);
-      const status = angularVelocity(q0.w, q0.x, q0.y, q0.z, q1.w, q1.x, q1.y, q1.z, dt, f);
-      if (status !== 0) throw coreError('angularVelocity');
+      if (angularVelocity(aw, ax, ay, az, bw, bx, by, bz, dt, f) !== 0) throw coreError('angularVelocity');
       return vecResult('angularVelocity');
     },
   };

@@ -1,6 +1,6 @@
 // Interpolation (quatkit/slerp.hpp, squad.hpp) and the exponential,
 // logarithm and real power (exp_log.hpp).
-import { isQuat, isQuatType, badQuat, recheck, num, choice, integer, list, checkOut } from './validate.js';
+import { R, readQuat, badQuat, num, choice, integer, arrayLength, checkOut } from './validate.js';
 
 const arcs = ['shortest', 'longest', 'as_given'];
 
@@ -11,8 +11,13 @@ export function interpolation({ module, raw, coreError, quatResult }, staging) {
 
   // slerp(a, b, t, arc?, out?) — or slerp(a, b, t, out).
   const interpolator = (fn, f) => (a, b, t, arc, o) => {
-    if (!isQuatType(a)) badQuat(fn, 'a', a);
-    if (!isQuatType(b)) badQuat(fn, 'b', b);
+    // A hot path: locals checked in place, as multiply's.
+    if (typeof a !== 'object' || a === null) badQuat(fn, 'a', a);
+    const aw = a.w, ax = a.x, ay = a.y, az = a.z;
+    if (!(typeof aw === 'number' && typeof ax === 'number' && typeof ay === 'number' && typeof az === 'number' && aw - aw + (ax - ax) + (ay - ay) + (az - az) === 0)) badQuat(fn, 'a', a, aw, ax, ay, az);
+    if (typeof b !== 'object' || b === null) badQuat(fn, 'b', b);
+    const bw = b.w, bx = b.x, by = b.y, bz = b.z;
+    if (!(typeof bw === 'number' && typeof bx === 'number' && typeof by === 'number' && typeof bz === 'number' && bw - bw + (bx - bx) + (by - by) + (bz - bz) === 0)) badQuat(fn, 'b', b, bw, bx, by, bz);
     if (typeof t !== 'number' || t - t !== 0) num(fn, 't', t);
     let which = 0;
     if (arc !== undefined) {
@@ -20,72 +25,62 @@ export function interpolation({ module, raw, coreError, quatResult }, staging) {
       else which = choice(fn, 'arc', arc, arcs, 0);
     }
     checkOut(fn, o);
-    const status = f(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z, t, which);
-    if (status !== 0) {
-      recheck(fn, 'a', a, 'b', b);
-      throw coreError(fn);
-    }
+    if (f(aw, ax, ay, az, bw, bx, by, bz, t, which) !== 0) throw coreError(fn);
     return quatResult(fn, o);
   };
   const unary = (fn, f) => (q) => {
-    if (!isQuat(q)) badQuat(fn, 'q', q);
-    const status = f(q.w, q.x, q.y, q.z);
-    if (status !== 0) throw coreError(fn);
+    readQuat(fn, 'q', q);
+    if (f(R[0], R[1], R[2], R[3]) !== 0) throw coreError(fn);
     return quatResult(fn);
+  };
+  /** Reads the quaternions `qs` (named `names`), each once, in order, into an array of this call's own. */
+  const readQuats = (fn, names, qs) => {
+    const k = new Float64Array(4 * qs.length); // not a shared scratch: a later argument's getter may call quatkit
+    for (let i = 0; i < qs.length; ++i) readQuat(fn, names[i], qs[i], k, 4 * i);
+    return k;
   };
 
   return {
     slerp: interpolator('slerp', slerp),
     nlerp: interpolator('nlerp', nlerp),
     squad(q1, q2, s1, s2, t) {
-      if (!isQuat(q1)) badQuat('squad', 'q1', q1);
-      if (!isQuat(q2)) badQuat('squad', 'q2', q2);
-      if (!isQuat(s1)) badQuat('squad', 's1', s1);
-      if (!isQuat(s2)) badQuat('squad', 's2', s2);
+      const k = readQuats('squad', ['q1', 'q2', 's1', 's2'], [q1, q2, s1, s2]);
       num('squad', 't', t);
-      const status = squad(q1.w, q1.x, q1.y, q1.z, q2.w, q2.x, q2.y, q2.z, s1.w, s1.x, s1.y, s1.z, s2.w, s2.x, s2.y, s2.z, t);
+      const status = squad(k[0], k[1], k[2], k[3], k[4], k[5], k[6], k[7], k[8], k[9], k[10], k[11], k[12], k[13], k[14], k[15], t);
       if (status !== 0) throw coreError('squad');
       return quatResult('squad');
     },
     squadControlPoint(prev, q, next) {
-      if (!isQuat(prev)) badQuat('squadControlPoint', 'prev', prev);
-      if (!isQuat(q)) badQuat('squadControlPoint', 'q', q);
-      if (!isQuat(next)) badQuat('squadControlPoint', 'next', next);
-      const status = squadControlPoint(prev.w, prev.x, prev.y, prev.z, q.w, q.x, q.y, q.z, next.w, next.x, next.y, next.z);
+      const k = readQuats('squadControlPoint', ['prev', 'q', 'next'], [prev, q, next]);
+      const status = squadControlPoint(k[0], k[1], k[2], k[3], k[4], k[5], k[6], k[7], k[8], k[9], k[10], k[11]);
       if (status !== 0) throw coreError('squadControlPoint');
       return quatResult('squadControlPoint');
     },
     squadKeys(keys, i, t) {
-      list('squadKeys', 'keys', keys);
+      const n = arrayLength('squadKeys', 'keys', keys);
       // With fewer than 2 keys the core says why (no keys, or no segment).
-      if (keys.length > 1) integer('squadKeys', 'i', i, 0, keys.length - 2);
+      if (n > 1) integer('squadKeys', 'i', i, 0, n - 2);
       num('squadKeys', 't', t);
-      staging.begin();
-      staging.quats('squadKeys', 'keys', keys);
-      const p = staging.commit();
-      const status = squadKeys(p, keys.length, keys.length > 1 ? i : 0, t);
-      staging.done();
+      const status = staging.withQuats('squadKeys', 'keys', keys, n, (p) => squadKeys(p, n, n > 1 ? i : 0, t));
       if (status !== 0) throw coreError('squadKeys');
       return quatResult('squadKeys');
     },
     makeSignConsistent(keys) {
-      list('makeSignConsistent', 'keys', keys);
-      staging.begin();
-      staging.quats('makeSignConsistent', 'keys', keys);
-      const p = staging.commit();
-      makeSignConsistent(p, keys.length);
-      const h = module.HEAPF64;
-      const result = new Array(keys.length);
-      for (let k = 0, at = p >> 3; k < keys.length; ++k, at += 4) result[k] = { w: h[at], x: h[at + 1], y: h[at + 2], z: h[at + 3] };
-      staging.done();
-      return result;
+      const n = arrayLength('makeSignConsistent', 'keys', keys);
+      return staging.withQuats('makeSignConsistent', 'keys', keys, n, (p) => {
+        makeSignConsistent(p, n);
+        const h = module.HEAPF64;
+        const result = new Array(n);
+        for (let k = 0, at = p >> 3; k < n; ++k, at += 4) result[k] = { w: h[at], x: h[at + 1], y: h[at + 2], z: h[at + 3] };
+        return result;
+      });
     },
     exp: unary('exp', exp),
     log: unary('log', log),
     pow(q, t) {
-      if (!isQuat(q)) badQuat('pow', 'q', q);
-      const status = pow(q.w, q.x, q.y, q.z, num('pow', 't', t));
-      if (status !== 0) throw coreError('pow');
+      readQuat('pow', 'q', q);
+      const w = R[0], x = R[1], y = R[2], z = R[3];
+      if (pow(w, x, y, z, num('pow', 't', t)) !== 0) throw coreError('pow');
       return quatResult('pow');
     },
   };

@@ -33,17 +33,28 @@ async function readBytes(url) {
 }
 
 /**
- * Loads the Emscripten module.
+ * Loads the Emscripten module.  Bytes the caller handed in that are not a
+ * quatkit build (another module, or one whose imports the glue does not
+ * provide) reject with a RangeError naming `options.wasmBinary`, not with
+ * whatever the glue tripped over.
  * @param {{ simd?: boolean, wasmBinary?: Uint8Array }} options force a build, or hand the bytes yourself
  */
 export async function loadModule(options = {}) {
   const simd = options.simd ?? simdSupported;
   const glue = simd ? await import('./quatkit_simd.mjs') : await import('./quatkit_scalar.mjs');
-  const wasmBinary =
-    options.wasmBinary ??
-    (await readBytes(
-      simd ? new URL('./quatkit_simd.wasm', import.meta.url) : new URL('./quatkit_scalar.wasm', import.meta.url),
-    ));
-  const module = await glue.default({ wasmBinary });
-  return { module, simd };
+  if (options.wasmBinary === undefined) {
+    const url = simd ? new URL('./quatkit_simd.wasm', import.meta.url) : new URL('./quatkit_scalar.wasm', import.meta.url);
+    return glue.default({ wasmBinary: await readBytes(url) });
+  }
+  let module;
+  try {
+    module = await glue.default({ wasmBinary: options.wasmBinary });
+  } catch (error) {
+    throw foreign(error?.message ?? String(error));
+  }
+  if (typeof module?.buildName !== 'function' || typeof module._qk_out !== 'function') throw foreign('it does not export quatkit\'s functions');
+  return module;
 }
+
+const foreign = (why) =>
+  new RangeError(`createQuatkit: \`options.wasmBinary\` is not a quatkit build (${why}); pass dist/quatkit_simd.wasm or dist/quatkit_scalar.wasm of this version`);

@@ -5,7 +5,14 @@ import { num, describe } from './validate.js';
 
 export function random({ raw, quatResult }) {
   const randomRotation = raw('random_rotation');
-  const U = new Float64Array(3);
+
+  /** One draw of the generator, checked; locals, not a shared scratch: `next()` may call quatkit itself. */
+  const draw = (next, call) => {
+    const u = next();
+    if (typeof u !== 'number') throw new TypeError(`randomRotation: \`next()\` must return a number, got ${describe(u)} (call ${call})`);
+    if (!(u >= 0 && u <= 1)) throw new RangeError(`randomRotation: \`next()\` must return numbers in [0, 1], got ${u} (call ${call})`);
+    return u;
+  };
 
   return {
     randomRotation(u1, u2, u3) {
@@ -19,13 +26,8 @@ export function random({ raw, quatResult }) {
       if (typeof next !== 'function') {
         throw new TypeError(`randomRotation: pass three numbers u1, u2, u3 or a generator \`next\` returning numbers in [0, 1), got ${describe(u1)}`);
       }
-      for (let i = 0; i < 3; ++i) {
-        const u = next();
-        if (typeof u !== 'number') throw new TypeError(`randomRotation: \`next()\` must return a number, got ${describe(u)} (call ${i + 1})`);
-        if (!(u >= 0 && u <= 1)) throw new RangeError(`randomRotation: \`next()\` must return numbers in [0, 1], got ${u} (call ${i + 1})`);
-        U[i] = u;
-      }
-      randomRotation(U[0], U[1], U[2]);
+      const a = draw(next, 1), b = draw(next, 2), c = draw(next, 3);
+      randomRotation(a, b, c);
       return quatResult('randomRotation');
     },
   };

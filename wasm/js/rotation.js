@@ -1,63 +1,61 @@
 // Rotating vectors (quatkit/rotate.hpp), axis–angle (axis_angle.hpp) and the
 // rotation vector (rotation_vector.hpp).
-import { isQuat, isQuatType, badQuat, recheck, num, vec, checkOut } from './validate.js';
+import { R, readQuat, badQuat, readVec, num, checkOut } from './validate.js';
 
 export function rotation({ raw, out, coreError, quatResult, vecResult }) {
   const rotate = raw('rotate'), rotateSandwich = raw('rotate_sandwich'), rotateInverse = raw('rotate_inverse');
   const fromAxisAngle = raw('from_axis_angle'), toAxisAngle = raw('to_axis_angle'), angle = raw('angle');
   const fromRotationVector = raw('from_rotation_vector'), toRotationVector = raw('to_rotation_vector');
-  const V = new Float64Array(3);
 
   const rotator = (fn, f) => (q, v, o) => {
-    if (!isQuat(q)) badQuat(fn, 'q', q);
-    vec(fn, 'v', v, V, 0);
+    readQuat(fn, 'q', q);
+    const w = R[0], x = R[1], y = R[2], z = R[3];
+    readVec(fn, 'v', v);
+    const vx = R[0], vy = R[1], vz = R[2];
     checkOut(fn, o);
-    const status = f(q.w, q.x, q.y, q.z, V[0], V[1], V[2]);
-    if (status !== 0) throw coreError(fn);
+    if (f(w, x, y, z, vx, vy, vz) !== 0) throw coreError(fn);
     return vecResult(fn, o);
+  };
+  /** One-quaternion export that cannot fail (it returns no status), with the result `result()` reads. */
+  const fromQuat = (fn, f, result) => (q) => {
+    readQuat(fn, 'q', q);
+    f(R[0], R[1], R[2], R[3]);
+    return result();
   };
 
   return {
+    // The hot path (bench/): its own function, so its call site sees one wasm function, and its own locals, checked in place (as multiply's).
     rotate(q, v, o) {
-      if (!isQuatType(q)) badQuat('rotate', 'q', q);
-      vec('rotate', 'v', v, V, 0);
+      if (typeof q !== 'object' || q === null) badQuat('rotate', 'q', q);
+      const w = q.w, x = q.x, y = q.y, z = q.z;
+      if (!(typeof w === 'number' && typeof x === 'number' && typeof y === 'number' && typeof z === 'number' && w - w + (x - x) + (y - y) + (z - z) === 0)) badQuat('rotate', 'q', q, w, x, y, z);
+      readVec('rotate', 'v', v);
+      const vx = R[0], vy = R[1], vz = R[2];
       checkOut('rotate', o);
-      const status = rotate(q.w, q.x, q.y, q.z, V[0], V[1], V[2]);
-      if (status !== 0) {
-        recheck('rotate', 'q', q);
-        throw coreError('rotate');
-      }
+      if (rotate(w, x, y, z, vx, vy, vz) !== 0) throw coreError('rotate');
       return vecResult('rotate', o);
     },
     rotateSandwich: rotator('rotateSandwich', rotateSandwich),
     rotateInverse: rotator('rotateInverse', rotateInverse),
     fromAxisAngle(axis, a) {
-      vec('fromAxisAngle', 'axis', axis, V, 0);
-      const status = fromAxisAngle(V[0], V[1], V[2], num('fromAxisAngle', 'angle', a));
-      if (status !== 0) throw coreError('fromAxisAngle');
+      readVec('fromAxisAngle', 'axis', axis);
+      const x = R[0], y = R[1], z = R[2];
+      if (fromAxisAngle(x, y, z, num('fromAxisAngle', 'angle', a)) !== 0) throw coreError('fromAxisAngle');
       return quatResult('fromAxisAngle');
     },
-    toAxisAngle(q) {
-      if (!isQuat(q)) badQuat('toAxisAngle', 'q', q);
-      toAxisAngle(q.w, q.x, q.y, q.z);
+    toAxisAngle: fromQuat('toAxisAngle', toAxisAngle, () => {
       const s = out();
       return { axis: { x: s[0], y: s[1], z: s[2] }, angle: s[3] };
-    },
-    angle(q) {
-      if (!isQuat(q)) badQuat('angle', 'q', q);
-      angle(q.w, q.x, q.y, q.z);
-      return out()[0];
-    },
+    }),
+    angle: fromQuat('angle', angle, () => out()[0]),
     fromRotationVector(r) {
-      vec('fromRotationVector', 'r', r, V, 0);
-      const status = fromRotationVector(V[0], V[1], V[2]);
-      if (status !== 0) throw coreError('fromRotationVector');
+      readVec('fromRotationVector', 'r', r);
+      if (fromRotationVector(R[0], R[1], R[2]) !== 0) throw coreError('fromRotationVector');
       return quatResult('fromRotationVector');
     },
     toRotationVector(q) {
-      if (!isQuat(q)) badQuat('toRotationVector', 'q', q);
-      const status = toRotationVector(q.w, q.x, q.y, q.z);
-      if (status !== 0) throw coreError('toRotationVector');
+      readQuat('toRotationVector', 'q', q);
+      if (toRotationVector(R[0], R[1], R[2], R[3]) !== 0) throw coreError('toRotationVector');
       return vecResult('toRotationVector');
     },
   };

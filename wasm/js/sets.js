@@ -2,7 +2,7 @@
 // (quatkit/mean.hpp) and Wahba's problem, the rotation that best maps one
 // set of vectors onto another (align.hpp).  Errors about one element name
 // it: "mean: `quats[3]` is the zero quaternion".
-import { list, describe } from './validate.js';
+import { arrayLength, listLength, describe } from './validate.js';
 
 /**
  * Core messages name the C++ arguments ("an element of `q` is the zero
@@ -16,12 +16,12 @@ function naming(error, names) {
   return error;
 }
 
+/** Whether `weights` are given (checked: a list of one weight per element, its length read once). */
 function weightList(fn, weights, n) {
   if (weights === undefined) return false;
-  if (!Array.isArray(weights) && !(ArrayBuffer.isView(weights) && !(weights instanceof DataView))) {
-    throw new TypeError(`${fn}: \`weights\` must be an array or typed array of numbers, got ${describe(weights)}`);
-  }
-  if (weights.length !== n) throw new RangeError(`${fn}: \`weights\` must have one weight per element (${n}), got ${weights.length}`);
+  const length = listLength(fn, 'weights', weights);
+  if (length < 0) throw new TypeError(`${fn}: \`weights\` must be an array or typed array of numbers, got ${describe(weights)}`);
+  if (length !== n) throw new RangeError(`${fn}: \`weights\` must have one weight per element (${n}), got ${length}`);
   return true;
 }
 
@@ -30,31 +30,31 @@ export function sets({ module, raw, coreError, fromCore, quatResult }, staging) 
 
   return {
     mean(quats, weights) {
-      list('mean', 'quats', quats);
-      const weighted = weightList('mean', weights, quats.length);
+      const n = arrayLength('mean', 'quats', quats);
+      const weighted = weightList('mean', weights, n);
       // Staged in the heap like alignVectors's sets; the outcome (value or
       // error) comes back by value through embind.
-      staging.begin();
-      staging.quats('mean', 'quats', quats);
-      const w = weighted ? staging.weights('mean', 'weights', weights) : 0;
-      const p = staging.commit();
-      const r = module.meanOf(p, weighted ? p + 8 * w : 0, quats.length);
-      staging.done();
+      let w = 0;
+      const fill = (pack) => {
+        staging.quats('mean', 'quats', quats, n, pack);
+        if (weighted) w = staging.weights('mean', 'weights', weights, n, pack);
+      };
+      const r = staging.staged('mean', fill, (p) => module.meanOf(p, weighted ? p + 8 * w : 0, n));
       if (!r.ok) throw naming(fromCore('mean', r.error), { q: 'quats', weights: 'weights' });
       return { w: r.w, x: r.x, y: r.y, z: r.z };
     },
     alignVectors(from, to, weights) {
-      list('alignVectors', 'from', from);
-      list('alignVectors', 'to', to);
-      if (to.length !== from.length) throw new RangeError(`alignVectors: \`to\` must have as many vectors as \`from\` (${from.length}), got ${to.length}`);
-      const weighted = weightList('alignVectors', weights, from.length);
-      staging.begin();
-      staging.vectors('alignVectors', 'from', from);
-      const t = staging.vectors('alignVectors', 'to', to);
-      const w = weighted ? staging.weights('alignVectors', 'weights', weights) : 0;
-      const p = staging.commit();
-      const status = alignVectors(p, p + 8 * t, weighted ? p + 8 * w : 0, from.length);
-      staging.done();
+      const n = arrayLength('alignVectors', 'from', from);
+      const m = arrayLength('alignVectors', 'to', to);
+      if (m !== n) throw new RangeError(`alignVectors: \`to\` must have as many vectors as \`from\` (${n}), got ${m}`);
+      const weighted = weightList('alignVectors', weights, n);
+      let t = 0, w = 0;
+      const fill = (pack) => {
+        staging.vectors('alignVectors', 'from', from, n, pack);
+        t = staging.vectors('alignVectors', 'to', to, n, pack);
+        if (weighted) w = staging.weights('alignVectors', 'weights', weights, n, pack);
+      };
+      const status = staging.staged('alignVectors', fill, (p) => alignVectors(p, p + 8 * t, weighted ? p + 8 * w : 0, n));
       if (status !== 0) throw naming(coreError('alignVectors'), { from: 'from', to: 'to', weights: 'weights' });
       return quatResult('alignVectors');
     },

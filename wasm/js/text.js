@@ -2,7 +2,7 @@
 // round trip by default, and parse any of them.  Both go through embind
 // (wasm/src/embind_surface.cpp): strings and the parse outcome cross by
 // value; the core reports a parse error's position in UTF-16 code units.
-import { isQuat, badQuat, choice, describe } from './validate.js';
+import { R, readQuat, choice, describe } from './validate.js';
 
 const notations = ['sheet', 'hamilton', 'array_wxyz'];
 
@@ -12,13 +12,14 @@ export function text({ module, fromCore }) {
 
   return {
     format(q, n, digits = 0) {
-      if (!isQuat(q)) badQuat('format', 'q', q);
+      readQuat('format', 'q', q);
+      const w = R[0], x = R[1], y = R[2], z = R[3];
       const i = choice('format', 'notation', n, notations, 0);
       if (typeof digits !== 'number') throw new TypeError(`format: \`digits\` must be a number, got ${describe(digits)}`);
       if (!Number.isInteger(digits) || digits < 0 || digits > 17) {
         throw new RangeError(`format: \`digits\` must be an integer in [0, 17] (0: the shortest exact text), got ${digits}`);
       }
-      return module.formatQuat(q.w, q.x, q.y, q.z, notation[i], digits);
+      return module.formatQuat(w, x, y, z, notation[i], digits);
     },
     parse(s) {
       if (typeof s !== 'string') throw new TypeError(`parse: \`text\` must be a string, got ${describe(s)}`);

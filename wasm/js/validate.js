@@ -1,46 +1,56 @@
-// Argument checks.  Each names the function and the argument, so a message
-// reads "multiply: `b.w` must be a finite number, got NaN".  The hot paths
-// call the cheap predicates (isQuat, isNum) and build a message only when
-// one fails (the bad* functions, which always throw).
+// Reading and checking arguments: the one path every export takes.
+//
+// Each argument is read exactly once — its getters run once, in order — by
+// a reader here (readQuat, readVec, readNumbers, listLength), the values
+// read are checked, and an error names the function and the argument:
+// "multiply: `b.w` must be a finite number, got NaN".  Messages are built
+// from the values already read, never by reading the argument again.
+//
+// Readers store into a Float64Array, by default the shared scratch `R`; the
+// export copies R into locals before it reads the next argument, whose
+// getters may call quatkit (reactive stores, observables) and so read into R
+// themselves.  Everything that can run user code — getters, Proxy traps,
+// `next()` — runs before the core is called; results are read out of the
+// output area into locals before any `out` setter runs (writeQuat, writeVec).
+import { typedArrayName, typedLength, isList, unusable } from './intrinsics.js';
 
-/** A short description of a value for an error message. */
+/** The scratch the readers fill: copy it into locals before reading another argument. */
+export const R = new Float64Array(16);
+
+/** A short description of a value for an error message; never throws, whatever the value does. */
 export function describe(value) {
+  try {
+    return describeValue(value);
+  } catch {
+    return typeof value === 'object' ? 'an object' : typeof value;
+  }
+}
+function describeValue(value) {
   if (value === null) return 'null';
-  if (Array.isArray(value)) return `an array of length ${value.length}`;
   if (typeof value === 'number') return String(value);
   if (typeof value === 'string') return `the string ${JSON.stringify(value.length > 20 ? value.slice(0, 20) + '…' : value)}`;
   if (typeof value === 'function') return 'a function';
-  return typeof value === 'object' ? (value.constructor?.name ?? 'an object') : typeof value;
+  if (typeof value !== 'object') return typeof value;
+  const tag = typedArrayName(value);
+  if (tag !== undefined) return unusable(value) ? `a ${tag} whose buffer is detached or shrunk below it` : tag;
+  if (Array.isArray(value)) return `an array of length ${value.length}`;
+  const name = value.constructor?.name;
+  // A Proxy of a typed array, or an object whose prototype is one: it says Float64Array but holds no data of its own.
+  if (posesAsTypedArray(value)) return `an object posing as a ${name ?? 'typed array'} (a Proxy or a typed array's prototype, not a typed array)`;
+  return typeof name === 'string' ? name : 'an object';
 }
-
-const isList = (v) => Array.isArray(v) || (ArrayBuffer.isView(v) && !(v instanceof DataView));
+const TypedArray = Object.getPrototypeOf(Uint8Array);
+/** An object that is not a typed array but has one's prototype (a Proxy of a typed array, say). */
+function posesAsTypedArray(v) {
+  try {
+    return typedArrayName(v) === undefined && v instanceof TypedArray;
+  } catch {
+    return false;
+  }
+}
 
 /** True for a finite number. */
 export const isNum = (x) => typeof x === 'number' && x - x === 0;
-
-/** True for a {w, x, y, z} object of finite numbers. */
-export const isQuat = (q) =>
-  typeof q === 'object' &&
-  q !== null &&
-  typeof q.w === 'number' &&
-  typeof q.x === 'number' &&
-  typeof q.y === 'number' &&
-  typeof q.z === 'number' &&
-  q.w - q.w + (q.x - q.x) + (q.y - q.y) + (q.z - q.z) === 0;
-
-/**
- * True for an object whose w, x, y, z are numbers (finite or not): the hot
- * paths' test.  Their exports report a non-finite input or result through
- * their status, and `recheck` then names the argument.
- */
-export const isQuatType = (q) =>
-  typeof q === 'object' && q !== null && typeof q.w === 'number' && typeof q.x === 'number' && typeof q.y === 'number' && typeof q.z === 'number';
-
-/** After a failed hot-path export: throws the RangeError for whichever quaternion argument is not finite. */
-export function recheck(fn, name1, q1, name2, q2) {
-  quat(fn, name1, q1);
-  if (name2 !== undefined) quat(fn, name2, q2);
-}
 
 /** Throws the TypeError or RangeError for a value that is not a finite number. */
 export function badNum(fn, name, x) {
@@ -54,65 +64,110 @@ export function num(fn, name, x) {
   return badNum(fn, name, x);
 }
 
-/** Throws the error for a value that fails isQuat. */
-export function badQuat(fn, name, q) {
-  if (typeof q !== 'object' || q === null || isList(q)) {
-    throw new TypeError(
-      `${fn}: \`${name}\` must be a quaternion {w, x, y, z}` +
-        (isList(q) ? ' (for arrays, name the order: fromWXYZ or fromXYZW)' : '') +
-        `, got ${describe(q)}`,
-    );
-  }
-  for (const c of ['w', 'x', 'y', 'z']) num(fn, `${name}.${c}`, q[c]);
-  throw new TypeError(`${fn}: \`${name}\` must be a quaternion {w, x, y, z}`); // not reached
+/** Throws for the first of the components `keys` (values read: `values`) that is not a finite number. */
+function badComponents(fn, name, keys, values) {
+  for (let i = 0; i < keys.length; ++i) num(fn, `${name}.${keys[i]}`, values[i]);
 }
 
-/** `q` if it is a {w, x, y, z} object of finite numbers; throws otherwise. */
-export function quat(fn, name, q) {
-  if (isQuat(q)) return q;
-  return badQuat(fn, name, q);
+/** Throws the error for a quaternion argument `q` whose components read `w, x, y, z` (absent when q is not an object). */
+export function badQuat(fn, name, q, w, x, y, z) {
+  const list = isList(q);
+  if (typeof q === 'object' && q !== null && !list) badComponents(fn, name, 'wxyz', [w, x, y, z]);
+  throw new TypeError(
+    `${fn}: \`${name}\` must be a quaternion {w, x, y, z}` +
+      (list ? ' (for arrays, name the order: fromWXYZ or fromXYZW)' : '') +
+      `, got ${describe(q)}`,
+  );
+}
+
+/**
+ * Reads a quaternion {w, x, y, z} of finite numbers — each component once —
+ * into T[at .. at + 4) (default: R[0..3]); throws naming `name` otherwise.
+ */
+export function readQuat(fn, name, q, T = R, at = 0) {
+  if (typeof q === 'object' && q !== null) {
+    const w = q.w, x = q.x, y = q.y, z = q.z;
+    if (typeof w === 'number' && typeof x === 'number' && typeof y === 'number' && typeof z === 'number' && w - w + (x - x) + (y - y) + (z - z) === 0) {
+      T[at] = w;
+      T[at + 1] = x;
+      T[at + 2] = y;
+      T[at + 3] = z;
+      return;
+    }
+    badQuat(fn, name, q, w, x, y, z);
+  }
+  badQuat(fn, name, q);
+}
+
+/**
+ * The length of a list argument (an Array, a Proxy of one, or a genuine
+ * typed array, measured by the engine's own getter), read once; -1 when `v`
+ * is not a list.  A typed array whose buffer is detached or was shrunk
+ * below it is a TypeError naming `name`.
+ */
+export function listLength(fn, name, v) {
+  if (typedArrayName(v) !== undefined) {
+    if (unusable(v)) throw new TypeError(`${fn}: \`${name}\`'s buffer is detached or was shrunk below it (a view of the wasm heap from before it grew? re-read HeapArray.array)`);
+    return typedLength(v);
+  }
+  return isList(v) ? v.length : -1;
 }
 
 /**
  * Reads a vector — {x, y, z} or [x, y, z] (array or typed array) of finite
- * numbers — into T[at], T[at + 1], T[at + 2]; throws otherwise.
+ * numbers, each component once — into T[at .. at + 3) (default: R[0..2]);
+ * throws naming `name` otherwise.
  */
-export function vec(fn, name, v, T, at) {
+export function readVec(fn, name, v, T = R, at = 0) {
   if (typeof v === 'object' && v !== null) {
-    let x = v.x, y, z;
+    const x = v.x;
     if (typeof x === 'number') {
-      y = v.y;
-      z = v.z;
-    } else if (isList(v) && v.length === 3) {
-      x = v[0];
-      y = v[1];
-      z = v[2];
+      const y = v.y, z = v.z;
+      if (typeof y === 'number' && typeof z === 'number' && x - x + (y - y) + (z - z) === 0) {
+        T[at] = x;
+        T[at + 1] = y;
+        T[at + 2] = z;
+        return;
+      }
+      badComponents(fn, name, 'xyz', [x, y, z]);
     }
-    if (typeof x === 'number' && typeof y === 'number' && typeof z === 'number' && x - x + (y - y) + (z - z) === 0) {
-      T[at] = x;
-      T[at + 1] = y;
-      T[at + 2] = z;
-      return;
-    }
-  }
-  badVec(fn, name, v);
-}
-
-function badVec(fn, name, v) {
-  if (isList(v)) {
-    if (v.length !== 3) throw new RangeError(`${fn}: \`${name}\` must have 3 components, got ${v.length}`);
-    for (let i = 0; i < 3; ++i) num(fn, `${name}[${i}]`, v[i]);
-  } else if (typeof v === 'object' && v !== null) {
-    for (const c of ['x', 'y', 'z']) num(fn, `${name}.${c}`, v[c]);
+    readVecList(fn, name, v, x, T, at);
+    return;
   }
   throw new TypeError(`${fn}: \`${name}\` must be a vector {x, y, z} or [x, y, z], got ${describe(v)}`);
 }
+/** readVec of an object whose `x` (read as `x`) is not a number: [x, y, z] as a list. */
+function readVecList(fn, name, v, x, T, at) {
+  const n = listLength(fn, name, v);
+  if (n >= 0 && n !== 3) throw new RangeError(`${fn}: \`${name}\` must have 3 components, got ${n}`);
+  if (n === 3) {
+    const a = v[0], b = v[1], c = v[2];
+    if (isNum(a) && isNum(b) && isNum(c)) {
+      T[at] = a;
+      T[at + 1] = b;
+      T[at + 2] = c;
+      return;
+    }
+    for (const [i, e] of [a, b, c].entries()) num(fn, `${name}[${i}]`, e);
+  }
+  if (!posesAsTypedArray(v)) num(fn, `${name}.x`, x);
+  throw new TypeError(`${fn}: \`${name}\` must be a vector {x, y, z} or [x, y, z], got ${describe(v)}`);
+}
 
-/** Reads a matrix of `size` finite numbers (array or typed array, column-major) into T[0 .. size). */
-export function mat(fn, name, m, size, T) {
-  if (!isList(m)) throw new TypeError(`${fn}: \`${name}\` must be an array of ${size} numbers (column-major), got ${describe(m)}`);
-  if (m.length !== size) throw new RangeError(`${fn}: \`${name}\` must have ${size} numbers (column-major), got ${m.length}`);
-  for (let i = 0; i < size; ++i) T[i] = num(fn, `${name}[${i}]`, m[i]);
+/**
+ * Reads a list of exactly `size` finite numbers (array or typed array, each
+ * element once) into T[0 .. size).  `shape` completes "must be …" and `unit`
+ * "must have `size` …" in the messages.
+ */
+export function readNumbers(fn, name, m, size, T, shape, unit) {
+  const n = listLength(fn, name, m);
+  if (n < 0) throw new TypeError(`${fn}: \`${name}\` must be ${shape}, got ${describe(m)}`);
+  if (n !== size) throw new RangeError(`${fn}: \`${name}\` must have ${size} ${unit}, got ${n}`);
+  for (let i = 0; i < size; ++i) {
+    const x = m[i];
+    if (typeof x === 'number' && x - x === 0) T[i] = x;
+    else badNum(fn, `${name}[${i}]`, x);
+  }
 }
 
 /** A tolerance: a finite number ≥ 0; `undefined` gives NaN (the core's default) when `optional`. */
@@ -140,24 +195,86 @@ export function integer(fn, name, n, lo, hi) {
   return n;
 }
 
-/** An array (a real Array) of anything, checked element by element by the caller. */
-export function list(fn, name, a) {
-  if (!Array.isArray(a)) throw new TypeError(`${fn}: \`${name}\` must be an array, got ${describe(a)}`);
-  return a;
+/** The length of an array argument (a real Array, or a Proxy of one), read once; its elements are read by the caller. */
+export function arrayLength(fn, name, a) {
+  if (!isList(a) || typedArrayName(a) !== undefined) throw new TypeError(`${fn}: \`${name}\` must be an array, got ${describe(a)}`);
+  return a.length;
 }
 
 /**
  * True when `out` can receive a result: an object without a `length` (so
  * not an array or typed array, whose order would be ambiguous).  Every
  * single operation asks, so it stays cheap: a frozen `out` is found when the
- * result is written (bridge.js turns the engine's TypeError into one naming
+ * result is written (writeQuat turns the engine's TypeError into one naming
  * `out`), not here — Object.isFrozen took a multiply from 14 to 46 ns.
  */
 export const isOut = (out) => typeof out === 'object' && out !== null && out.length === undefined;
 export function badOut(fn, out) {
-  throw new TypeError(`${fn}: \`out\` must be an object to write the result into, got ${typeof out === 'object' && out !== null && Object.isFrozen(out) ? 'a frozen object' : describe(out)}`);
+  let frozen = false;
+  try {
+    frozen = typeof out === 'object' && out !== null && Object.isFrozen(out);
+  } catch {
+    /* a revoked Proxy */
+  }
+  throw new TypeError(`${fn}: \`out\` must be an object to write the result into, got ${frozen ? 'a frozen object' : describe(out)}`);
 }
 /** Checks an optional `out` before the computation, so a bad one is reported whatever the math does. */
 export function checkOut(fn, out) {
   if (out !== undefined && !isOut(out)) badOut(fn, out);
+}
+
+/**
+ * Writes a result (its components already read into locals) into `out`,
+ * checked beforehand by checkOut.  A write that fails (a frozen or sealed
+ * object, a getter without a setter, a throwing setter) puts the components
+ * written before it back as they were — `out` is not left half written —
+ * and is a TypeError naming `out`.  The fast path: four reads, four stores.
+ */
+export function writeQuat(fn, o, w, x, y, z) {
+  const w0 = o.w, x0 = o.x, y0 = o.y, z0 = o.z;
+  let k = 0;
+  try {
+    o.w = w;
+    k = 1;
+    o.x = x;
+    k = 2;
+    o.y = y;
+    k = 3;
+    o.z = z;
+    return o;
+  } catch (error) {
+    return unwritable(fn, error, o, 'wxyz', [w0, x0, y0, z0], k);
+  }
+}
+/** Writes a vector result into `out`, like writeQuat. */
+export function writeVec(fn, o, x, y, z) {
+  const x0 = o.x, y0 = o.y, z0 = o.z;
+  let k = 0;
+  try {
+    o.x = x;
+    k = 1;
+    o.y = y;
+    k = 2;
+    o.z = z;
+    return o;
+  } catch (error) {
+    return unwritable(fn, error, o, 'xyz', [x0, y0, z0], k);
+  }
+}
+/** Puts back the `written` components before the one that failed, and throws naming `out`. */
+function unwritable(fn, error, o, keys, before, written) {
+  for (let j = written - 1; j >= 0; --j) {
+    try {
+      o[keys[j]] = before[j];
+    } catch {
+      /* it took the new value; it may refuse the old one */
+    }
+  }
+  let text;
+  try {
+    text = error?.message ?? String(error);
+  } catch {
+    text = 'its setter threw';
+  }
+  throw new TypeError(`${fn}: \`out\` cannot be written (${text})`);
 }

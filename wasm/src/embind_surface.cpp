@@ -104,6 +104,16 @@ core_error last_error() {
           static_cast<double>(quatkit_wasm::last_error_position)};
 }
 
+/// Which build this binary is, "simd" (-msimd128) or "scalar": the JS layer
+/// reports it as qk.build, whichever glue loaded it.
+std::string build_name() {
+#ifdef __wasm_simd128__
+  return "simd";
+#else
+  return "scalar";
+#endif
+}
+
 /// The 24 names of quatkit::all_euler_conventions in order, space-separated.
 std::string euler_convention_names() {
   std::string names;
@@ -182,4 +192,5 @@ EMSCRIPTEN_BINDINGS(quatkit) {
   em::function("parseEulerConvention", &parse_euler_convention);
   em::function("meanOf", &mean_of);
   em::function("heapBytes", &heap_bytes);
+  em::function("buildName", &build_name);
 }
