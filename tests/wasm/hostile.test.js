@@ -19,6 +19,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import createQuatkitDefault, { createQuatkit, QuatkitError, simdSupported } from 'quatkit';
 import { createRng } from './support/rng.js';
+import { validArgs } from './support/valid_calls.js';
 
 class GetterError extends Error {}
 
@@ -204,35 +205,6 @@ function specs(qk) {
     HeapArray: [oneOf('kind', ['f32', 'f64'], false), param('length', (n, args) => heapLength(args[0] === 'f32' ? 4 : 8)(n))],
     heapBytes: [],
   };
-}
-
-/** A valid call of each function (random but acceptable arguments). */
-function validArgs(name, rng) {
-  const u = () => rng.unitQuat(), g = () => rng.quat(), v = () => rng.vec3(2), n = () => rng.range(-2, 2);
-  const rz = (x) => [Math.cos(x), Math.sin(x), 0, -Math.sin(x), Math.cos(x), 0, 0, 0, 1]; // a rotation matrix, closed form
-  const f64 = (k) => rng.f64(k);
-  const table = {
-    identity: [], fromWXYZ: [[n(), n(), n(), n()]], fromXYZW: [[n(), n(), n(), n()]], fromScalarVector: [n(), v()],
-    toArray: [g(), 'xyzw'], add: [g(), g()], subtract: [g(), g()], negate: [g()], scale: [g(), n()], divide: [g(), 2],
-    multiply: [g(), g()], compose: [u(), u()], dot: [g(), g()], norm: [g()], squaredNorm: [g()], conjugate: [g()],
-    inverse: [g()], normalize: [g()], canonical: [g()], isUnit: [u()], approxEqual: [u(), u(), 1e-6], sameRotation: [u(), u(), 1e-6],
-    rotate: [u(), v()], rotateSandwich: [g(), v()], rotateInverse: [u(), v()], fromAxisAngle: [v(), n()], toAxisAngle: [g()],
-    angle: [g()], fromRotationVector: [v()], toRotationVector: [g()], toMat3: [u()], toMat3Normalized: [g()], toMat4: [u(), v()],
-    fromMat3: [rz(n())], fromMat3Orthogonalized: [rz(n()).map((x) => 2 * x)],
-    fromMat4: [[...rz(n()).slice(0, 3), 0, ...rz(1).slice(3, 6), 0, 0, 0, 1, 0, 1, 2, 3, 1]],
-    orthogonalityError: [rz(n())], determinant: [rz(n())], isRotation: [rz(n()), 1e-9],
-    slerp: [u(), u(), rng.float()], nlerp: [u(), u(), rng.float(), 'longest'],
-    squad: [u(), u(), u(), u(), rng.float()], squadControlPoint: [u(), u(), u()], squadKeys: [[u(), u(), u()], 1, rng.float()],
-    makeSignConsistent: [[u(), u(), u()]], exp: [g()], log: [g()], pow: [g(), n()],
-    fromEuler: [[n(), n(), n()], 'ZYX'], toEuler: [g(), 'xyz'], angularDistance: [u(), u()], fromTwoVectors: [v(), v()],
-    lookRotation: [v(), v()], swingTwist: [g(), v()], mean: [[u(), u(), u()], [1, 2, 3]], alignVectors: [[v(), v(), v()], [v(), v(), v()]],
-    randomRotation: [rng.float(), rng.float(), rng.float()], integrate: [u(), v(), rng.float(), 'body'],
-    angularVelocity: [u(), u(), 0.5, 'world'], format: [g(), 'hamilton'], parse: ['[0.5, (0.5, -0.5, 0.5)]'],
-    rotateVectors: [u(), f64(6)], rotateVectorsEach: [rng.unitQuats(2), f64(6)], multiplyPairs: [rng.unitQuats(2), rng.unitQuats(2)],
-    slerpPairs: [rng.unitQuats(2), rng.unitQuats(2), 0.25], normalizeArray: [f64(8)], toMat3Array: [rng.unitQuats(2)],
-    toMat4Array: [rng.unitQuats(2), { order: 'xyzw' }], allocF32: [3], allocF64: [4], HeapArray: ['f64', 2], heapBytes: [],
-  };
-  return table[name];
 }
 
 /** The batch functions' arguments as wasm/js/batch.js must accept them (`owned`: a view inside a live HeapArray). */

@@ -163,12 +163,23 @@ export function readNumbers(fn, name, m, size, T, shape, unit) {
   const n = listLength(fn, name, m);
   if (n < 0) throw new TypeError(`${fn}: \`${name}\` must be ${shape}, got ${describe(m)}`);
   if (n !== size) throw new RangeError(`${fn}: \`${name}\` must have ${size} ${unit}, got ${n}`);
-  for (let i = 0; i < size; ++i) {
-    const x = m[i];
-    if (typeof x === 'number' && x - x === 0) T[i] = x;
-    else badNum(fn, `${name}[${i}]`, x);
+  // An element getter (or a Proxy's trap) may call quatkit, which reads into T = R too: all
+  // elements go to a scratch of this nesting depth first, then to T.
+  const S = (numberScratch[depth] ??= new Float64Array(16));
+  ++depth;
+  try {
+    for (let i = 0; i < size; ++i) {
+      const x = m[i];
+      if (typeof x === 'number' && x - x === 0) S[i] = x;
+      else badNum(fn, `${name}[${i}]`, x);
+    }
+  } finally {
+    --depth;
   }
+  for (let i = 0; i < size; ++i) T[i] = S[i];
 }
+const numberScratch = [];
+let depth = 0;
 
 /** A tolerance: a finite number ≥ 0; `undefined` gives NaN (the core's default) when `optional`. */
 export function tolerance(fn, name, tol, optional) {
