@@ -8,6 +8,10 @@
 // a TypeError, a wrong length or a non-finite / out-of-range value a
 // RangeError, both naming the function and the argument; degenerate math is
 // a QuatkitError carrying the core's error code.  Never a silent NaN.
+// Each argument is read exactly once (getters, Proxy traps and `next()` run
+// once, before the core is called, and may themselves call quatkit); typed
+// arrays are measured by the engine's own getters, not their `length`; an
+// `out` is written last, and a write it refuses leaves it as it was.
 
 /** A quaternion w + xi + yj + zk (the sheet's [s, (x, y, z)], s = w). A plain object, passed by value. */
 export interface Quat {
@@ -72,9 +76,21 @@ type ViewOf<K extends HeapKind> = K extends 'f32' ? Float32Array : Float64Array;
  * the batch functions.  Free it with dispose(); a FinalizationRegistry frees
  * forgotten ones when they are garbage-collected (a safety net, not a
  * schedule).  Using a disposed HeapArray is a TypeError.
+ *
+ * Ownership: every view it lends (`array`, and any subarray of it) holds the
+ * HeapArray, so the memory is never freed by the registry while one is
+ * reachable — keeping only `qk.allocF64(n).array` is safe.  dispose() frees
+ * at once: views lent before must not be used after it (batch functions
+ * refuse them).  Only HeapArrays of the instance that made them are accepted.
  */
 export interface HeapArray<K extends HeapKind = HeapKind> {
-  /** A view of the heap memory, re-made when the heap has grown (so re-read it after other calls rather than keeping it). */
+  /**
+   * A view of the heap memory: a HeapFloat32Array / HeapFloat64Array, a
+   * subclass of Float32Array / Float64Array that keeps this HeapArray alive
+   * (its slice(), map() and Float64Array.from copies are ordinary arrays).  It
+   * is re-made when the memory has grown, which detaches the old one (length
+   * 0): re-read it after other quatkit calls rather than keeping it across them.
+   */
   readonly array: ViewOf<K>;
   /** Number of scalars. */
   readonly length: number;
@@ -118,7 +134,7 @@ export interface EulerAngles {
 }
 
 export interface Quatkit {
-  /** Which WebAssembly build is running. */
+  /** Which WebAssembly build is running, as the loaded binary says (also when `wasmBinary` was the other build's). */
   readonly build: 'simd' | 'scalar';
 
   // ---- construction and component order ----
@@ -304,7 +320,12 @@ export interface Quatkit {
   heapBytes(): number;
 }
 
-/** Loads the WebAssembly module once (later calls return the same promise) and resolves to the API. Options force a build or pass the .wasm bytes (then a new instance); options it cannot use reject with a TypeError or RangeError naming them. */
+/**
+ * Loads the WebAssembly module once (later calls return the same promise) and
+ * resolves to the API. Options force a build or pass the .wasm bytes (then a
+ * new instance); options it cannot use — bytes that are not a quatkit build
+ * included — reject with a TypeError or RangeError naming them.
+ */
 export function createQuatkit(options?: { simd?: boolean; wasmBinary?: Uint8Array }): Promise<Quatkit>;
 export default createQuatkit;
 /** True when the engine supports WebAssembly SIMD (the SIMD build is then used). */
