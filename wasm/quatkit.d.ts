@@ -28,6 +28,9 @@ export interface Vec3 {
   z: number;
 }
 
+/** Where a vector result may be written: an {x, y, z} object (a three.js Vector3 too), or x, y, z by index into an array of 3 or a gl-matrix vec3. */
+export type Vec3Out = Vec3 | number[] | Float32Array | Float64Array;
+
 /** A 3-D vector argument: an {x, y, z} object, or an [x, y, z] array or typed array. */
 export type Vec3Like = { readonly x: number; readonly y: number; readonly z: number } | readonly [number, number, number] | Float32Array | Float64Array;
 
@@ -186,12 +189,16 @@ export interface Quatkit {
   canonical(q: Quat, out?: Quat): Quat;
 
   // ---- rotation of vectors, axis–angle, rotation vector ----
-  /** v' = q v q⁻¹ for a unit q, fast form (a non-unit q also scales: use rotateSandwich). Writes into `out` when given. */
-  rotate(q: Quat, v: Vec3Like, out?: Vec3): Vec3;
-  /** q v q⁻¹ evaluated literally: a rotation by q/‖q‖ for any non-zero q. */
-  rotateSandwich(q: Quat, v: Vec3Like, out?: Vec3): Vec3;
-  /** The inverse rotation q⁻¹ v q, for unit q. */
-  rotateInverse(q: Quat, v: Vec3Like, out?: Vec3): Vec3;
+  /**
+   * v' = q v q⁻¹ for a unit q, fast form (a non-unit q also scales: use rotateSandwich).
+   * Writes into `out` when given — an {x, y, z} object (a three.js Vector3 too) or an
+   * array / Float32Array / Float64Array of 3 (a gl-matrix vec3) — and returns it.
+   */
+  rotate<O extends Vec3Out = Vec3>(q: Quat, v: Vec3Like, out?: O): O;
+  /** q v q⁻¹ evaluated literally: a rotation by q/‖q‖ for any non-zero q. `out` as for rotate. */
+  rotateSandwich<O extends Vec3Out = Vec3>(q: Quat, v: Vec3Like, out?: O): O;
+  /** The inverse rotation q⁻¹ v q, for unit q. `out` as for rotate. */
+  rotateInverse<O extends Vec3Out = Vec3>(q: Quat, v: Vec3Like, out?: O): O;
   /** The rotation by `angle` radians about `axis` (any non-zero length; right-hand rule); QuatkitError 'zero_norm' for a zero axis. */
   fromAxisAngle(axis: Vec3Like, angle: number): Quat;
   /** Unit axis and angle in [0, π] (q and −q agree); the identity gives axis (1, 0, 0), angle 0. */

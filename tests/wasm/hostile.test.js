@@ -116,13 +116,19 @@ const writable = (o, key) => {
   }
   return Object.isExtensible(o);
 };
-const isOutValue = (v) => typeof v === 'object' && v !== null && v.length === undefined && ['w', 'x', 'y', 'z'].every((k) => writable(v, k));
+const isOutValue = (v) => typeof v === 'object' && v !== null && typeof v.length !== 'number' && ['w', 'x', 'y', 'z'].every((k) => writable(v, k));
 /**
  * An out the API checks before computing (an object without a length, not
  * frozen) but that still refuses a write (a getter without a setter): the
  * TypeError comes when it is written, so degenerate math may report first.
  */
-const outVerdict = (v) => v === undefined || isOutValue(v) || (typeof v === 'object' && v !== null && v.length === undefined && !Object.isFrozen(v) ? 'late' : false);
+const outVerdict = (v) => v === undefined || isOutValue(v) || (typeof v === 'object' && v !== null && typeof v.length !== 'number' && !Object.isFrozen(v) ? 'late' : false);
+/** A vector result's out: also an Array, Float32Array or Float64Array of 3, written by index (a frozen array refuses late). */
+const vecOutVerdict = (v) => {
+  if (Array.isArray(v) && v.length === 3) return Object.isFrozen(v) ? 'late' : true;
+  if ((v instanceof Float32Array || v instanceof Float64Array) && v.length === 3) return true;
+  return outVerdict(v);
+};
 const plainQuat = (v) => ({ w: v.w, x: v.x, y: v.y, z: v.z });
 const plainVec = (v) => (typeof v.x === 'number' ? { x: v.x, y: v.y, z: v.z } : [v[0], v[1], v[2]]);
 const same = (v) => v;
@@ -133,6 +139,7 @@ const quat = (name) => param(name, isQuatValue, plainQuat);
 const vec = (name) => param(name, isVecValue, plainVec);
 const numbers = (name, n) => param(name, (v) => isNumbers(v, n), elements);
 const out = param('out', outVerdict, () => undefined);
+const vecOut = param('out', vecOutVerdict, () => undefined);
 const oneOf = (name, values, optional = true) => param(name, (v) => (optional && v === undefined) || values.includes(v));
 const tol = (name, optional) => param(name, (v) => (optional && v === undefined) || (finite(v) && v >= 0));
 const quatList = (name) => param(name, (v) => Array.isArray(v) && elements(v).every(isQuatValue), (v) => elements(v).map(plainQuat));
@@ -167,7 +174,7 @@ function specs(qk) {
     dot: [a, b], norm: [q], squaredNorm: [q],
     conjugate: [q, out], inverse: [q, out], normalize: [q, out], canonical: [q, out],
     isUnit: [q, tol('tol', true)], approxEqual: [a, b, tol('tol', false)], sameRotation: [a, b, tol('tol', false)],
-    rotate: [q, v, out], rotateSandwich: [q, v, out], rotateInverse: [q, v, out],
+    rotate: [q, v, vecOut], rotateSandwich: [q, v, vecOut], rotateInverse: [q, v, vecOut],
     fromAxisAngle: [vec('axis'), num('angle')], toAxisAngle: [q], angle: [q],
     fromRotationVector: [vec('r')], toRotationVector: [q],
     toMat3: [q], toMat3Normalized: [q],
@@ -372,9 +379,11 @@ function check(qk, heap, c, { compare = true } = {}) {
           assert.deepStrictEqual(numbers(got.value), numbers(plain.value), `${where}: differs from the plain call`);
         } else {
           // Written into an `out` of the caller's: compare the fields a new result has.
-          const fields = (r, like) => (c.args.includes(r) ? Object.fromEntries(Object.keys(like).map((k) => [k, r[k]])) : r);
+          // An array of 3 holds x, y, z by index; a Float32Array rounds them to float.
+          const fields = (r, like) => (c.args.includes(r) ? Object.fromEntries(Object.keys(like).map((k, i) => [k, isList(r) ? r[i] : r[k]])) : r);
           const result = fields(got.value, plain.value);
-          assert.deepStrictEqual(contents(qk, result), contents(qk, plain.value), `${where}: differs from the plain call`);
+          const rounded = got.value instanceof Float32Array ? Object.fromEntries(Object.entries(plain.value).map(([k, x]) => [k, Math.fround(x)])) : plain.value;
+          assert.deepStrictEqual(contents(qk, result), contents(qk, rounded), `${where}: differs from the plain call`);
           assert.ok(allFinite(result), `${where}: a non-finite number in ${safe(result)}`);
         }
       }

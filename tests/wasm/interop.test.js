@@ -329,3 +329,34 @@ test('gl-matrix data in a wasm heap array: batch calls in place on xyzw views, r
   }
   assert.deepEqual(quatComponents(qk.identity()), [1, 0, 0, 0]);
 });
+
+test('three.js and gl-matrix objects as `out`, and back as inputs: Quaternion and Vector3 (whose length() is a method), gl-matrix vec3', () => {
+  const rng = createRng(1111);
+  for (let k = 0; k < N; ++k) {
+    const a = rng.unitQuat(), b = rng.unitQuat(), v = [rng.range(-2, 2), rng.range(-2, 2), rng.range(-2, 2)];
+    // into three.js objects: their setters run (onChange fires), and three's own math agrees
+    const tq = new Quaternion();
+    let changes = 0;
+    tq._onChange(() => ++changes);
+    assert.equal(qk.multiply(a, b, tq), tq);
+    assert.ok(changes > 0, 'three.js saw the change');
+    assert.deepEqual(quatComponents(tq), quatComponents(qk.multiply(a, b)));
+    const three = new Quaternion(a.x, a.y, a.z, a.w).multiply(new Quaternion(b.x, b.y, b.z, b.w));
+    assertArrayClose(tq.toArray(), three.toArray(), 8 * EPS, 'three.js agrees with the product written into its Quaternion');
+    const tv = qk.rotate(a, v, new Vector3());
+    assert.ok(tv instanceof Vector3);
+    assertArrayClose([tv.x, tv.y, tv.z], new Vector3(...v).applyQuaternion(new Quaternion(a.x, a.y, a.z, a.w)).toArray(), 8 * EPS, 'rotate into a Vector3');
+    // and three.js objects as inputs
+    assert.deepEqual(qk.multiply(tq, new Quaternion(b.x, b.y, b.z, b.w)), qk.multiply(qk.multiply(a, b), b));
+    assert.deepEqual(qk.rotate(tq, tv), qk.rotate(qk.multiply(a, b), qk.rotate(a, v)));
+    // gl-matrix: a vec3 (Float32Array of 3) takes a vector result by index, rounded to float
+    const gv = qk.rotate(a, v, vec3.create());
+    const r = qk.rotate(a, v);
+    assert.deepEqual(Array.from(gv), [r.x, r.y, r.z].map(Math.fround));
+    assertArrayClose(Array.from(gv), Array.from(vec3.transformQuat(vec3.create(), v, quat.fromValues(a.x, a.y, a.z, a.w))), 4 * F32, 'gl-matrix agrees');
+    assert.deepEqual(qk.rotate(a, gv), qk.rotate(a, Array.from(gv)), 'a gl-matrix vec3 as input');
+    // a quaternion into a gl-matrix quat would need an order: refused by name, with the way to say it
+    assert.throws(() => qk.multiply(a, b, quat.create()), (e) => e instanceof TypeError && /^multiply: `out`/.test(e.message) && /toArray/.test(e.message));
+    quat.copy(quat.create(), qk.toArray(qk.multiply(a, b), 'xyzw'));
+  }
+});

@@ -84,6 +84,8 @@ export async function main(): Promise<void> {
   const vl: Vec3Like[] = [v, [1, 2, 3], new Float64Array(3), new Float32Array(3)];
   expectType<Vec3>(qk.rotate(q, vl[0]));
   expectType<Vec3>(qk.rotate(q, [1, 0, 0], vout));
+  expectType<Float32Array>(qk.rotate(q, [1, 0, 0], new Float32Array(3)));
+  expectType<number[]>(qk.rotateInverse(q, [1, 0, 0], [0, 0, 0]));
   expectType<Vec3>(qk.rotateSandwich(q, v));
   expectType<Vec3>(qk.rotateInverse(q, v, vout));
   expectType<Quat>(qk.fromAxisAngle([0, 0, 1], Math.PI / 2));

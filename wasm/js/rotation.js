@@ -1,6 +1,6 @@
 // Rotating vectors (quatkit/rotate.hpp), axis–angle (axis_angle.hpp) and the
 // rotation vector (rotation_vector.hpp).
-import { R, readQuat, badQuat, readVec, num, checkOut } from './validate.js';
+import { R, readQuat, badQuat, readVec, num, checkVecOut } from './validate.js';
 
 export function rotation({ raw, out, coreError, quatResult, vecResult }) {
   const rotate = raw('rotate'), rotateSandwich = raw('rotate_sandwich'), rotateInverse = raw('rotate_inverse');
@@ -12,7 +12,7 @@ export function rotation({ raw, out, coreError, quatResult, vecResult }) {
     const w = R[0], x = R[1], y = R[2], z = R[3];
     readVec(fn, 'v', v);
     const vx = R[0], vy = R[1], vz = R[2];
-    checkOut(fn, o);
+    checkVecOut(fn, o);
     if (f(w, x, y, z, vx, vy, vz) !== 0) throw coreError(fn);
     return vecResult(fn, o);
   };
@@ -31,7 +31,7 @@ export function rotation({ raw, out, coreError, quatResult, vecResult }) {
       if (!(typeof w === 'number' && typeof x === 'number' && typeof y === 'number' && typeof z === 'number' && w - w + (x - x) + (y - y) + (z - z) === 0)) badQuat('rotate', 'q', q, w, x, y, z);
       readVec('rotate', 'v', v);
       const vx = R[0], vy = R[1], vz = R[2];
-      checkOut('rotate', o);
+      checkVecOut('rotate', o);
       if (rotate(w, x, y, z, vx, vy, vz) !== 0) throw coreError('rotate');
       return vecResult('rotate', o);
     },

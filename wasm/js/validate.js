@@ -213,25 +213,48 @@ export function arrayLength(fn, name, a) {
 }
 
 /**
- * True when `out` can receive a result: an object without a `length` (so
- * not an array or typed array, whose order would be ambiguous).  Every
+ * True when `out` can receive a result: an object whose `length` is not a
+ * number — so not an array or typed array, whose order would be ambiguous,
+ * but a three.js Quaternion or Vector3 (whose `length` is a method) is.  Every
  * single operation asks, so it stays cheap: a frozen `out` is found when the
  * result is written (writeQuat turns the engine's TypeError into one naming
  * `out`), not here — Object.isFrozen took a multiply from 14 to 46 ns.
  */
-export const isOut = (out) => typeof out === 'object' && out !== null && out.length === undefined;
-export function badOut(fn, out) {
+export const isOut = (out) => typeof out === 'object' && out !== null && typeof out.length !== 'number';
+/**
+ * True for a vector result's `out` that is a list of 3 written by index: an
+ * [x, y, z] Array or a Float32Array / Float64Array (a gl-matrix vec3), not an
+ * integer typed array (it would truncate).
+ */
+const isVecList = (out) => {
+  const tag = typedArrayName(out);
+  if (tag !== undefined) return (tag === 'Float32Array' || tag === 'Float64Array') && typedLength(out) === 3;
+  return isList(out) && out.length === 3;
+};
+export function badOut(fn, out, vector = false) {
   let frozen = false;
   try {
     frozen = typeof out === 'object' && out !== null && Object.isFrozen(out);
   } catch {
     /* a revoked Proxy */
   }
-  throw new TypeError(`${fn}: \`out\` must be an object to write the result into, got ${frozen ? 'a frozen object' : describe(out)}`);
+  const what = vector ? 'an object {x, y, z} or an array of 3 (gl-matrix vec3)' : 'an object {w, x, y, z} (a three.js Quaternion too; for arrays, toArray names the order)';
+  throw new TypeError(`${fn}: \`out\` must be ${what} to write the result into, got ${frozen ? 'a frozen object' : describe(out)}`);
 }
 /** Checks an optional `out` before the computation, so a bad one is reported whatever the math does. */
 export function checkOut(fn, out) {
   if (out !== undefined && !isOut(out)) badOut(fn, out);
+}
+/** checkOut for a vector result, which may also go into a list of 3. */
+export function checkVecOut(fn, out) {
+  if (out !== undefined && !isOut(out) && !isVecListSafe(out)) badOut(fn, out, true);
+}
+function isVecListSafe(out) {
+  try {
+    return isVecList(out);
+  } catch {
+    return false; // a Proxy whose `length` throws: refused with the message above
+  }
 }
 
 /**
@@ -257,8 +280,9 @@ export function writeQuat(fn, o, w, x, y, z) {
     return unwritable(fn, error, o, 'wxyz', [w0, x0, y0, z0], k);
   }
 }
-/** Writes a vector result into `out`, like writeQuat. */
+/** Writes a vector result into `out` (an object, or a list of 3 written by index), like writeQuat. */
 export function writeVec(fn, o, x, y, z) {
+  if (typeof o.length === 'number') return writeVecList(fn, o, x, y, z);
   const x0 = o.x, y0 = o.y, z0 = o.z;
   let k = 0;
   try {
@@ -270,6 +294,20 @@ export function writeVec(fn, o, x, y, z) {
     return o;
   } catch (error) {
     return unwritable(fn, error, o, 'xyz', [x0, y0, z0], k);
+  }
+}
+function writeVecList(fn, o, x, y, z) {
+  const x0 = o[0], y0 = o[1], z0 = o[2];
+  let k = 0;
+  try {
+    o[0] = x;
+    k = 1;
+    o[1] = y;
+    k = 2;
+    o[2] = z;
+    return o;
+  } catch (error) {
+    return unwritable(fn, error, o, [0, 1, 2], [x0, y0, z0], k);
   }
 }
 /** Puts back the `written` components before the one that failed, and throws naming `out`. */
