@@ -136,6 +136,11 @@ export interface EulerAngles {
   gimbalLock: boolean;
 }
 
+/** Options of the functions that take or return angles: `{ degrees: true }` for degrees instead of radians (converted by the core's radians_from_degrees / degrees_from_radians; a rotation vector's components each). */
+export interface AngleOptions {
+  degrees?: boolean;
+}
+
 export interface Quatkit {
   /** Which WebAssembly build is running, as the loaded binary says (also when `wasmBinary` was the other build's). */
   readonly build: 'simd' | 'scalar';
@@ -200,15 +205,15 @@ export interface Quatkit {
   /** The inverse rotation q⁻¹ v q, for unit q. `out` as for rotate. */
   rotateInverse<O extends Vec3Out = Vec3>(q: Quat, v: Vec3Like, out?: O): O;
   /** The rotation by `angle` radians about `axis` (any non-zero length; right-hand rule); QuatkitError 'zero_norm' for a zero axis. */
-  fromAxisAngle(axis: Vec3Like, angle: number): Quat;
+  fromAxisAngle(axis: Vec3Like, angle: number, options?: AngleOptions): Quat;
   /** Unit axis and angle in [0, π] (q and −q agree); the identity gives axis (1, 0, 0), angle 0. */
-  toAxisAngle(q: Quat): { axis: Vec3; angle: number };
-  /** The rotation angle of q, in [0, π]. */
-  angle(q: Quat): number;
+  toAxisAngle(q: Quat, options?: AngleOptions): { axis: Vec3; angle: number };
+  /** The rotation angle of q, in [0, π] (or [0, 180] with { degrees: true }). */
+  angle(q: Quat, options?: AngleOptions): number;
   /** The rotation by ‖r‖ radians about r/‖r‖ (scipy's from_rotvec). */
-  fromRotationVector(r: Vec3Like): Quat;
+  fromRotationVector(r: Vec3Like, options?: AngleOptions): Quat;
   /** θ n̂ with θ ∈ [0, π] (scipy's as_rotvec); QuatkitError 'zero_norm' for the zero quaternion. */
-  toRotationVector(q: Quat): Vec3;
+  toRotationVector(q: Quat, options?: AngleOptions): Vec3;
 
   // ---- matrices ----
   /** The sheet's M_q (assumes unit q), column-major. */
@@ -256,13 +261,13 @@ export interface Quatkit {
   /** The 24 conventions, extrinsic "xyz" … "zyz" then intrinsic "XYZ" … "ZYZ". */
   readonly eulerConventions: readonly EulerSequence[];
   /** The rotation of Euler angles [a, b, c] (radians, angle n about axis letter n), as scipy's from_euler. A malformed `seq` is a RangeError. */
-  fromEuler(angles: readonly [number, number, number] | ArrayLike<number>, seq: EulerSequence): Quat;
+  fromEuler(angles: readonly [number, number, number] | ArrayLike<number>, seq: EulerSequence, options?: AngleOptions): Quat;
   /** The Euler angles of q with scipy's ranges and gimbal-lock choice (as_euler). */
-  toEuler(q: Quat, seq: EulerSequence): EulerAngles;
+  toEuler(q: Quat, seq: EulerSequence, options?: AngleOptions): EulerAngles;
 
   // ---- geometry ----
   /** The angle in [0, π] of the rotation taking a to b. */
-  angularDistance(a: Quat, b: Quat): number;
+  angularDistance(a: Quat, b: Quat, options?: AngleOptions): number;
   /** The shortest-arc rotation taking direction `from` to direction `to`. */
   fromTwoVectors(from: Vec3Like, to: Vec3Like): Quat;
   /** The orientation whose local −Z (or +Z) looks along `forward` with local +Y towards `up`; QuatkitError 'parallel_vectors' when they are parallel. */
@@ -325,6 +330,12 @@ export interface Quatkit {
    * Walks the allocator's free list: a diagnostic, not for every frame.
    */
   heapBytes(): number;
+
+  // ---- angle units ----
+  /** `degrees` · π/180 (the core's radians_from_degrees). */
+  radiansFromDegrees(degrees: number): number;
+  /** `radians` · 180/π (the core's degrees_from_radians); RangeError when that overflows. */
+  degreesFromRadians(radians: number): number;
 }
 
 /**

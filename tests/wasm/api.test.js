@@ -649,6 +649,44 @@ test('heap arrays: zero copy, views that survive memory growth, dispose', () => 
   rejects(() => new qk.HeapArray('f16', 4), RangeError, /^HeapArray: `kind` must be 'f32' or 'f64'/);
 });
 
+test("{ degrees: true }: every function that takes or returns angles, and the conversions (the core's, = x·π/180 and x·180/π)", () => {
+  const deg = { degrees: true };
+  for (const x of [0, 1, -45, 90, 180, 360, 1e-300, 720.5]) {
+    assert.equal(qk.radiansFromDegrees(x), x * (PI / 180));
+    assert.equal(qk.degreesFromRadians(x), x * (180 / PI));
+  }
+  const axis = [1, 2, -2];
+  for (const d of [0, 30, 90, 179.5, -120]) {
+    const r = qk.radiansFromDegrees(d);
+    const q = qk.fromAxisAngle(axis, d, deg);
+    assert.deepEqual(q, qk.fromAxisAngle(axis, r));
+    const aa = qk.toAxisAngle(q, deg);
+    assert.equal(aa.angle, qk.degreesFromRadians(qk.toAxisAngle(q).angle));
+    assert.ok(Math.abs(aa.angle - Math.abs(d)) < 1e-12, `${d}° back: ${aa.angle}`);
+    assert.equal(qk.angle(q, deg), qk.degreesFromRadians(qk.angle(q)));
+    assert.equal(qk.angularDistance(q, qk.identity(), deg), qk.degreesFromRadians(qk.angularDistance(q, qk.identity())));
+    const rv = qk.toRotationVector(q, deg);
+    const rr = qk.toRotationVector(q);
+    assert.deepEqual(rv, { x: qk.degreesFromRadians(rr.x), y: qk.degreesFromRadians(rr.y), z: qk.degreesFromRadians(rr.z) });
+    assert.deepEqual(qk.fromRotationVector(rv, deg), qk.fromRotationVector([rv.x, rv.y, rv.z].map((c) => qk.radiansFromDegrees(c))));
+    const angles = [d, d / 3, -d / 4];
+    for (const seq of ['ZYX', 'xyz', 'ZXZ']) {
+      const e = qk.fromEuler(angles, seq, deg);
+      assert.deepEqual(e, qk.fromEuler(angles.map((a) => qk.radiansFromDegrees(a)), seq));
+      const back = qk.toEuler(e, seq, deg);
+      assert.deepEqual(back.angles, qk.toEuler(e, seq).angles.map((a) => qk.degreesFromRadians(a)));
+    }
+  }
+  // { degrees: false } and {} are radians
+  assert.deepEqual(qk.fromAxisAngle(axis, 1, { degrees: false }), qk.fromAxisAngle(axis, 1));
+  assert.equal(qk.angle(qk.fromAxisAngle(axis, 1), {}), qk.angle(qk.fromAxisAngle(axis, 1)));
+  rejects(() => qk.fromAxisAngle(axis, 1, { degrees: 'yes' }), TypeError, /^fromAxisAngle: `options.degrees` must be a boolean/);
+  rejects(() => qk.toEuler(qk.identity(), 'xyz', 'degrees'), TypeError, /^toEuler: `options` must be an object/);
+  rejects(() => qk.radiansFromDegrees(NaN), RangeError, /^radiansFromDegrees: `degrees` must be finite/);
+  rejects(() => qk.degreesFromRadians('1'), TypeError, /^degreesFromRadians: `radians` must be a number/);
+  rejects(() => qk.degreesFromRadians(1e308), RangeError, /^degreesFromRadians: `radians` = 1e\+308 is too large/);
+});
+
 test('every export was used by this file', () => {
   const unused = Object.keys(api).filter((k) => !used.has(k));
   assert.deepEqual(unused, [], `exports not exercised: ${unused.join(', ')}`);

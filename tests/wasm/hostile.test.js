@@ -139,6 +139,12 @@ const quat = (name) => param(name, isQuatValue, plainQuat);
 const vec = (name) => param(name, isVecValue, plainVec);
 const numbers = (name, n) => param(name, (v) => isNumbers(v, n), elements);
 const out = param('out', outVerdict, () => undefined);
+/** { degrees?: boolean } of the functions that take or return angles. */
+const angleOptions = param('options', (v) => {
+  if (v === undefined) return true;
+  if (typeof v !== 'object' || v === null) return false;
+  return v.degrees === undefined || typeof v.degrees === 'boolean';
+});
 const vecOut = param('out', vecOutVerdict, () => undefined);
 const oneOf = (name, values, optional = true) => param(name, (v) => (optional && v === undefined) || values.includes(v));
 const tol = (name, optional) => param(name, (v) => (optional && v === undefined) || (finite(v) && v >= 0));
@@ -175,8 +181,8 @@ function specs(qk) {
     conjugate: [q, out], inverse: [q, out], normalize: [q, out], canonical: [q, out],
     isUnit: [q, tol('tol', true)], approxEqual: [a, b, tol('tol', false)], sameRotation: [a, b, tol('tol', false)],
     rotate: [q, v, vecOut], rotateSandwich: [q, v, vecOut], rotateInverse: [q, v, vecOut],
-    fromAxisAngle: [vec('axis'), num('angle')], toAxisAngle: [q], angle: [q],
-    fromRotationVector: [vec('r')], toRotationVector: [q],
+    fromAxisAngle: [vec('axis'), num('angle'), angleOptions], toAxisAngle: [q, angleOptions], angle: [q, angleOptions],
+    fromRotationVector: [vec('r'), angleOptions], toRotationVector: [q, angleOptions],
     toMat3: [q], toMat3Normalized: [q],
     toMat4: [q, param('translation', (x) => x === undefined || isVecValue(x), (x) => (x === undefined ? x : plainVec(x)))],
     fromMat3: [m, tol('tol', true)], fromMat3Orthogonalized: [m], fromMat4: [numbers('m', 16), tol('tol', true)],
@@ -188,8 +194,8 @@ function specs(qk) {
     squadKeys: [quatList('keys'), param('i', (i, args) => !(Array.isArray(args[0]) && args[0].length > 1) || (Number.isInteger(i) && i >= 0 && i <= args[0].length - 2)), t],
     makeSignConsistent: [quatList('keys')],
     exp: [q], log: [q], pow: [q, t],
-    fromEuler: [numbers('angles', 3), seq], toEuler: [q, seq],
-    angularDistance: [a, b], fromTwoVectors: [vec('from'), vec('to')],
+    fromEuler: [numbers('angles', 3), seq, angleOptions], toEuler: [q, seq, angleOptions],
+    angularDistance: [a, b, angleOptions], fromTwoVectors: [vec('from'), vec('to')],
     lookRotation: [vec('forward'), vec('up'), oneOf('forwardAxis', ['-z', '+z'])], swingTwist: [q, vec('axis')],
     mean: [quatList('quats'), weights],
     alignVectors: [param('from', (x) => Array.isArray(x) && elements(x).every(isVecValue), (x) => elements(x).map(plainVec)),
@@ -211,6 +217,7 @@ function specs(qk) {
     allocF32: [param('length', heapLength(4))], allocF64: [param('length', heapLength(8))],
     HeapArray: [oneOf('kind', ['f32', 'f64'], false), param('length', (n, args) => heapLength(args[0] === 'f32' ? 4 : 8)(n))],
     heapBytes: [],
+    radiansFromDegrees: [num('degrees')], degreesFromRadians: [param('radians', (r) => finite(r) && Number.isFinite(r * (180 / Math.PI)))],
   };
 }
 
@@ -380,7 +387,7 @@ function check(qk, heap, c, { compare = true } = {}) {
         } else {
           // Written into an `out` of the caller's: compare the fields a new result has.
           // An array of 3 holds x, y, z by index; a Float32Array rounds them to float.
-          const fields = (r, like) => (c.args.includes(r) ? Object.fromEntries(Object.keys(like).map((k, i) => [k, isList(r) ? r[i] : r[k]])) : r);
+          const fields = (r, like) => (typeof r === 'object' && r !== null && c.args.includes(r) ? Object.fromEntries(Object.keys(like).map((k, i) => [k, isList(r) ? r[i] : r[k]])) : r);
           const result = fields(got.value, plain.value);
           const rounded = got.value instanceof Float32Array ? Object.fromEntries(Object.entries(plain.value).map(([k, x]) => [k, Math.fround(x)])) : plain.value;
           assert.deepStrictEqual(contents(qk, result), contents(qk, rounded), `${where}: differs from the plain call`);

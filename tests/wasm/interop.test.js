@@ -271,6 +271,10 @@ test('Euler: three.js Euler orders are intrinsic, = quatkit upper case, both dir
     assertArrayClose(qk.toArray(q, 'xyzw'), t.toArray(), 8 * EPS, `${order} vs three.js setFromEuler`);
     const g = quat.fromEuler(new Float64Array(4), byLetter.X * 180 / Math.PI, byLetter.Y * 180 / Math.PI, byLetter.Z * 180 / Math.PI, order.toLowerCase());
     assertArrayClose(qk.toArray(q, 'xyzw'), g, 8 * EPS, `${order} vs gl-matrix fromEuler('${order.toLowerCase()}')`);
+    // gl-matrix's degrees, passed as they are with { degrees: true }
+    const degrees = angles.map((a) => (a * 180) / Math.PI);
+    assertArrayClose(qk.toArray(qk.fromEuler(degrees, order, { degrees: true }), 'xyzw'), g, 8 * EPS, `${order} in degrees vs gl-matrix`);
+    assertArrayClose(qk.toEuler(q, order, { degrees: true }).angles, degrees, 1e-10, `${order} toEuler in degrees`);
     // back: three.js setFromQuaternion(q, order) vs quatkit toEuler(q, order), when the middle angle is in range
     const back = qk.toEuler(q, order);
     const te = new Euler().setFromQuaternion(t, order);

@@ -85,6 +85,12 @@ export async function main(): Promise<void> {
   expectType<Vec3>(qk.rotate(q, vl[0]));
   expectType<Vec3>(qk.rotate(q, [1, 0, 0], vout));
   expectType<Float32Array>(qk.rotate(q, [1, 0, 0], new Float32Array(3)));
+  expectType<Quat>(qk.fromAxisAngle([0, 0, 1], 90, { degrees: true }));
+  expectType<number>(qk.angle(q, { degrees: true }));
+  expectType<EulerAngles>(qk.toEuler(q, 'ZYX', { degrees: true }));
+  expectType<number>(qk.degreesFromRadians(qk.radiansFromDegrees(45)));
+  // @ts-expect-error degrees is a boolean
+  qk.angle(q, { degrees: 'yes' });
   expectType<number[]>(qk.rotateInverse(q, [1, 0, 0], [0, 0, 0]));
   expectType<Vec3>(qk.rotateSandwich(q, v));
   expectType<Vec3>(qk.rotateInverse(q, v, vout));

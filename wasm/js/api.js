@@ -2,6 +2,7 @@
 // assembled into one frozen object.  No math here or in them: every number
 // comes from the C++ core.
 import { createBridge } from './bridge.js';
+import { num } from './validate.js';
 import { createStaging } from './staging.js';
 import { createHeapArrays } from './heap_arrays.js';
 import { algebra } from './algebra.js';
@@ -34,6 +35,13 @@ export function createApi(module) {
     ...integration(bridge),
     ...text(bridge),
     ...batch(bridge, staging, heapArrays),
+    /** Degrees as radians, and back (the core's radians_from_degrees / degrees_from_radians). */
+    radiansFromDegrees: (degrees) => bridge.toRadians(num('radiansFromDegrees', 'degrees', degrees)),
+    degreesFromRadians(radians) {
+      const d = bridge.toDegrees(num('degreesFromRadians', 'radians', radians));
+      if (d - d !== 0) throw new RangeError(`degreesFromRadians: \`radians\` = ${radians} is too large: in degrees it overflows`);
+      return d;
+    },
     /** Bytes malloc'd in the wasm heap and not yet freed (emmalloc's count, headers included). */
     heapBytes: () => module.heapBytes(),
     allocF32: heapArrays.allocF32,

@@ -58,14 +58,20 @@ export function createBridge(module) {
     return writeVec(fn, o, x, y, z);
   }
 
-  /** An export of two quaternions `a`, `b` with a scalar result (dot, angularDistance). */
-  const pairScalar = (fn, f) => (a, b) => {
+  /** An export of two quaternions `a`, `b` with a scalar result (dot, angularDistance: `units` converts it). */
+  const pairScalar = (fn, f, units) => (a, b, options) => {
     readQuat(fn, 'a', a);
     const aw = R[0], ax = R[1], ay = R[2], az = R[3];
     readQuat(fn, 'b', b);
-    if (f(aw, ax, ay, az, R[0], R[1], R[2], R[3]) !== 0) throw coreError(fn);
-    return out()[0];
+    const bw = R[0], bx = R[1], by = R[2], bz = R[3];
+    const convert = units !== undefined && units(fn, options);
+    if (f(aw, ax, ay, az, bw, bx, by, bz) !== 0) throw coreError(fn);
+    const r = out()[0];
+    return convert ? toDegrees(r) : r;
   };
 
-  return { module, raw, out, coreError, fromCore, quatResult, vecResult, pairScalar };
+  // Degrees ↔ radians, by the core (radians_from_degrees / degrees_from_radians), for { degrees: true }.
+  const toRadians = raw('radians_from_degrees'), toDegrees = raw('degrees_from_radians');
+
+  return { module, raw, out, coreError, fromCore, quatResult, vecResult, pairScalar, toRadians, toDegrees };
 }

@@ -5,9 +5,9 @@
 // judged by the core's parser, whose message the RangeError carries — both
 // through embind (wasm/src/embind_surface.cpp); the conversions themselves
 // are raw exports taking the convention's index.
-import { R, readQuat, readNumbers, describe } from './validate.js';
+import { R, readQuat, readNumbers, describe, degreesOption } from './validate.js';
 
-export function euler({ module, raw, out, coreError, fromCore, quatResult }) {
+export function euler({ module, raw, out, coreError, fromCore, quatResult, toRadians, toDegrees }) {
   const fromEuler = raw('from_euler'), toEuler = raw('to_euler');
   const conventions = Object.freeze(module.eulerConventionNames().split(' '));
   const index = new Map(conventions.map((c, i) => [c, i]));
@@ -26,18 +26,27 @@ export function euler({ module, raw, out, coreError, fromCore, quatResult }) {
 
   return {
     eulerConventions: conventions,
-    fromEuler(angles, seq) {
-      readNumbers('fromEuler', 'angles', angles, 3, R, 'an array [a, b, c] (radians)', 'angles');
-      const a = R[0], b = R[1], c = R[2];
-      if (fromEuler(a, b, c, convention('fromEuler', 1, seq)) !== 0) throw coreError('fromEuler');
+    fromEuler(angles, seq, options) {
+      readNumbers('fromEuler', 'angles', angles, 3, R, 'an array [a, b, c] (radians, or degrees with { degrees: true })', 'angles');
+      let a = R[0], b = R[1], c = R[2];
+      const i = convention('fromEuler', 1, seq);
+      if (degreesOption('fromEuler', options)) {
+        a = toRadians(a);
+        b = toRadians(b);
+        c = toRadians(c);
+      }
+      if (fromEuler(a, b, c, i) !== 0) throw coreError('fromEuler');
       return quatResult('fromEuler');
     },
-    toEuler(q, seq) {
+    toEuler(q, seq, options) {
       readQuat('toEuler', 'q', q);
       const w = R[0], x = R[1], y = R[2], z = R[3];
-      if (toEuler(w, x, y, z, convention('toEuler', 2, seq)) !== 0) throw coreError('toEuler');
+      const i = convention('toEuler', 2, seq);
+      const degrees = degreesOption('toEuler', options);
+      if (toEuler(w, x, y, z, i) !== 0) throw coreError('toEuler');
       const s = out();
-      return { angles: [s[0], s[1], s[2]], gimbalLock: s[3] !== 0 };
+      const angles = [s[0], s[1], s[2]], gimbalLock = s[3] !== 0;
+      return { angles: degrees ? angles.map((r) => toDegrees(r)) : angles, gimbalLock };
     },
   };
 }

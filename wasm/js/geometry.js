@@ -2,7 +2,7 @@
 // directions, look rotations and the swing–twist decomposition
 // (quatkit/angular_distance.hpp, from_two_vectors.hpp, look_rotation.hpp,
 // swing_twist.hpp).
-import { R, readQuat, readVec, choice } from './validate.js';
+import { R, readQuat, readVec, choice, degreesOption } from './validate.js';
 
 const forwardAxes = ['-z', '+z'];
 
@@ -11,7 +11,7 @@ export function geometry({ raw, coreError, quatResult, pairScalar }) {
   const lookRotation = raw('look_rotation'), swingTwist = raw('swing_twist');
 
   return {
-    angularDistance: pairScalar('angularDistance', angularDistance),
+    angularDistance: pairScalar('angularDistance', angularDistance, degreesOption),
     fromTwoVectors(from, to) {
       readVec('fromTwoVectors', 'from', from);
       const ax = R[0], ay = R[1], az = R[2];

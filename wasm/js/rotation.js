@@ -1,8 +1,8 @@
 // Rotating vectors (quatkit/rotate.hpp), axis–angle (axis_angle.hpp) and the
 // rotation vector (rotation_vector.hpp).
-import { R, readQuat, badQuat, readVec, num, checkVecOut } from './validate.js';
+import { R, readQuat, badQuat, readVec, num, checkVecOut, degreesOption } from './validate.js';
 
-export function rotation({ raw, out, coreError, quatResult, vecResult }) {
+export function rotation({ raw, out, coreError, quatResult, vecResult, toRadians, toDegrees }) {
   const rotate = raw('rotate'), rotateSandwich = raw('rotate_sandwich'), rotateInverse = raw('rotate_inverse');
   const fromAxisAngle = raw('from_axis_angle'), toAxisAngle = raw('to_axis_angle'), angle = raw('angle');
   const fromRotationVector = raw('from_rotation_vector'), toRotationVector = raw('to_rotation_vector');
@@ -16,13 +16,6 @@ export function rotation({ raw, out, coreError, quatResult, vecResult }) {
     if (f(w, x, y, z, vx, vy, vz) !== 0) throw coreError(fn);
     return vecResult(fn, o);
   };
-  /** One-quaternion export that cannot fail (it returns no status), with the result `result()` reads. */
-  const fromQuat = (fn, f, result) => (q) => {
-    readQuat(fn, 'q', q);
-    f(R[0], R[1], R[2], R[3]);
-    return result();
-  };
-
   return {
     // The hot path (bench/): its own function, so its call site sees one wasm function, and its own locals, checked in place (as multiply's).
     rotate(q, v, o) {
@@ -37,26 +30,55 @@ export function rotation({ raw, out, coreError, quatResult, vecResult }) {
     },
     rotateSandwich: rotator('rotateSandwich', rotateSandwich),
     rotateInverse: rotator('rotateInverse', rotateInverse),
-    fromAxisAngle(axis, a) {
+    fromAxisAngle(axis, a, options) {
       readVec('fromAxisAngle', 'axis', axis);
       const x = R[0], y = R[1], z = R[2];
-      if (fromAxisAngle(x, y, z, num('fromAxisAngle', 'angle', a)) !== 0) throw coreError('fromAxisAngle');
+      num('fromAxisAngle', 'angle', a);
+      const angleRadians = degreesOption('fromAxisAngle', options) ? toRadians(a) : a;
+      if (fromAxisAngle(x, y, z, angleRadians) !== 0) throw coreError('fromAxisAngle');
       return quatResult('fromAxisAngle');
     },
-    toAxisAngle: fromQuat('toAxisAngle', toAxisAngle, () => {
+    toAxisAngle(q, options) {
+      readQuat('toAxisAngle', 'q', q);
+      const w = R[0], x = R[1], y = R[2], z = R[3];
+      const degrees = degreesOption('toAxisAngle', options);
+      toAxisAngle(w, x, y, z);
       const s = out();
-      return { axis: { x: s[0], y: s[1], z: s[2] }, angle: s[3] };
-    }),
-    angle: fromQuat('angle', angle, () => out()[0]),
-    fromRotationVector(r) {
+      const axis = { x: s[0], y: s[1], z: s[2] }, a = s[3];
+      return { axis, angle: degrees ? toDegrees(a) : a };
+    },
+    angle(q, options) {
+      readQuat('angle', 'q', q);
+      const w = R[0], x = R[1], y = R[2], z = R[3];
+      const degrees = degreesOption('angle', options);
+      angle(w, x, y, z);
+      const a = out()[0];
+      return degrees ? toDegrees(a) : a;
+    },
+    /** r = angle · axis; with { degrees: true } its length is in degrees (each component converted). */
+    fromRotationVector(r, options) {
       readVec('fromRotationVector', 'r', r);
-      if (fromRotationVector(R[0], R[1], R[2]) !== 0) throw coreError('fromRotationVector');
+      let x = R[0], y = R[1], z = R[2];
+      if (degreesOption('fromRotationVector', options)) {
+        x = toRadians(x);
+        y = toRadians(y);
+        z = toRadians(z);
+      }
+      if (fromRotationVector(x, y, z) !== 0) throw coreError('fromRotationVector');
       return quatResult('fromRotationVector');
     },
-    toRotationVector(q) {
+    toRotationVector(q, options) {
       readQuat('toRotationVector', 'q', q);
-      if (toRotationVector(R[0], R[1], R[2], R[3]) !== 0) throw coreError('toRotationVector');
-      return vecResult('toRotationVector');
+      const w = R[0], x = R[1], y = R[2], z = R[3];
+      const degrees = degreesOption('toRotationVector', options);
+      if (toRotationVector(w, x, y, z) !== 0) throw coreError('toRotationVector');
+      const v = vecResult('toRotationVector');
+      if (degrees) {
+        v.x = toDegrees(v.x);
+        v.y = toDegrees(v.y);
+        v.z = toDegrees(v.z);
+      }
+      return v;
     },
   };
 }

@@ -189,6 +189,19 @@ export function tolerance(fn, name, tol, optional) {
   return tol;
 }
 
+/**
+ * `options.degrees` of the functions that take or return angles: false
+ * (radians) when `options` or the key is absent; `options.degrees` read once.
+ */
+export function degreesOption(fn, options) {
+  if (options === undefined) return false;
+  if (typeof options !== 'object' || options === null) throw new TypeError(`${fn}: \`options\` must be an object {degrees?}, got ${describe(options)}`);
+  const degrees = options.degrees;
+  if (degrees === undefined) return false;
+  if (typeof degrees !== 'boolean') throw new TypeError(`${fn}: \`options.degrees\` must be a boolean, got ${describe(degrees)}`);
+  return degrees;
+}
+
 /** The index of `value` in `names`; `fallback` (an index) when undefined and optional. */
 export function choice(fn, name, value, names, fallback) {
   if (value === undefined && fallback !== undefined) return fallback;

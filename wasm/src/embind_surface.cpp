@@ -12,12 +12,14 @@
 // strings, structured results, names from the core.  Everything crosses by
 // value (value_object, std::string, numbers): the JS user never delete()s.
 #include <emscripten/bind.h>
+#include <emscripten/emscripten.h>
 #include <emscripten/emmalloc.h>
 
 #include <cstddef>
 #include <cstdint>
 #include <string>
 
+#include <quatkit/axis_angle.hpp>
 #include <quatkit/batch.hpp>
 #include <quatkit/euler.hpp>
 #include <quatkit/mean.hpp>
@@ -103,6 +105,17 @@ core_error last_error() {
   return {qk::to_string(quatkit_wasm::last_error_code), quatkit_wasm::last_error_message,
           static_cast<double>(quatkit_wasm::last_error_position)};
 }
+
+}  // namespace
+
+extern "C" {
+/// Degrees ↔ radians (quatkit/axis_angle.hpp): the JS layer's radiansFromDegrees,
+/// degreesFromRadians and every `{ degrees: true }`.  The result is returned, not stored.
+EMSCRIPTEN_KEEPALIVE double qk_radians_from_degrees(double degrees) { return qk::radians_from_degrees(degrees); }
+EMSCRIPTEN_KEEPALIVE double qk_degrees_from_radians(double radians) { return qk::degrees_from_radians(radians); }
+}
+
+namespace {
 
 /// Which build this binary is, "simd" (-msimd128) or "scalar": the JS layer
 /// reports it as qk.build, whichever glue loaded it.

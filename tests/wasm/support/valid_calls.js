@@ -26,7 +26,7 @@ export function validArgs(name, rng) {
     angularVelocity: [u(), u(), 0.5, 'world'], format: [g(), 'hamilton'], parse: ['[0.5, (0.5, -0.5, 0.5)]'],
     rotateVectors: [u(), f64(6)], rotateVectorsEach: [rng.unitQuats(2), f64(6)], multiplyPairs: [rng.unitQuats(2), rng.unitQuats(2)],
     slerpPairs: [rng.unitQuats(2), rng.unitQuats(2), 0.25], normalizeArray: [f64(8)], toMat3Array: [rng.unitQuats(2)],
-    toMat4Array: [rng.unitQuats(2), { order: 'xyzw' }], allocF32: [3], allocF64: [4], HeapArray: ['f64', 2], heapBytes: [],
+    toMat4Array: [rng.unitQuats(2), { order: 'xyzw' }], radiansFromDegrees: [rng.range(-720, 720)], degreesFromRadians: [n()], allocF32: [3], allocF64: [4], HeapArray: ['f64', 2], heapBytes: [],
   };
   return table[name];
 }
