@@ -296,8 +296,12 @@ export interface Quatkit {
   // ---- text ----
   /** q as text; digits 0 (default) gives each component's shortest text that parses back exactly, 1…17 significant digits. */
   format(q: Quat, notation?: Notation, digits?: number): string;
-  /** Parses any of the three notations; QuatkitError 'parse_error' with the offset as `position`. */
-  parse(text: string): Quat;
+  /**
+   * Parses any of the three notations; QuatkitError 'parse_error' with the offset as `position`.
+   * `options.order` says how the array notation "[a, b, c, d]" is read: 'wxyz' (default) or
+   * 'xyzw' (glTF, three.js, gl-matrix); the sheet's and Hamilton's notations name their scalar part.
+   */
+  parse(text: string, options?: { order?: ComponentOrder }): Quat;
 
   // ---- batch (Float32Array → float kernels, Float64Array → double kernels) ----
   /** Rotates every vector (x y z …) by one unit quaternion. */

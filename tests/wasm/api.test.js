@@ -687,6 +687,18 @@ test("{ degrees: true }: every function that takes or returns angles, and the co
   rejects(() => qk.degreesFromRadians(1e308), RangeError, /^degreesFromRadians: `radians` = 1e\+308 is too large/);
 });
 
+test("parse(text, { order: 'xyzw' }): the array notation read x, y, z, w; the sheet's and Hamilton's notations unchanged", () => {
+  const q = { w: 0.5, x: -0.25, y: 1.5, z: 2 };
+  const xyzw = { order: 'xyzw' };
+  assert.deepEqual(qk.parse('[-0.25, 1.5, 2, 0.5]', xyzw), q);
+  assert.deepEqual(qk.parse('  [ -0.25 , 1.5, 2, 0.5 ]', xyzw), q);
+  assert.deepEqual(qk.parse('[0.5, -0.25, 1.5, 2]', { order: 'wxyz' }), q);
+  assert.deepEqual(qk.parse(`[${qk.toArray(q, 'xyzw').join(', ')}]`, xyzw), q, 'the text of toArray(q, "xyzw")');
+  for (const n of ['sheet', 'hamilton']) assert.deepEqual(qk.parse(qk.format(q, n), xyzw), q, `${n}: names its scalar part`);
+  rejects(() => qk.parse('[1, 0, 0, 0]', { order: 'zyxw' }), RangeError, /^parse: `options.order` must be one of 'wxyz', 'xyzw'/);
+  rejects(() => qk.parse('[1, 0, 0, 0]', 'xyzw'), TypeError, /^parse: `options` must be an object/);
+});
+
 test('every export was used by this file', () => {
   const unused = Object.keys(api).filter((k) => !used.has(k));
   assert.deepEqual(unused, [], `exports not exercised: ${unused.join(', ')}`);

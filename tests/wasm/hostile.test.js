@@ -206,7 +206,7 @@ function specs(qk) {
     integrate: [q, vec('omega'), num('dt'), oneOf('frame', ['body', 'world'], false)],
     angularVelocity: [quat('q0'), quat('q1'), num('dt'), oneOf('frame', ['body', 'world'], false)],
     format: [q, oneOf('notation', ['sheet', 'hamilton', 'array_wxyz']), param('digits', (d) => d === undefined || (Number.isInteger(d) && d >= 0 && d <= 17))],
-    parse: [param('text', (s) => typeof s === 'string')],
+    parse: [param('text', (s) => typeof s === 'string'), param('options', (o) => o === undefined || (typeof o === 'object' && o !== null && [undefined, 'wxyz', 'xyzw'].includes(o.order)))],
     rotateVectors: { ...batch([[1, 3]], 3, ['q', 'vectors']), quat: 0 },
     rotateVectorsEach: batch([[0, 4], [1, 3]], 3, ['quats', 'vectors']),
     multiplyPairs: batch([[0, 4], [1, 4]], 4, ['a', 'b']),

@@ -5,6 +5,16 @@
 import { R, readQuat, choice, describe } from './validate.js';
 
 const notations = ['sheet', 'hamilton', 'array_wxyz'];
+const orders = ['wxyz', 'xyzw'];
+
+/** parse's `options.order` (read once) as an index of `orders`. */
+function parseOrder(options) {
+  if (options === undefined) return 0;
+  if (typeof options !== 'object' || options === null) throw new TypeError(`parse: \`options\` must be an object {order?}, got ${describe(options)}`);
+  return choice('parse', 'options.order', options.order, orders, 0);
+}
+/** Text the core parsed, in the array notation "[a, b, c, d]" (the sheet's is "[s, (x, y, z)]", Hamilton's has no brackets). */
+const isArrayNotation = (s) => s.trimStart().startsWith('[') && !s.includes('(');
 
 export function text({ module, fromCore }) {
   // The core's enum values, by the names the API takes.
@@ -21,10 +31,19 @@ export function text({ module, fromCore }) {
       }
       return module.formatQuat(w, x, y, z, notation[i], digits);
     },
-    parse(s) {
+    /**
+     * `options.order`: how the array notation's four numbers are read — 'wxyz'
+     * (the default, the core's array_wxyz) or 'xyzw' (glTF, three.js,
+     * gl-matrix, numpy dumps).  The sheet's and Hamilton's notations name
+     * their scalar part and are read the same either way.
+     */
+    parse(s, options) {
       if (typeof s !== 'string') throw new TypeError(`parse: \`text\` must be a string, got ${describe(s)}`);
+      const order = parseOrder(options);
       const r = module.parseQuat(s);
       if (!r.ok) throw fromCore('parse', r.error);
+      // The array notation is the one in brackets without the sheet's parenthesis: the core read it w, x, y, z.
+      if (order === 1 && isArrayNotation(s)) return { w: r.z, x: r.w, y: r.x, z: r.y };
       return { w: r.w, x: r.x, y: r.y, z: r.z };
     },
   };
