@@ -123,6 +123,15 @@ export type BatchArray = Float32Array | Float64Array | HeapArray;
 export type BatchResult<A extends BatchArray> = A extends HeapArray<infer K> ? HeapArray<K> : A extends Float32Array ? Float32Array : Float64Array;
 
 /** Options of the batch functions. */
+/**
+ * Matrix layout of the conversions: 'column-major' (default: OpenGL, gl-matrix, three.js, Eigen;
+ * element (r, c) at c·n + r) or 'row-major' (numpy, scipy: element (r, c) at r·n + c; a numpy
+ * matrix read column-major is the inverse rotation).
+ */
+export interface LayoutOptions {
+  layout?: 'column-major' | 'row-major';
+}
+
 export interface BatchOptions<Out extends BatchArray = BatchArray> {
   /** Component order of the quaternion arrays (default 'wxyz'). */
   order?: ComponentOrder;
@@ -217,17 +226,17 @@ export interface Quatkit {
 
   // ---- matrices ----
   /** The sheet's M_q (assumes unit q), column-major. */
-  toMat3(q: Quat): Mat3;
+  toMat3(q: Quat, options?: LayoutOptions): Mat3;
   /** The rotation matrix of q/‖q‖ for any non-zero q (the zero quaternion gives the identity). */
-  toMat3Normalized(q: Quat): Mat3;
+  toMat3Normalized(q: Quat, options?: LayoutOptions): Mat3;
   /** The 4×4 transform "rotate by q, then translate by `translation`" (default none), column-major. */
-  toMat4(q: Quat, translation?: Vec3Like): Mat4;
+  toMat4(q: Quat, translation?: Vec3Like, options?: LayoutOptions): Mat4;
   /** The quaternion (w ≥ 0) of a rotation matrix, checked: QuatkitError 'not_a_rotation' unless orthogonal with det 1 within tol (default √ε ≈ 1.5e-8). */
-  fromMat3(m: MatrixLike, tol?: number): Quat;
+  fromMat3(m: MatrixLike, tol?: number, options?: LayoutOptions): Quat;
   /** The quaternion of the rotation nearest to any matrix (polar decomposition); QuatkitError 'zero_norm' for the zero matrix. */
-  fromMat3Orthogonalized(m: MatrixLike): Quat;
+  fromMat3Orthogonalized(m: MatrixLike, options?: LayoutOptions): Quat;
   /** fromMat3 of the upper-left 3×3 block of a 4×4 matrix (16 numbers, column-major). */
-  fromMat4(m: MatrixLike, tol?: number): Quat;
+  fromMat4(m: MatrixLike, tol?: number, options?: LayoutOptions): Quat;
   /** max |(MᵀM − I)ᵢⱼ|: 0 for a rotation or a reflection. */
   orthogonalityError(m: MatrixLike): number;
   /** det M. */
@@ -315,9 +324,9 @@ export interface Quatkit {
   /** out[i] = normalize(quats[i]) (zero quaternions become the identity, as the core's batch kernel does). */
   normalizeArray<A extends BatchArray, O extends BatchArray = BatchResult<A>>(quats: A, options?: BatchOptions<O>): O;
   /** The 3×3 matrices (9 numbers each, column-major) of unit quaternions. */
-  toMat3Array<A extends BatchArray, O extends BatchArray = BatchResult<A>>(quats: A, options?: BatchOptions<O>): O;
+  toMat3Array<A extends BatchArray, O extends BatchArray = BatchResult<A>>(quats: A, options?: BatchOptions<O> & LayoutOptions): O;
   /** The 4×4 matrices (16 numbers each, column-major) of unit quaternions. */
-  toMat4Array<A extends BatchArray, O extends BatchArray = BatchResult<A>>(quats: A, options?: BatchOptions<O>): O;
+  toMat4Array<A extends BatchArray, O extends BatchArray = BatchResult<A>>(quats: A, options?: BatchOptions<O> & LayoutOptions): O;
 
   // ---- heap arrays ----
   /** `length` floats in the wasm heap (RangeError when it cannot hold them; never more than 2 GiB). */

@@ -699,6 +699,50 @@ test("parse(text, { order: 'xyzw' }): the array notation read x, y, z, w; the sh
   rejects(() => qk.parse('[1, 0, 0, 0]', 'xyzw'), TypeError, /^parse: `options` must be an object/);
 });
 
+test("{ layout: 'row-major' }: numpy / scipy matrices in and out, single and batch (column-major stays the default)", () => {
+  const rowMajor = { layout: 'row-major' };
+  const t = (m, n) => Array.from({ length: n * n }, (_, i) => m[(i % n) * n + Math.floor(i / n)]); // transpose, independently
+  // A rotation by a about z, as numpy writes it: [[c, -s, 0], [s, c, 0], [0, 0, 1]] flattened row by row.
+  const a = 0.7, c = cos(a), s = sin(a);
+  const numpy = [c, -s, 0, s, c, 0, 0, 0, 1];
+  const q = qk.fromAxisAngle([0, 0, 1], a);
+  assert.ok(qk.sameRotation(qk.fromMat3(numpy, undefined, rowMajor), q, 1e-15), 'read row by row: the rotation, not its inverse');
+  assert.ok(qk.sameRotation(qk.fromMat3(numpy), qk.conjugate(q), 1e-15), 'read column-major it is the inverse: the trap the option removes');
+  assert.ok(qk.sameRotation(qk.fromMat3Orthogonalized(numpy.map((x) => 2 * x), rowMajor), q, 1e-15));
+  const u = qk.normalize({ w: 0.3, x: -0.5, y: 0.2, z: 0.7 });
+  assert.deepEqual(qk.toMat3(u, rowMajor), t(qk.toMat3(u), 3));
+  assert.deepEqual(qk.toMat3Normalized({ w: 3, x: -5, y: 2, z: 7 }, rowMajor), t(qk.toMat3Normalized({ w: 3, x: -5, y: 2, z: 7 }), 3));
+  const m4 = qk.toMat4(u, [1, 2, 3], rowMajor);
+  assert.deepEqual(m4, t(qk.toMat4(u, [1, 2, 3]), 4));
+  assert.deepEqual([m4[3], m4[7], m4[11]], [1, 2, 3], 'row-major: the translation is the last column, read row by row');
+  assert.deepEqual(qk.fromMat4(m4, undefined, rowMajor), qk.fromMat4(qk.toMat4(u, [1, 2, 3])));
+  assert.deepEqual(qk.fromMat3(qk.toMat3(u, rowMajor), 1e-12, rowMajor), qk.fromMat3(qk.toMat3(u), 1e-12));
+  assert.deepEqual(qk.toMat3(u, { layout: 'column-major' }), qk.toMat3(u));
+  // batch: each block transposed, both kinds, both orders, into a new array, an out, a HeapArray
+  const quats = Float64Array.of(u.w, u.x, u.y, u.z, 1, 0, 0, 0, 0.5, 0.5, 0.5, 0.5);
+  const xyzw = Float64Array.of(u.x, u.y, u.z, u.w, 0, 0, 0, 1, 0.5, 0.5, 0.5, 0.5);
+  for (const [fn, size, single] of [['toMat3Array', 9, (p) => qk.toMat3(p, rowMajor)], ['toMat4Array', 16, (p) => qk.toMat4(p, undefined, rowMajor)]]) {
+    const expected = [0, 1, 2].flatMap((i) => single(qk.fromWXYZ(quats.subarray(4 * i, 4 * i + 4))));
+    assert.deepEqual(Array.from(qk[fn](quats, rowMajor)), expected);
+    assert.deepEqual(Array.from(qk[fn](xyzw, { order: 'xyzw', layout: 'row-major' })), expected);
+    const out = new Float64Array(3 * size);
+    assert.equal(qk[fn](quats, { out, layout: 'row-major' }), out);
+    assert.deepEqual(Array.from(out), expected);
+    const h = qk.allocF64(12);
+    h.array.set(quats);
+    const r = qk[fn](h, rowMajor);
+    assert.deepEqual(Array.from(r.array), expected);
+    r.dispose();
+    h.dispose();
+    const f32 = Array.from(qk[fn](Float32Array.from(quats), rowMajor));
+    assert.deepEqual(f32, t(Array.from(qk[fn](Float32Array.from(quats))).slice(0, size), size === 9 ? 3 : 4).concat(
+      [1, 2].flatMap((i) => t(Array.from(qk[fn](Float32Array.from(quats))).slice(i * size, (i + 1) * size), size === 9 ? 3 : 4))));
+  }
+  rejects(() => qk.toMat3(u, { layout: 'rows' }), RangeError, /^toMat3: `options.layout` must be one of 'column-major', 'row-major'/);
+  rejects(() => qk.toMat4Array(quats, { layout: 1 }), TypeError, /^toMat4Array: `options.layout`/);
+  rejects(() => qk.fromMat3(numpy, undefined, 'row-major'), TypeError, /^fromMat3: `options` must be an object/);
+});
+
 test('every export was used by this file', () => {
   const unused = Object.keys(api).filter((k) => !used.has(k));
   assert.deepEqual(unused, [], `exports not exercised: ${unused.join(', ')}`);

@@ -139,6 +139,8 @@ const quat = (name) => param(name, isQuatValue, plainQuat);
 const vec = (name) => param(name, isVecValue, plainVec);
 const numbers = (name, n) => param(name, (v) => isNumbers(v, n), elements);
 const out = param('out', outVerdict, () => undefined);
+/** { layout?: 'column-major' | 'row-major' } of the matrix conversions. */
+const layoutOptions = param('options', (v) => v === undefined || (typeof v === 'object' && v !== null && [undefined, 'column-major', 'row-major'].includes(v.layout)));
 /** { degrees?: boolean } of the functions that take or return angles. */
 const angleOptions = param('options', (v) => {
   if (v === undefined) return true;
@@ -183,9 +185,9 @@ function specs(qk) {
     rotate: [q, v, vecOut], rotateSandwich: [q, v, vecOut], rotateInverse: [q, v, vecOut],
     fromAxisAngle: [vec('axis'), num('angle'), angleOptions], toAxisAngle: [q, angleOptions], angle: [q, angleOptions],
     fromRotationVector: [vec('r'), angleOptions], toRotationVector: [q, angleOptions],
-    toMat3: [q], toMat3Normalized: [q],
-    toMat4: [q, param('translation', (x) => x === undefined || isVecValue(x), (x) => (x === undefined ? x : plainVec(x)))],
-    fromMat3: [m, tol('tol', true)], fromMat3Orthogonalized: [m], fromMat4: [numbers('m', 16), tol('tol', true)],
+    toMat3: [q, layoutOptions], toMat3Normalized: [q, layoutOptions],
+    toMat4: [q, param('translation', (x) => x === undefined || isVecValue(x), (x) => (x === undefined ? x : plainVec(x))), layoutOptions],
+    fromMat3: [m, tol('tol', true), layoutOptions], fromMat3Orthogonalized: [m, layoutOptions], fromMat4: [numbers('m', 16), tol('tol', true), layoutOptions],
     orthogonalityError: [m], determinant: [m], isRotation: [m, tol('tol', false)],
     slerp: [a, b, t, arc, out], nlerp: [a, b, t, arc, out],
     squad: [quat('q1'), quat('q2'), quat('s1'), quat('s2'), t],
@@ -363,8 +365,9 @@ function check(qk, heap, c, { compare = true } = {}) {
       return 'late';
     }
     if (c.expect === 'own') {
+      // (A getter that is never read — a throwing `w` on an options object — lets the call go on to the core's own verdict.)
       if ('error' in got && !(got.error instanceof GetterError)) {
-        assert.ok(isArgumentError(got.error), `${where}: threw ${got.error?.name}: ${got.error?.message}`);
+        assert.ok(isArgumentError(got.error) || got.error instanceof QuatkitError, `${where}: threw ${got.error?.name}: ${got.error?.message}`);
         assert.match(got.error.message, prefixOf(c.name), where);
       }
       return 'own';

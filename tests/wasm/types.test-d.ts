@@ -89,6 +89,11 @@ export async function main(): Promise<void> {
   expectType<number>(qk.angle(q, { degrees: true }));
   expectType<EulerAngles>(qk.toEuler(q, 'ZYX', { degrees: true }));
   expectType<number>(qk.degreesFromRadians(qk.radiansFromDegrees(45)));
+  expectType<Mat3>(qk.toMat3(q, { layout: 'row-major' }));
+  expectType<Quat>(qk.fromMat4(qk.toMat4(q, undefined, { layout: 'row-major' }), undefined, { layout: 'row-major' }));
+  expectType<Float64Array>(qk.toMat3Array(new Float64Array(4), { layout: 'row-major', order: 'xyzw' }));
+  // @ts-expect-error a layout is one of two names
+  qk.toMat3(q, { layout: 'rows' });
   // @ts-expect-error degrees is a boolean
   qk.angle(q, { degrees: 'yes' });
   expectType<number[]>(qk.rotateInverse(q, [1, 0, 0], [0, 0, 0]));

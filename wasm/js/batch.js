@@ -15,7 +15,7 @@
 // measures the arrays (brand check and the engine's own typed-array
 // getters, no user code), checks every size before allocating anything,
 // and releases whatever it allocated if it fails after that.
-import { R, readQuat, num, choice, describe } from './validate.js';
+import { R, readQuat, num, choice, describe, rowMajorOption, transpose } from './validate.js';
 import { typedArrayName, typedLength, typedByteOffset, typedBuffer, typedSet, unusable } from './intrinsics.js';
 import { anyHeapArray, lenderOf } from './heap_arrays.js';
 import { maxHeapBytes } from './staging.js';
@@ -85,13 +85,20 @@ export function batch({ module, raw }, staging, { HeapArray, inspect, owns }) {
     return { kind, length, pointer: inHeap ? at : -1, array: inHeap ? null : value, heap: null };
   }
 
-  /** `options.order` and `options.out`, each read once (their getters run here, before anything is measured). */
-  function optionsOf(fn, options) {
-    if (options === undefined) return { order: orderValue[0], out: undefined };
-    if (typeof options !== 'object' || options === null) throw new TypeError(`${fn}: \`options\` must be an object {order?, out?}, got ${describe(options)}`);
+  /**
+   * `options.order` and `options.out` — and `options.layout` for the matrix
+   * kernels (`matrices`) — each read once: their getters run here, before
+   * anything is measured.
+   */
+  function optionsOf(fn, options, matrices = false) {
+    if (options === undefined) return { order: orderValue[0], out: undefined, rowMajor: false };
+    if (typeof options !== 'object' || options === null) {
+      throw new TypeError(`${fn}: \`options\` must be an object {order?, out?${matrices ? ', layout?' : ''}}, got ${describe(options)}`);
+    }
     const order = options.order;
     const out = options.out;
-    return { order: orderValue[choice(fn, 'options.order', order, orders, 0)], out };
+    const rowMajor = matrices && rowMajorOption(fn, options);
+    return { order: orderValue[choice(fn, 'options.order', order, orders, 0)], out, rowMajor };
   }
 
   /** The output HeapArray of a call, named after `fn` when the heap cannot hold it. */
@@ -107,12 +114,13 @@ export function batch({ module, raw }, staging, { HeapArray, inspect, owns }) {
    * Runs one kernel.  `inputs`: [name, operand, stride] with stride the
    * scalars per element (all must hold the same number of elements n);
    * `extras`: operands staged as they are (rotateVectors's one quaternion);
-   * `outStride`: scalars per result element; `outValue`: options.out.
+   * `outStride`: scalars per result element; `outValue`: options.out;
+   * `rowMajor`: the matrix results transposed.
    * Checks kinds, lengths, counts and sizes, then stages what is not in the
    * heap, calls `call(kernels, pointers of extras then inputs, output
    * pointer, n)`, and returns the output array.
    */
-  function run(fn, inputs, outStride, outValue, call, extras = []) {
+  function run(fn, inputs, outStride, outValue, call, extras = [], rowMajor = false) {
     const [firstName, first, firstStride] = inputs[0];
     const kind = first.kind;
     const bytes = bytesOf[kind];
@@ -183,6 +191,8 @@ export function batch({ module, raw }, staging, { HeapArray, inspect, owns }) {
       call(kernels[kind], operands.map((op) => op.pointer), out.pointer, n);
 
       const from = out.pointer / bytes;
+      // Row-major matrices: each of the n blocks the kernel wrote column-major, transposed where it lies.
+      if (rowMajor) for (let i = 0, side = outStride === 9 ? 3 : 4; i < n; ++i) transpose(heap, side, from + i * outStride);
       if (out.heap !== null) result = out.heap;
       else if (outValue === undefined) result = heap.slice(from, from + outLength);
       else if (out.array !== null) typedSet(out.array, heap.subarray(from, from + outLength));
@@ -237,13 +247,13 @@ export function batch({ module, raw }, staging, { HeapArray, inspect, owns }) {
     },
     toMat3Array(quats, options) {
       const fn = 'toMat3Array';
-      const o = optionsOf(fn, options);
-      return run(fn, [['quats', operand(fn, 'quats', quats), 4]], 9, o.out, (k, [pq], pout, n) => k.toMat3(pq, pout, n, o.order));
+      const o = optionsOf(fn, options, true);
+      return run(fn, [['quats', operand(fn, 'quats', quats), 4]], 9, o.out, (k, [pq], pout, n) => k.toMat3(pq, pout, n, o.order), [], o.rowMajor);
     },
     toMat4Array(quats, options) {
       const fn = 'toMat4Array';
-      const o = optionsOf(fn, options);
-      return run(fn, [['quats', operand(fn, 'quats', quats), 4]], 16, o.out, (k, [pq], pout, n) => k.toMat4(pq, pout, n, o.order));
+      const o = optionsOf(fn, options, true);
+      return run(fn, [['quats', operand(fn, 'quats', quats), 4]], 16, o.out, (k, [pq], pout, n) => k.toMat4(pq, pout, n, o.order), [], o.rowMajor);
     },
   };
 }

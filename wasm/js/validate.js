@@ -202,6 +202,29 @@ export function degreesOption(fn, options) {
   return degrees;
 }
 
+const layouts = ['column-major', 'row-major'];
+/**
+ * `options.layout` of the matrix functions: true for 'row-major' (numpy,
+ * scipy), false for 'column-major' (the default: OpenGL, gl-matrix,
+ * three.js, Eigen); `options.layout` read once.
+ */
+export function rowMajorOption(fn, options) {
+  if (options === undefined) return false;
+  if (typeof options !== 'object' || options === null) throw new TypeError(`${fn}: \`options\` must be an object {layout?}, got ${describe(options)}`);
+  return choice(fn, 'options.layout', options.layout, layouts, 0) === 1;
+}
+
+/** Transposes the n×n matrix at T[at ..] in place (row-major ↔ column-major: a move of the numbers, no arithmetic). */
+export function transpose(T, n, at = 0) {
+  for (let r = 0; r < n; ++r) {
+    for (let c = r + 1; c < n; ++c) {
+      const t = T[at + c * n + r];
+      T[at + c * n + r] = T[at + r * n + c];
+      T[at + r * n + c] = t;
+    }
+  }
+}
+
 /** The index of `value` in `names`; `fallback` (an index) when undefined and optional. */
 export function choice(fn, name, value, names, fallback) {
   if (value === undefined && fallback !== undefined) return fallback;
