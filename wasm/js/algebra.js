@@ -1,7 +1,7 @@
 // Construction, component order, and the algebra of the sheet's sections
 // 3–4 (quatkit/algebra.hpp): sums, products, norms, conjugate, inverse,
 // normalization, comparisons, canonical form.
-import { R, readQuat, badQuat, readVec, readNumbers, num, choice, tolerance, checkOut } from './validate.js';
+import { R, readQuat, badQuat, finite4, readVec, readNumbers, num, choice, tolerance, checkOut } from './validate.js';
 
 const orders = ['wxyz', 'xyzw'];
 
@@ -85,8 +85,8 @@ export function algebra({ raw, out, coreError, quatResult, pairScalar }) {
     scale: scaled('scale', scale, false),
     divide: scaled('divide', divide, true),
     // The hot paths (bench/): their own functions, so each call site in them sees one wasm function,
-    // and their own locals, checked in place
-    // (TurboFan then knows they are numbers: 1-2 ns less per quaternion than readQuat's round trip through R).
+    // and their own locals, checked by finite4 — multiply's spelled out in place: through finite4 TurboFan
+    // made it 6 ns slower (bench/, Node 20), through readQuat's round trip through R 2 ns.
     multiply(a, b, o) {
       if (typeof a !== 'object' || a === null) badQuat('multiply', 'a', a);
       const aw = a.w, ax = a.x, ay = a.y, az = a.z;
@@ -107,7 +107,7 @@ export function algebra({ raw, out, coreError, quatResult, pairScalar }) {
     normalize(q, o) {
       if (typeof q !== 'object' || q === null) badQuat('normalize', 'q', q);
       const w = q.w, x = q.x, y = q.y, z = q.z;
-      if (!(typeof w === 'number' && typeof x === 'number' && typeof y === 'number' && typeof z === 'number' && w - w + (x - x) + (y - y) + (z - z) === 0)) badQuat('normalize', 'q', q, w, x, y, z);
+      if (!finite4(w, x, y, z)) badQuat('normalize', 'q', q, w, x, y, z);
       checkOut('normalize', o);
       if (normalize(w, x, y, z) !== 0) throw coreError('normalize');
       return quatResult('normalize', o);

@@ -1,8 +1,13 @@
 // Interpolation (quatkit/slerp.hpp, squad.hpp) and the exponential,
 // logarithm and real power (exp_log.hpp).
-import { R, readQuat, badQuat, num, choice, integer, arrayLength, checkOut } from './validate.js';
+import { R, readQuat, badQuat, finite4, finite8, num, choice, integer, arrayLength, checkOut } from './validate.js';
 
 const arcs = ['shortest', 'longest', 'as_given'];
+/** The error for `a`, `b` (read as aw … bz) when one of them is not a quaternion of finite numbers. */
+function badPair(fn, a, b, aw, ax, ay, az, bw, bx, by, bz) {
+  if (!finite4(aw, ax, ay, az)) badQuat(fn, 'a', a, aw, ax, ay, az);
+  badQuat(fn, 'b', b, bw, bx, by, bz);
+}
 
 export function interpolation({ module, raw, coreError, quatResult }, staging) {
   const slerp = raw('slerp'), nlerp = raw('nlerp'), squad = raw('squad'), squadControlPoint = raw('squad_control_point');
@@ -10,14 +15,13 @@ export function interpolation({ module, raw, coreError, quatResult }, staging) {
   const exp = raw('exp'), log = raw('log'), pow = raw('pow');
 
   // slerp(a, b, t, arc?, out?) — or slerp(a, b, t, out).
+  // A hot path: the components read into locals, checked by finite8 (see validate.js).
   const interpolator = (fn, f) => (a, b, t, arc, o) => {
-    // A hot path: locals checked in place, as multiply's.
     if (typeof a !== 'object' || a === null) badQuat(fn, 'a', a);
     const aw = a.w, ax = a.x, ay = a.y, az = a.z;
-    if (!(typeof aw === 'number' && typeof ax === 'number' && typeof ay === 'number' && typeof az === 'number' && aw - aw + (ax - ax) + (ay - ay) + (az - az) === 0)) badQuat(fn, 'a', a, aw, ax, ay, az);
     if (typeof b !== 'object' || b === null) badQuat(fn, 'b', b);
     const bw = b.w, bx = b.x, by = b.y, bz = b.z;
-    if (!(typeof bw === 'number' && typeof bx === 'number' && typeof by === 'number' && typeof bz === 'number' && bw - bw + (bx - bx) + (by - by) + (bz - bz) === 0)) badQuat(fn, 'b', b, bw, bx, by, bz);
+    if (!finite8(aw, ax, ay, az, bw, bx, by, bz)) badPair(fn, a, b, aw, ax, ay, az, bw, bx, by, bz);
     if (typeof t !== 'number' || t - t !== 0) num(fn, 't', t);
     let which = 0;
     if (arc !== undefined) {

@@ -1,6 +1,6 @@
 // Rotating vectors (quatkit/rotate.hpp), axis–angle (axis_angle.hpp) and the
 // rotation vector (rotation_vector.hpp).
-import { R, readQuat, badQuat, readVec, num, checkVecOut, degreesOption } from './validate.js';
+import { R, readQuat, badQuat, finite4, readVec, readVecAfterX, num, checkVecOut, degreesOption } from './validate.js';
 
 export function rotation({ raw, out, coreError, quatResult, vecResult, toRadians, toDegrees }) {
   const rotate = raw('rotate'), rotateSandwich = raw('rotate_sandwich'), rotateInverse = raw('rotate_inverse');
@@ -17,13 +17,24 @@ export function rotation({ raw, out, coreError, quatResult, vecResult, toRadians
     return vecResult(fn, o);
   };
   return {
-    // The hot path (bench/): its own function, so its call site sees one wasm function, and its own locals, checked in place (as multiply's).
+    // The hot path (bench/): its own function, so its call site sees one wasm function, and its own locals, checked by finite4 (see validate.js).
     rotate(q, v, o) {
       if (typeof q !== 'object' || q === null) badQuat('rotate', 'q', q);
       const w = q.w, x = q.x, y = q.y, z = q.z;
-      if (!(typeof w === 'number' && typeof x === 'number' && typeof y === 'number' && typeof z === 'number' && w - w + (x - x) + (y - y) + (z - z) === 0)) badQuat('rotate', 'q', q, w, x, y, z);
-      readVec('rotate', 'v', v);
-      const vx = R[0], vy = R[1], vz = R[2];
+      if (!finite4(w, x, y, z)) badQuat('rotate', 'q', q, w, x, y, z);
+      // v = {x, y, z} read in place too; anything else (an array, an error) by readVecAfterX.
+      if (typeof v !== 'object' || v === null) readVec('rotate', 'v', v);
+      let vx = v.x, vy, vz;
+      if (typeof vx === 'number') {
+        vy = v.y;
+        vz = v.z;
+      }
+      if (!(typeof vy === 'number' && typeof vz === 'number' && vx - vx + (vy - vy) + (vz - vz) === 0)) {
+        readVecAfterX('rotate', 'v', v, vx, vy, vz);
+        vx = R[0];
+        vy = R[1];
+        vz = R[2];
+      }
       checkVecOut('rotate', o);
       if (rotate(w, x, y, z, vx, vy, vz) !== 0) throw coreError('rotate');
       return vecResult('rotate', o);

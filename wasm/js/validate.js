@@ -9,7 +9,10 @@
 // Readers store into a Float64Array, by default the shared scratch `R`; the
 // export copies R into locals before it reads the next argument, whose
 // getters may call quatkit (reactive stores, observables) and so read into R
-// themselves.  Everything that can run user code — getters, Proxy traps,
+// themselves.  The four hot paths (multiply, rotate, normalize, slerp/nlerp)
+// read a quaternion's components straight into their own locals and check
+// them with finite4 / finite8 — the same reads and checks, with badQuat for
+// the message — which saves the 2 ns a call of the round trip through R.  Everything that can run user code — getters, Proxy traps,
 // `next()` — runs before the core is called; results are read out of the
 // output area into locals before any `out` setter runs (writeQuat, writeVec).
 import { typedArrayName, typedLength, isList, unusable } from './intrinsics.js';
@@ -68,6 +71,15 @@ export function num(fn, name, x) {
 function badComponents(fn, name, keys, values) {
   for (let i = 0; i < keys.length; ++i) num(fn, `${name}.${keys[i]}`, values[i]);
 }
+
+/** True when w, x, y, z (components just read) are finite numbers: the hot paths' check. */
+export const finite4 = (w, x, y, z) =>
+  typeof w === 'number' && typeof x === 'number' && typeof y === 'number' && typeof z === 'number' && w - w + (x - x) + (y - y) + (z - z) === 0;
+/** finite4 of two quaternions at once (one expression: composed of two finite4 calls, slerp took 20 ns more). */
+export const finite8 = (aw, ax, ay, az, bw, bx, by, bz) =>
+  typeof aw === 'number' && typeof ax === 'number' && typeof ay === 'number' && typeof az === 'number' &&
+  typeof bw === 'number' && typeof bx === 'number' && typeof by === 'number' && typeof bz === 'number' &&
+  aw - aw + (ax - ax) + (ay - ay) + (az - az) + (bw - bw) + (bx - bx) + (by - by) + (bz - bz) === 0;
 
 /** Throws the error for a quaternion argument `q` whose components read `w, x, y, z` (absent when q is not an object). */
 export function badQuat(fn, name, q, w, x, y, z) {
@@ -136,6 +148,24 @@ export function readVec(fn, name, v, T = R, at = 0) {
   }
   throw new TypeError(`${fn}: \`${name}\` must be a vector {x, y, z} or [x, y, z], got ${describe(v)}`);
 }
+/**
+ * The hot path's vector (rotate): v already read by the caller as `x` and,
+ * when `x` is a number, `y` and `z`; stores x, y, z into R[0..2] like
+ * readVec, reading v as a list when `x` is not a number.  Throws naming `name`.
+ */
+export function readVecAfterX(fn, name, v, x, y, z) {
+  if (typeof x === 'number') {
+    if (typeof y === 'number' && typeof z === 'number' && x - x + (y - y) + (z - z) === 0) {
+      R[0] = x;
+      R[1] = y;
+      R[2] = z;
+      return;
+    }
+    badComponents(fn, name, 'xyz', [x, y, z]);
+  }
+  readVecList(fn, name, v, x, R, 0);
+}
+
 /** readVec of an object whose `x` (read as `x`) is not a number: [x, y, z] as a list. */
 function readVecList(fn, name, v, x, T, at) {
   const n = listLength(fn, name, v);
