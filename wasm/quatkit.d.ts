@@ -11,7 +11,7 @@
 // Each argument is read exactly once (getters, Proxy traps and `next()` run
 // once, before the core is called, and may themselves call quatkit); typed
 // arrays are measured by the engine's own getters, not their `length`; an
-// `out` is written last, and a write it refuses leaves it as it was.
+// `out` is written last; a frozen or sealed one is refused before any write.
 
 /** A quaternion w + xi + yj + zk (the sheet's [s, (x, y, z)], s = w). A plain object, passed by value. */
 export interface Quat {

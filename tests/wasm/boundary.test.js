@@ -381,21 +381,26 @@ test('messages name the function and the argument: look-alikes, other instances,
   h.dispose();
 });
 
-test('a sealed or partly writable `out` is not half written before the error', async () => {
+test('a sealed, frozen or non-extensible `out` is not half written before the error; other refused writes name `out`', async () => {
   const qk = await createQuatkit({});
   const a = { w: 0.5, x: 0.5, y: 0.5, z: 0.5 };
   const sealed = Object.seal({ w: 7, x: 8 });
   assert.throws(() => qk.multiply(a, a, sealed), names(TypeError, 'multiply', 'out'));
   assert.deepEqual(sealed, { w: 7, x: 8 });
+  const closed = Object.preventExtensions({ x: 1, y: 2 });
+  assert.throws(() => qk.rotate(qk.identity(), [1, 2, 3], closed), names(TypeError, 'rotate', 'out'));
+  assert.deepEqual(closed, { x: 1, y: 2 });
+  const frozen = Object.freeze({ w: 1, x: 2, y: 3, z: 4 });
+  assert.throws(() => qk.normalize(a, frozen), names(TypeError, 'normalize', 'out'));
+  assert.deepEqual(frozen, { w: 1, x: 2, y: 3, z: 4 });
+  const frozenArray = Object.freeze([1, 2, 3]);
+  assert.throws(() => qk.rotate(qk.identity(), [3, 2, 1], frozenArray), names(TypeError, 'rotate', 'out'));
+  assert.deepEqual(frozenArray, [1, 2, 3]);
+  // A component that refuses on its own (documented: the ones before it are written) is still named.
   const lastReadOnly = Object.defineProperty({ w: 1, x: 2, y: 3 }, 'z', { value: 4, writable: false, enumerable: true });
   assert.throws(() => qk.normalize(a, lastReadOnly), names(TypeError, 'normalize', 'out'));
-  assert.deepEqual({ ...lastReadOnly }, { w: 1, x: 2, y: 3, z: 4 });
-  const vector = Object.seal({ x: 1, y: 2 });
-  assert.throws(() => qk.rotate(qk.identity(), [1, 2, 3], vector), names(TypeError, 'rotate', 'out'));
-  assert.deepEqual(vector, { x: 1, y: 2 });
   const throwingSetter = { w: 0, x: 0, y: 0, set z(v) { throw new Error('no'); } };
-  assert.throws(() => qk.slerp(a, qk.identity(), 0.5, throwingSetter), names(TypeError, 'slerp', 'out'));
-  assert.deepEqual([throwingSetter.w, throwingSetter.x, throwingSetter.y], [0, 0, 0]);
+  assert.throws(() => qk.slerp(a, qk.identity(), 0.5, throwingSetter), (e) => names(TypeError, 'slerp', 'out')(e) && /no/.test(e.message));
 });
 
 test('Euler conventions with non-ASCII letters are judged by their length in UTF-16 units', async () => {

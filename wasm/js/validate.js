@@ -325,66 +325,61 @@ function isVecListSafe(out) {
 
 /**
  * Writes a result (its components already read into locals) into `out`,
- * checked beforehand by checkOut.  A write that fails (a frozen or sealed
- * object, a getter without a setter, a throwing setter) puts the components
- * written before it back as they were — `out` is not left half written —
- * and is a TypeError naming `out`.  The fast path: four reads, four stores.
+ * checked beforehand by checkOut.  A sealed, frozen or non-extensible `out`
+ * that lacks one of the components is refused before anything is written
+ * (`in` on each key is the fast test; Object.isExtensible runs only when a key
+ * is missing); any other refused write — a non-writable component, a getter
+ * without a setter, a throwing setter — is a TypeError naming `out`, the
+ * components before it written.  (Keeping the old values to put them back
+ * cost rotate 5 ns a call: the doubles had to be boxed for the catch.)
  */
 export function writeQuat(fn, o, w, x, y, z) {
-  const w0 = o.w, x0 = o.x, y0 = o.y, z0 = o.z;
-  let k = 0;
+  if (!('w' in o && 'x' in o && 'y' in o && 'z' in o)) refuseIfClosed(fn, o);
   try {
     o.w = w;
-    k = 1;
     o.x = x;
-    k = 2;
     o.y = y;
-    k = 3;
     o.z = z;
     return o;
   } catch (error) {
-    return unwritable(fn, error, o, 'wxyz', [w0, x0, y0, z0], k);
+    return unwritable(fn, error);
   }
 }
 /** Writes a vector result into `out` (an object, or a list of 3 written by index), like writeQuat. */
 export function writeVec(fn, o, x, y, z) {
   if (typeof o.length === 'number') return writeVecList(fn, o, x, y, z);
-  const x0 = o.x, y0 = o.y, z0 = o.z;
-  let k = 0;
+  if (!('x' in o && 'y' in o && 'z' in o)) refuseIfClosed(fn, o);
   try {
     o.x = x;
-    k = 1;
     o.y = y;
-    k = 2;
     o.z = z;
     return o;
   } catch (error) {
-    return unwritable(fn, error, o, 'xyz', [x0, y0, z0], k);
+    return unwritable(fn, error);
   }
 }
 function writeVecList(fn, o, x, y, z) {
-  const x0 = o[0], y0 = o[1], z0 = o[2];
-  let k = 0;
   try {
     o[0] = x;
-    k = 1;
     o[1] = y;
-    k = 2;
     o[2] = z;
     return o;
   } catch (error) {
-    return unwritable(fn, error, o, [0, 1, 2], [x0, y0, z0], k);
+    return unwritable(fn, error);
   }
 }
-/** Puts back the `written` components before the one that failed, and throws naming `out`. */
-function unwritable(fn, error, o, keys, before, written) {
-  for (let j = written - 1; j >= 0; --j) {
-    try {
-      o[keys[j]] = before[j];
-    } catch {
-      /* it took the new value; it may refuse the old one */
-    }
+/** `out` lacks a component: if it cannot take new properties, nothing is written. */
+function refuseIfClosed(fn, o) {
+  let open = true;
+  try {
+    open = Object.isExtensible(o);
+  } catch (error) {
+    unwritable(fn, error);
   }
+  if (!open) throw new TypeError(`${fn}: \`out\` cannot be written (it is sealed, frozen or not extensible, and lacks a component)`);
+}
+/** The TypeError naming `out` for a write it refused. */
+function unwritable(fn, error) {
   let text;
   try {
     text = error?.message ?? String(error);
