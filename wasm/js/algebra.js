@@ -85,17 +85,22 @@ export function algebra({ raw, out, coreError, quatResult, pairScalar }) {
     scale: scaled('scale', scale, false),
     divide: scaled('divide', divide, true),
     // The hot paths (bench/): their own functions, so each call site in them sees one wasm function,
-    // and their own locals, checked by finite4 — multiply's spelled out in place: through finite4 TurboFan
-    // made it 6 ns slower (bench/, Node 20), through readQuat's round trip through R 2 ns.
+    // and their own locals, checked by finite4 — multiply's types checked in place (through finite4 TurboFan
+    // made it 6 ns slower, bench/, Node 20), their finiteness by the core's status, as before.
     multiply(a, b, o) {
       if (typeof a !== 'object' || a === null) badQuat('multiply', 'a', a);
       const aw = a.w, ax = a.x, ay = a.y, az = a.z;
-      if (!(typeof aw === 'number' && typeof ax === 'number' && typeof ay === 'number' && typeof az === 'number' && aw - aw + (ax - ax) + (ay - ay) + (az - az) === 0)) badQuat('multiply', 'a', a, aw, ax, ay, az);
+      if (!(typeof aw === 'number' && typeof ax === 'number' && typeof ay === 'number' && typeof az === 'number')) badQuat('multiply', 'a', a, aw, ax, ay, az);
       if (typeof b !== 'object' || b === null) badQuat('multiply', 'b', b);
       const bw = b.w, bx = b.x, by = b.y, bz = b.z;
-      if (!(typeof bw === 'number' && typeof bx === 'number' && typeof by === 'number' && typeof bz === 'number' && bw - bw + (bx - bx) + (by - by) + (bz - bz) === 0)) badQuat('multiply', 'b', b, bw, bx, by, bz);
+      if (!(typeof bw === 'number' && typeof bx === 'number' && typeof by === 'number' && typeof bz === 'number')) badQuat('multiply', 'b', b, bw, bx, by, bz);
       checkOut('multiply', o);
-      if (multiply(aw, ax, ay, az, bw, bx, by, bz) !== 0) throw coreError('multiply');
+      if (multiply(aw, ax, ay, az, bw, bx, by, bz) !== 0) {
+        // A NaN or infinity reaches the result, and the core says so: name the argument from the values read.
+        if (!finite4(aw, ax, ay, az)) badQuat('multiply', 'a', a, aw, ax, ay, az);
+        if (!finite4(bw, bx, by, bz)) badQuat('multiply', 'b', b, bw, bx, by, bz);
+        throw coreError('multiply');
+      }
       return quatResult('multiply', o);
     },
     compose: pair('compose', compose, 'second', 'first'),
