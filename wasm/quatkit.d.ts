@@ -8,6 +8,10 @@
 // a TypeError, a wrong length or a non-finite / out-of-range value a
 // RangeError, both naming the function and the argument; degenerate math is
 // a QuatkitError carrying the core's error code.  Never a silent NaN.
+// Each argument is read exactly once (getters, Proxy traps and `next()` run
+// once, before the core is called, and may themselves call quatkit); typed
+// arrays are measured by the engine's own getters, not their `length`; an
+// `out` is written last; a frozen or sealed one is refused before any write.
 
 /** A quaternion w + xi + yj + zk (the sheet's [s, (x, y, z)], s = w). A plain object, passed by value. */
 export interface Quat {
@@ -23,6 +27,9 @@ export interface Vec3 {
   y: number;
   z: number;
 }
+
+/** Where a vector result may be written: an {x, y, z} object (a three.js Vector3 too), or x, y, z by index into an array of 3 or a gl-matrix vec3. */
+export type Vec3Out = Vec3 | number[] | Float32Array | Float64Array;
 
 /** A 3-D vector argument: an {x, y, z} object, or an [x, y, z] array or typed array. */
 export type Vec3Like = { readonly x: number; readonly y: number; readonly z: number } | readonly [number, number, number] | Float32Array | Float64Array;
@@ -72,9 +79,21 @@ type ViewOf<K extends HeapKind> = K extends 'f32' ? Float32Array : Float64Array;
  * the batch functions.  Free it with dispose(); a FinalizationRegistry frees
  * forgotten ones when they are garbage-collected (a safety net, not a
  * schedule).  Using a disposed HeapArray is a TypeError.
+ *
+ * Ownership: every view it lends (`array`, and any subarray of it) holds the
+ * HeapArray, so the memory is never freed by the registry while one is
+ * reachable — keeping only `qk.allocF64(n).array` is safe.  dispose() frees
+ * at once: views lent before must not be used after it (batch functions
+ * refuse them).  Only HeapArrays of the instance that made them are accepted.
  */
 export interface HeapArray<K extends HeapKind = HeapKind> {
-  /** A view of the heap memory, re-made when the heap has grown (so re-read it after other calls rather than keeping it). */
+  /**
+   * A view of the heap memory: a HeapFloat32Array / HeapFloat64Array, a
+   * subclass of Float32Array / Float64Array that keeps this HeapArray alive
+   * (its slice(), map() and Float64Array.from copies are ordinary arrays).  It
+   * is re-made when the memory has grown, which detaches the old one (length
+   * 0): re-read it after other quatkit calls rather than keeping it across them.
+   */
   readonly array: ViewOf<K>;
   /** Number of scalars. */
   readonly length: number;
@@ -104,6 +123,15 @@ export type BatchArray = Float32Array | Float64Array | HeapArray;
 export type BatchResult<A extends BatchArray> = A extends HeapArray<infer K> ? HeapArray<K> : A extends Float32Array ? Float32Array : Float64Array;
 
 /** Options of the batch functions. */
+/**
+ * Matrix layout of the conversions: 'column-major' (default: OpenGL, gl-matrix, three.js, Eigen;
+ * element (r, c) at c·n + r) or 'row-major' (numpy, scipy: element (r, c) at r·n + c; a numpy
+ * matrix read column-major is the inverse rotation).
+ */
+export interface LayoutOptions {
+  layout?: 'column-major' | 'row-major';
+}
+
 export interface BatchOptions<Out extends BatchArray = BatchArray> {
   /** Component order of the quaternion arrays (default 'wxyz'). */
   order?: ComponentOrder;
@@ -117,8 +145,13 @@ export interface EulerAngles {
   gimbalLock: boolean;
 }
 
+/** Options of the functions that take or return angles: `{ degrees: true }` for degrees instead of radians (converted by the core's radians_from_degrees / degrees_from_radians; a rotation vector's components each). */
+export interface AngleOptions {
+  degrees?: boolean;
+}
+
 export interface Quatkit {
-  /** Which WebAssembly build is running. */
+  /** Which WebAssembly build is running, as the loaded binary says (also when `wasmBinary` was the other build's). */
   readonly build: 'simd' | 'scalar';
 
   // ---- construction and component order ----
@@ -170,36 +203,40 @@ export interface Quatkit {
   canonical(q: Quat, out?: Quat): Quat;
 
   // ---- rotation of vectors, axis–angle, rotation vector ----
-  /** v' = q v q⁻¹ for a unit q, fast form (a non-unit q also scales: use rotateSandwich). Writes into `out` when given. */
-  rotate(q: Quat, v: Vec3Like, out?: Vec3): Vec3;
-  /** q v q⁻¹ evaluated literally: a rotation by q/‖q‖ for any non-zero q. */
-  rotateSandwich(q: Quat, v: Vec3Like, out?: Vec3): Vec3;
-  /** The inverse rotation q⁻¹ v q, for unit q. */
-  rotateInverse(q: Quat, v: Vec3Like, out?: Vec3): Vec3;
+  /**
+   * v' = q v q⁻¹ for a unit q, fast form (a non-unit q also scales: use rotateSandwich).
+   * Writes into `out` when given — an {x, y, z} object (a three.js Vector3 too) or an
+   * array / Float32Array / Float64Array of 3 (a gl-matrix vec3) — and returns it.
+   */
+  rotate<O extends Vec3Out = Vec3>(q: Quat, v: Vec3Like, out?: O): O;
+  /** q v q⁻¹ evaluated literally: a rotation by q/‖q‖ for any non-zero q. `out` as for rotate. */
+  rotateSandwich<O extends Vec3Out = Vec3>(q: Quat, v: Vec3Like, out?: O): O;
+  /** The inverse rotation q⁻¹ v q, for unit q. `out` as for rotate. */
+  rotateInverse<O extends Vec3Out = Vec3>(q: Quat, v: Vec3Like, out?: O): O;
   /** The rotation by `angle` radians about `axis` (any non-zero length; right-hand rule); QuatkitError 'zero_norm' for a zero axis. */
-  fromAxisAngle(axis: Vec3Like, angle: number): Quat;
+  fromAxisAngle(axis: Vec3Like, angle: number, options?: AngleOptions): Quat;
   /** Unit axis and angle in [0, π] (q and −q agree); the identity gives axis (1, 0, 0), angle 0. */
-  toAxisAngle(q: Quat): { axis: Vec3; angle: number };
-  /** The rotation angle of q, in [0, π]. */
-  angle(q: Quat): number;
+  toAxisAngle(q: Quat, options?: AngleOptions): { axis: Vec3; angle: number };
+  /** The rotation angle of q, in [0, π] (or [0, 180] with { degrees: true }). */
+  angle(q: Quat, options?: AngleOptions): number;
   /** The rotation by ‖r‖ radians about r/‖r‖ (scipy's from_rotvec). */
-  fromRotationVector(r: Vec3Like): Quat;
+  fromRotationVector(r: Vec3Like, options?: AngleOptions): Quat;
   /** θ n̂ with θ ∈ [0, π] (scipy's as_rotvec); QuatkitError 'zero_norm' for the zero quaternion. */
-  toRotationVector(q: Quat): Vec3;
+  toRotationVector(q: Quat, options?: AngleOptions): Vec3;
 
   // ---- matrices ----
   /** The sheet's M_q (assumes unit q), column-major. */
-  toMat3(q: Quat): Mat3;
+  toMat3(q: Quat, options?: LayoutOptions): Mat3;
   /** The rotation matrix of q/‖q‖ for any non-zero q (the zero quaternion gives the identity). */
-  toMat3Normalized(q: Quat): Mat3;
+  toMat3Normalized(q: Quat, options?: LayoutOptions): Mat3;
   /** The 4×4 transform "rotate by q, then translate by `translation`" (default none), column-major. */
-  toMat4(q: Quat, translation?: Vec3Like): Mat4;
+  toMat4(q: Quat, translation?: Vec3Like, options?: LayoutOptions): Mat4;
   /** The quaternion (w ≥ 0) of a rotation matrix, checked: QuatkitError 'not_a_rotation' unless orthogonal with det 1 within tol (default √ε ≈ 1.5e-8). */
-  fromMat3(m: MatrixLike, tol?: number): Quat;
+  fromMat3(m: MatrixLike, tol?: number, options?: LayoutOptions): Quat;
   /** The quaternion of the rotation nearest to any matrix (polar decomposition); QuatkitError 'zero_norm' for the zero matrix. */
-  fromMat3Orthogonalized(m: MatrixLike): Quat;
+  fromMat3Orthogonalized(m: MatrixLike, options?: LayoutOptions): Quat;
   /** fromMat3 of the upper-left 3×3 block of a 4×4 matrix (16 numbers, column-major). */
-  fromMat4(m: MatrixLike, tol?: number): Quat;
+  fromMat4(m: MatrixLike, tol?: number, options?: LayoutOptions): Quat;
   /** max |(MᵀM − I)ᵢⱼ|: 0 for a rotation or a reflection. */
   orthogonalityError(m: MatrixLike): number;
   /** det M. */
@@ -233,13 +270,13 @@ export interface Quatkit {
   /** The 24 conventions, extrinsic "xyz" … "zyz" then intrinsic "XYZ" … "ZYZ". */
   readonly eulerConventions: readonly EulerSequence[];
   /** The rotation of Euler angles [a, b, c] (radians, angle n about axis letter n), as scipy's from_euler. A malformed `seq` is a RangeError. */
-  fromEuler(angles: readonly [number, number, number] | ArrayLike<number>, seq: EulerSequence): Quat;
+  fromEuler(angles: readonly [number, number, number] | ArrayLike<number>, seq: EulerSequence, options?: AngleOptions): Quat;
   /** The Euler angles of q with scipy's ranges and gimbal-lock choice (as_euler). */
-  toEuler(q: Quat, seq: EulerSequence): EulerAngles;
+  toEuler(q: Quat, seq: EulerSequence, options?: AngleOptions): EulerAngles;
 
   // ---- geometry ----
   /** The angle in [0, π] of the rotation taking a to b. */
-  angularDistance(a: Quat, b: Quat): number;
+  angularDistance(a: Quat, b: Quat, options?: AngleOptions): number;
   /** The shortest-arc rotation taking direction `from` to direction `to`. */
   fromTwoVectors(from: Vec3Like, to: Vec3Like): Quat;
   /** The orientation whose local −Z (or +Z) looks along `forward` with local +Y towards `up`; QuatkitError 'parallel_vectors' when they are parallel. */
@@ -268,8 +305,12 @@ export interface Quatkit {
   // ---- text ----
   /** q as text; digits 0 (default) gives each component's shortest text that parses back exactly, 1…17 significant digits. */
   format(q: Quat, notation?: Notation, digits?: number): string;
-  /** Parses any of the three notations; QuatkitError 'parse_error' with the offset as `position`. */
-  parse(text: string): Quat;
+  /**
+   * Parses any of the three notations; QuatkitError 'parse_error' with the offset as `position`.
+   * `options.order` says how the array notation "[a, b, c, d]" is read: 'wxyz' (default) or
+   * 'xyzw' (glTF, three.js, gl-matrix); the sheet's and Hamilton's notations name their scalar part.
+   */
+  parse(text: string, options?: { order?: ComponentOrder }): Quat;
 
   // ---- batch (Float32Array → float kernels, Float64Array → double kernels) ----
   /** Rotates every vector (x y z …) by one unit quaternion. */
@@ -283,9 +324,9 @@ export interface Quatkit {
   /** out[i] = normalize(quats[i]) (zero quaternions become the identity, as the core's batch kernel does). */
   normalizeArray<A extends BatchArray, O extends BatchArray = BatchResult<A>>(quats: A, options?: BatchOptions<O>): O;
   /** The 3×3 matrices (9 numbers each, column-major) of unit quaternions. */
-  toMat3Array<A extends BatchArray, O extends BatchArray = BatchResult<A>>(quats: A, options?: BatchOptions<O>): O;
+  toMat3Array<A extends BatchArray, O extends BatchArray = BatchResult<A>>(quats: A, options?: BatchOptions<O> & LayoutOptions): O;
   /** The 4×4 matrices (16 numbers each, column-major) of unit quaternions. */
-  toMat4Array<A extends BatchArray, O extends BatchArray = BatchResult<A>>(quats: A, options?: BatchOptions<O>): O;
+  toMat4Array<A extends BatchArray, O extends BatchArray = BatchResult<A>>(quats: A, options?: BatchOptions<O> & LayoutOptions): O;
 
   // ---- heap arrays ----
   /** `length` floats in the wasm heap (RangeError when it cannot hold them; never more than 2 GiB). */
@@ -302,9 +343,20 @@ export interface Quatkit {
    * Walks the allocator's free list: a diagnostic, not for every frame.
    */
   heapBytes(): number;
+
+  // ---- angle units ----
+  /** `degrees` · π/180 (the core's radians_from_degrees). */
+  radiansFromDegrees(degrees: number): number;
+  /** `radians` · 180/π (the core's degrees_from_radians); RangeError when that overflows. */
+  degreesFromRadians(radians: number): number;
 }
 
-/** Loads the WebAssembly module once (later calls return the same promise) and resolves to the API. Options force a build or pass the .wasm bytes (then a new instance); options it cannot use reject with a TypeError or RangeError naming them. */
+/**
+ * Loads the WebAssembly module once (later calls return the same promise) and
+ * resolves to the API. Options force a build or pass the .wasm bytes (then a
+ * new instance); options it cannot use — bytes that are not a quatkit build
+ * included — reject with a TypeError or RangeError naming them.
+ */
 export function createQuatkit(options?: { simd?: boolean; wasmBinary?: Uint8Array }): Promise<Quatkit>;
 export default createQuatkit;
 /** True when the engine supports WebAssembly SIMD (the SIMD build is then used). */

@@ -19,6 +19,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import createQuatkitDefault, { createQuatkit, QuatkitError, simdSupported } from 'quatkit';
 import { createRng } from './support/rng.js';
+import { validArgs } from './support/valid_calls.js';
 
 class GetterError extends Error {}
 
@@ -115,13 +116,19 @@ const writable = (o, key) => {
   }
   return Object.isExtensible(o);
 };
-const isOutValue = (v) => typeof v === 'object' && v !== null && v.length === undefined && ['w', 'x', 'y', 'z'].every((k) => writable(v, k));
+const isOutValue = (v) => typeof v === 'object' && v !== null && typeof v.length !== 'number' && ['w', 'x', 'y', 'z'].every((k) => writable(v, k));
 /**
  * An out the API checks before computing (an object without a length, not
  * frozen) but that still refuses a write (a getter without a setter): the
  * TypeError comes when it is written, so degenerate math may report first.
  */
-const outVerdict = (v) => v === undefined || isOutValue(v) || (typeof v === 'object' && v !== null && v.length === undefined && !Object.isFrozen(v) ? 'late' : false);
+const outVerdict = (v) => v === undefined || isOutValue(v) || (typeof v === 'object' && v !== null && typeof v.length !== 'number' && !Object.isFrozen(v) ? 'late' : false);
+/** A vector result's out: also an Array, Float32Array or Float64Array of 3, written by index (a frozen array refuses late). */
+const vecOutVerdict = (v) => {
+  if (Array.isArray(v) && v.length === 3) return Object.isFrozen(v) ? 'late' : true;
+  if ((v instanceof Float32Array || v instanceof Float64Array) && v.length === 3) return true;
+  return outVerdict(v);
+};
 const plainQuat = (v) => ({ w: v.w, x: v.x, y: v.y, z: v.z });
 const plainVec = (v) => (typeof v.x === 'number' ? { x: v.x, y: v.y, z: v.z } : [v[0], v[1], v[2]]);
 const same = (v) => v;
@@ -132,6 +139,15 @@ const quat = (name) => param(name, isQuatValue, plainQuat);
 const vec = (name) => param(name, isVecValue, plainVec);
 const numbers = (name, n) => param(name, (v) => isNumbers(v, n), elements);
 const out = param('out', outVerdict, () => undefined);
+/** { layout?: 'column-major' | 'row-major' } of the matrix conversions. */
+const layoutOptions = param('options', (v) => v === undefined || (typeof v === 'object' && v !== null && [undefined, 'column-major', 'row-major'].includes(v.layout)));
+/** { degrees?: boolean } of the functions that take or return angles. */
+const angleOptions = param('options', (v) => {
+  if (v === undefined) return true;
+  if (typeof v !== 'object' || v === null) return false;
+  return v.degrees === undefined || typeof v.degrees === 'boolean';
+});
+const vecOut = param('out', vecOutVerdict, () => undefined);
 const oneOf = (name, values, optional = true) => param(name, (v) => (optional && v === undefined) || values.includes(v));
 const tol = (name, optional) => param(name, (v) => (optional && v === undefined) || (finite(v) && v >= 0));
 const quatList = (name) => param(name, (v) => Array.isArray(v) && elements(v).every(isQuatValue), (v) => elements(v).map(plainQuat));
@@ -166,12 +182,12 @@ function specs(qk) {
     dot: [a, b], norm: [q], squaredNorm: [q],
     conjugate: [q, out], inverse: [q, out], normalize: [q, out], canonical: [q, out],
     isUnit: [q, tol('tol', true)], approxEqual: [a, b, tol('tol', false)], sameRotation: [a, b, tol('tol', false)],
-    rotate: [q, v, out], rotateSandwich: [q, v, out], rotateInverse: [q, v, out],
-    fromAxisAngle: [vec('axis'), num('angle')], toAxisAngle: [q], angle: [q],
-    fromRotationVector: [vec('r')], toRotationVector: [q],
-    toMat3: [q], toMat3Normalized: [q],
-    toMat4: [q, param('translation', (x) => x === undefined || isVecValue(x), (x) => (x === undefined ? x : plainVec(x)))],
-    fromMat3: [m, tol('tol', true)], fromMat3Orthogonalized: [m], fromMat4: [numbers('m', 16), tol('tol', true)],
+    rotate: [q, v, vecOut], rotateSandwich: [q, v, vecOut], rotateInverse: [q, v, vecOut],
+    fromAxisAngle: [vec('axis'), num('angle'), angleOptions], toAxisAngle: [q, angleOptions], angle: [q, angleOptions],
+    fromRotationVector: [vec('r'), angleOptions], toRotationVector: [q, angleOptions],
+    toMat3: [q, layoutOptions], toMat3Normalized: [q, layoutOptions],
+    toMat4: [q, param('translation', (x) => x === undefined || isVecValue(x), (x) => (x === undefined ? x : plainVec(x))), layoutOptions],
+    fromMat3: [m, tol('tol', true), layoutOptions], fromMat3Orthogonalized: [m, layoutOptions], fromMat4: [numbers('m', 16), tol('tol', true), layoutOptions],
     orthogonalityError: [m], determinant: [m], isRotation: [m, tol('tol', false)],
     slerp: [a, b, t, arc, out], nlerp: [a, b, t, arc, out],
     squad: [quat('q1'), quat('q2'), quat('s1'), quat('s2'), t],
@@ -180,8 +196,8 @@ function specs(qk) {
     squadKeys: [quatList('keys'), param('i', (i, args) => !(Array.isArray(args[0]) && args[0].length > 1) || (Number.isInteger(i) && i >= 0 && i <= args[0].length - 2)), t],
     makeSignConsistent: [quatList('keys')],
     exp: [q], log: [q], pow: [q, t],
-    fromEuler: [numbers('angles', 3), seq], toEuler: [q, seq],
-    angularDistance: [a, b], fromTwoVectors: [vec('from'), vec('to')],
+    fromEuler: [numbers('angles', 3), seq, angleOptions], toEuler: [q, seq, angleOptions],
+    angularDistance: [a, b, angleOptions], fromTwoVectors: [vec('from'), vec('to')],
     lookRotation: [vec('forward'), vec('up'), oneOf('forwardAxis', ['-z', '+z'])], swingTwist: [q, vec('axis')],
     mean: [quatList('quats'), weights],
     alignVectors: [param('from', (x) => Array.isArray(x) && elements(x).every(isVecValue), (x) => elements(x).map(plainVec)),
@@ -192,7 +208,7 @@ function specs(qk) {
     integrate: [q, vec('omega'), num('dt'), oneOf('frame', ['body', 'world'], false)],
     angularVelocity: [quat('q0'), quat('q1'), num('dt'), oneOf('frame', ['body', 'world'], false)],
     format: [q, oneOf('notation', ['sheet', 'hamilton', 'array_wxyz']), param('digits', (d) => d === undefined || (Number.isInteger(d) && d >= 0 && d <= 17))],
-    parse: [param('text', (s) => typeof s === 'string')],
+    parse: [param('text', (s) => typeof s === 'string'), param('options', (o) => o === undefined || (typeof o === 'object' && o !== null && [undefined, 'wxyz', 'xyzw'].includes(o.order)))],
     rotateVectors: { ...batch([[1, 3]], 3, ['q', 'vectors']), quat: 0 },
     rotateVectorsEach: batch([[0, 4], [1, 3]], 3, ['quats', 'vectors']),
     multiplyPairs: batch([[0, 4], [1, 4]], 4, ['a', 'b']),
@@ -203,36 +219,8 @@ function specs(qk) {
     allocF32: [param('length', heapLength(4))], allocF64: [param('length', heapLength(8))],
     HeapArray: [oneOf('kind', ['f32', 'f64'], false), param('length', (n, args) => heapLength(args[0] === 'f32' ? 4 : 8)(n))],
     heapBytes: [],
+    radiansFromDegrees: [num('degrees')], degreesFromRadians: [param('radians', (r) => finite(r) && Number.isFinite(r * (180 / Math.PI)))],
   };
-}
-
-/** A valid call of each function (random but acceptable arguments). */
-function validArgs(name, rng) {
-  const u = () => rng.unitQuat(), g = () => rng.quat(), v = () => rng.vec3(2), n = () => rng.range(-2, 2);
-  const rz = (x) => [Math.cos(x), Math.sin(x), 0, -Math.sin(x), Math.cos(x), 0, 0, 0, 1]; // a rotation matrix, closed form
-  const f64 = (k) => rng.f64(k);
-  const table = {
-    identity: [], fromWXYZ: [[n(), n(), n(), n()]], fromXYZW: [[n(), n(), n(), n()]], fromScalarVector: [n(), v()],
-    toArray: [g(), 'xyzw'], add: [g(), g()], subtract: [g(), g()], negate: [g()], scale: [g(), n()], divide: [g(), 2],
-    multiply: [g(), g()], compose: [u(), u()], dot: [g(), g()], norm: [g()], squaredNorm: [g()], conjugate: [g()],
-    inverse: [g()], normalize: [g()], canonical: [g()], isUnit: [u()], approxEqual: [u(), u(), 1e-6], sameRotation: [u(), u(), 1e-6],
-    rotate: [u(), v()], rotateSandwich: [g(), v()], rotateInverse: [u(), v()], fromAxisAngle: [v(), n()], toAxisAngle: [g()],
-    angle: [g()], fromRotationVector: [v()], toRotationVector: [g()], toMat3: [u()], toMat3Normalized: [g()], toMat4: [u(), v()],
-    fromMat3: [rz(n())], fromMat3Orthogonalized: [rz(n()).map((x) => 2 * x)],
-    fromMat4: [[...rz(n()).slice(0, 3), 0, ...rz(1).slice(3, 6), 0, 0, 0, 1, 0, 1, 2, 3, 1]],
-    orthogonalityError: [rz(n())], determinant: [rz(n())], isRotation: [rz(n()), 1e-9],
-    slerp: [u(), u(), rng.float()], nlerp: [u(), u(), rng.float(), 'longest'],
-    squad: [u(), u(), u(), u(), rng.float()], squadControlPoint: [u(), u(), u()], squadKeys: [[u(), u(), u()], 1, rng.float()],
-    makeSignConsistent: [[u(), u(), u()]], exp: [g()], log: [g()], pow: [g(), n()],
-    fromEuler: [[n(), n(), n()], 'ZYX'], toEuler: [g(), 'xyz'], angularDistance: [u(), u()], fromTwoVectors: [v(), v()],
-    lookRotation: [v(), v()], swingTwist: [g(), v()], mean: [[u(), u(), u()], [1, 2, 3]], alignVectors: [[v(), v(), v()], [v(), v(), v()]],
-    randomRotation: [rng.float(), rng.float(), rng.float()], integrate: [u(), v(), rng.float(), 'body'],
-    angularVelocity: [u(), u(), 0.5, 'world'], format: [g(), 'hamilton'], parse: ['[0.5, (0.5, -0.5, 0.5)]'],
-    rotateVectors: [u(), f64(6)], rotateVectorsEach: [rng.unitQuats(2), f64(6)], multiplyPairs: [rng.unitQuats(2), rng.unitQuats(2)],
-    slerpPairs: [rng.unitQuats(2), rng.unitQuats(2), 0.25], normalizeArray: [f64(8)], toMat3Array: [rng.unitQuats(2)],
-    toMat4Array: [rng.unitQuats(2), { order: 'xyzw' }], allocF32: [3], allocF64: [4], HeapArray: ['f64', 2], heapBytes: [],
-  };
-  return table[name];
 }
 
 /** The batch functions' arguments as wasm/js/batch.js must accept them (`owned`: a view inside a live HeapArray). */
@@ -377,8 +365,9 @@ function check(qk, heap, c, { compare = true } = {}) {
       return 'late';
     }
     if (c.expect === 'own') {
+      // (A getter that is never read — a throwing `w` on an options object — lets the call go on to the core's own verdict.)
       if ('error' in got && !(got.error instanceof GetterError)) {
-        assert.ok(isArgumentError(got.error), `${where}: threw ${got.error?.name}: ${got.error?.message}`);
+        assert.ok(isArgumentError(got.error) || got.error instanceof QuatkitError, `${where}: threw ${got.error?.name}: ${got.error?.message}`);
         assert.match(got.error.message, prefixOf(c.name), where);
       }
       return 'own';
@@ -400,9 +389,11 @@ function check(qk, heap, c, { compare = true } = {}) {
           assert.deepStrictEqual(numbers(got.value), numbers(plain.value), `${where}: differs from the plain call`);
         } else {
           // Written into an `out` of the caller's: compare the fields a new result has.
-          const fields = (r, like) => (c.args.includes(r) ? Object.fromEntries(Object.keys(like).map((k) => [k, r[k]])) : r);
+          // An array of 3 holds x, y, z by index; a Float32Array rounds them to float.
+          const fields = (r, like) => (typeof r === 'object' && r !== null && c.args.includes(r) ? Object.fromEntries(Object.keys(like).map((k, i) => [k, isList(r) ? r[i] : r[k]])) : r);
           const result = fields(got.value, plain.value);
-          assert.deepStrictEqual(contents(qk, result), contents(qk, plain.value), `${where}: differs from the plain call`);
+          const rounded = got.value instanceof Float32Array ? Object.fromEntries(Object.entries(plain.value).map(([k, x]) => [k, Math.fround(x)])) : plain.value;
+          assert.deepStrictEqual(contents(qk, result), contents(qk, rounded), `${where}: differs from the plain call`);
           assert.ok(allFinite(result), `${where}: a non-finite number in ${safe(result)}`);
         }
       }

@@ -84,6 +84,19 @@ export async function main(): Promise<void> {
   const vl: Vec3Like[] = [v, [1, 2, 3], new Float64Array(3), new Float32Array(3)];
   expectType<Vec3>(qk.rotate(q, vl[0]));
   expectType<Vec3>(qk.rotate(q, [1, 0, 0], vout));
+  expectType<Float32Array>(qk.rotate(q, [1, 0, 0], new Float32Array(3)));
+  expectType<Quat>(qk.fromAxisAngle([0, 0, 1], 90, { degrees: true }));
+  expectType<number>(qk.angle(q, { degrees: true }));
+  expectType<EulerAngles>(qk.toEuler(q, 'ZYX', { degrees: true }));
+  expectType<number>(qk.degreesFromRadians(qk.radiansFromDegrees(45)));
+  expectType<Mat3>(qk.toMat3(q, { layout: 'row-major' }));
+  expectType<Quat>(qk.fromMat4(qk.toMat4(q, undefined, { layout: 'row-major' }), undefined, { layout: 'row-major' }));
+  expectType<Float64Array>(qk.toMat3Array(new Float64Array(4), { layout: 'row-major', order: 'xyzw' }));
+  // @ts-expect-error a layout is one of two names
+  qk.toMat3(q, { layout: 'rows' });
+  // @ts-expect-error degrees is a boolean
+  qk.angle(q, { degrees: 'yes' });
+  expectType<number[]>(qk.rotateInverse(q, [1, 0, 0], [0, 0, 0]));
   expectType<Vec3>(qk.rotateSandwich(q, v));
   expectType<Vec3>(qk.rotateInverse(q, v, vout));
   expectType<Quat>(qk.fromAxisAngle([0, 0, 1], Math.PI / 2));

@@ -2,6 +2,7 @@
 // assembled into one frozen object.  No math here or in them: every number
 // comes from the C++ core.
 import { createBridge } from './bridge.js';
+import { num } from './validate.js';
 import { createStaging } from './staging.js';
 import { createHeapArrays } from './heap_arrays.js';
 import { algebra } from './algebra.js';
@@ -16,13 +17,13 @@ import { integration } from './integration.js';
 import { text } from './text.js';
 import { batch } from './batch.js';
 
-export function createApi(module, simd) {
+export function createApi(module) {
   const bridge = createBridge(module);
   const staging = createStaging(module);
   const heapArrays = createHeapArrays(module);
   return Object.freeze({
-    /** Which build is running: 'simd' or 'scalar'. */
-    build: simd ? 'simd' : 'scalar',
+    /** Which build is running: 'simd' or 'scalar', as the loaded binary says (whichever was asked for). */
+    build: module.buildName() === 'simd' ? 'simd' : 'scalar',
     ...algebra(bridge),
     ...rotation(bridge),
     ...matrices(bridge),
@@ -34,6 +35,13 @@ export function createApi(module, simd) {
     ...integration(bridge),
     ...text(bridge),
     ...batch(bridge, staging, heapArrays),
+    /** Degrees as radians, and back (the core's radians_from_degrees / degrees_from_radians). */
+    radiansFromDegrees: (degrees) => bridge.toRadians(num('radiansFromDegrees', 'degrees', degrees)),
+    degreesFromRadians(radians) {
+      const d = bridge.toDegrees(num('degreesFromRadians', 'radians', radians));
+      if (d - d !== 0) throw new RangeError(`degreesFromRadians: \`radians\` = ${radians} is too large: in degrees it overflows`);
+      return d;
+    },
     /** Bytes malloc'd in the wasm heap and not yet freed (emmalloc's count, headers included). */
     heapBytes: () => module.heapBytes(),
     allocF32: heapArrays.allocF32,

@@ -40,6 +40,8 @@ export const {
   angularDistance, fromTwoVectors, lookRotation, swingTwist, mean, alignVectors, randomRotation,
   // integration
   integrate, angularVelocity,
+  // degrees
+  radiansFromDegrees, degreesFromRadians,
   // text
   format, parse,
   // batches and heap arrays

@@ -1,64 +1,95 @@
 // Rotating vectors (quatkit/rotate.hpp), axis–angle (axis_angle.hpp) and the
 // rotation vector (rotation_vector.hpp).
-import { isQuat, isQuatType, badQuat, recheck, num, vec, checkOut } from './validate.js';
+import { R, readQuat, badQuat, finite4, readVec, readVecAfterX, num, checkVecOut, degreesOption } from './validate.js';
 
-export function rotation({ raw, out, coreError, quatResult, vecResult }) {
+export function rotation({ raw, out, coreError, quatResult, vecResult, toRadians, toDegrees }) {
   const rotate = raw('rotate'), rotateSandwich = raw('rotate_sandwich'), rotateInverse = raw('rotate_inverse');
   const fromAxisAngle = raw('from_axis_angle'), toAxisAngle = raw('to_axis_angle'), angle = raw('angle');
   const fromRotationVector = raw('from_rotation_vector'), toRotationVector = raw('to_rotation_vector');
-  const V = new Float64Array(3);
 
   const rotator = (fn, f) => (q, v, o) => {
-    if (!isQuat(q)) badQuat(fn, 'q', q);
-    vec(fn, 'v', v, V, 0);
-    checkOut(fn, o);
-    const status = f(q.w, q.x, q.y, q.z, V[0], V[1], V[2]);
-    if (status !== 0) throw coreError(fn);
+    readQuat(fn, 'q', q);
+    const w = R[0], x = R[1], y = R[2], z = R[3];
+    readVec(fn, 'v', v);
+    const vx = R[0], vy = R[1], vz = R[2];
+    checkVecOut(fn, o);
+    if (f(w, x, y, z, vx, vy, vz) !== 0) throw coreError(fn);
     return vecResult(fn, o);
   };
-
   return {
+    // The hot path (bench/): its own function, so its call site sees one wasm function, and its own locals, checked by finite4 (see validate.js).
     rotate(q, v, o) {
-      if (!isQuatType(q)) badQuat('rotate', 'q', q);
-      vec('rotate', 'v', v, V, 0);
-      checkOut('rotate', o);
-      const status = rotate(q.w, q.x, q.y, q.z, V[0], V[1], V[2]);
-      if (status !== 0) {
-        recheck('rotate', 'q', q);
-        throw coreError('rotate');
+      if (typeof q !== 'object' || q === null) badQuat('rotate', 'q', q);
+      const w = q.w, x = q.x, y = q.y, z = q.z;
+      if (!finite4(w, x, y, z)) badQuat('rotate', 'q', q, w, x, y, z);
+      // v = {x, y, z} read in place too; anything else (an array, an error) by readVecAfterX.
+      if (typeof v !== 'object' || v === null) readVec('rotate', 'v', v);
+      let vx = v.x, vy, vz;
+      if (typeof vx === 'number') {
+        vy = v.y;
+        vz = v.z;
       }
+      if (!(typeof vy === 'number' && typeof vz === 'number' && vx - vx + (vy - vy) + (vz - vz) === 0)) {
+        readVecAfterX('rotate', 'v', v, vx, vy, vz);
+        vx = R[0];
+        vy = R[1];
+        vz = R[2];
+      }
+      checkVecOut('rotate', o);
+      if (rotate(w, x, y, z, vx, vy, vz) !== 0) throw coreError('rotate');
       return vecResult('rotate', o);
     },
     rotateSandwich: rotator('rotateSandwich', rotateSandwich),
     rotateInverse: rotator('rotateInverse', rotateInverse),
-    fromAxisAngle(axis, a) {
-      vec('fromAxisAngle', 'axis', axis, V, 0);
-      const status = fromAxisAngle(V[0], V[1], V[2], num('fromAxisAngle', 'angle', a));
-      if (status !== 0) throw coreError('fromAxisAngle');
+    fromAxisAngle(axis, a, options) {
+      readVec('fromAxisAngle', 'axis', axis);
+      const x = R[0], y = R[1], z = R[2];
+      num('fromAxisAngle', 'angle', a);
+      const angleRadians = degreesOption('fromAxisAngle', options) ? toRadians(a) : a;
+      if (fromAxisAngle(x, y, z, angleRadians) !== 0) throw coreError('fromAxisAngle');
       return quatResult('fromAxisAngle');
     },
-    toAxisAngle(q) {
-      if (!isQuat(q)) badQuat('toAxisAngle', 'q', q);
-      toAxisAngle(q.w, q.x, q.y, q.z);
+    toAxisAngle(q, options) {
+      readQuat('toAxisAngle', 'q', q);
+      const w = R[0], x = R[1], y = R[2], z = R[3];
+      const degrees = degreesOption('toAxisAngle', options);
+      toAxisAngle(w, x, y, z);
       const s = out();
-      return { axis: { x: s[0], y: s[1], z: s[2] }, angle: s[3] };
+      const axis = { x: s[0], y: s[1], z: s[2] }, a = s[3];
+      return { axis, angle: degrees ? toDegrees(a) : a };
     },
-    angle(q) {
-      if (!isQuat(q)) badQuat('angle', 'q', q);
-      angle(q.w, q.x, q.y, q.z);
-      return out()[0];
+    angle(q, options) {
+      readQuat('angle', 'q', q);
+      const w = R[0], x = R[1], y = R[2], z = R[3];
+      const degrees = degreesOption('angle', options);
+      angle(w, x, y, z);
+      const a = out()[0];
+      return degrees ? toDegrees(a) : a;
     },
-    fromRotationVector(r) {
-      vec('fromRotationVector', 'r', r, V, 0);
-      const status = fromRotationVector(V[0], V[1], V[2]);
-      if (status !== 0) throw coreError('fromRotationVector');
+    /** r = angle · axis; with { degrees: true } its length is in degrees (each component converted). */
+    fromRotationVector(r, options) {
+      readVec('fromRotationVector', 'r', r);
+      let x = R[0], y = R[1], z = R[2];
+      if (degreesOption('fromRotationVector', options)) {
+        x = toRadians(x);
+        y = toRadians(y);
+        z = toRadians(z);
+      }
+      if (fromRotationVector(x, y, z) !== 0) throw coreError('fromRotationVector');
       return quatResult('fromRotationVector');
     },
-    toRotationVector(q) {
-      if (!isQuat(q)) badQuat('toRotationVector', 'q', q);
-      const status = toRotationVector(q.w, q.x, q.y, q.z);
-      if (status !== 0) throw coreError('toRotationVector');
-      return vecResult('toRotationVector');
+    toRotationVector(q, options) {
+      readQuat('toRotationVector', 'q', q);
+      const w = R[0], x = R[1], y = R[2], z = R[3];
+      const degrees = degreesOption('toRotationVector', options);
+      if (toRotationVector(w, x, y, z) !== 0) throw coreError('toRotationVector');
+      const v = vecResult('toRotationVector');
+      if (degrees) {
+        v.x = toDegrees(v.x);
+        v.y = toDegrees(v.y);
+        v.z = toDegrees(v.z);
+      }
+      return v;
     },
   };
 }

@@ -67,5 +67,7 @@ export function createSurface(module) {
     },
     meanOf: (quats, weights, n) => quatOutcome(module._qk_mean_of(quats, weights, n)),
     heapBytes: () => module._qk_heap_bytes(),
+    /** 'simd' or 'scalar': which binary this is, as it says itself (qk.build). */
+    buildName: () => cString(module._qk_build_name()),
   };
 }

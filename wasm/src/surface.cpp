@@ -21,6 +21,7 @@
 #include <string>
 #include <string_view>
 
+#include <quatkit/axis_angle.hpp>
 #include <quatkit/batch.hpp>
 #include <quatkit/euler.hpp>
 #include <quatkit/mean.hpp>
@@ -137,5 +138,20 @@ EMSCRIPTEN_KEEPALIVE int qk_mean_of(std::uintptr_t quats, std::uintptr_t weights
 EMSCRIPTEN_KEEPALIVE double qk_heap_bytes() {
   return static_cast<double>(emmalloc_dynamic_heap_size() - emmalloc_free_dynamic_memory());
 }
+
+/// Which build this binary is, "simd" (-msimd128) or "scalar": the JS layer
+/// reports it as qk.build, whichever glue loaded it.
+EMSCRIPTEN_KEEPALIVE const char* qk_build_name() {
+#ifdef __wasm_simd128__
+  return "simd";
+#else
+  return "scalar";
+#endif
+}
+
+/// Degrees <-> radians (quatkit/axis_angle.hpp): the JS layer's radiansFromDegrees,
+/// degreesFromRadians and every `{ degrees: true }`.  The result is returned, not stored.
+EMSCRIPTEN_KEEPALIVE double qk_radians_from_degrees(double degrees) { return qk::radians_from_degrees(degrees); }
+EMSCRIPTEN_KEEPALIVE double qk_degrees_from_radians(double radians) { return qk::degrees_from_radians(radians); }
 
 }  // extern "C"
