@@ -387,6 +387,8 @@ export declare const {
   angularDistance, fromTwoVectors, lookRotation, swingTwist, mean, alignVectors, randomRotation,
   // integration
   integrate, angularVelocity,
+  // degrees
+  radiansFromDegrees, degreesFromRadians,
   // text
   format, parse,
   // batches and heap arrays
