@@ -268,10 +268,18 @@ export interface Quatkit {
   // ---- text ----
   /** q as text; digits 0 (default) gives each component's shortest text that parses back exactly, 1…17 significant digits. */
   format(q: Quat, notation?: Notation, digits?: number): string;
-  /** Parses any of the three notations; QuatkitError 'parse_error' with the offset as `position`. */
+  /** Parses any of the three notations; QuatkitError 'parse_error' with the offset as `position`. Components are finite: "nan", "inf", "Infinity" (any case, signed, in every notation) are refused, the message naming the component, as are numbers past the double range ("1e309"). */
   parse(text: string): Quat;
 
   // ---- batch (Float32Array → float kernels, Float64Array → double kernels) ----
+  // Never a silent NaN: an element whose result is not finite — a NaN or
+  // ±Infinity in an input array that reaches it, or a finite input whose result
+  // overflows (multiplyPairs, rotateVectors*, toMat3Array, toMat4Array past
+  // |component| ≈ √max / 2) — is QuatkitError 'non_finite' with the element's
+  // index as `position`, the message naming the array; so is a `q` or `t`
+  // beyond ±3.4e38 on Float32Array data.  An ordinary typed-array `out` is then
+  // not written (a HeapArray `out` may be).  normalizeArray and slerpPairs give
+  // unit results for every finite element, at any magnitude.
   /** Rotates every vector (x y z …) by one unit quaternion. */
   rotateVectors<A extends BatchArray, O extends BatchArray = BatchResult<A>>(q: Quat, vectors: A, options?: BatchOptions<O>): O;
   /** Rotates vector i by quaternion i (quats in `options.order`). */

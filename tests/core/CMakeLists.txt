@@ -27,6 +27,7 @@ set(quatkit_core_test_areas
   random
   text
   batch
+  magnitudes         # "any non-zero q" over the whole finite range; the raw arithmetic's domain
 )
 foreach(area IN LISTS quatkit_core_test_areas)
   add_executable(test_${area} test_${area}.cpp)

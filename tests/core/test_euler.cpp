@@ -586,3 +586,30 @@ TEMPLATE_TEST_CASE("non-finite and zero input: checked forms report, unchecked f
     CHECK(e0.gimbal_lock == id.gimbal_lock);
   }
 }
+
+TEMPLATE_TEST_CASE("a convention outside the enums is reported by the try_ forms and read out of no table", "[euler][edge]", float,
+                   double) {
+  // Under UBSan (the sanitize build) the old table lookup euler_axis_table[12] was an out-of-bounds read.
+  using T = TestType;
+  using Q = quaternion<T>;
+  const std::array<T, 3> angles{T(0.1), T(0.2), T(0.3)};
+  const Q q = from_euler(angles, {euler_axes::zyx, euler_frame::intrinsic});
+  for (const euler_convention bad : {euler_convention{static_cast<euler_axes>(12), euler_frame::extrinsic},
+                                     euler_convention{static_cast<euler_axes>(-1), euler_frame::intrinsic},
+                                     euler_convention{static_cast<euler_axes>(1000000), euler_frame::extrinsic},
+                                     euler_convention{euler_axes::xyz, static_cast<euler_frame>(2)}}) {
+    const result<Q> f = try_from_euler(angles, bad);
+    REQUIRE_FALSE(f.has_value());
+    CHECK(f.error().code == errc::invalid_argument);
+    CHECK(std::string(f.error().message).rfind("from_euler: `conv`", 0) == 0);
+    const result<euler_angles<T>> e = try_to_euler(q, bad);
+    REQUIRE_FALSE(e.has_value());
+    CHECK(e.error().code == errc::invalid_argument);
+    CHECK(std::string(e.error().message).rfind("to_euler: `conv`", 0) == 0);
+    // The unchecked forms' documented fallbacks.
+    CHECK(from_euler(angles, bad) == Q::identity());
+    const euler_angles<T> zero = to_euler(q, bad);
+    CHECK((zero.angles == std::array<T, 3>{0, 0, 0} && !zero.gimbal_lock));
+    CHECK(std::string(to_string(bad)) == "invalid");
+  }
+}

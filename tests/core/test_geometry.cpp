@@ -446,3 +446,14 @@ TEMPLATE_TEST_CASE("swing–twist: pure twists, pure swings, the 180° swing, ed
   CHECK(ok->swing == u.swing);
   CHECK(ok->twist == u.twist);
 }
+
+TEMPLATE_TEST_CASE("a look_forward value outside the enum is reported by try_look_rotation", "[geometry][edge]", float, double) {
+  using T = TestType;
+  const look_forward bad = static_cast<look_forward>(5);
+  const vec3<T> forward{1, 0, 0}, up{0, 1, 0};
+  const auto r = try_look_rotation(forward, up, bad);
+  REQUIRE_FALSE(r.has_value());
+  CHECK(r.error().code == errc::invalid_argument);
+  CHECK(std::string(r.error().message).rfind("look_rotation: `convention`", 0) == 0);
+  CHECK(look_rotation(forward, up, bad) == look_rotation(forward, up, look_forward::positive_z));  // the unchecked form's reading
+}

@@ -241,3 +241,19 @@ TEMPLATE_TEST_CASE("integrate a q near the largest finite value or of subnormal 
     }
   }
 }
+
+TEMPLATE_TEST_CASE("a velocity_frame outside the enum is reported by try_integrate and try_angular_velocity", "[integrate][edge]",
+                   float, double) {
+  using T = TestType;
+  using Q = quaternion<T>;
+  const velocity_frame bad = static_cast<velocity_frame>(2);
+  const result<Q> i = try_integrate(Q::identity(), vec3<T>{1, 0, 0}, T(0.1), bad);
+  REQUIRE_FALSE(i.has_value());
+  CHECK(i.error().code == errc::invalid_argument);
+  CHECK(std::string(i.error().message).rfind("integrate: `frame`", 0) == 0);
+  const result<vec3<T>> w = try_angular_velocity(Q::identity(), Q::from_wxyz(1, T(0.1), 0, 0), T(0.1), bad);
+  REQUIRE_FALSE(w.has_value());
+  CHECK(std::string(w.error().message).rfind("angular_velocity: `frame`", 0) == 0);
+  // The unchecked forms treat it as world, documented.
+  CHECK(integrate(Q::identity(), vec3<T>{1, 0, 0}, T(0.1), bad) == integrate(Q::identity(), vec3<T>{1, 0, 0}, T(0.1), velocity_frame::world));
+}

@@ -672,3 +672,19 @@ TEMPLATE_TEST_CASE("squad with |t| so large that 2t(1 − t) overflows stays uni
     CHECK(is_unit(squad(keys[0], keys[1], keys[1], keys[2], t)));
   }
 }
+
+TEMPLATE_TEST_CASE("an arc value outside the enum: try_slerp and try_nlerp report it, the unchecked forms take the arc as given",
+                   "[slerp][edge]", float, double) {
+  using T = TestType;
+  using Q = quaternion<T>;
+  const Q a = Q::identity(), b = Q::from_wxyz(-1, 0, 0, T(0.5));
+  const arc bad = static_cast<arc>(7);
+  const result<Q> s = try_slerp(a, b, T(0.25), bad), n = try_nlerp(a, b, T(0.25), bad);
+  REQUIRE_FALSE(s.has_value());
+  REQUIRE_FALSE(n.has_value());
+  CHECK(s.error().code == errc::invalid_argument);
+  CHECK(std::string(s.error().message).rfind("slerp: `which`", 0) == 0);
+  CHECK(std::string(n.error().message).rfind("nlerp: `which`", 0) == 0);
+  CHECK(slerp(a, b, T(0.25), bad) == slerp(a, b, T(0.25), arc::as_given));
+  CHECK(nlerp(a, b, T(0.25), bad) == nlerp(a, b, T(0.25), arc::as_given));
+}

@@ -264,7 +264,8 @@ TEMPLATE_TEST_CASE("format → parse round-trips bit for bit in every notation",
       const std::string s = format(q, n);
       const auto back = try_parse_quaternion<T>(s);
       ++checked;
-      if (!back.has_value() || !same(*back, q)) {
+      // Finite q reads back bit for bit; the text of a non-finite one ("nan", "inf") is refused.
+      if (is_finite(q) ? !back.has_value() || !same(*back, q) : back.has_value()) {
         if (++failures < 10) FAIL_CHECK("round trip failed for " << s);
       }
     }
@@ -298,7 +299,7 @@ TEMPLATE_TEST_CASE("the fallback back end round-trips and agrees with std::to_ch
     if (a != b && ++format_mismatch < 10) FAIL_CHECK("format: " << a << " vs fallback " << b);
     const auto pa = detail::try_parse_quaternion_with<T>(b, text_backend::standard);
     const auto pb = detail::try_parse_quaternion_with<T>(b, text_backend::fallback);
-    if (!pb.has_value() || !same(*pb, q)) {
+    if (is_finite(q) ? !pb.has_value() || !same(*pb, q) : pb.has_value()) {
       if (++round_trip < 10) FAIL_CHECK("fallback round trip failed for " << b);
     }
     if (pa.has_value() != pb.has_value() || (pa.has_value() && !same(*pa, *pb))) {
@@ -385,9 +386,6 @@ TEMPLATE_TEST_CASE("parse: correctly rounded, straight to T", "[text][long_doubl
     CHECK(same(scalar("+2.", b), T(2)));
     CHECK(same(scalar("2.E+1", b), T(20)));
     CHECK(same(scalar("000123.4500", b), T(123.45)));
-    CHECK(same(scalar("inf", b), std::numeric_limits<T>::infinity()));
-    CHECK(same(scalar("-Infinity", b), -std::numeric_limits<T>::infinity()));
-    CHECK(std::isnan(scalar("NaN", b)));
     if (std::is_same<T, float>::value) {
       // Just above the midpoint between 1 and 1 + 2⁻²³: read through double it
       // would become the midpoint and tie to even (1); read directly it rounds up.
@@ -459,7 +457,6 @@ TEMPLATE_TEST_CASE("parse: correctly rounded, straight to T", "[text][long_doubl
 TEMPLATE_TEST_CASE("parse: every notation, whitespace, terms in any order", "[text]", float, double) {
   using T = TestType;
   using Q = quaternion<T>;
-  const T inf = std::numeric_limits<T>::infinity();
   struct ok_case {
     const char* text;
     Q expected;
@@ -482,10 +479,6 @@ TEMPLATE_TEST_CASE("parse: every notation, whitespace, terms in any order", "[te
       {"2 i - 3 k", Q::from_wxyz(0, 2, 0, -3)},
       {"1e-3 + 1E+3i", Q::from_wxyz(T(1e-3), T(1e3), 0, 0)},
       {"-0 - 0i - 0j - 0k", Q::from_wxyz(-T(0), -T(0), -T(0), -T(0))},
-      {"inf - infi + 0j + infk", Q::from_wxyz(inf, -inf, 0, inf)},
-      {"-inf", Q::from_wxyz(-inf, 0, 0, 0)},
-      {"infinityj", Q::from_wxyz(0, 0, inf, 0)},
-      {"[inf, (-inf, INF, -Infinity)]", Q::from_wxyz(inf, -inf, inf, -inf)},
       {"2.i + .5j", Q::from_wxyz(0, 2, T(0.5), 0)},
   };
   for (text_backend b : backends) {
@@ -496,15 +489,6 @@ TEMPLATE_TEST_CASE("parse: every notation, whitespace, terms in any order", "[te
       CHECK(same(*q, c.expected));
     }
   }
-  const auto n = try_parse_quaternion<T>("[nan, (1,2,3)]");
-  REQUIRE(n.has_value());
-  CHECK(std::isnan(n->w));
-  CHECK(n->x == 1);
-  CHECK(n->z == 3);
-  const auto h = try_parse_quaternion<T>("nan + nani - NaNj + 1k");
-  REQUIRE(h.has_value());
-  CHECK((std::isnan(h->w) && std::isnan(h->x) && std::isnan(h->y) && h->z == 1));
-
   CHECK(parse_quaternion<T>("[1, 2, 3, 4]") == Q::from_wxyz(1, 2, 3, 4));
   CHECK(parse_quaternion<T>("[1, 2, 3") == Q::identity());  // the documented fallback
 }
@@ -558,7 +542,21 @@ TEMPLATE_TEST_CASE("parse: malformed text says what was expected, and where", "[
       {"x", 0, "expected a number or 'i', 'j', 'k'"},
       {"0x10", 1, "after a number"},
       {"1,5", 1, "after a number"},
-      {"nanq", 3, "after a number"},
+      // inf, infinity and nan: refused at the number, naming the component (any case, signed, nan(...)).
+      {"nanq", 0, "the scalar part (w) is not a finite number"},
+      {"inf - infi + 0j + infk", 0, "the scalar part (w) is not a finite number"},
+      {"1 - infi", 4, "the x component is not a finite number (inf and nan are refused)"},
+      {"-inf", 1, "the scalar part (w) is not a finite number"},  // in Hamilton form the sign is an operator
+      {"infinityj", 0, "the y component is not a finite number"},
+      {"1 + NaNj", 4, "the y component is not a finite number"},
+      {"2 - Infinityk", 4, "the z component is not a finite number"},
+      {"nan(0x7ff)", 0, "the scalar part (w) is not a finite number"},
+      {"[inf, (-inf, INF, -Infinity)]", 1, "the scalar part (w) is not a finite number"},
+      {"[1, (-inf, 2, 3)]", 5, "the x component is not a finite number"},
+      {"[1, (2, +INF, 3)]", 8, "the y component is not a finite number"},
+      {"[1, 2, 3, -nan]", 10, "the z component is not a finite number"},
+      {"[nan(1), 0, 0, 0]", 1, "the scalar part (w) is not a finite number"},
+      {"[1, Infinity, 0, 0]", 4, "the x component is not a finite number"},
       {"in", 1, "expected '+', '-' or end of text after a term"},  // the unit i, then 'n'
       {"(1, 2, 3, 4)", 0, "expected a number or 'i', 'j', 'k'"},
   };
@@ -603,7 +601,7 @@ TEMPLATE_TEST_CASE("parse reads nothing past the string_view", "[text]", float, 
   REQUIRE_FALSE(e_cut.has_value());
   CHECK(e_cut.error().position == 4);
   const std::string words = "infinity nan";
-  CHECK(std::isinf(try_parse_quaternion<T>(std::string_view(words).substr(0, 3)).value().w));  // "inf"
+  CHECK_FALSE(try_parse_quaternion<T>(std::string_view(words).substr(0, 3)).has_value());      // "inf": refused
   CHECK_FALSE(try_parse_quaternion<T>(std::string_view(words).substr(0, 2)).has_value());      // "in"
   CHECK_FALSE(try_parse_quaternion<T>(std::string_view(words).substr(9, 2)).has_value());      // "na"
   CHECK_FALSE(try_parse_quaternion<T>(std::string_view()).has_value());                        // null data, size 0

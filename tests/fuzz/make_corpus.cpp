@@ -186,6 +186,31 @@ void mean_align_seeds() {
   }
 }
 
+// fuzz_magnitudes: a quaternion, then a 2-byte exponent k (little endian),
+// for double and again for float.  Named quaternions at the edges of the
+// range: 1e-300, subnormal, 1e-20 / 1e-40 (float), next to the largest value.
+void magnitude_seeds() {
+  const std::pair<const char*, std::pair<Q, int>> seeds[] = {
+      {"third_turn_tiny", {Q::from_wxyz(1, 1, 1, 1), -997}},       // 1e-300
+      {"third_turn_subnormal", {Q::from_wxyz(1, 1, 1, 1), -1070}},
+      {"third_turn_huge", {Q::from_wxyz(1.9, 1.9, 1.9, 1.9), 1023}},
+      {"half_turn_tiny", {Q::from_wxyz(0, 1, -1.5, 0.5), -1060}},
+      {"mixed", {Q::from_wxyz(1, 0x1p-40, -0x1p-45, 0x1p-50), -1000}},
+      {"float_1e-20", {Q::from_wxyz(0.9, -0.3, 0.2, 0.1), -66}},
+      {"float_1e-40", {Q::from_wxyz(0.9, -0.3, 0.2, 0.1), -133}},
+      {"float_huge", {Q::from_wxyz(1.9, -1.9, 1.9, 1.9), 127}},
+  };
+  for (const auto& [name, qk] : seeds) {
+    fuzz::fuzz_writer w;
+    for (int half = 0; half < 2; ++half) {
+      w.quat(qk.first);
+      const auto k = static_cast<std::uint16_t>(static_cast<std::int16_t>(qk.second));
+      w.byte(static_cast<std::uint8_t>(k & 0xFF)), w.byte(static_cast<std::uint8_t>(k >> 8));
+    }
+    write("magnitudes", name, w);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -200,5 +225,6 @@ int main(int argc, char** argv) {
   exp_log_seeds();
   batch_seeds();
   mean_align_seeds();
+  magnitude_seeds();
   return 0;
 }

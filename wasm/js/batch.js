@@ -10,9 +10,22 @@
 // result goes to `options.out` when given, else to a new array of the
 // input's kind — a HeapArray when any operand is one.
 import { isQuat, badQuat, num, choice, describe } from './validate.js';
+import { QuatkitError } from './errors.js';
 
 const orders = ['wxyz', 'xyzw'];
 const typeName = { f32: 'Float32Array', f64: 'Float64Array' };
+
+// NaN, ±Infinity and overflow as the scalar functions have them: the kernels
+// scan their output (wasm/src/batch.cpp) and return 1, the first element
+// whose result is not finite in the output area, instead of a silent NaN.
+// The raw arithmetic's domain, |component| ≤ √max / 2 (README, "Errors and degenerate input").
+const domain = { f32: '9.2e18', f64: '6.7e153' };
+const F32_MAX = 3.4028234663852886e38;
+
+/** The QuatkitError for a finite `value` that float data cannot hold (it would become ±Infinity). */
+function beyondFloat(fn, name, value) {
+  return new QuatkitError(`${fn}: \`${name}\` = ${value} is beyond the float range of Float32Array data (|x| ≤ ${F32_MAX})`, 'non_finite', 0);
+}
 
 function detached(a) {
   if (a.length !== 0) return false;
@@ -24,7 +37,7 @@ function detached(a) {
   }
 }
 
-export function batch({ module, raw }, staging, { HeapArray, owns }) {
+export function batch({ module, raw, out: bridgeOut }, staging, { HeapArray, owns }) {
   // The kernels' component_order values, from the core's enum (embind).
   const orderValue = orders.map((name) => module.ComponentOrder[name].value);
   const kernels = {};
@@ -139,7 +152,24 @@ export function batch({ module, raw }, staging, { HeapArray, owns }) {
     const shift = kind === 'f32' ? 2 : 3;
     for (const op of operands) if (op.array !== null) heap.set(op.array, op.pointer >> shift);
 
-    call(kernels[kind], operands.map((op) => op.pointer), out.pointer, n);
+    if (call(kernels[kind], operands.map((op) => op.pointer), out.pointer, n) !== 0) {
+      // Element i's result is not finite: name the input that was, where it can still be read
+      // (an input used in place now holds results), else it is an overflow of finite input.
+      const i = bridgeOut()[0];
+      let cause = null, inPlace = false;
+      for (const [name, op, stride] of inputs) {
+        if (op.pointer === out.pointer) inPlace = true;
+        else if (!heap.subarray((op.pointer >> shift) + i * stride, (op.pointer >> shift) + (i + 1) * stride).every(Number.isFinite)) {
+          cause = `\`${name}\`[${i}] has a NaN or infinite component`;
+          break;
+        }
+      }
+      cause ??= inPlace ? `the result for element ${i} is not finite (a NaN or infinite input, or an overflow)`
+        : `the result for element ${i} overflows (finite input past the arithmetic's domain, |component| ≤ ${domain[kind]} for ${typeName[kind]} data)`;
+      if (staged.length > 0) staging.done();
+      if (outValue === undefined && out.heap !== null) out.heap.dispose();
+      throw new QuatkitError(`${fn}: ${cause}`, 'non_finite', i);
+    }
 
     let result = outValue;
     if (out.heap !== null) result = out.heap;
@@ -157,6 +187,8 @@ export function batch({ module, raw }, staging, { HeapArray, owns }) {
       const v = operand(fn, 'vectors', vectors);
       const Kind = v.kind === 'f32' ? Float32Array : Float64Array;
       const one = { kind: v.kind, length: 4, pointer: -1, array: new Kind([q.w, q.x, q.y, q.z]), heap: null };
+      const lost = ['w', 'x', 'y', 'z'].find((c, k) => !Number.isFinite(one.array[k]));
+      if (lost !== undefined) throw beyondFloat(fn, `q.${lost}`, q[lost]);
       // q is an object, staged w x y z: its kernel order is wxyz whatever `options.order` says.
       return run(fn, [['vectors', v, 3]], 3, o.out, (k, [pq, pv], pout, n) => k.rotateVectors(pq, pv, pout, n, orderValue[0]), [one]);
     },
@@ -178,6 +210,7 @@ export function batch({ module, raw }, staging, { HeapArray, owns }) {
       const inputs = [['a', operand(fn, 'a', a), 4], ['b', operand(fn, 'b', b), 4]];
       if (typeof t === 'number') {
         num(fn, 't', t);
+        if (inputs[0][1].kind === 'f32' && !Number.isFinite(Math.fround(t))) throw beyondFloat(fn, 't', t);
         return run(fn, inputs, 4, o.out, (k, [pa, pb], pout, n) => k.slerpPairs(pa, pb, t, pout, n, o.order));
       }
       inputs.push(['t', operand(fn, 't', t), 1]);

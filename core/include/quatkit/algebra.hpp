@@ -72,6 +72,26 @@ template <class T> T norm(const quaternion<T>& q) noexcept {
 template <class T> constexpr quaternion<T> conjugate(const quaternion<T>& q) noexcept { return {q.w, -q.x, -q.y, -q.z}; }
 
 namespace detail {
+// True when a sum of squares s2 lies well inside the normal range: then the
+// products of two components are normal or negligible (below ε² s2), and 1/s2
+// and 2/s2 are normal too.  The common-path test of every function that
+// promises "any non-zero q": outside it (tiny, huge, zero or non-finite q)
+// they rescale q by a power of two first.  False for NaN.
+template <class T> constexpr bool square_sum_in_range(T s2) noexcept {
+  return s2 >= T(4) * std::numeric_limits<T>::min() && s2 <= T(0.25) / std::numeric_limits<T>::min();
+}
+
+// The exponent e with 2^−e q's largest |component| in [1, 2), for finite
+// non-zero q.  Scaling by 2^−e is exact (up to the bits of components 2^p
+// below the largest that it takes under the normals, which are negligible).
+template <class T> int binade_exponent(const quaternion<T>& q) noexcept {
+  return std::ilogb(std::fmax(std::fmax(std::fabs(q.w), std::fabs(q.x)), std::fmax(std::fabs(q.y), std::fabs(q.z))));
+}
+// 2^k q, exactly (rounded once where a component leaves the finite or normal range).
+template <class T> quaternion<T> times_pow2(const quaternion<T>& q, int k) noexcept {
+  return {std::ldexp(q.w, k), std::ldexp(q.x, k), std::ldexp(q.y, k), std::ldexp(q.z, k)};
+}
+
 // q / max|qᵢ| (q unchanged when it is zero): brings the sum of squares into
 // the normal range, so a denormal or huge q normalizes to full precision.
 template <class T> quaternion<T> rescaled(const quaternion<T>& q) noexcept {
@@ -121,33 +141,51 @@ template <class T> quaternion<T> normalized(const quaternion<T>& q) noexcept {
   return detail::normalized_rare(q, s2);
 }
 
-/// q⁻¹ = (1/‖q‖)² [s, −v], checked: errc::zero_norm for q = 0, errc::non_finite
-/// when q⁻¹ overflows (‖q‖ < 1/max, only for subnormal-sized q).
+namespace detail {
+// `inverse` off its common path: zero (the fallback, zero), non-finite
+// (propagates), or a sum of squares out of range, where q⁻¹ = 2^−e (2^−e q)⁻¹
+// is computed at the scale 2^−e q and rescaled once.  That last step is the
+// only rounding past the common path's: ±inf exactly where a component of
+// the true inverse exceeds the largest finite value (‖q‖ below ~1/max),
+// subnormal where it is that small (‖q‖ near max).  Found by
+// tests/core/test_magnitudes.cpp: 1/‖q‖² overflowed to a zero inverse.
+template <class T> quaternion<T> inverse_rare(const quaternion<T>& q, T s2) noexcept {
+  if (!is_finite(q)) return conjugate(q) * (T(1) / s2);
+  if (q.w == 0 && q.x == 0 && q.y == 0 && q.z == 0) return quaternion<T>::zero();
+  const int e = binade_exponent(q);
+  const quaternion<T> u = times_pow2(q, -e);
+  return times_pow2(conjugate(u) * (T(1) / squared_norm(u)), -e);
+}
+}  // namespace detail
+
+/// q⁻¹, checked: errc::zero_norm for q = 0, errc::non_finite for a NaN/inf
+/// component or when q⁻¹ overflows (‖q‖ below ~1/max, only for q of
+/// subnormal size).  Where it succeeds it equals `inverse` bit for bit (the same
+/// two paths).
 template <class T> result<quaternion<T>> try_inverse(const quaternion<T>& q) noexcept {
   if (!is_finite(q)) return error{errc::non_finite, "inverse: q has a NaN or infinite component"};
-  const quaternion<T> u = detail::rescaled(q);  // q = m u with max|uᵢ| = 1: no overflow of ‖q‖²
-  const T u2 = squared_norm(u);
-  if (u2 == 0) return error{errc::zero_norm, "inverse: q is the zero quaternion, which has no inverse"};
-  const T m = norm(q) / std::sqrt(u2);
-  const quaternion<T> r = conjugate(u) / (u2 * m);
-  // ‖q⁻¹‖ = 1/‖q‖ is past the largest finite value for a q of subnormal size
-  // (found by tests/wasm/hostile.test.js: the checked form returned inf).
+  if (q.w == 0 && q.x == 0 && q.y == 0 && q.z == 0)
+    return error{errc::zero_norm, "inverse: q is the zero quaternion, which has no inverse"};
+  const T s2 = squared_norm(q);
+  const quaternion<T> r = detail::square_sum_in_range(s2) ? conjugate(q) * (T(1) / s2) : detail::inverse_rare(q, s2);
+  // Found by tests/wasm/hostile.test.js: the checked form returned inf.
   if (!is_finite(r)) return error{errc::non_finite, "inverse: the result overflows (‖q‖ is below 1/max)"};
   return r;
 }
 
 /// q⁻¹ = (1/‖q‖)² [s, −v] (sheet), so q q⁻¹ = q⁻¹ q = [1, (0, 0, 0)].
-/// Precondition: q ≠ 0.  Fallback: the inverse of zero is zero (finite,
-/// documented, as in Eigen).  For a unit quaternion `conjugate` is the same and cheaper.
+/// Right for every finite non-zero q, tiny or huge (rescaled by a power of
+/// two out of the common range); for ‖q‖ near the largest finite value q⁻¹
+/// is subnormal, as it should be.  Where the true inverse overflows (‖q‖
+/// below ~1/max, only for q of subnormal size) the overflowing components
+/// are ±inf, IEEE's rounding of the overflow (never NaN; `try_inverse`
+/// reports it).  Precondition: q ≠ 0.  Fallback: the inverse of zero is zero
+/// (finite, documented, as in Eigen).  NaN/inf components propagate.  For a
+/// unit quaternion `conjugate` is the same and cheaper.
 template <class T> quaternion<T> inverse(const quaternion<T>& q) noexcept {
   const T s2 = squared_norm(q);
-  if (std::isnormal(s2)) return conjugate(q) * (T(1) / s2);
-  if (!is_finite(q)) return conjugate(q) * (T(1) / s2);
-  const quaternion<T> u = detail::rescaled(q);
-  const T u2 = squared_norm(u);
-  if (u2 == 0) return quaternion<T>::zero();
-  const T m = norm(q) / std::sqrt(u2);
-  return conjugate(u) / (u2 * m);
+  if (detail::square_sum_in_range(s2)) return conjugate(q) * (T(1) / s2);
+  return detail::inverse_rare(q, s2);
 }
 
 /// True when |‖q‖ − 1| ≤ tol.  The default tolerance suits values that went

@@ -38,6 +38,13 @@
 //   - noexcept, no allocation, no exceptions.  NaN and infinite inputs
 //     propagate exactly as in the scalar function; an out-of-range
 //     `component_order` value leaves the outputs untouched.
+//   - Magnitudes as in the scalar functions: normalize and slerp_pairs give
+//     unit results for every finite input (tiny, subnormal, near the largest
+//     value; t up to the largest value); multiply_pairs, rotate_vectors,
+//     to_mat3 and to_mat4 are the raw arithmetic, finite inside the domain the
+//     README's "Errors and degenerate input" states (|component| ≤ √max / 2)
+//     and IEEE overflow (±inf, or NaN from inf − inf) past it.  The
+//     JavaScript package scans for both and throws (wasm/src/batch.cpp).
 //
 // Implementation.  The layout is resolved once per call, outside the loop:
 // each kernel's loop body is instantiated for both orders (`detail::layout`)

@@ -153,6 +153,15 @@ constexpr result<euler_convention> parse_euler(std::string_view seq, int caller)
   return error{errc::invalid_argument, m.letter, 0};  // unreachable: every valid triple is in the table
 }
 
+// True for the 24 conventions the enums name: a value cast from an integer
+// outside them (euler_axes(12), euler_frame(2)) would index past the tables.
+constexpr bool euler_convention_valid(euler_convention c) noexcept {
+  return static_cast<unsigned>(c.axes) < 12u && (c.frame == euler_frame::extrinsic || c.frame == euler_frame::intrinsic);
+}
+inline constexpr const char* euler_invalid_messages[2] = {
+    "from_euler: `conv` is not one of the 24 conventions (an euler_axes or euler_frame value outside the enum)",
+    "to_euler: `conv` is not one of the 24 conventions (an euler_axes or euler_frame value outside the enum)"};
+
 template <class T> constexpr T euler_pi() noexcept { return T(3.14159265358979323846264338327950288L); }
 
 // The rotation by `angle` about basis axis `axis` (0, 1, 2): [cos(θ/2), sin(θ/2) e_axis].
@@ -185,8 +194,9 @@ constexpr result<euler_convention> try_parse_euler_convention(std::string_view s
 }
 
 /// scipy's notation for a convention: "xyz" for extrinsic, "XYZ" for intrinsic.
-/// Inverse of `try_parse_euler_convention`.
+/// Inverse of `try_parse_euler_convention`.  A value outside the enums gives "invalid".
 constexpr const char* to_string(euler_convention c) noexcept {
+  if (!detail::euler_convention_valid(c)) return "invalid";
   return detail::euler_names[c.frame == euler_frame::intrinsic ? 1 : 0][static_cast<int>(c.axes)];
 }
 
@@ -197,7 +207,10 @@ constexpr const char* to_string(euler_convention c) noexcept {
 /// as scipy's from_euler, so the same quaternion (including its sign; it is
 /// not canonicalized).  Any angles (no range restriction).  Returns a unit
 /// quaternion to within a few ε.  NaN/inf angles propagate (see `try_from_euler`).
+/// Fallback: a `conv` outside the 24 conventions (an enum value cast from an
+/// integer out of range) gives the identity, reading no table out of bounds.
 template <class T> quaternion<T> from_euler(const std::array<T, 3>& angles, euler_convention conv) noexcept {
+  if (!detail::euler_convention_valid(conv)) return quaternion<T>::identity();
   const int* axis = detail::euler_axis_table[static_cast<int>(conv.axes)];
   quaternion<T> q = detail::elementary_rotation(axis[0], angles[0]);
   for (int n = 1; n < 3; ++n) {
@@ -207,9 +220,11 @@ template <class T> quaternion<T> from_euler(const std::array<T, 3>& angles, eule
   return q;
 }
 
-/// `from_euler`, checked: errc::non_finite when an angle is NaN or infinite.
+/// `from_euler`, checked: errc::non_finite when an angle is NaN or infinite,
+/// errc::invalid_argument for a `conv` outside the 24 conventions.
 template <class T>
 result<quaternion<T>> try_from_euler(const std::array<T, 3>& angles, euler_convention conv) noexcept {
+  if (!detail::euler_convention_valid(conv)) return error{errc::invalid_argument, detail::euler_invalid_messages[0]};
   if (!std::isfinite(angles[0]) || !std::isfinite(angles[1]) || !std::isfinite(angles[2]))
     return error{errc::non_finite, "from_euler: `angles` has a NaN or infinite component"};
   return from_euler(angles, conv);
@@ -242,7 +257,8 @@ result<quaternion<T>> try_from_euler(const std::array<T, 3>& angles, std::string
 /// tiny).  q and −q give bit-identical angles (q is first brought to the
 /// canonical sign, w ≥ 0).  Precondition: q ≠ 0; fallback: the zero
 /// quaternion gives the angles of the identity.  NaN/inf components give NaN
-/// angles (see `try_to_euler`).
+/// angles (see `try_to_euler`).  Fallback: a `conv` outside the 24
+/// conventions gives the angles {0, 0, 0} (no table is read out of bounds).
 ///
 /// Accuracy: away from gimbal lock, angles to a few ε; near it the first and
 /// third angles are individually ill-conditioned (error ~ ε / distance to the
@@ -252,6 +268,7 @@ result<quaternion<T>> try_from_euler(const std::array<T, 3>& angles, std::string
 /// `euler_gimbal_tolerance<T>()` of the middle angle from its singular value
 /// (exact, to rounding, when the middle angle is exactly singular).
 template <class T> euler_angles<T> to_euler(const quaternion<T>& q_in, euler_convention conv) noexcept {
+  if (!detail::euler_convention_valid(conv)) return {};
   if (!is_finite(q_in)) {
     const T nan = std::numeric_limits<T>::quiet_NaN();
     return {{nan, nan, nan}, false};
@@ -330,9 +347,11 @@ template <class T> euler_angles<T> to_euler(const quaternion<T>& q_in, euler_con
 }
 
 /// `to_euler`, checked: errc::non_finite for a NaN/inf component,
-/// errc::zero_norm for the zero quaternion (any other q: the norm does not matter).
+/// errc::zero_norm for the zero quaternion (any other q: the norm does not matter),
+/// errc::invalid_argument for a `conv` outside the 24 conventions.
 template <class T>
 result<euler_angles<T>> try_to_euler(const quaternion<T>& q, euler_convention conv) noexcept {
+  if (!detail::euler_convention_valid(conv)) return error{errc::invalid_argument, detail::euler_invalid_messages[1]};
   if (!is_finite(q)) return error{errc::non_finite, "to_euler: q has a NaN or infinite component"};
   if (q.w == 0 && q.x == 0 && q.y == 0 && q.z == 0)
     return error{errc::zero_norm, "to_euler: q is the zero quaternion, which is not a rotation"};

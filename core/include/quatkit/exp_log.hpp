@@ -109,13 +109,15 @@ template <class T> quaternion<T> log(const quaternion<T>& q) noexcept {
   const vec3<T> v = q.vector();
   const T n = norm(q);
   if (n == 0) return {std::numeric_limits<T>::lowest(), 0, 0, 0};
-  if (std::isinf(n) && is_finite(q)) {
-    // ‖q‖ past the largest finite value (up to 2·max): ln ‖q‖ = ln ‖2^−e q‖ + e ln 2,
-    // and the angle and axis are those of 2^−e q (an exact scaling; the
-    // components it takes below the normals are negligible next to the
-    // largest).  Found by tests/fuzz/fuzz_exp_log: ln(inf) and v/inf = 0.
-    const int e = std::ilogb(std::fmax(std::fmax(std::fabs(q.w), std::fabs(q.x)), std::fmax(std::fabs(q.y), std::fabs(q.z))));
-    const quaternion<T> l = log(quaternion<T>{std::ldexp(q.w, -e), std::ldexp(q.x, -e), std::ldexp(q.y, -e), std::ldexp(q.z, -e)});
+  if (!detail::square_sum_in_range(squared_norm(q)) && is_finite(q)) {
+    // ‖q‖² out of the normal range: ln ‖q‖ = ln ‖2^−e q‖ + e ln 2, and the
+    // angle and axis are those of 2^−e q (an exact scaling; the components
+    // it takes below the normals are negligible next to the largest).
+    // Found by tests/fuzz/fuzz_exp_log (‖q‖ past max: ln(inf) and v/inf = 0)
+    // and tests/core/test_magnitudes.cpp (a subnormal q: ‖v‖ rounded to a
+    // few bits, so the angle was off by 4 %).
+    const int e = detail::binade_exponent(q);
+    const quaternion<T> l = log(detail::times_pow2(q, -e));
     return {l.w + static_cast<T>(e) * T(0.693147180559945309417232121458176568L), l.x, l.y, l.z};
   }
   const T lw = std::log(n);

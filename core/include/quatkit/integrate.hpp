@@ -75,7 +75,8 @@ quaternion<T> integrate(const quaternion<T>& q, const vec3<T>& omega, T dt, velo
 }
 
 /// Checked `integrate`: errc::non_finite for NaN/inf in q, ω or dt, or when
-/// ω·dt overflows; errc::zero_norm for q = 0.
+/// ω·dt overflows; errc::zero_norm for q = 0; errc::invalid_argument for a
+/// `frame` outside the enum (the unchecked form treats it as world).
 template <class T>
 result<quaternion<T>> try_integrate(const quaternion<T>& q, const vec3<T>& omega, T dt, velocity_frame frame) noexcept {
   if (!is_finite(q)) return error{errc::non_finite, "integrate: `q` has a NaN or infinite component"};
@@ -83,6 +84,8 @@ result<quaternion<T>> try_integrate(const quaternion<T>& q, const vec3<T>& omega
   if (!std::isfinite(dt)) return error{errc::non_finite, "integrate: `dt` is NaN or infinite"};
   if (q.w == 0 && q.x == 0 && q.y == 0 && q.z == 0) return error{errc::zero_norm, "integrate: `q` is the zero quaternion"};
   if (!is_finite(dt * omega)) return error{errc::non_finite, "integrate: `omega` * `dt` overflows"};
+  if (frame != velocity_frame::body && frame != velocity_frame::world)
+    return error{errc::invalid_argument, "integrate: `frame` is not a velocity_frame value (body, world)"};
   return integrate(q, omega, dt, frame);
 }
 
@@ -107,7 +110,8 @@ vec3<T> angular_velocity(const quaternion<T>& q0, const quaternion<T>& q1, T dt,
 }
 
 /// Checked `angular_velocity`: errc::non_finite for NaN/inf input,
-/// errc::zero_norm for a zero q0 or q1, errc::invalid_argument for dt = 0.
+/// errc::zero_norm for a zero q0 or q1, errc::invalid_argument for dt = 0 and
+/// for a `frame` outside the enum (the unchecked form treats it as world).
 template <class T>
 result<vec3<T>> try_angular_velocity(const quaternion<T>& q0, const quaternion<T>& q1, T dt, velocity_frame frame) noexcept {
   if (!is_finite(q0)) return error{errc::non_finite, "angular_velocity: `q0` has a NaN or infinite component"};
@@ -118,6 +122,8 @@ result<vec3<T>> try_angular_velocity(const quaternion<T>& q0, const quaternion<T
   if (q1.w == 0 && q1.x == 0 && q1.y == 0 && q1.z == 0)
     return error{errc::zero_norm, "angular_velocity: `q1` is the zero quaternion"};
   if (dt == 0) return error{errc::invalid_argument, "angular_velocity: `dt` is zero"};
+  if (frame != velocity_frame::body && frame != velocity_frame::world)
+    return error{errc::invalid_argument, "angular_velocity: `frame` is not a velocity_frame value (body, world)"};
   const vec3<T> omega = angular_velocity(q0, q1, dt, frame);
   if (!is_finite(omega)) return error{errc::non_finite, "angular_velocity: the rotation / `dt` overflows"};
   return omega;

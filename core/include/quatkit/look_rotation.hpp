@@ -65,7 +65,8 @@ quaternion<T> look_rotation(const vec3<T>& forward, const vec3<T>& up,
 
 /// Checked `look_rotation`: errc::non_finite for NaN/inf, errc::zero_norm
 /// for a zero `forward` or `up`, errc::parallel_vectors when `up` is parallel
-/// to `forward` (sin of their angle ≤ 16 ulp).
+/// to `forward` (sin of their angle ≤ 16 ulp), errc::invalid_argument for a
+/// `convention` outside the enum (the unchecked form treats it as positive_z).
 template <class T>
 result<quaternion<T>> try_look_rotation(const vec3<T>& forward, const vec3<T>& up,
                                         look_forward convention = look_forward::negative_z) noexcept {
@@ -74,6 +75,8 @@ result<quaternion<T>> try_look_rotation(const vec3<T>& forward, const vec3<T>& u
   if (forward.x == 0 && forward.y == 0 && forward.z == 0)
     return error{errc::zero_norm, "look_rotation: `forward` is the zero vector"};
   if (up.x == 0 && up.y == 0 && up.z == 0) return error{errc::zero_norm, "look_rotation: `up` is the zero vector"};
+  if (convention != look_forward::negative_z && convention != look_forward::positive_z)
+    return error{errc::invalid_argument, "look_rotation: `convention` is not a look_forward value (negative_z, positive_z)"};
   const vec3<T> right = cross(normalized(forward), normalized(up));
   if (!(norm(right) > detail::look_parallel_tolerance<T>()))
     return error{errc::parallel_vectors, "look_rotation: `up` is parallel to `forward`"};

@@ -20,16 +20,34 @@ template <class T> constexpr vec3<T> rotate(const quaternion<T>& q, const vec3<T
   return v + q.w * t + cross(u, t);
 }
 
+namespace detail {
+template <class T> vec3<T> rotate_sandwich_rare(const quaternion<T>& q, const vec3<T>& v, T s2) noexcept;
+}  // namespace detail
+
 /// v' = q v q⁻¹ evaluated literally with two Hamilton products and the true
-/// inverse, so it is a rotation (by q/‖q‖) for any non-zero q: ‖v'‖ = ‖v‖.
-/// Precondition: q ≠ 0 (zero leaves v unchanged, as the identity would).
+/// inverse, so it is a rotation (by q/‖q‖) for any finite non-zero q, tiny
+/// or huge (rescaled by an exact power of two out of the common range):
+/// ‖v'‖ = ‖v‖.  Precondition: q ≠ 0 (zero leaves v unchanged, as the
+/// identity would).  NaN/inf components of q propagate.
 template <class T> vec3<T> rotate_sandwich(const quaternion<T>& q, const vec3<T>& v) noexcept {
-  const T n = norm(q);
-  if (!(n > 0)) return is_finite(q) ? v : vec3<T>{n * v.x, n * v.y, n * v.z};
+  const T s2 = squared_norm(q);
+  if (!detail::square_sum_in_range(s2)) return detail::rotate_sandwich_rare(q, v, s2);
+  const T n = std::sqrt(s2);  // = norm(q) here
   const quaternion<T> u = q / n;  // q v q⁻¹ = u v u* with u = q/‖q‖, no ‖q‖² overflow
   const quaternion<T> r = u * quaternion<T>::pure(v) * conjugate(u);
   return r.vector();
 }
+
+namespace detail {
+// Zero (v unchanged), non-finite (propagates), or q scaled by 2^−e, whose
+// ‖·‖² is in [1, 16): found by tests/core/test_magnitudes.cpp, where ‖q‖
+// past the largest value gave u = q/inf = 0 and a zero vector.
+template <class T> vec3<T> rotate_sandwich_rare(const quaternion<T>& q, const vec3<T>& v, T s2) noexcept {
+  if (!is_finite(q)) return (s2 - s2) * v;  // NaN (s2 is NaN or inf)
+  if (q.w == 0 && q.x == 0 && q.y == 0 && q.z == 0) return v;
+  return rotate_sandwich(times_pow2(q, -binade_exponent(q)), v);
+}
+}  // namespace detail
 
 /// The inverse rotation applied to v: q⁻¹ v q, for unit q.
 template <class T> constexpr vec3<T> rotate_inverse(const quaternion<T>& q, const vec3<T>& v) noexcept {

@@ -38,6 +38,12 @@ enum class arc {
 
 namespace detail {
 
+/// True for the three `arc` values (a value cast from another integer is
+/// treated as `as_given` by the unchecked forms, and refused by the checked ones).
+constexpr bool arc_valid(arc which) noexcept {
+  return which == arc::shortest || which == arc::longest || which == arc::as_given;
+}
+
 template <class T> constexpr bool slerp_is_zero(const quaternion<T>& q) noexcept {
   return q.w == 0 && q.x == 0 && q.y == 0 && q.z == 0;
 }
@@ -137,7 +143,8 @@ quaternion<T> slerp(const quaternion<T>& a, const quaternion<T>& b, typename qua
 }
 
 /// slerp(a, b, t, which), checked: errc::non_finite for a NaN/infinite
-/// component of a or b or a non-finite t; errc::zero_norm for a zero a or b.
+/// component of a or b or a non-finite t; errc::zero_norm for a zero a or b;
+/// errc::invalid_argument for a `which` outside the enum.
 template <class T>
 result<quaternion<T>> try_slerp(const quaternion<T>& a, const quaternion<T>& b, typename quaternion<T>::value_type t,
                                 arc which = arc::shortest) noexcept {
@@ -146,6 +153,7 @@ result<quaternion<T>> try_slerp(const quaternion<T>& a, const quaternion<T>& b, 
   if (!std::isfinite(t)) return error{errc::non_finite, "slerp: `t` is NaN or infinite"};
   if (detail::slerp_is_zero(a)) return error{errc::zero_norm, "slerp: `a` is the zero quaternion"};
   if (detail::slerp_is_zero(b)) return error{errc::zero_norm, "slerp: `b` is the zero quaternion"};
+  if (!detail::arc_valid(which)) return error{errc::invalid_argument, "slerp: `which` is not an arc value (shortest, longest, as_given)"};
   return slerp(a, b, t, which);
 }
 
@@ -181,7 +189,7 @@ quaternion<T> nlerp(const quaternion<T>& a, const quaternion<T>& b, typename qua
   return detail::nlerp_unit(na, nb, t);
 }
 
-/// nlerp(a, b, t, which), checked: errors as `try_slerp`.
+/// nlerp(a, b, t, which), checked: errors as `try_slerp` (the same checks, named nlerp).
 template <class T>
 result<quaternion<T>> try_nlerp(const quaternion<T>& a, const quaternion<T>& b, typename quaternion<T>::value_type t,
                                 arc which = arc::shortest) noexcept {
@@ -190,6 +198,7 @@ result<quaternion<T>> try_nlerp(const quaternion<T>& a, const quaternion<T>& b, 
   if (!std::isfinite(t)) return error{errc::non_finite, "nlerp: `t` is NaN or infinite"};
   if (detail::slerp_is_zero(a)) return error{errc::zero_norm, "nlerp: `a` is the zero quaternion"};
   if (detail::slerp_is_zero(b)) return error{errc::zero_norm, "nlerp: `b` is the zero quaternion"};
+  if (!detail::arc_valid(which)) return error{errc::invalid_argument, "nlerp: `which` is not an arc value (shortest, longest, as_given)"};
   return nlerp(a, b, t, which);
 }
 

@@ -19,6 +19,10 @@ struct swing_twist {
   quaternion<T> twist;
 };
 
+namespace detail {
+template <class T> swing_twist<T> swing_twist_rescaled(const quaternion<T>& q, const vec3<T>& axis) noexcept;
+}  // namespace detail
+
 /// Splits q into q = swing * twist, with twist a rotation about `axis` (any
 /// non-zero length; normalized here) and swing a rotation about an axis
 /// perpendicular to `axis`.
@@ -28,7 +32,10 @@ struct swing_twist {
 /// arithmetic, swing's vector part is ⊥ â and swing.w = ‖p‖ ≥ 0: the swing
 /// is the shortest rotation taking â to q(â), with angle ≤ π; the twist
 /// keeps q's sign, so swing * twist reproduces q itself, not −q.
-/// q need not be unit: twist is unit and swing carries ‖q‖.
+/// q need not be unit: twist is unit and swing carries ‖q‖ (any finite
+/// non-zero q: tiny or huge q is decomposed as 2^−e q, the swing scaled back
+/// by 2^e; where ‖q‖ itself exceeds the largest value, swing components may
+/// overflow to ±inf, which `try_decompose_swing_twist` reports).
 /// Degenerate case: when the projection vanishes, ‖p‖ ≤ 4 ulp · ‖q‖ (the swing
 /// is 180° to within rounding, and every twist fits), twist = identity and
 /// swing = q, documented.  The twist is ill-conditioned close to that case.
@@ -36,6 +43,8 @@ struct swing_twist {
 /// ulp.  Precondition: axis ≠ 0.  Fallback: a zero axis gives
 /// {swing = q, twist = identity}.  NaN/inf propagate as NaN.
 template <class T> swing_twist<T> decompose_swing_twist(const quaternion<T>& q, const vec3<T>& axis) noexcept {
+  if (!detail::square_sum_in_range(squared_norm(q)) && is_finite(q) && !(q.w == 0 && q.x == 0 && q.y == 0 && q.z == 0))
+    return detail::swing_twist_rescaled(q, axis);
   const vec3<T> a = normalized(axis);  // zero stays zero
   if (a.x == 0 && a.y == 0 && a.z == 0) return {q, quaternion<T>::identity()};
   const T k = dot(q.vector(), a);
@@ -46,8 +55,20 @@ template <class T> swing_twist<T> decompose_swing_twist(const quaternion<T>& q, 
   return {q * conjugate(twist), twist};
 }
 
+namespace detail {
+// q tiny or huge (‖q‖² out of the normal range): the decomposition of 2^−e q,
+// the swing scaled back by 2^e (found by tests/core/test_magnitudes.cpp: the
+// projection underflowed and the twist came out as the identity).
+template <class T> swing_twist<T> swing_twist_rescaled(const quaternion<T>& q, const vec3<T>& axis) noexcept {
+  const int e = binade_exponent(q);
+  const swing_twist<T> st = decompose_swing_twist(times_pow2(q, -e), axis);
+  return {times_pow2(st.swing, e), st.twist};
+}
+}  // namespace detail
+
 /// Checked `decompose_swing_twist`: errc::non_finite for NaN/inf in q or
-/// axis, errc::zero_norm for a zero q or axis.  The degenerate 180° swing is
+/// axis and for a swing that overflows (‖q‖ near the largest value),
+/// errc::zero_norm for a zero q or axis.  The degenerate 180° swing is
 /// not an error (twist = identity, as documented above).
 template <class T>
 result<swing_twist<T>> try_decompose_swing_twist(const quaternion<T>& q, const vec3<T>& axis) noexcept {
@@ -57,7 +78,9 @@ result<swing_twist<T>> try_decompose_swing_twist(const quaternion<T>& q, const v
     return error{errc::zero_norm, "decompose_swing_twist: `q` is the zero quaternion"};
   if (axis.x == 0 && axis.y == 0 && axis.z == 0)
     return error{errc::zero_norm, "decompose_swing_twist: `axis` is the zero vector"};
-  return decompose_swing_twist(q, axis);
+  const swing_twist<T> st = decompose_swing_twist(q, axis);
+  if (!is_finite(st.swing)) return error{errc::non_finite, "decompose_swing_twist: the swing overflows (it carries ‖q‖, here past the largest value)"};
+  return st;
 }
 
 }  // namespace quatkit

@@ -8,8 +8,9 @@
 // `format(q)` writes every component as the SHORTEST decimal that reads back
 // to the same float/double bit for bit (−0.0, subnormals and the largest
 // values included), so `try_parse_quaternion<T>(format(q)) == q` for every
-// quaternion without NaN; "inf"/"-inf" read back as infinities and "nan" as a
-// quiet NaN.  Neither direction looks at the C or C++ global locale: a user's
+// finite quaternion.  `format` writes a non-finite component as "nan", "inf"
+// or "-inf" (to show it), text that `try_parse_quaternion` refuses: no
+// quatkit function takes such a q.  Neither direction looks at the C or C++ global locale: a user's
 // setlocale(LC_ALL, "de_DE") or std::locale::global(...) changes nothing.
 //
 // Numbers go through std::to_chars / std::from_chars where the standard
@@ -543,7 +544,8 @@ template <class T> class quaternion_parser {
   }
 
   /// A number without its sign at p_: digits [. digits] [e [sign] digits],
-  /// or "inf", "infinity", "nan" (any case).  `start` is where its sign was.
+  /// or the words "inf", "infinity", "nan" (any case; the caller refuses
+  /// them, naming the component).  `start` is where its sign was.
   scan read_unsigned(bool negative, const char* start, T& value) {
     if (match_word("inf")) {
       p_ += 3;
@@ -623,14 +625,30 @@ template <class T> class quaternion_parser {
     return scan::ok;
   }
 
-  /// A number with an optional sign attached ("-2", "+.5", "-inf").
-  bool read_signed(const char* message, T& value) {
+  /// "inf", "infinity" and "nan" (any case, signed, "nan(...)") are read as
+  /// words so that the error can say what they are, then refused here, at
+  /// the component (slot 0 = w … 3 = z) they were given for: a quaternion's
+  /// components are finite, as "1e309" (an error) and `format` (which writes
+  /// "nan"/"inf" only for a q no function accepts) already had it.
+  bool finite_or_fail(T value, int slot, const char* start) noexcept {
+    if (std::isfinite(value)) return true;
+    static const char* const not_finite[4] = {
+        "parse_quaternion: the scalar part (w) is not a finite number (inf and nan are refused)",
+        "parse_quaternion: the x component is not a finite number (inf and nan are refused)",
+        "parse_quaternion: the y component is not a finite number (inf and nan are refused)",
+        "parse_quaternion: the z component is not a finite number (inf and nan are refused)"};
+    fail_at(not_finite[slot], start);
+    return false;
+  }
+
+  /// A number with an optional sign attached ("-2", "+.5"), for component `slot`.
+  bool read_signed(const char* message, int slot, T& value) {
     skip_space();
     const char* start = p_;
     bool negative = false;
     if (p_ < end_ && (*p_ == '+' || *p_ == '-')) negative = *p_++ == '-';
     switch (read_unsigned(negative, start, value)) {
-      case scan::ok: return true;
+      case scan::ok: return finite_or_fail(value, slot, start);
       case scan::failed: return false;
       case scan::absent: break;
     }
@@ -641,22 +659,22 @@ template <class T> class quaternion_parser {
   /// "[s, (x, y, z)]" or "[w, x, y, z]".
   bool parse_bracketed(T (&c)[4]) {
     ++p_;  // '['
-    if (!read_signed("parse_quaternion: expected a number for the scalar part", c[0])) return false;
+    if (!read_signed("parse_quaternion: expected a number for the scalar part", 0, c[0])) return false;
     if (!expect(',', "parse_quaternion: expected ',' after the scalar part")) return false;
     if (accept('(')) {
-      return read_signed("parse_quaternion: expected a number for the x component", c[1]) &&
+      return read_signed("parse_quaternion: expected a number for the x component", 1, c[1]) &&
              expect(',', "parse_quaternion: expected ',' after the x component") &&
-             read_signed("parse_quaternion: expected a number for the y component", c[2]) &&
+             read_signed("parse_quaternion: expected a number for the y component", 2, c[2]) &&
              expect(',', "parse_quaternion: expected ',' after the y component") &&
-             read_signed("parse_quaternion: expected a number for the z component", c[3]) &&
+             read_signed("parse_quaternion: expected a number for the z component", 3, c[3]) &&
              expect(')', "parse_quaternion: expected ')' after the z component") &&
              expect(']', "parse_quaternion: expected ']' after the vector part");
     }
-    return read_signed("parse_quaternion: expected a number or '(' for the x component", c[1]) &&
+    return read_signed("parse_quaternion: expected a number or '(' for the x component", 1, c[1]) &&
            expect(',', "parse_quaternion: expected ',' after the x component") &&
-           read_signed("parse_quaternion: expected a number for the y component", c[2]) &&
+           read_signed("parse_quaternion: expected a number for the y component", 2, c[2]) &&
            expect(',', "parse_quaternion: expected ',' after the y component") &&
-           read_signed("parse_quaternion: expected a number for the z component", c[3]) &&
+           read_signed("parse_quaternion: expected a number for the z component", 3, c[3]) &&
            expect(']', "parse_quaternion: expected ']' after the z component");
   }
 
@@ -691,6 +709,7 @@ template <class T> class quaternion_parser {
         fail(after_operator_message);
         return false;
       }
+      if (has_number && !finite_or_fail(value, slot, term)) return false;
       skip_space();
       // Check what follows before the duplicate check: "1 + 2x" is about the x.
       if (p_ < end_ && *p_ != '+' && *p_ != '-') {
@@ -725,7 +744,8 @@ template <class T> result<quaternion<T>> try_parse_quaternion_with(std::string_v
 /// The quaternion as text in notation `n` (default: the sheet's "[s, (x, y, z)]"),
 /// each component the shortest decimal that reads back bit for bit (as
 /// std::to_chars's shortest form: "0.1", "-2", "1e-07", "1.5e+20"), −0.0 as
-/// "-0", NaN as "nan" (sign dropped), infinities as "inf"/"-inf".
+/// "-0", NaN as "nan" (sign dropped), infinities as "inf"/"-inf" (text that
+/// `try_parse_quaternion` refuses: it reads finite quaternions only).
 /// In Hamilton form a negative (or −0) x, y, z is written " - |x|i".
 /// Any quaternion, unit or not.  Locale-independent.
 template <class T> std::string format(const quaternion<T>& q, notation n = notation::sheet) {
@@ -751,10 +771,12 @@ template <class T> std::ostream& operator<<(std::ostream& os, const quaternion<T
 ///   of the real, i, j, k terms at most once; a leading sign on the first term,
 ///   '+'/'-' between terms (not both: "1 + -2i" and "--1" are errors).
 /// Whitespace is allowed between tokens.  Numbers: optional sign (attached),
-/// decimal or exponent form ("1e-3", "-.5", "+2."), "inf", "infinity", "nan"
-/// (any case); correctly rounded straight to T (a float is not read through
-/// double), locale-independent.  A finite number that overflows or rounds to
-/// zero ("1e309", "1e-400") is an error, not ±inf or 0.
+/// decimal or exponent form ("1e-3", "-.5", "+2."); correctly rounded
+/// straight to T (a float is not read through double), locale-independent.
+/// Components are finite: "inf", "infinity" and "nan" (any case, signed,
+/// "nan(…)", in every notation) are refused, with a message naming the
+/// component and the position of the number; so is a finite number that
+/// overflows or rounds to zero ("1e309", "1e-400"), not read as ±inf or 0.
 /// Errors (errc::parse_error): the message says what was expected
 /// ("parse_quaternion: expected ',' after the scalar part") and
 /// error.position is the byte offset in `text`.  Reads only [data, data+size)

@@ -1,6 +1,7 @@
 // quatkit/to_matrix.hpp — quaternion → rotation matrix (sheet, section 6).
 #pragma once
 
+#include "algebra.hpp"
 #include "matrix.hpp"
 #include "quaternion.hpp"
 
@@ -27,12 +28,22 @@ template <class T> constexpr mat3<T> to_mat3(const quaternion<T>& q) noexcept {
                             2 * (xz - sy), 2 * (yz + sx), 1 - 2 * (xx + yy));
 }
 
+namespace detail {
+template <class T> mat3<T> to_mat3_normalized_rare(const quaternion<T>& q, T n2) noexcept;
+}  // namespace detail
+
 /// The rotation matrix of q / ‖q‖ for any non-zero q, computed as
 /// M = I + 2/‖q‖² (…) without forming the normalized q.  Orthogonal with
-/// det 1 whatever the norm.  Precondition: q ≠ 0 (zero gives the identity).
+/// det 1 whatever the norm, for every finite non-zero q: a q whose ‖q‖² is
+/// out of the normal range (tiny, subnormal, near the largest value) is
+/// first scaled by an exact power of two.  Precondition: q ≠ 0 (zero gives
+/// the identity).  NaN/inf components give a NaN matrix.
 template <class T> constexpr mat3<T> to_mat3_normalized(const quaternion<T>& q) noexcept {
   const T n2 = q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
-  if (!(n2 > 0)) return mat3<T>::identity();
+  if (!detail::square_sum_in_range(n2)) {
+    if (q.w == 0 && q.x == 0 && q.y == 0 && q.z == 0) return mat3<T>::identity();  // the fallback (constexpr, too)
+    return detail::to_mat3_normalized_rare(q, n2);
+  }
   const T k = 2 / n2;
   const T s = q.w, x = q.x, y = q.y, z = q.z;
   const T xx = x * x, yy = y * y, zz = z * z;
@@ -41,6 +52,19 @@ template <class T> constexpr mat3<T> to_mat3_normalized(const quaternion<T>& q) 
                             k * (xy + sz), 1 - k * (xx + zz), k * (yz - sx),
                             k * (xz - sy), k * (yz + sx), 1 - k * (xx + yy));
 }
+
+namespace detail {
+// Off the common path (q ≠ 0): NaN propagation, or the matrix of
+// 2^−e q, whose ‖·‖² is in [1, 16) (found by tests/core/test_magnitudes.cpp:
+// 2/‖q‖² overflowed to the identity for ‖q‖ < 1e-154, or gave NaN near max).
+template <class T> mat3<T> to_mat3_normalized_rare(const quaternion<T>& q, T n2) noexcept {
+  if (!is_finite(q)) {
+    const T nan = n2 - n2;  // NaN for a NaN or infinite n2
+    return mat3<T>::from_rows(nan, nan, nan, nan, nan, nan, nan, nan, nan);
+  }
+  return to_mat3_normalized(times_pow2(q, -binade_exponent(q)));
+}
+}  // namespace detail
 
 /// The 4×4 homogeneous form of M_q (no translation), column-major.  Same
 /// assumption as `to_mat3`: unit q.
