@@ -90,7 +90,10 @@ template <class T> void check(fuzz::fuzz_reader& in) {
   FUZZ_CHECK(std::fabs(LD(quatkit::angle(q)) - quatkit::angle(r)) <= tol);
   FUZZ_CHECK(dist(st.twist, quatkit::decompose_swing_twist(r, axis).twist) <= tol);
   FUZZ_CHECK(std::fabs(LD(quatkit::angular_distance(q, other)) - quatkit::angular_distance(r, other)) <= 4 * tol);
-  FUZZ_CHECK(dist(quatkit::to_rotation_vector(q), quatkit::to_rotation_vector(r)) <= 4 * tol);
+  // At θ = π, r and −r are the same rotation, and the sign follows w's (canonical form): a w
+  // that is tiny next to the other components may round to 0 in one scaling and not the other.
+  const quatkit::vec3<T> rq = quatkit::to_rotation_vector(q), rr = quatkit::to_rotation_vector(r);
+  FUZZ_CHECK(std::fmin(dist(rq, rr), dist(rq, -rr)) <= 4 * tol);
   FUZZ_CHECK(dist(quatkit::slerp(q, other, T(0.3)), quatkit::slerp(r, other, T(0.3))) <= tol);
   const Q l = quatkit::log(q), l_r = quatkit::log(r);
   FUZZ_CHECK(std::fabs(LD(l.w) - (LD(l_r.w) + e * 0.693147180559945309417L)) <= tol * std::fmax(LD(1), std::fabs(LD(l.w))));

@@ -4,6 +4,9 @@
 #include <emscripten/emscripten.h>
 
 #include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <type_traits>
 
 #include <quatkit/batch.hpp>
 
@@ -26,73 +29,96 @@ template <class T> quatkit::quaternion<T> load(const T* q, int order) noexcept {
 // (the raw arithmetic of multiply_pairs, to_mat3, to_mat4, rotate_vectors;
 // see the README's error section) — is reported, instead of handing
 // JavaScript a silent NaN.  Status: 0, or 1 with the first such element's
-// index in out[0].  (Only the output: it costs one pass, and an input that
-// does not reach the result, as b at t = 0 in slerp, is not an error.)
+// index in out[0].  (Only the output, chunk by chunk while it is in cache:
+// one cheap pass, and an input that does not reach the result, as b at
+// t = 0 in slerp, is not an error.)
 
 /// The index of the first element (of `stride` scalars) with a NaN or
-/// infinite component, or −1.  Block-wise, with an OR that vectorizes, so
-/// the common all-finite case costs a fraction of any kernel.
+/// infinite component, or −1.  The common all-finite case is one pass of
+/// integer operations that vectorize (an exponent field of all ones, tested
+/// without a branch or a float compare: ((bits & e) ^ e) − 1 has its top bit
+/// set exactly when the field is all ones), then the exact search only where
+/// that found something.
 template <class T> long first_non_finite(const T* p, std::size_t n, std::size_t stride) noexcept {
-  constexpr std::size_t block = 1024;
+  using U = std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>;
+  constexpr U exponent = sizeof(T) == 4 ? U(0x7F800000u) : U(0x7FF0000000000000ull);
+  constexpr int top = 8 * sizeof(T) - 1;
   const std::size_t total = n * stride;
-  for (std::size_t base = 0; base < total; base += block) {
-    const std::size_t end = total - base < block ? total : base + block;
-    int bad = 0;
-    for (std::size_t i = base; i < end; ++i) bad |= !(p[i] - p[i] == 0);
-    if (bad == 0) continue;
-    for (std::size_t i = base; i < end; ++i)
-      if (!(p[i] - p[i] == 0)) return static_cast<long>(i / stride);
+  U bad = 0;
+  for (std::size_t i = 0; i < total; ++i) {
+    U bits;
+    std::memcpy(&bits, p + i, sizeof bits);
+    bad |= (((bits & exponent) ^ exponent) - 1) >> top;
   }
+  if (bad == 0) return -1;
+  for (std::size_t i = 0; i < total; ++i)
+    if (!(p[i] - p[i] == 0)) return static_cast<long>(i / stride);
   return -1;
 }
 
-/// The status of a kernel's output (above).
-template <class T> int check_output(const T* p, std::size_t n, std::size_t stride) noexcept {
-  const long i = first_non_finite(p, n, stride);
-  if (i < 0) return 0;
-  quatkit_wasm::out[0] = static_cast<double>(i);
-  return 1;
+/// Runs `kernel(first, count)` over [0, n) in chunks and scans each chunk's
+/// output (`stride` scalars per element) while it is still in cache; the
+/// status above, stopping at the first chunk with a non-finite result.
+template <class T, class Kernel> int scanned(T* out, std::size_t n, std::size_t stride, Kernel kernel) noexcept {
+  constexpr std::size_t chunk = 512;  // a multiple of slerp_pairs's block
+  for (std::size_t base = 0; base < n; base += chunk) {
+    const std::size_t m = n - base < chunk ? n - base : chunk;
+    kernel(base, m);
+    const long i = first_non_finite(out + stride * base, m, stride);
+    if (i >= 0) {
+      quatkit_wasm::out[0] = static_cast<double>(base + static_cast<std::size_t>(i));
+      return 1;
+    }
+  }
+  return 0;
 }
 }  // namespace
 
-// Each returns the status of its output (above).
-#define QUATKIT_ARRAY_OPS(T, suffix)                                                                        \
-  EMSCRIPTEN_KEEPALIVE int qk_rotate_vectors_##suffix(const T* q, const T* in, T* out, std::size_t n,       \
-                                                      int order) {                                         \
-    quatkit::rotate_vectors(load(q, order), in, out, n);                                                    \
-    return check_output(out, n, 3);                                                                         \
-  }                                                                                                         \
-  EMSCRIPTEN_KEEPALIVE int qk_rotate_vectors_each_##suffix(const T* q, const T* in, T* out, std::size_t n,  \
-                                                           int order) {                                    \
-    quatkit::rotate_vectors(q, in, out, n, order_of(order));                                                \
-    return check_output(out, n, 3);                                                                         \
-  }                                                                                                         \
-  EMSCRIPTEN_KEEPALIVE int qk_multiply_pairs_##suffix(const T* a, const T* b, T* out, std::size_t n,        \
-                                                      int order) {                                         \
-    quatkit::multiply_pairs(a, b, out, n, order_of(order));                                                 \
-    return check_output(out, n, 4);                                                                         \
-  }                                                                                                         \
-  EMSCRIPTEN_KEEPALIVE int qk_slerp_pairs_##suffix(const T* a, const T* b, T t, T* out, std::size_t n,      \
-                                                   int order) {                                            \
-    quatkit::slerp_pairs(a, b, t, out, n, order_of(order));                                                 \
-    return check_output(out, n, 4);                                                                         \
-  }                                                                                                         \
-  EMSCRIPTEN_KEEPALIVE int qk_slerp_pairs_each_##suffix(const T* a, const T* b, const T* t, T* out,         \
-                                                        std::size_t n, int order) {                        \
-    quatkit::slerp_pairs(a, b, t, out, n, order_of(order));                                                 \
-    return check_output(out, n, 4);                                                                         \
-  }                                                                                                         \
-  EMSCRIPTEN_KEEPALIVE int qk_normalize_##suffix(const T* in, T* out, std::size_t n, int order) {           \
-    quatkit::normalize(in, out, n, order_of(order));                                                        \
-    return check_output(out, n, 4);                                                                         \
-  }                                                                                                         \
-  EMSCRIPTEN_KEEPALIVE int qk_to_mat3_##suffix(const T* q, T* out, std::size_t n, int order) {              \
-    quatkit::to_mat3(q, out, n, order_of(order));                                                           \
-    return check_output(out, n, 9);                                                                         \
-  }                                                                                                         \
-  EMSCRIPTEN_KEEPALIVE int qk_to_mat4_##suffix(const T* q, T* out, std::size_t n, int order) {              \
-    quatkit::to_mat4(q, out, n, order_of(order));                                                           \
-    return check_output(out, n, 16);                                                                        \
+// Each returns the status of its output (above).  `o` is the component order.
+#define QUATKIT_ARRAY_OPS(T, suffix)                                                                         \
+  EMSCRIPTEN_KEEPALIVE int qk_rotate_vectors_##suffix(const T* q, const T* in, T* out, std::size_t n, int o) { \
+    const quatkit::quaternion<T> r = load(q, o);                                                             \
+    return scanned(out, n, 3, [&](std::size_t i, std::size_t m) {                                            \
+      quatkit::rotate_vectors(r, in + 3 * i, out + 3 * i, m);                                                \
+    });                                                                                                      \
+  }                                                                                                          \
+  EMSCRIPTEN_KEEPALIVE int qk_rotate_vectors_each_##suffix(const T* q, const T* in, T* out, std::size_t n,   \
+                                                           int o) {                                         \
+    return scanned(out, n, 3, [&](std::size_t i, std::size_t m) {                                            \
+      quatkit::rotate_vectors(q + 4 * i, in + 3 * i, out + 3 * i, m, order_of(o));                           \
+    });                                                                                                      \
+  }                                                                                                          \
+  EMSCRIPTEN_KEEPALIVE int qk_multiply_pairs_##suffix(const T* a, const T* b, T* out, std::size_t n, int o) { \
+    return scanned(out, n, 4, [&](std::size_t i, std::size_t m) {                                            \
+      quatkit::multiply_pairs(a + 4 * i, b + 4 * i, out + 4 * i, m, order_of(o));                            \
+    });                                                                                                      \
+  }                                                                                                          \
+  EMSCRIPTEN_KEEPALIVE int qk_slerp_pairs_##suffix(const T* a, const T* b, T t, T* out, std::size_t n,       \
+                                                   int o) {                                                 \
+    return scanned(out, n, 4, [&](std::size_t i, std::size_t m) {                                            \
+      quatkit::slerp_pairs(a + 4 * i, b + 4 * i, t, out + 4 * i, m, order_of(o));                            \
+    });                                                                                                      \
+  }                                                                                                          \
+  EMSCRIPTEN_KEEPALIVE int qk_slerp_pairs_each_##suffix(const T* a, const T* b, const T* t, T* out,          \
+                                                        std::size_t n, int o) {                             \
+    return scanned(out, n, 4, [&](std::size_t i, std::size_t m) {                                            \
+      quatkit::slerp_pairs(a + 4 * i, b + 4 * i, t + i, out + 4 * i, m, order_of(o));                        \
+    });                                                                                                      \
+  }                                                                                                          \
+  EMSCRIPTEN_KEEPALIVE int qk_normalize_##suffix(const T* in, T* out, std::size_t n, int o) {                \
+    return scanned(out, n, 4, [&](std::size_t i, std::size_t m) {                                            \
+      quatkit::normalize(in + 4 * i, out + 4 * i, m, order_of(o));                                           \
+    });                                                                                                      \
+  }                                                                                                          \
+  EMSCRIPTEN_KEEPALIVE int qk_to_mat3_##suffix(const T* q, T* out, std::size_t n, int o) {                   \
+    return scanned(out, n, 9, [&](std::size_t i, std::size_t m) {                                            \
+      quatkit::to_mat3(q + 4 * i, out + 9 * i, m, order_of(o));                                              \
+    });                                                                                                      \
+  }                                                                                                          \
+  EMSCRIPTEN_KEEPALIVE int qk_to_mat4_##suffix(const T* q, T* out, std::size_t n, int o) {                   \
+    return scanned(out, n, 16, [&](std::size_t i, std::size_t m) {                                           \
+      quatkit::to_mat4(q + 4 * i, out + 16 * i, m, order_of(o));                                             \
+    });                                                                                                      \
   }
 
 extern "C" {
