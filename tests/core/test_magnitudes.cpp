@@ -121,6 +121,16 @@ TEMPLATE_TEST_CASE("the rotation of 2^k q is the rotation of q for every finite 
       CHECK(diff(Q::from_wxyz(0, l.x, l.y, l.z), Q::from_wxyz(0, l_ref.x, l_ref.y, l_ref.z)) <= 4 * tol);
       CHECK(std::fabs(LD(l.w) - (LD(l_ref.w) + k * 0.693147180559945309417L)) <= 4 * tol * std::fmax(LD(1), std::fabs(LD(l.w))));
 
+      // Built on the above (each normalizes first): integration, angular velocity, squad, the mean.
+      const vec3<T> omega{T(0.5), T(-1), T(2)};
+      CHECK(diff(integrate(q, omega, T(0.1), velocity_frame::body), integrate(ref, omega, T(0.1), velocity_frame::body)) <= tol);
+      CHECK(diff(angular_velocity(q, other, T(0.5), velocity_frame::world), angular_velocity(ref, other, T(0.5), velocity_frame::world)) <=
+            16 * tol);
+      CHECK(diff(squad(q, other, q, other, T(0.3)), squad(ref, other, ref, other, T(0.3))) <= 4 * tol);
+      CHECK(diff(squad_control_point(other, q, other), squad_control_point(other, ref, other)) <= 16 * tol);
+      const std::vector<Q> set{q, other}, set_ref{ref, other};
+      CHECK(diff(mean(set), mean(set_ref)) <= 4 * tol);
+
       CHECK(try_normalized(q).has_value());
       CHECK(try_to_rotation_vector(q).has_value());
       CHECK(try_to_euler(q, euler_convention{}).has_value());
