@@ -78,6 +78,18 @@ class fuzz_reader {
     const T w = number<T>(), x = number<T>(), y = number<T>(), z = number<T>();
     return quatkit::quaternion<T>::from_wxyz(w, x, y, z);
   }
+  /// quat() scaled by 2^k, k from two more bytes (signed, little endian)
+  /// over T's whole exponent range and past it: tiny, subnormal, huge, and
+  /// overflowing or vanishing quaternions, where rescaling bugs live (k = 0
+  /// past the end of the data).  The scaling is exact except where it
+  /// leaves the range.
+  template <class T> quatkit::quaternion<T> scaled_quat() noexcept {
+    const quatkit::quaternion<T> q = quat<T>();
+    constexpr int span = std::numeric_limits<T>::max_exponent - std::numeric_limits<T>::min_exponent +
+                         std::numeric_limits<T>::digits + 8;
+    const int k = static_cast<int>(static_cast<std::int16_t>(byte() | (byte() << 8))) % span;
+    return {std::ldexp(q.w, k), std::ldexp(q.x, k), std::ldexp(q.y, k), std::ldexp(q.z, k)};
+  }
   template <class T> quatkit::vec3<T> vec() noexcept {
     const T x = number<T>(), y = number<T>(), z = number<T>();
     return {x, y, z};
@@ -102,6 +114,12 @@ class fuzz_writer {
     real(q.w), real(q.x), real(q.y), real(q.z);
   }
   void vec(const quatkit::vec3<double>& v) { real(v.x), real(v.y), real(v.z); }
+  /// What fuzz_reader::scaled_quat reads: q, then the exponent k.
+  void scaled_quat(const quatkit::quaternion<double>& q, int k = 0) {
+    quat(q);
+    const auto bits = static_cast<std::uint16_t>(static_cast<std::int16_t>(k));
+    byte(static_cast<std::uint8_t>(bits & 0xFF)), byte(static_cast<std::uint8_t>(bits >> 8));
+  }
   const std::vector<std::uint8_t>& bytes() const noexcept { return bytes_; }
 
  private:

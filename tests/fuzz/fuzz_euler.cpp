@@ -4,7 +4,8 @@
 // non-zero q gives angles within scipy's ranges, and from_euler of them is
 // the rotation of q (to a few ε away from gimbal lock, to the gimbal
 // tolerance at it); q and −q give bit-identical angles; NaN/inf is
-// errc::non_finite and the zero quaternion errc::zero_norm.
+// errc::non_finite and the zero quaternion errc::zero_norm.  The quaternion
+// is scaled by 2^k for a fuzzed k (fuzz_reader::scaled_quat).
 #include <array>
 
 #include "fuzz_bytes.hpp"
@@ -24,7 +25,7 @@ template <class T> void check(fuzz::fuzz_reader& in, quatkit::euler_convention c
   if (finite) FUZZ_CHECK(fuzz::unit(*q, 16 * eps));
 
   // Arbitrary quaternion → angles → quaternion.
-  const quatkit::quaternion<T> p = in.quat<T>();
+  const quatkit::quaternion<T> p = in.scaled_quat<T>();  // any magnitude: the norm does not matter
   const auto e = quatkit::try_to_euler(p, conv);
   if (!quatkit::is_finite(p)) {
     FUZZ_CHECK(!e && e.error().code == quatkit::errc::non_finite);

@@ -15,7 +15,7 @@ template <class T> bool is_zero(const quatkit::quaternion<T>& q) { return q.w ==
 
 template <class T> void check(fuzz::fuzz_reader& in) {
   const T eps = std::numeric_limits<T>::epsilon();
-  const quatkit::quaternion<T> a = in.quat<T>(), b = in.quat<T>();
+  const quatkit::quaternion<T> a = in.scaled_quat<T>(), b = in.scaled_quat<T>();  // each times 2^k, k fuzzed
   const T t = in.number<T>();
   const quatkit::vec3<T> r = in.vec<T>();
   const quatkit::arc which = static_cast<quatkit::arc>(in.below(3));

@@ -37,12 +37,20 @@ template <class T> LD dist(const quatkit::mat3<T>& a, const quatkit::mat3<T>& b)
   return e;
 }
 
+/// `got` is slerp(x, b, 0.3) on the shortest arc, to tol — or on the other arc where dot(x̂, b)
+/// is within rounding of 0: both are then 180°, and which one a sign test picks depends on
+/// rounding (documented for slerp_pairs in batch.hpp; also 2^k x against x).
+template <class T>
+bool slerp_matches(const quatkit::quaternion<T>& got, const quatkit::quaternion<T>& x, const quatkit::quaternion<T>& b, T tol) {
+  if (dist(got, quatkit::slerp(x, b, T(0.3))) <= tol) return true;
+  if (!(std::fabs(quatkit::dot(quatkit::normalized(x), b)) <= 4 * tol)) return false;
+  return std::fmin(dist(got, quatkit::slerp(x, b, T(0.3), quatkit::arc::as_given)),
+                   dist(got, quatkit::slerp(x, -b, T(0.3), quatkit::arc::as_given))) <= tol;
+}
+
 template <class T> void check(fuzz::fuzz_reader& in) {
   using Q = quatkit::quaternion<T>;
-  const Q base = in.quat<T>();
-  const int span = std::numeric_limits<T>::max_exponent - std::numeric_limits<T>::min_exponent + std::numeric_limits<T>::digits + 8;
-  const int k = static_cast<int>(static_cast<std::int16_t>(in.byte() | (in.byte() << 8)) % span);
-  const Q q = times_pow2(base, k);
+  const Q q = in.scaled_quat<T>();
   if (!quatkit::is_finite(q) || is_zero(q)) return;
   const int e = quatkit::detail::binade_exponent(q);
   const Q r = times_pow2(q, -e);
@@ -79,7 +87,7 @@ template <class T> void check(fuzz::fuzz_reader& in) {
   quatkit::normalize(a.data(), out.data(), 1, quatkit::component_order::wxyz);
   FUZZ_CHECK(fuzz::same_value(Q::from_wxyz(out[0], out[1], out[2], out[3]), n));
   quatkit::slerp_pairs(a.data(), b.data(), T(0.3), out.data(), 1, quatkit::component_order::wxyz);
-  FUZZ_CHECK(dist(Q::from_wxyz(out[0], out[1], out[2], out[3]), quatkit::slerp(q, other, T(0.3))) <= tol);
+  FUZZ_CHECK(slerp_matches(Q::from_wxyz(out[0], out[1], out[2], out[3]), q, other, tol));
 
   if (!exact) return;
   // The same rotation as r: to a few ulp.
@@ -94,7 +102,7 @@ template <class T> void check(fuzz::fuzz_reader& in) {
   // that is tiny next to the other components may round to 0 in one scaling and not the other.
   const quatkit::vec3<T> rq = quatkit::to_rotation_vector(q), rr = quatkit::to_rotation_vector(r);
   FUZZ_CHECK(std::fmin(dist(rq, rr), dist(rq, -rr)) <= 4 * tol);
-  FUZZ_CHECK(dist(quatkit::slerp(q, other, T(0.3)), quatkit::slerp(r, other, T(0.3))) <= tol);
+  FUZZ_CHECK(slerp_matches(quatkit::slerp(q, other, T(0.3)), r, other, tol));
   const Q l = quatkit::log(q), l_r = quatkit::log(r);
   FUZZ_CHECK(std::fabs(LD(l.w) - (LD(l_r.w) + e * 0.693147180559945309417L)) <= tol * std::fmax(LD(1), std::fabs(LD(l.w))));
   // q⁻¹ = 2^−e r⁻¹, where representable (a few ulp of its largest component, or the subnormal spacing).

@@ -48,7 +48,7 @@ template <class T> void check(fuzz::fuzz_reader& in) {
   std::vector<quatkit::vec3<T>> from(n), to(n);
   std::vector<T> weights(n);
   for (std::size_t i = 0; i < n; ++i) {
-    qs[i] = in.quat<T>();
+    qs[i] = in.scaled_quat<T>();  // any magnitude: each is normalized first
     from[i] = in.vec<T>();
     to[i] = in.vec<T>();
     weights[i] = in.number<T>();

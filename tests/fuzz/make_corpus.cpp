@@ -108,7 +108,7 @@ void euler_seeds() {
     w.byte(static_cast<std::uint8_t>(c));
     for (int half = 0; half < 2; ++half) {
       w.real(angle()), w.real(angle()), w.real(angle());
-      w.quat(rotation());
+      w.scaled_quat(rotation(), half == 0 ? -1000 : 100);  // tiny in double, huge in float
     }
     write("euler", name + "_random", w);
     // At gimbal lock: the middle angle at its singular value.
@@ -117,7 +117,7 @@ void euler_seeds() {
     g.byte(static_cast<std::uint8_t>(c));
     for (int half = 0; half < 2; ++half) {
       g.real(0.3), g.real(middle), g.real(-1.2);
-      g.quat(quatkit::from_euler(std::array<double, 3>{0.3, middle, -1.2}, conv));
+      g.scaled_quat(quatkit::from_euler(std::array<double, 3>{0.3, middle, -1.2}, conv));
     }
     write("euler", name + "_gimbal_lock", g);
   }
@@ -135,7 +135,7 @@ void exp_log_seeds() {
   for (const auto& [name, ab] : pairs) {
     fuzz::fuzz_writer w;
     for (int half = 0; half < 2; ++half) {
-      w.quat(ab.first), w.quat(ab.second);
+      w.scaled_quat(ab.first), w.scaled_quat(ab.second, half == 0 ? 1020 : -140);
       w.real(uniform());
       w.vec(vector());
       w.byte(static_cast<std::uint8_t>(half));
@@ -172,7 +172,7 @@ void mean_align_seeds() {
       for (int half = 0; half < 2; ++half) {
         w.byte(static_cast<std::uint8_t>(n)), w.byte(static_cast<std::uint8_t>(weighted));
         for (std::size_t i = 0; i < n; ++i) {
-          w.quat(rotation());
+          w.scaled_quat(rotation(), static_cast<int>(i % 3) * 60 - 60);  // 2^-60, 1, 2^60
           const V f = vector();
           w.vec(f);
           w.vec(quatkit::rotate(r, f));  // a consistent set: align must find r
@@ -202,11 +202,7 @@ void magnitude_seeds() {
   };
   for (const auto& [name, qk] : seeds) {
     fuzz::fuzz_writer w;
-    for (int half = 0; half < 2; ++half) {
-      w.quat(qk.first);
-      const auto k = static_cast<std::uint16_t>(static_cast<std::int16_t>(qk.second));
-      w.byte(static_cast<std::uint8_t>(k & 0xFF)), w.byte(static_cast<std::uint8_t>(k >> 8));
-    }
+    for (int half = 0; half < 2; ++half) w.scaled_quat(qk.first, qk.second);
     write("magnitudes", name, w);
   }
 }
