@@ -3,9 +3,11 @@
 // one call into core/include/quatkit/batch.hpp, then a finiteness scan of its output.
 #include <emscripten/emscripten.h>
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <type_traits>
 
 #include <quatkit/batch.hpp>
@@ -56,14 +58,39 @@ template <class T> long first_non_finite(const T* p, std::size_t n, std::size_t 
   return -1;
 }
 
+/// True when some |pᵢ| (of `total` scalars) exceeds `bound` or is not
+/// finite: one vectorizing pass of integer operations on the magnitude bits
+/// (b − a has its top bit set exactly when a > b, both below 2^(bits−1)).
+template <class T> bool any_above(const T* p, std::size_t total, T bound) noexcept {
+  using U = std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>;
+  constexpr U magnitude = ~(U(1) << (8 * sizeof(T) - 1));
+  constexpr int top = 8 * sizeof(T) - 1;
+  U limit;
+  std::memcpy(&limit, &bound, sizeof limit);
+  U bad = 0;
+  for (std::size_t i = 0; i < total; ++i) {
+    U bits;
+    std::memcpy(&bits, p + i, sizeof bits);
+    bad |= (limit - (bits & magnitude)) >> top;
+  }
+  return bad != 0;
+}
+
 /// Runs `kernel(first, count)` over [0, n) in chunks and scans each chunk's
 /// output (`stride` scalars per element) while it is still in cache; the
 /// status above, stopping at the first chunk with a non-finite result.
-template <class T, class Kernel> int scanned(T* out, std::size_t n, std::size_t stride, Kernel kernel) noexcept {
+/// `quats`, when given, are the kernel's only input (to_mat3, to_mat4, whose
+/// output is 2¼ or 4 times larger): with every |component| at most √max / 4,
+/// well inside the arithmetic's domain, the output is finite and is not scanned.
+template <class T, class Kernel>
+int scanned(T* out, std::size_t n, std::size_t stride, Kernel kernel, const T* quats = nullptr) noexcept {
   constexpr std::size_t chunk = 512;  // a multiple of slerp_pairs's block
+  const T safe = std::sqrt(std::numeric_limits<T>::max()) / 4;
   for (std::size_t base = 0; base < n; base += chunk) {
     const std::size_t m = n - base < chunk ? n - base : chunk;
+    const bool check = quats == nullptr || any_above(quats + 4 * base, 4 * m, safe);
     kernel(base, m);
+    if (!check) continue;
     const long i = first_non_finite(out + stride * base, m, stride);
     if (i >= 0) {
       quatkit_wasm::out[0] = static_cast<double>(base + static_cast<std::size_t>(i));
@@ -113,12 +140,12 @@ template <class T, class Kernel> int scanned(T* out, std::size_t n, std::size_t 
   EMSCRIPTEN_KEEPALIVE int qk_to_mat3_##suffix(const T* q, T* out, std::size_t n, int o) {                   \
     return scanned(out, n, 9, [&](std::size_t i, std::size_t m) {                                            \
       quatkit::to_mat3(q + 4 * i, out + 9 * i, m, order_of(o));                                              \
-    });                                                                                                      \
+    }, q);                                                                                                   \
   }                                                                                                          \
   EMSCRIPTEN_KEEPALIVE int qk_to_mat4_##suffix(const T* q, T* out, std::size_t n, int o) {                   \
     return scanned(out, n, 16, [&](std::size_t i, std::size_t m) {                                           \
       quatkit::to_mat4(q + 4 * i, out + 16 * i, m, order_of(o));                                             \
-    });                                                                                                      \
+    }, q);                                                                                                   \
   }
 
 extern "C" {
