@@ -72,6 +72,17 @@ template <class T> T norm(const quaternion<T>& q) noexcept {
 template <class T> constexpr quaternion<T> conjugate(const quaternion<T>& q) noexcept { return {q.w, -q.x, -q.y, -q.z}; }
 
 namespace detail {
+// The rare paths of the rescaling functions below are kept out of line, so
+// that the common path stays small enough to inline into callers and loops
+// (measured: decompose_swing_twist 29 -> 7 ns with it, as before the rescaling).
+#if defined(__GNUC__) || defined(__clang__)
+#define QUATKIT_DETAIL_RARE __attribute__((noinline))
+#elif defined(_MSC_VER)
+#define QUATKIT_DETAIL_RARE __declspec(noinline)
+#else
+#define QUATKIT_DETAIL_RARE
+#endif
+
 // True when a sum of squares s2 lies well inside the normal range: then the
 // products of two components are normal or negligible (below ε² s2), and 1/s2
 // and 2/s2 are normal too.  The common-path test of every function that
@@ -149,7 +160,7 @@ namespace detail {
 // the true inverse exceeds the largest finite value (‖q‖ below ~1/max),
 // subnormal where it is that small (‖q‖ near max).  Found by
 // tests/core/test_magnitudes.cpp: 1/‖q‖² overflowed to a zero inverse.
-template <class T> quaternion<T> inverse_rare(const quaternion<T>& q, T s2) noexcept {
+template <class T> QUATKIT_DETAIL_RARE quaternion<T> inverse_rare(const quaternion<T>& q, T s2) noexcept {
   if (!is_finite(q)) return conjugate(q) * (T(1) / s2);
   if (q.w == 0 && q.x == 0 && q.y == 0 && q.z == 0) return quaternion<T>::zero();
   const int e = binade_exponent(q);

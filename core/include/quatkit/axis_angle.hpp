@@ -38,21 +38,9 @@ template <class T> result<quaternion<T>> try_from_axis_angle(const vec3<T>& axis
 }
 
 namespace detail {
-template <class T> axis_angle<T> to_axis_angle_rescaled(const quaternion<T>& q) noexcept;
-}  // namespace detail
-
-/// Angle and unit axis of the rotation q (any finite non-zero q, tiny or
-/// huge; the norm cancels).
-/// The angle is 2·atan2(‖v‖, |s|) ∈ [0, π] — atan2, not acos, so it stays
-/// accurate near 0 and needs no clamping; the axis is flipped with s so that
-/// q and −q give the same answer.  For the identity (angle 0) the axis is
-/// the conventional (1, 0, 0).  Zero q gives angle 0 about (1, 0, 0).
-template <class T> axis_angle<T> to_axis_angle(const quaternion<T>& q) noexcept {
-  // ‖q‖² out of the normal range (‖v‖ overflowing to inf gave the angle π for
-  // 120° near the largest value; found by tests/core/test_magnitudes.cpp):
-  // the angle and axis of 2^−e q, the same rotation.
-  if (!detail::square_sum_in_range(squared_norm(q)) && is_finite(q) && !(q.w == 0 && q.x == 0 && q.y == 0 && q.z == 0))
-    return detail::to_axis_angle_rescaled(q);
+template <class T> QUATKIT_DETAIL_RARE axis_angle<T> to_axis_angle_rescaled(const quaternion<T>& q) noexcept;
+// to_axis_angle for ‖q‖² in range, zero or non-finite q (the body of the public function).
+template <class T> inline axis_angle<T> to_axis_angle_in_range(const quaternion<T>& q) noexcept {
   const vec3<T> v = q.vector();
   const T vn = norm(v);
   if (vn == 0) return {};
@@ -70,10 +58,26 @@ template <class T> axis_angle<T> to_axis_angle(const quaternion<T>& q) noexcept 
   }
   return {(sign / vn) * v, 2 * std::atan2(vn, std::fabs(q.w))};
 }
+}  // namespace detail
+
+/// Angle and unit axis of the rotation q (any finite non-zero q, tiny or
+/// huge; the norm cancels).
+/// The angle is 2·atan2(‖v‖, |s|) ∈ [0, π] — atan2, not acos, so it stays
+/// accurate near 0 and needs no clamping; the axis is flipped with s so that
+/// q and −q give the same answer.  For the identity (angle 0) the axis is
+/// the conventional (1, 0, 0).  Zero q gives angle 0 about (1, 0, 0).
+template <class T> axis_angle<T> to_axis_angle(const quaternion<T>& q) noexcept {
+  // ‖q‖² out of the normal range (‖v‖ overflowing to inf gave the angle π for
+  // 120° near the largest value; found by tests/core/test_magnitudes.cpp):
+  // the angle and axis of 2^−e q, the same rotation.
+  if (!detail::square_sum_in_range(squared_norm(q)) && is_finite(q) && !(q.w == 0 && q.x == 0 && q.y == 0 && q.z == 0))
+    return detail::to_axis_angle_rescaled(q);
+  return detail::to_axis_angle_in_range(q);  // (not recursive: it stays inlinable)
+}
 
 namespace detail {
-template <class T> axis_angle<T> to_axis_angle_rescaled(const quaternion<T>& q) noexcept {
-  return to_axis_angle(times_pow2(q, -binade_exponent(q)));
+template <class T> QUATKIT_DETAIL_RARE axis_angle<T> to_axis_angle_rescaled(const quaternion<T>& q) noexcept {
+  return to_axis_angle_in_range(times_pow2(q, -binade_exponent(q)));
 }
 }  // namespace detail
 
@@ -83,7 +87,7 @@ template <class T> T angle(const quaternion<T>& q) noexcept {
   if (!detail::square_sum_in_range(squared_norm(q)) && is_finite(q) && !(q.w == 0 && q.x == 0 && q.y == 0 && q.z == 0))
     return detail::to_axis_angle_rescaled(q).angle;
   const T vn = norm(q.vector());
-  if (vn != 0 && vn < std::numeric_limits<T>::min()) return to_axis_angle(q).angle;
+  if (vn != 0 && vn < std::numeric_limits<T>::min()) return detail::to_axis_angle_in_range(q).angle;
   return 2 * std::atan2(vn, std::fabs(q.w));
 }
 

@@ -21,7 +21,13 @@ template <class T> constexpr vec3<T> rotate(const quaternion<T>& q, const vec3<T
 }
 
 namespace detail {
-template <class T> vec3<T> rotate_sandwich_rare(const quaternion<T>& q, const vec3<T>& v, T s2) noexcept;
+template <class T> QUATKIT_DETAIL_RARE vec3<T> rotate_sandwich_rare(const quaternion<T>& q, const vec3<T>& v, T s2) noexcept;
+// q v q⁻¹ = u v u* with u = q/‖q‖ (no ‖q‖² overflow), for ‖q‖² = s2 in range.
+template <class T> inline vec3<T> rotate_sandwich_in_range(const quaternion<T>& q, const vec3<T>& v, T s2) noexcept {
+  const quaternion<T> u = q / std::sqrt(s2);
+  const quaternion<T> r = u * quaternion<T>::pure(v) * conjugate(u);
+  return r.vector();
+}
 }  // namespace detail
 
 /// v' = q v q⁻¹ evaluated literally with two Hamilton products and the true
@@ -32,20 +38,18 @@ template <class T> vec3<T> rotate_sandwich_rare(const quaternion<T>& q, const ve
 template <class T> vec3<T> rotate_sandwich(const quaternion<T>& q, const vec3<T>& v) noexcept {
   const T s2 = squared_norm(q);
   if (!detail::square_sum_in_range(s2)) return detail::rotate_sandwich_rare(q, v, s2);
-  const T n = std::sqrt(s2);  // = norm(q) here
-  const quaternion<T> u = q / n;  // q v q⁻¹ = u v u* with u = q/‖q‖, no ‖q‖² overflow
-  const quaternion<T> r = u * quaternion<T>::pure(v) * conjugate(u);
-  return r.vector();
+  return detail::rotate_sandwich_in_range(q, v, s2);  // (not recursive: it stays inlinable)
 }
 
 namespace detail {
 // Zero (v unchanged), non-finite (propagates), or q scaled by 2^−e, whose
 // ‖·‖² is in [1, 16): found by tests/core/test_magnitudes.cpp, where ‖q‖
 // past the largest value gave u = q/inf = 0 and a zero vector.
-template <class T> vec3<T> rotate_sandwich_rare(const quaternion<T>& q, const vec3<T>& v, T s2) noexcept {
+template <class T> QUATKIT_DETAIL_RARE vec3<T> rotate_sandwich_rare(const quaternion<T>& q, const vec3<T>& v, T s2) noexcept {
   if (!is_finite(q)) return (s2 - s2) * v;  // NaN (s2 is NaN or inf)
   if (q.w == 0 && q.x == 0 && q.y == 0 && q.z == 0) return v;
-  return rotate_sandwich(times_pow2(q, -binade_exponent(q)), v);
+  const quaternion<T> u = times_pow2(q, -binade_exponent(q));
+  return rotate_sandwich_in_range(u, v, squared_norm(u));
 }
 }  // namespace detail
 

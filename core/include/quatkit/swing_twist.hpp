@@ -20,7 +20,18 @@ struct swing_twist {
 };
 
 namespace detail {
-template <class T> swing_twist<T> swing_twist_rescaled(const quaternion<T>& q, const vec3<T>& axis) noexcept;
+template <class T> QUATKIT_DETAIL_RARE swing_twist<T> swing_twist_rescaled(const quaternion<T>& q, const vec3<T>& axis) noexcept;
+// decompose_swing_twist for ‖q‖² in range, zero or non-finite q (the body of the public function).
+template <class T> inline swing_twist<T> swing_twist_in_range(const quaternion<T>& q, const vec3<T>& axis) noexcept {
+  const vec3<T> a = normalized(axis);  // zero stays zero
+  if (a.x == 0 && a.y == 0 && a.z == 0) return {q, quaternion<T>::identity()};
+  const T k = dot(q.vector(), a);
+  const quaternion<T> p = quaternion<T>::from_scalar_vector(q.w, k * a);
+  const T np = norm(p);
+  if (np <= 4 * std::numeric_limits<T>::epsilon() * norm(q)) return {q, quaternion<T>::identity()};  // false for NaN
+  const quaternion<T> twist = normalized(p);
+  return {q * conjugate(twist), twist};
+}
 }  // namespace detail
 
 /// Splits q into q = swing * twist, with twist a rotation about `axis` (any
@@ -43,25 +54,19 @@ template <class T> swing_twist<T> swing_twist_rescaled(const quaternion<T>& q, c
 /// ulp.  Precondition: axis ≠ 0.  Fallback: a zero axis gives
 /// {swing = q, twist = identity}.  NaN/inf propagate as NaN.
 template <class T> swing_twist<T> decompose_swing_twist(const quaternion<T>& q, const vec3<T>& axis) noexcept {
-  if (!detail::square_sum_in_range(squared_norm(q)) && is_finite(q) && !(q.w == 0 && q.x == 0 && q.y == 0 && q.z == 0))
-    return detail::swing_twist_rescaled(q, axis);
-  const vec3<T> a = normalized(axis);  // zero stays zero
-  if (a.x == 0 && a.y == 0 && a.z == 0) return {q, quaternion<T>::identity()};
-  const T k = dot(q.vector(), a);
-  const quaternion<T> p = quaternion<T>::from_scalar_vector(q.w, k * a);
-  const T np = norm(p);
-  if (np <= 4 * std::numeric_limits<T>::epsilon() * norm(q)) return {q, quaternion<T>::identity()};  // false for NaN
-  const quaternion<T> twist = normalized(p);
-  return {q * conjugate(twist), twist};
+  if (!detail::square_sum_in_range(squared_norm(q))) return detail::swing_twist_rescaled(q, axis);
+  return detail::swing_twist_in_range(q, axis);  // (not recursive: it stays inlinable)
 }
 
 namespace detail {
-// q tiny or huge (‖q‖² out of the normal range): the decomposition of 2^−e q,
+// ‖q‖² out of the normal range: zero and non-finite q as documented, else
+// (q tiny or huge) the decomposition of 2^−e q,
 // the swing scaled back by 2^e (found by tests/core/test_magnitudes.cpp: the
 // projection underflowed and the twist came out as the identity).
-template <class T> swing_twist<T> swing_twist_rescaled(const quaternion<T>& q, const vec3<T>& axis) noexcept {
+template <class T> QUATKIT_DETAIL_RARE swing_twist<T> swing_twist_rescaled(const quaternion<T>& q, const vec3<T>& axis) noexcept {
+  if (!is_finite(q) || (q.w == 0 && q.x == 0 && q.y == 0 && q.z == 0)) return swing_twist_in_range(q, axis);
   const int e = binade_exponent(q);
-  const swing_twist<T> st = decompose_swing_twist(times_pow2(q, -e), axis);
+  const swing_twist<T> st = swing_twist_in_range(times_pow2(q, -e), axis);
   return {times_pow2(st.swing, e), st.twist};
 }
 }  // namespace detail

@@ -29,7 +29,7 @@ template <class T> constexpr mat3<T> to_mat3(const quaternion<T>& q) noexcept {
 }
 
 namespace detail {
-template <class T> mat3<T> to_mat3_normalized_rare(const quaternion<T>& q, T n2) noexcept;
+template <class T> QUATKIT_DETAIL_RARE mat3<T> to_mat3_normalized_rare(const quaternion<T>& q, T n2) noexcept;
 }  // namespace detail
 
 /// The rotation matrix of q / ‖q‖ for any non-zero q, computed as
@@ -57,12 +57,13 @@ namespace detail {
 // Off the common path (q ≠ 0): NaN propagation, or the matrix of
 // 2^−e q, whose ‖·‖² is in [1, 16) (found by tests/core/test_magnitudes.cpp:
 // 2/‖q‖² overflowed to the identity for ‖q‖ < 1e-154, or gave NaN near max).
-template <class T> mat3<T> to_mat3_normalized_rare(const quaternion<T>& q, T n2) noexcept {
+template <class T> QUATKIT_DETAIL_RARE mat3<T> to_mat3_normalized_rare(const quaternion<T>& q, T n2) noexcept {
   if (!is_finite(q)) {
     const T nan = n2 - n2;  // NaN for a NaN or infinite n2
     return mat3<T>::from_rows(nan, nan, nan, nan, nan, nan, nan, nan, nan);
   }
-  return to_mat3_normalized(times_pow2(q, -binade_exponent(q)));
+  const quaternion<T> u = times_pow2(q, -binade_exponent(q));  // ‖u‖² in [1, 16): the common path, not the rare one
+  return to_mat3_normalized(u);
 }
 }  // namespace detail
 
