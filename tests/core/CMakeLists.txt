@@ -42,6 +42,7 @@ set(quatkit_core_test_areas
   text
   batch
   call_forms         # string conventions, braced lists and mixed scalar types = the typed forms
+  magnitudes         # "any non-zero q" over the whole finite range; the raw arithmetic's domain
 )
 foreach(area IN LISTS quatkit_core_test_areas)
   add_executable(test_${area} test_${area}.cpp)

@@ -108,7 +108,7 @@ void euler_seeds() {
     w.byte(static_cast<std::uint8_t>(c));
     for (int half = 0; half < 2; ++half) {
       w.real(angle()), w.real(angle()), w.real(angle());
-      w.quat(rotation());
+      w.scaled_quat(rotation(), half == 0 ? -1000 : 100);  // tiny in double, huge in float
     }
     write("euler", name + "_random", w);
     // At gimbal lock: the middle angle at its singular value.
@@ -117,7 +117,7 @@ void euler_seeds() {
     g.byte(static_cast<std::uint8_t>(c));
     for (int half = 0; half < 2; ++half) {
       g.real(0.3), g.real(middle), g.real(-1.2);
-      g.quat(quatkit::from_euler(std::array<double, 3>{0.3, middle, -1.2}, conv));
+      g.scaled_quat(quatkit::from_euler(std::array<double, 3>{0.3, middle, -1.2}, conv));
     }
     write("euler", name + "_gimbal_lock", g);
   }
@@ -135,7 +135,7 @@ void exp_log_seeds() {
   for (const auto& [name, ab] : pairs) {
     fuzz::fuzz_writer w;
     for (int half = 0; half < 2; ++half) {
-      w.quat(ab.first), w.quat(ab.second);
+      w.scaled_quat(ab.first), w.scaled_quat(ab.second, half == 0 ? 1020 : -140);
       w.real(uniform());
       w.vec(vector());
       w.byte(static_cast<std::uint8_t>(half));
@@ -172,7 +172,7 @@ void mean_align_seeds() {
       for (int half = 0; half < 2; ++half) {
         w.byte(static_cast<std::uint8_t>(n)), w.byte(static_cast<std::uint8_t>(weighted));
         for (std::size_t i = 0; i < n; ++i) {
-          w.quat(rotation());
+          w.scaled_quat(rotation(), static_cast<int>(i % 3) * 60 - 60);  // 2^-60, 1, 2^60
           const V f = vector();
           w.vec(f);
           w.vec(quatkit::rotate(r, f));  // a consistent set: align must find r
@@ -183,6 +183,27 @@ void mean_align_seeds() {
       }
       write("mean_align", "random_" + std::to_string(n) + (weighted ? "_weighted" : ""), w);
     }
+  }
+}
+
+// fuzz_magnitudes: a quaternion, then a 2-byte exponent k (little endian),
+// for double and again for float.  Named quaternions at the edges of the
+// range: 1e-300, subnormal, 1e-20 / 1e-40 (float), next to the largest value.
+void magnitude_seeds() {
+  const std::pair<const char*, std::pair<Q, int>> seeds[] = {
+      {"third_turn_tiny", {Q::from_wxyz(1, 1, 1, 1), -997}},       // 1e-300
+      {"third_turn_subnormal", {Q::from_wxyz(1, 1, 1, 1), -1070}},
+      {"third_turn_huge", {Q::from_wxyz(1.9, 1.9, 1.9, 1.9), 1023}},
+      {"half_turn_tiny", {Q::from_wxyz(0, 1, -1.5, 0.5), -1060}},
+      {"mixed", {Q::from_wxyz(1, 0x1p-40, -0x1p-45, 0x1p-50), -1000}},
+      {"float_1e-20", {Q::from_wxyz(0.9, -0.3, 0.2, 0.1), -66}},
+      {"float_1e-40", {Q::from_wxyz(0.9, -0.3, 0.2, 0.1), -133}},
+      {"float_huge", {Q::from_wxyz(1.9, -1.9, 1.9, 1.9), 127}},
+  };
+  for (const auto& [name, qk] : seeds) {
+    fuzz::fuzz_writer w;
+    for (int half = 0; half < 2; ++half) w.scaled_quat(qk.first, qk.second);
+    write("magnitudes", name, w);
   }
 }
 
@@ -200,5 +221,6 @@ int main(int argc, char** argv) {
   exp_log_seeds();
   batch_seeds();
   mean_align_seeds();
+  magnitude_seeds();
   return 0;
 }

@@ -19,10 +19,47 @@ import { R, readQuat, num, choice, describe, rowMajorOption, transpose } from '.
 import { typedArrayName, typedLength, typedByteOffset, typedBuffer, typedSet, unusable } from './intrinsics.js';
 import { anyHeapArray, lenderOf } from './heap_arrays.js';
 import { maxHeapBytes } from './staging.js';
+import { QuatkitError } from './errors.js';
 
 const orders = ['wxyz', 'xyzw'];
 const typeName = { f32: 'Float32Array', f64: 'Float64Array' };
 const bytesOf = { f32: 4, f64: 8 };
+
+// NaN, ±Infinity and overflow as the scalar functions have them: the kernels
+// scan their output (wasm/src/batch.cpp) and return 1, the first element
+// whose result is not finite in the output area, instead of a silent NaN.
+// The raw arithmetic's domain, |component| ≤ √max / 2 (README, "Errors and degenerate input").
+const domain = { f32: '9.2e18', f64: '6.7e153' };
+const F32_MAX = 3.4028234663852886e38;
+
+/** The QuatkitError for a finite `value` that float data cannot hold (it would become ±Infinity). */
+function beyondFloat(fn, name, value) {
+  return new QuatkitError(`${fn}: \`${name}\` = ${value} is beyond the float range of Float32Array data (|x| ≤ ${F32_MAX})`, 'non_finite', 0);
+}
+
+/**
+ * The QuatkitError for element i, whose result the kernel found not finite: it
+ * names the input that was not finite where that input can still be read (one
+ * used in place now holds results), else it is an overflow of finite input.
+ */
+function notFinite(fn, kind, heap, inputs, outPointer, bytes, i) {
+  let cause = null;
+  let inPlace = false;
+  for (const [name, op, stride] of inputs) {
+    if (op.pointer === outPointer) inPlace = true;
+    else {
+      const at = op.pointer / bytes + i * stride;
+      if (!heap.subarray(at, at + stride).every(Number.isFinite)) {
+        cause = `\`${name}\`[${i}] has a NaN or infinite component`;
+        break;
+      }
+    }
+  }
+  cause ??= inPlace
+    ? `the result for element ${i} is not finite (a NaN or infinite input, or an overflow)`
+    : `the result for element ${i} overflows (finite input past the arithmetic's domain, |component| ≤ ${domain[kind]} for ${typeName[kind]} data)`;
+  return new QuatkitError(`${fn}: ${cause}`, 'non_finite', i);
+}
 
 /** The message for an operand that is not a HeapArray of this instance but is or looks like one; null otherwise. */
 function notOurs(fn, name, value, HeapArray) {
@@ -38,7 +75,7 @@ function notOurs(fn, name, value, HeapArray) {
   return null;
 }
 
-export function batch({ module, raw }, staging, { HeapArray, inspect, owns }) {
+export function batch({ module, raw, out: bridgeOut }, staging, { HeapArray, inspect, owns }) {
   // The kernels' component_order values, from the core's enum (surface.js).
   const orderValue = orders.map((name) => module.ComponentOrder[name].value);
   const kernels = {};
@@ -188,7 +225,9 @@ export function batch({ module, raw }, staging, { HeapArray, inspect, owns }) {
       const heap = kind === 'f32' ? module.HEAPF32 : module.HEAPF64; // after reserve: it may have grown the memory
       for (const op of operands) if (op.array !== null) typedSet(heap, op.array, op.pointer / bytes);
 
-      call(kernels[kind], operands.map((op) => op.pointer), out.pointer, n);
+      if (call(kernels[kind], operands.map((op) => op.pointer), out.pointer, n) !== 0) {
+        throw notFinite(fn, kind, heap, inputs, out.pointer, bytes, bridgeOut()[0]);
+      }
 
       const from = out.pointer / bytes;
       // Row-major matrices: each of the n blocks the kernel wrote column-major, transposed where it lies.
@@ -214,6 +253,8 @@ export function batch({ module, raw }, staging, { HeapArray, inspect, owns }) {
       const v = operand(fn, 'vectors', vectors);
       const Kind = v.kind === 'f32' ? Float32Array : Float64Array;
       const one = { kind: v.kind, length: 4, pointer: -1, array: Kind.of(w, x, y, z), heap: null };
+      const lost = [w, x, y, z].findIndex((c, k) => !Number.isFinite(one.array[k]));
+      if (lost !== -1) throw beyondFloat(fn, `q.${'wxyz'[lost]}`, [w, x, y, z][lost]);
       // q is an object, staged w x y z: its kernel order is wxyz whatever `options.order` says.
       return run(fn, [['vectors', v, 3]], 3, o.out, (k, [pq, pv], pout, n) => k.rotateVectors(pq, pv, pout, n, orderValue[0]), [one]);
     },
@@ -235,6 +276,7 @@ export function batch({ module, raw }, staging, { HeapArray, inspect, owns }) {
       const inputs = [['a', operand(fn, 'a', a), 4], ['b', operand(fn, 'b', b), 4]];
       if (typeof t === 'number') {
         num(fn, 't', t);
+        if (inputs[0][1].kind === 'f32' && !Number.isFinite(Math.fround(t))) throw beyondFloat(fn, 't', t);
         return run(fn, inputs, 4, o.out, (k, [pa, pb], pout, n) => k.slerpPairs(pa, pb, t, pout, n, o.order));
       }
       inputs.push(['t', operand(fn, 't', t), 1]);
