@@ -14,3 +14,9 @@ target_compile_features(quatkit_batch_bench PRIVATE cxx_std_17)
 # compiler's default for every library alike (quatkit's bit-for-bit
 # agreement with wasm is claimed for the test builds, not this one).
 target_compile_options(quatkit_batch_bench PRIVATE -O3 -march=native -Wall -Wextra)
+
+# Rigid motion (issue 13): transforming points and skinning, against Eigen and GLM.
+add_executable(quatkit_rigid_bench native/rigid_bench.cpp)
+target_link_libraries(quatkit_rigid_bench PRIVATE quatkit::quatkit benchmark::benchmark Eigen3::Eigen glm::glm)
+target_compile_features(quatkit_rigid_bench PRIVATE cxx_std_17)
+target_compile_options(quatkit_rigid_bench PRIVATE -O3 -march=native -Wall -Wextra)

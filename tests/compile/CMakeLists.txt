@@ -4,6 +4,7 @@ set(quatkit_public_headers
   result vec3 quaternion algebra matrix to_matrix rotate axis_angle
   from_matrix mean align rotation_vector exp_log slerp squad integrate euler
   angular_distance from_two_vectors look_rotation swing_twist random text batch
+  pose dual_quaternion screw trs skinning rigid_batch
   quatkit)
 
 set(sources "")

@@ -43,6 +43,12 @@ set(quatkit_core_test_areas
   batch
   call_forms         # string conventions, braced lists and mixed scalar types = the typed forms
   magnitudes         # "any non-zero q" over the whole finite range; the raw arithmetic's domain
+  pose               # rigid motion: x ↦ R x + t, composition, inverse, text
+  dual_quaternion    # σ = q + ε ½ t q: algebra, norm, exp/log, flat orders
+  screw              # screw parameters, exp coordinates, ScLERP (mpmath fixture)
+  trs                # pose ↔ 4×4, TRS compose/decompose
+  skinning           # dual-quaternion and linear blend skinning
+  rigid_batch        # kernels over arrays of poses and points
 )
 foreach(area IN LISTS quatkit_core_test_areas)
   add_executable(test_${area} test_${area}.cpp)
@@ -78,3 +84,6 @@ if(TARGET glm::glm)
 else()
   quatkit_interop_missing(interop_glm "GLM was not found")
 endif()
+
+# The rigid-motion reference computed by mpmath (tests/core/reference/make_rigid_reference.py).
+target_compile_definitions(test_screw PRIVATE QUATKIT_RIGID_REFERENCE="${CMAKE_CURRENT_SOURCE_DIR}/reference/rigid_reference.txt")

@@ -173,8 +173,12 @@ template <class T> result<quaternion<T>> try_from_mat3(const mat3<T>& m, typenam
 }
 
 /// The quaternion of the upper-left 3×3 block of a column-major homogeneous
-/// matrix (the translation column and the bottom row are ignored).  Same
-/// precondition, algorithm, fallbacks and accuracy as `from_mat3`.
+/// matrix.  The translation column m[12..14] and the bottom row are NOT
+/// read: a rigid motion loses its translation here.  For the whole motion
+/// use `pose_from_mat4` / `try_pose_from_mat4` (trs.hpp), for a scaled one
+/// `decompose_trs`; `try_from_mat4_without_translation` reports a
+/// translation instead of dropping it.  Same precondition, algorithm,
+/// fallbacks and accuracy as `from_mat3`.
 template <class T> quaternion<T> from_mat4(const mat4<T>& m) noexcept { return from_mat3(m.linear()); }
 
 /// Checked `from_mat4`: the checks of `try_from_mat3` on the upper-left 3×3
@@ -185,6 +189,21 @@ template <class T> result<quaternion<T>> try_from_mat4(const mat4<T>& m, typenam
       {"from_mat4: the 3x3 block of `m` has a NaN or infinite entry", "from_mat4: `tol` is negative or NaN",
        "from_mat4: the 3x3 block of `m` has determinant <= 0 (a reflection or singular), not a rotation",
        "from_mat4: the 3x3 block of `m` is not orthogonal with determinant 1 within `tol`"});
+}
+
+/// Checked `from_mat4` for a matrix that must be a pure rotation: the checks
+/// of `try_from_mat4`, and errc::invalid_argument when the translation
+/// m[12..14] is not zero within tol ("use pose_from_mat4") or the bottom row
+/// is not (0, 0, 0, 1) within tol (a projective matrix).
+template <class T> result<quaternion<T>> try_from_mat4_without_translation(const mat4<T>& m, T tol = detail::from_matrix_default_tolerance<T>()) noexcept {
+  for (std::size_t i = 0; i < 16; ++i)
+    if (!std::isfinite(m.m[i])) return error{errc::non_finite, "from_mat4: `m` has a NaN or infinite entry"};
+  if (!(tol >= 0)) return error{errc::invalid_argument, "from_mat4: `tol` is negative or NaN"};
+  if (!(std::fabs(m.m[12]) <= tol && std::fabs(m.m[13]) <= tol && std::fabs(m.m[14]) <= tol))
+    return error{errc::invalid_argument, "from_mat4: `m` has a translation, which a quaternion cannot hold (use pose_from_mat4)"};
+  if (!(std::fabs(m.m[3]) <= tol && std::fabs(m.m[7]) <= tol && std::fabs(m.m[11]) <= tol && std::fabs(m.m[15] - T(1)) <= tol))
+    return error{errc::invalid_argument, "from_mat4: the bottom row of `m` is not (0, 0, 0, 1): a projective matrix"};
+  return try_from_mat4(m, tol);
 }
 
 /// The quaternion of the rotation nearest to M in the Frobenius norm: the
