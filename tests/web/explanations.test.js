@@ -9,7 +9,7 @@ import { mkdirSync } from 'node:fs';
 import path from 'node:path';
 import { createQuatkit } from 'quatkit';
 import { servedPlayground } from './support/served-playground.js';
-import { readQ } from './support/page-reading.js';
+import { frame, readQ, screenshot as shot } from './support/page-reading.js';
 import { root } from '../../scripts/native.mjs';
 
 const shots = path.join(root, 'build', 'screenshots');
@@ -34,15 +34,6 @@ function sheetMatrix({ w: s, x, y, z }) {
   return [0, 1, 2].flatMap((c) => [0, 1, 2].map((r) => rows[r][c]));
 }
 const query = (q) => [q.w, q.x, q.y, q.z].join(',');
-const frame = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
-/** A full-page screenshot from the top (the sticky view column would otherwise be caught mid-scroll). */
-async function shot(page, name) {
-  await page.evaluate(() => {
-    scrollTo(0, 0);
-    document.querySelector('.viewer').scrollTop = 0;
-  });
-  await page.screenshot({ path: path.join(shots, name), fullPage: true });
-}
 const readMatrix = (page, id) =>
   page.$$eval(`#${id} table[data-role="m3"] td`, (tds) => {
     const m = [];

@@ -11,6 +11,7 @@ import { mkdirSync } from 'node:fs';
 import path from 'node:path';
 import { readFileSync } from 'node:fs';
 import { servedPlayground } from './support/served-playground.js';
+import { frame, screenshot as shot } from './support/page-reading.js';
 import { root } from '../../scripts/native.mjs';
 import { parseMessages, localizedCoreMessage } from '../../web/i18n/core-messages.js';
 
@@ -18,15 +19,6 @@ const shots = path.join(root, 'build', 'screenshots');
 const playground = servedPlayground();
 before(() => mkdirSync(shots, { recursive: true }));
 
-const frame = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
-/** A full-page screenshot from the top (the sticky view column would otherwise be caught mid-scroll). */
-async function shot(page, name) {
-  await page.evaluate(() => {
-    scrollTo(0, 0);
-    document.querySelector('.viewer').scrollTop = 0;
-  });
-  await page.screenshot({ path: path.join(shots, name), fullPage: true });
-}
 /** What the window shows, as it is. */
 const windowShot = (page, name) => page.screenshot({ path: path.join(shots, name) });
 function assertQuiet(seen) {

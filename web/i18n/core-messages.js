@@ -28,6 +28,8 @@ export const parseMessages = {
     [/^expected '\+', '-' or end of text after a term$/, '« + », « - » ou la fin du texte était attendu après un terme'],
     [/^the real term appears twice$/, 'le terme réel apparaît deux fois'],
     [/^the ([ijk]) term appears twice$/, 'le terme en $1 apparaît deux fois'],
+    [/^the scalar part \(w\) is not a finite number \(inf and nan are refused\)$/, 'la partie scalaire (w) n\'est pas un nombre fini (« inf » et « nan » sont refusés)'],
+    [/^the ([xyz]) component is not a finite number \(inf and nan are refused\)$/, 'la composante $1 n\'est pas un nombre fini (« inf » et « nan » sont refusés)'],
   ],
 };
 

@@ -26,8 +26,14 @@ export const search = async (page) => {
   await page.waitForTimeout(200);
   return page.evaluate(() => location.search);
 };
-export function screenshot(page, name) {
+/** A full-page screenshot from the top (the sticky view column would otherwise be caught mid-scroll). */
+export async function screenshot(page, name) {
   mkdirSync(shots, { recursive: true });
+  await page.evaluate(() => {
+    scrollTo(0, 0);
+    const viewer = document.querySelector('.viewer');
+    if (viewer) viewer.scrollTop = 0;
+  });
   return page.screenshot({ path: path.join(shots, name), fullPage: true });
 }
 /** No console error or warning, no uncaught exception. */
