@@ -20,3 +20,10 @@ add_executable(quatkit_rigid_bench native/rigid_bench.cpp)
 target_link_libraries(quatkit_rigid_bench PRIVATE quatkit::quatkit benchmark::benchmark Eigen3::Eigen glm::glm)
 target_compile_features(quatkit_rigid_bench PRIVATE cxx_std_17)
 target_compile_options(quatkit_rigid_bench PRIVATE -O3 -march=native -Wall -Wextra)
+
+# Sampling a keyframe track (quatkit/keyframe_track.hpp) against a hand loop of
+# Eigen's slerp, and the C² spline: `build/bench/bench/quatkit_track_bench`.
+add_executable(quatkit_track_bench native/track_bench.cpp)
+target_link_libraries(quatkit_track_bench PRIVATE quatkit::quatkit benchmark::benchmark Eigen3::Eigen)
+target_compile_features(quatkit_track_bench PRIVATE cxx_std_17)
+target_compile_options(quatkit_track_bench PRIVATE -O3 -march=native -Wall -Wextra)

@@ -17,7 +17,7 @@ import { spawnSync } from 'node:child_process';
 import { pathToFileURL } from 'node:url';
 import { exitOnBuildFailure, root, runBuildStep, runOrExit } from './native.mjs';
 
-export const fuzzTargets = ['text_parse', 'text_format', 'from_matrix', 'euler', 'exp_log', 'batch', 'mean_align', 'magnitudes'];
+export const fuzzTargets = ['text_parse', 'text_format', 'from_matrix', 'euler', 'exp_log', 'batch', 'mean_align', 'magnitudes', 'motion'];
 const buildDir = path.join('build', 'fuzz');
 const seedDir = path.join('tests', 'fuzz', 'corpus');
 

@@ -38,3 +38,12 @@ test('JavaScript: every batch and single-op row matches the reference at N = 7',
     assert.ok(r.error <= r.bound, `${r.group} ${r.op} ${r.kind} ${r.lib}: max error ${r.error} > ${r.bound}`);
   }
 });
+
+test('native: the keyframe-track benchmark (quatkit vs a hand loop of Eigen slerp) gives correct answers', () => {
+  if (!existsSync(path.join(dir, 'CMakeCache.txt'))) cmake(['-S', '.', '-B', dir, ...nativeBuilds.bench]);
+  cmake(['--build', dir, '--parallel', '2', '--target', 'quatkit_track_bench']);
+  const r = spawnSync(path.join(dir, 'bench', 'quatkit_track_bench'), ['--check'], { encoding: 'utf8' });
+  const rows = r.stdout.split('\n').filter((l) => / (ok|FAIL)$/.test(l));
+  assert.equal(rows.length, 3, r.stdout);
+  assert.equal(r.status, 0, r.stdout + r.stderr);
+});

@@ -258,10 +258,70 @@ template <class T> void use_text_and_batch() {
   (void)flag;
 }
 
+template <class T> void use_motion() {
+  using namespace quatkit;
+  using Q = quaternion<T>;
+  using V = vec3<T>;
+  volatile bool flag = false;
+  const T times[3] = {0, 1, 2};
+  const Q keys[3] = {Q::identity(), Q::from_wxyz(0, 1, 0, 0), Q::from_wxyz(0, 0, 1, 0)};
+  Q out[3];
+  V rates[3];
+
+  // keyframe_track.hpp
+  const result<keyframe_track<T>> made = try_make_keyframe_track(times, keys, 3);
+  const keyframe_track<T> track = try_make_keyframe_track(times, keys, 3, keyframe_unit_tolerance<T>()).value_or(keyframe_track<T>{});
+  flag = made.has_value() && keyframe_segment(track, T(0.5)) == 0;
+  flag = keyframe_at(track, T(0.5)) == keyframe_at(track, T(0.5), out_of_range::extrapolate, arc::longest);
+  flag = try_keyframe_at(track, T(0.5)).has_value() && try_keyframe_at(track, T(3), out_of_range::clamp, arc::as_given).has_value();
+  keyframes_at(track, times, 3, out);
+  keyframes_at(track, times, 3, out, out_of_range::extrapolate, arc::shortest);
+  flag = try_keyframes_at(track, times, 3, out).has_value() && try_keyframes_at(track, times, 3, out, out_of_range::clamp, arc::shortest);
+  resample_keyframes(track, T(0), T(0.5), 3, out);
+  resample_keyframes(track, T(0), T(0.5), 3, out, out_of_range::clamp, arc::shortest);
+  flag = try_resample_keyframes(track, T(0), T(0.5), 3, out).has_value() &&
+         try_resample_keyframes(track, T(0), T(0.5), 3, out, out_of_range::extrapolate, arc::as_given).has_value();
+
+  // gltf_sampler.hpp
+  const T data[12] = {0, 0, 0, 1, 1, 0, 0, 0, 0, 1, 0, 0};
+  static_assert(gltf_output_stride(gltf_interpolation::cubic_spline) == 12, "gltf_output_stride is constexpr");
+  const gltf_rotation_sampler<T> sampler =
+      try_make_gltf_rotation_sampler(times, 3, data, 12, gltf_interpolation::linear).value_or(gltf_rotation_sampler<T>{});
+  flag = try_make_gltf_rotation_sampler(times, 1, data, 12, gltf_interpolation::cubic_spline, T(1e-3)).has_value();
+  flag = gltf_sample(sampler, T(0.5)) == Q{} && try_gltf_sample(sampler, T(0.5)).has_value();
+
+  // rotation_spline.hpp
+  int iterations = 0;
+  const rotation_spline<T> spline = fit_rotation_spline(track, rates);
+  flag = fit_rotation_spline(track, rates, &iterations).count == 3 && try_fit_rotation_spline(track, rates).has_value();
+  const rotation_motion<T> motion = rotation_spline_at(spline, T(0.5));
+  flag = motion.rotation == rotation_spline_at(spline, T(3), out_of_range::extrapolate).rotation;
+  flag = try_rotation_spline_at(spline, T(0.5)).has_value() && try_rotation_spline_at(spline, T(0.5), out_of_range::clamp).has_value();
+  flag = rotation_spline_max_iterations > 0;
+
+  // squad_track.hpp
+  flag = squad_track_at(track, T(0.5)) == squad_track_at(track, T(0.5), out_of_range::extrapolate);
+  flag = try_squad_track_at(track, T(0.5)).has_value() && try_squad_track_at(track, T(0.5), out_of_range::clamp).has_value();
+
+  // rotate_towards.hpp
+  flag = rotate_towards(keys[0], keys[1], T(0.1)) == try_rotate_towards(keys[0], keys[1], T(0.1)).value_or(Q{});
+
+  // trajectory.hpp
+  sampled_angular_velocities(track, velocity_frame::body, rates);
+  flag = try_sampled_angular_velocities(track, velocity_frame::world, rates).has_value();
+  const auto omega = [](T s) { return V{s, 0, 0}; };
+  flag = magnus4_node<T>(0) < magnus4_node<T>(1);
+  flag = magnus4_step(keys[0], rates[0], rates[1], T(0.1), velocity_frame::body) ==
+         integrate_angular_velocity(keys[0], omega, T(0), T(1), 4, velocity_frame::world);
+  flag = try_integrate_angular_velocity(keys[0], omega, T(0), T(1), 4, velocity_frame::body).has_value();
+  (void)flag;
+}
+
 template <class T> void use_everything() {
   use_core<T>();
   use_interpolation_and_geometry<T>();
   use_text_and_batch<T>();
+  use_motion<T>();
 }
 
 }  // namespace

@@ -49,6 +49,11 @@ set(quatkit_core_test_areas
   trs                # pose ↔ 4×4, TRS compose/decompose
   skinning           # dual-quaternion and linear blend skinning
   rigid_batch        # kernels over arrays of poses and points
+  keyframe_track     # time-keyed slerp tracks (scipy Slerp reference), resampling
+  gltf_sampler       # glTF 2.0 STEP / LINEAR / CUBICSPLINE rotation samplers
+  rotation_spline    # C² spline (scipy RotationSpline reference), squad with times
+  rotate_towards
+  trajectory         # angular velocity along samples, Magnus integration of ω(t)
 )
 foreach(area IN LISTS quatkit_core_test_areas)
   add_executable(test_${area} test_${area}.cpp)
@@ -87,3 +92,8 @@ endif()
 
 # The rigid-motion reference computed by mpmath (tests/core/reference/make_rigid_reference.py).
 target_compile_definitions(test_screw PRIVATE QUATKIT_RIGID_REFERENCE="${CMAKE_CURRENT_SOURCE_DIR}/reference/rigid_reference.txt")
+# The scipy reference read by the motion suites (tests/core/reference/make_motion_reference.py).
+foreach(area IN ITEMS keyframe_track rotation_spline)
+  target_compile_definitions(test_${area} PRIVATE
+    QUATKIT_MOTION_REFERENCE="${CMAKE_CURRENT_SOURCE_DIR}/reference/motion_scipy.txt")
+endforeach()

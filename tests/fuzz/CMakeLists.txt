@@ -5,7 +5,7 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "QUATKIT_FUZZ needs clang++ (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
 endif()
 
-set(quatkit_fuzz_targets text_parse text_format from_matrix euler exp_log batch mean_align magnitudes)
+set(quatkit_fuzz_targets text_parse text_format from_matrix euler exp_log batch mean_align magnitudes motion)
 # -ffp-contract=off as in the tests: the batch target compares kernels with
 # the scalar functions bit for bit.
 set(quatkit_fuzz_flags -Wall -Wextra -Wpedantic -Wshadow -Werror -ffp-contract=off -g -O1

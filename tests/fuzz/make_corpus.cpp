@@ -209,6 +209,29 @@ void magnitude_seeds() {
 
 }  // namespace
 
+void motion_seeds() {
+  for (std::size_t n : {2u, 4u, 8u}) {
+    fuzz::fuzz_writer w;
+    for (int half = 0; half < 2; ++half) {
+      w.byte(static_cast<std::uint8_t>(n));
+      double t = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        w.real(t), w.quat(rotation());
+        t += 0.25 + uniform();
+      }
+      w.byte(3);  // sorted, unit
+      for (int k = 0; k < 4; ++k) w.real(t * uniform());
+      w.byte(static_cast<std::uint8_t>(half));  // clamp, then extrapolate
+      w.byte(static_cast<std::uint8_t>(n % 3));  // glTF mode
+      if (n % 3 == 2)
+        for (std::size_t i = 0; i < 8 * n; ++i) w.real(uniform() - 0.5);
+      w.quat(rotation()), w.quat(rotation()), w.real(uniform());
+      w.vec(vector()), w.vec(vector()), w.real(uniform());
+    }
+    write("motion", "track_" + std::to_string(n), w);
+  }
+}
+
 int main(int argc, char** argv) {
   if (argc != 2) {
     std::fprintf(stderr, "usage: make_corpus <corpus directory>\n");
@@ -222,5 +245,6 @@ int main(int argc, char** argv) {
   batch_seeds();
   mean_align_seeds();
   magnitude_seeds();
+  motion_seeds();
   return 0;
 }
