@@ -269,7 +269,17 @@ export interface Quatkit {
   // ---- Euler angles ----
   /** The 24 conventions, extrinsic "xyz" … "zyz" then intrinsic "XYZ" … "ZYZ". */
   readonly eulerConventions: readonly EulerSequence[];
-  /** The rotation of Euler angles [a, b, c] (radians, angle n about axis letter n), as scipy's from_euler. A malformed `seq` is a RangeError. */
+  /**
+   * The rotation of Euler angles [a, b, c] (radians, angle n about axis letter n), as scipy's from_euler. A malformed `seq` is a RangeError.
+   *
+   * The angles come in the order of the sequence, not by axis: other libraries' calls port as
+   * - three.js `new Euler(x, y, z, 'ZYX')` → `fromEuler([z, y, x], 'ZYX')` (its orders are intrinsic);
+   * - gl-matrix `quat.fromEuler(out, x, y, z, 'zyx')` (degrees) → `fromEuler([z, y, x], 'ZYX', { degrees: true })`;
+   * - Unity `Quaternion.Euler(x, y, z)` (degrees) → `fromEuler([z, x, y], 'zxy', { degrees: true })` (Unity's frame is left-handed);
+   * - ROS `setRPY(roll, pitch, yaw)` → `fromEuler([roll, pitch, yaw], 'xyz')`;
+   * - scipy `from_euler('ZYX', [a, b, c])` → `fromEuler([a, b, c], 'ZYX')`.
+   * The README's "Euler angles from other libraries" has the table, checked by tests/wasm/interop.test.js.
+   */
   fromEuler(angles: readonly [number, number, number] | ArrayLike<number>, seq: EulerSequence, options?: AngleOptions): Quat;
   /** The Euler angles of q with scipy's ranges and gimbal-lock choice (as_euler). */
   toEuler(q: Quat, seq: EulerSequence, options?: AngleOptions): EulerAngles;

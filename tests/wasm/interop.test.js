@@ -285,6 +285,37 @@ test('Euler: three.js Euler orders are intrinsic, = quatkit upper case, both dir
   }
 });
 
+test("README's table of other libraries' Euler calls: each row gives the library's rotation", () => {
+  const rng = createRng(211);
+  const deg = (r) => (r * 180) / Math.PI;
+  // An elementary rotation about a fixed axis, written out (independent of quatkit's fromEuler).
+  const about = (axis, a) => ({ w: Math.cos(a / 2), x: axis === 'x' ? Math.sin(a / 2) : 0, y: axis === 'y' ? Math.sin(a / 2) : 0, z: axis === 'z' ? Math.sin(a / 2) : 0 });
+  const mul = (a, b) => ({
+    w: a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z,
+    x: a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
+    y: a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
+    z: a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w,
+  });
+  for (let k = 0; k < 200; ++k) {
+    const [x, y, z] = [rng.range(-Math.PI, Math.PI), rng.range(-Math.PI, Math.PI), rng.range(-Math.PI, Math.PI)];
+    // three.js: new Euler(x, y, z, 'ZYX') = fromEuler([z, y, x], 'ZYX')
+    const three = new Quaternion().setFromEuler(new Euler(x, y, z, 'ZYX'));
+    assertSameRotation(three, qk.fromEuler([z, y, x], 'ZYX'), 8 * EPS, 'three.js row');
+    // gl-matrix: quat.fromEuler(out, x°, y°, z°, 'zyx') = fromEuler([z°, y°, x°], 'ZYX', { degrees: true })
+    const gl = quat.fromEuler(new Float64Array(4), deg(x), deg(y), deg(z), 'zyx');
+    assertSameRotation(qk.fromXYZW(gl), qk.fromEuler([deg(z), deg(y), deg(x)], 'ZYX', { degrees: true }), 8 * EPS, 'gl-matrix row');
+    // Unity: Quaternion.Euler(x°, y°, z°) rotates z about z, then x about x, then y about y (fixed axes): q = qy qx qz
+    const unity = mul(about('y', y), mul(about('x', x), about('z', z)));
+    assertSameRotation(unity, qk.fromEuler([deg(z), deg(x), deg(y)], 'zxy', { degrees: true }), 8 * EPS, 'Unity row');
+    // ROS setRPY(roll, pitch, yaw): roll about fixed x, then pitch about fixed y, then yaw about fixed z: q = qyaw qpitch qroll
+    const ros = mul(about('z', z), mul(about('y', y), about('x', x)));
+    assertSameRotation(ros, qk.fromEuler([x, y, z], 'xyz'), 8 * EPS, 'ROS row');
+    assertSameRotation(ros, qk.fromEuler([z, y, x], 'ZYX'), 8 * EPS, 'ROS row, intrinsic form');
+    // and the trap the table warns of: the angles by axis in a sequence's order are another rotation
+    if (Math.abs(x - z) > 0.1) assert.ok(qk.angularDistance(three, qk.fromEuler([x, y, z], 'ZYX')) > 1e-6, 'x and z swapped differ');
+  }
+});
+
 // ---- geometry ----
 
 test('fromTwoVectors = quat.rotationTo = setFromUnitVectors; angularDistance = angleTo', () => {
