@@ -277,6 +277,8 @@ export interface Quatkit {
    * - gl-matrix `quat.fromEuler(out, x, y, z, 'zyx')` (degrees) → `fromEuler([z, y, x], 'ZYX', { degrees: true })`;
    * - Unity `Quaternion.Euler(x, y, z)` (degrees) → `fromEuler([z, x, y], 'zxy', { degrees: true })` (Unity's frame is left-handed);
    * - ROS `setRPY(roll, pitch, yaw)` → `fromEuler([roll, pitch, yaw], 'xyz')`;
+   * - Blender `Euler((x, y, z), 'XYZ')` → `fromEuler([x, y, z], 'xyz')` (modes are extrinsic; angles in the mode's order);
+   * - Unreal `FRotator(pitch, yaw, roll)` (degrees) → `fromEuler([yaw, -pitch, -roll], 'ZYX', { degrees: true })` (the same X, Y, Z, W; Unreal's frame is left-handed);
    * - scipy `from_euler('ZYX', [a, b, c])` → `fromEuler([a, b, c], 'ZYX')`.
    * The README's "Euler angles from other libraries" has the table, checked by tests/wasm/interop.test.js.
    */

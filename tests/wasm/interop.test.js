@@ -22,7 +22,7 @@ import { createQuatkit } from 'quatkit';
 import { quat, vec3, mat3, mat4 } from 'gl-matrix';
 import { Quaternion, Vector3, Matrix4, Euler } from 'three';
 import { createRng } from './support/rng.js';
-import { assertArrayClose, assertClose, assertSameRotation, quatComponents } from './support/close.js';
+import { assertArrayClose, assertClose, assertQuatClose, assertSameRotation, quatComponents } from './support/close.js';
 
 const EPS = Number.EPSILON;
 const F32 = 2 ** -23;
@@ -311,6 +311,20 @@ test("README's table of other libraries' Euler calls: each row gives the library
     const ros = mul(about('z', z), mul(about('y', y), about('x', x)));
     assertSameRotation(ros, qk.fromEuler([x, y, z], 'xyz'), 8 * EPS, 'ROS row');
     assertSameRotation(ros, qk.fromEuler([z, y, x], 'ZYX'), 8 * EPS, 'ROS row, intrinsic form');
+    // Blender: eul_to_quat (mode 'XYZ', angles by axis), transcribed term by term; its quat is [w, x, y, z]
+    const [ci, cj, ch, si, sj, sh] = [Math.cos(x / 2), Math.cos(y / 2), Math.cos(z / 2), Math.sin(x / 2), Math.sin(y / 2), Math.sin(z / 2)];
+    const blender = { w: cj * ci * ch + sj * si * sh, x: cj * si * ch - sj * ci * sh, y: cj * si * sh + sj * ci * ch, z: cj * ci * sh - sj * si * ch };
+    assertSameRotation(blender, qk.fromEuler([x, y, z], 'xyz'), 8 * EPS, 'Blender row');
+    // Blender's other modes: the same elementary rotations about fixed axes, in the mode's order ('ZXY': z, then x, then y)
+    assertSameRotation(mul(about('y', y), mul(about('x', x), about('z', z))), qk.fromEuler([z, x, y], 'zxy'), 8 * EPS, "Blender row, mode 'ZXY'");
+    // Unreal: FRotator(pitch°, yaw°, roll°).Quaternion(), transcribed term by term (left-handed; components X, Y, Z, W)
+    const [pitch, yaw, roll] = [deg(y), deg(z), deg(x)];
+    const half = Math.PI / 360;
+    const [SP, CP, SY, CY, SR, CR] = [Math.sin(pitch * half), Math.cos(pitch * half), Math.sin(yaw * half), Math.cos(yaw * half), Math.sin(roll * half), Math.cos(roll * half)];
+    const unreal = { x: CR * SP * SY - SR * CP * CY, y: -CR * SP * CY - SR * CP * SY, z: CR * CP * SY - SR * SP * CY, w: CR * CP * CY + SR * SP * SY };
+    const ported = qk.fromEuler([yaw, -pitch, -roll], 'ZYX', { degrees: true });
+    // the same four components (not only the same rotation): a port keeps Unreal's numbers
+    assertQuatClose(ported, unreal, 8 * EPS, 'Unreal row');
     // and the trap the table warns of: the angles by axis in a sequence's order are another rotation
     if (Math.abs(x - z) > 0.1) assert.ok(qk.angularDistance(three, qk.fromEuler([x, y, z], 'ZYX')) > 1e-6, 'x and z swapped differ');
   }
