@@ -9,6 +9,7 @@ import { createReadout } from './ui/readout.js';
 import { createAnimationControls } from './ui/animation.js';
 import { createAlgebra } from './ui/algebra.js';
 import { createCopy } from './ui/copy.js';
+import { createPictures } from './ui/pictures.js';
 import { bindOrbit } from './ui/orbit.js';
 import { fitCanvas } from './ui/canvas.js';
 import { setText, show } from './ui/dom.js';
@@ -76,7 +77,7 @@ i18n.set(state.lang);
 let dirty = true; // repaint needed
 // The editors and the algebra panel show q₁, q₂ and the settings, not t or the camera:
 // while only those move (playing, scrubbing, orbiting) they are not refilled.
-const motionOnly = new Set(['t', 'direction', 'camera', 'playing', 'speed']);
+const motionOnly = new Set(['t', 'direction', 'camera', 'playing', 'speed', 'zoom', 'vector']);
 let panelsDirty = true;
 let forceInputs = true; // rewrite every field, the focused one included (undo, redo, keep-normalized)
 let urlTimer = null;
@@ -298,6 +299,8 @@ const plotSize = fitCanvas(plotCanvas, () => {
 Object.assign(plotOffset, { left: plotCanvas.offsetLeft, top: plotCanvas.offsetTop });
 const viewCtx = viewCanvas.getContext('2d', { alpha: false }); // opaque: nothing to blend behind it
 const plotCtx = plotCanvas.getContext('2d', { alpha: false });
+// The pictures' pointers first: a drag on v's handle or in arcball mode is theirs, the rest orbits.
+const pictures = createPictures(app, { view: viewCanvas, space: document.getElementById('qspace'), currentOf, paths });
 bindOrbit(viewCanvas, app);
 // The skip link focuses the view itself (and leaves the URL alone: it holds the state, not a fragment).
 document.querySelector('.skip-link').addEventListener('click', (e) => {
@@ -392,9 +395,11 @@ function paint() {
 
   const sampledPaths = paths();
   const shown = methods.filter((m) => state.paths[m]);
+  const overlay = pictures.prepare(subjectQ, viewSize);
   drawScene(viewCtx, {
     ...viewSize,
-    camera: state.camera,
+    camera: overlay.camera,
+    labels: overlay.labels,
     t: state.t,
     subject: { m: subjectQ && qk.toMat3(subjectQ) },
     ghosts: sampledPaths.ghosts,
@@ -403,6 +408,7 @@ function paint() {
       return { method, mats: sampledPaths[method].mats, current: q && qk.toMat3(q) };
     }),
   });
+  pictures.paint(viewCtx, viewSize);
   const scale = drawPlot(plotCtx, {
     ...plotSize,
     t: state.t,

@@ -5,7 +5,7 @@
 export const defaultCamera = { yaw: 0.62, pitch: 0.38 };
 const distance = 6;
 
-export function makeCamera({ yaw, pitch }, width, height) {
+export function makeCamera({ yaw, pitch, zoom = 1 }, width, height) {
   const cy = Math.cos(yaw);
   const sy = Math.sin(yaw);
   const cp = Math.cos(pitch);
@@ -13,13 +13,15 @@ export function makeCamera({ yaw, pitch }, width, height) {
   const back = [cp * cy, cp * sy, sp]; // towards the eye
   const right = [-sy, cy, 0];
   const up = [-sp * cy, -sp * sy, cp];
-  const focal = (Math.min(width, height) * 0.52 * distance) / 1.5;
+  const focal = (Math.min(width, height) * 0.52 * distance * zoom) / 1.5; // zoom: the wheel, a pinch, an auto-fit
   const cx = width / 2;
   const cyPix = height / 2;
   const dot = (a, p) => a[0] * p[0] + a[1] * p[1] + a[2] * p[2];
   return {
     focal,
     distance,
+    /** The camera's unit axes in world coordinates: right, up, and back (towards the eye). */
+    basis: { right, up, back },
     center: [cx, cyPix],
     /** [x, y, z] → { x, y (pixels), depth (larger = nearer), scale (pixels per unit) } */
     project(p) {

@@ -7,6 +7,7 @@
 //   subject: { m },                       M_q of the solid object (column-major), or null where undefined
 //   ghosts:  [{ m, label }],              wireframes for q₁ and q₂
 //   paths:   [{ method, mats, current }]  M_q at t = i/n (null where undefined), and at the current t
+//   labels:  []                           optional: the text labels are pushed here instead of painted
 // }
 // The object is a box with coloured faces, its body axes x, y, z and a
 // yellow pointer p; every point is moved by M_q (so a non-unit q visibly
@@ -66,7 +67,7 @@ const pathStyles = Object.fromEntries(
 );
 
 const noDash = [];
-const cameraKey = (view) => `${view.camera.yaw},${view.camera.pitch},${view.width},${view.height}`;
+const cameraKey = (view) => `${view.camera.yaw},${view.camera.pitch},${view.camera.zoom ?? 1},${view.width},${view.height}`;
 
 /** Segments of a 3-D polyline as display items (depth = the mean of its ends); `styleOf(i, depth)` may return null to skip one. */
 function polylineItems(out, cam, points, styleOf) {
@@ -164,7 +165,7 @@ function objectItems(out, cam, m) {
  * parsed each time it is assigned), and runs of line segments sharing one
  * style become one path.
  */
-function createPainter(ctx) {
+function createPainter(ctx, labelSink = null) {
   let font = null;
   let fill = null;
   let run = null; // the style of the open path of lines
@@ -222,6 +223,8 @@ function createPainter(ctx) {
           ctx.lineWidth = 1.5;
           ctx.stroke();
         }
+      } else if (item.kind === 'text' && labelSink) {
+        labelSink.push(item); // placed with the others' labels, so that none collide (render/labels.js)
       } else if (item.kind === 'text') {
         setFont(item.font);
         setFill(item.color);
@@ -325,7 +328,7 @@ export function draw(ctx, view) {
 
   ctx.textAlign = 'center';
   ctx.textBaseline = 'middle';
-  const painter = createPainter(ctx);
+  const painter = createPainter(ctx, view.labels ?? null);
   // Merge the two depth-sorted lists, far to near.
   let j = 0;
   for (const item of items) {
