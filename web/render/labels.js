@@ -31,10 +31,11 @@ const ringOf = (r, step) => {
 
 /**
  * Places `labels` so that no two overlap; `bounds` ({ width, height }, optional)
- * keeps a label inside the canvas when a free place inside exists nearby.
+ * keeps a label inside the canvas when a free place inside exists nearby, and
+ * no label is put on an `obstacle` (a box drawn in screen space: a legend).
  */
-export function placeLabels(labels, bounds = null) {
-  const placed = [];
+export function placeLabels(labels, bounds = null, obstacles = []) {
+  const placed = [...obstacles];
   const inside = (b) => !bounds || (b.x - b.w / 2 >= 0 && b.y - b.h / 2 >= 0 && b.x + b.w / 2 <= bounds.width && b.y + b.h / 2 <= bounds.height);
   const free = (b) => placed.every((p) => !overlaps(b, p));
   for (const label of labels) {
@@ -62,7 +63,7 @@ export function placeLabels(labels, bounds = null) {
     }
     placed.push(box);
   }
-  return placed.map((b, i) => ({ x: b.x, y: b.y, moved: b.x !== labels[i].x || b.y !== labels[i].y }));
+  return placed.slice(obstacles.length).map((b, i) => ({ x: b.x, y: b.y, moved: b.x !== labels[i].x || b.y !== labels[i].y }));
 }
 
 /** Whether any two of the boxes (centres and sizes) overlap: what the placer guarantees never happens. */
@@ -83,16 +84,21 @@ function measure(ctx, font, text) {
   }
   return w;
 }
+/** A screen-space text's box from its left edge (x, y middle), for `obstacles`. */
+export const textBox = (ctx, font, text, left, y) => {
+  const w = measure(ctx, font, text);
+  return { x: left + w / 2, y, w, h: heightOf(font) };
+};
 const heightOf = (font) => Number(/(\d+)px/.exec(font)?.[1] ?? 13) + 3;
 
 /**
  * Paints text labels ({ p: { x, y }, text, color, font }) where the placer
  * puts them, over everything else; a label moved away from its anchor gets
- * a thin leader line back to it.  Returns the boxes drawn (for the tests).
+ * a thin leader line back to it; `obstacles` are boxes left free.  Returns the boxes drawn (for the tests).
  */
-export function paintLabels(ctx, labels, bounds) {
+export function paintLabels(ctx, labels, bounds, obstacles = []) {
   const boxes = labels.map((l) => ({ x: l.p.x, y: l.p.y, w: measure(ctx, l.font, l.text) + 2, h: heightOf(l.font) }));
-  const at = placeLabels(boxes, bounds);
+  const at = placeLabels(boxes, bounds, obstacles);
   ctx.textAlign = 'center';
   ctx.textBaseline = 'middle';
   ctx.setLineDash([]);

@@ -15,11 +15,11 @@
 //   compose: [{ m, label, offset }] | null  M of q₁q₂ and q₂q₁, drawn beside the object
 //   normalized: { m, text } | null          M of q/‖q‖ for a stretched q
 //   gimbal:  { rings: [{ points, tick, letter }], aligned, near } | null
-//   legend:  { world, body }                the legend's two lines, translated
+//   legend:  { world, body, paths }         the legend's two lines, translated; how many paths the scene's legend lists
 // }
 import { transform } from './camera.js';
 import { palette } from './palette.js';
-import { paintLabels } from './labels.js';
+import { paintLabels, textBox } from './labels.js';
 
 const half = [0.5, 0.3, 0.13];
 const corners = [];
@@ -151,10 +151,18 @@ export function drawOverlay(ctx, overlay) {
       text(labels, cam, [g.offset[0], g.offset[1], g.offset[2] - 0.55], g.label, colours.compose[i]);
     });
   }
-  const boxes = paintLabels(ctx, labels, { width: overlay.width, height: overlay.height });
-  // The legend: world axes (fixed, dashed grey, capitals) and body axes (turning with q, solid colours).
+  // The legend: world axes (fixed, dashed grey, capitals) and body axes (turning with q, solid colours),
+  // bottom left; the scene's own (t and the paths) is top left: no label goes on either.
   const { world, body } = overlay.legend;
   const y0 = overlay.height - 34;
+  const legendBoxes = [
+    { x: 60, y: 18 + 9 * overlay.legend.paths, w: 120, h: 26 + 18 * overlay.legend.paths },
+    ...[[world, y0], [body, y0 + 18]].map(([t, y]) => {
+      const b = textBox(ctx, small, t, 42, y);
+      return { ...b, x: (12 + b.x + b.w / 2) / 2, w: b.x + b.w / 2 - 12 };
+    }),
+  ];
+  const boxes = paintLabels(ctx, labels, { width: overlay.width, height: overlay.height }, legendBoxes);
   ctx.font = small;
   ctx.textAlign = 'left';
   ctx.textBaseline = 'middle';

@@ -13,7 +13,7 @@
 import { makeCamera } from './camera.js';
 import { palette } from './palette.js';
 import { project, reach } from './stereographic.js';
-import { paintLabels } from './labels.js';
+import { paintLabels, textBox } from './labels.js';
 
 const zoom = 0.85; // the unit sphere (the 180° turns) fills about three fifths of the canvas' height, the reach fits around it
 const circle = (f, n = 96) => Array.from({ length: n + 1 }, (_, i) => f((2 * Math.PI * i) / n));
@@ -158,6 +158,7 @@ export function draw(ctx, view) {
   ctx.fillText(`t = ${t.toFixed(3)}`, 10, 14);
   ctx.fillStyle = palette.world;
   ctx.fillText(view.labels.pole, 10, height - 12);
-  const boxes = paintLabels(ctx, labels, { width, height });
+  const obstacles = [textBox(ctx, font, `t = ${t.toFixed(3)}`, 10, 14), textBox(ctx, font, view.labels.pole, 10, height - 12)];
+  const boxes = paintLabels(ctx, labels, { width, height }, obstacles);
   return { marks, boxes, cam };
 }

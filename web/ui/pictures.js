@@ -266,7 +266,7 @@ export function createPictures(app, { view, space, currentOf, paths }) {
         compose: o.compose && o.compose.map((g) => ({ ...g, offset: offset(g.side) })),
         normalized: o.normalized,
         gimbal: o.gimbal,
-        legend: { world: i18n.t('legendWorld'), body: i18n.t('legendBody') },
+        legend: { world: i18n.t('legendWorld'), body: i18n.t('legendBody'), paths: methods.filter((m) => state.paths[m]).length },
       });
       // For the tests and anyone inspecting: the ball, the labels drawn, the exact image of v.
       const ball = `${frame.ball.cx} ${frame.ball.cy} ${frame.ball.r}`;
