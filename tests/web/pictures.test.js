@@ -194,7 +194,7 @@ test('pictures: q₁q₂ and q₂q₁ are drawn as two ghosts beside the object,
   quiet(seen);
 });
 
-test('pictures: while an Euler field is edited the three rings of the sequence are drawn; near lock two align and the page says which freedom is lost, in both languages', async () => {
+test('pictures: while an Euler field is edited (typed in) the three rings of the sequence are drawn; near lock two align and the page says which freedom is lost, in both languages', async () => {
   const { page, seen } = await open('?show=q1&seq=ZYX&cam=0.62,0.38');
   assert.equal(await page.isHidden('#gimbal-note'), true);
   await page.click('#q1-euler-1');
@@ -221,6 +221,10 @@ test('pictures: while an Euler field is edited the three rings of the sequence a
   await viewShot(page, '14-view-gimbal.png');
   await page.selectOption('#lang', 'fr');
   await page.click('#q1-euler-1');
+  await frame(page);
+  assert.equal(await page.isHidden('#gimbal-note'), true, 'focusing an Euler field draws nothing new');
+  await page.keyboard.press('Control+A');
+  await page.keyboard.type('89');
   await frame(page);
   assert.match(await page.textContent('#gimbal-note'), /les anneaux 1 \(Z\) et 3 \(X\) sont à 1\.0° de s’aligner.*un degré de liberté est perdu/);
   await viewShot(page, '14-view-gimbal-fr.png');

@@ -15,7 +15,7 @@
 //   compose: [{ m, label, offset }] | null  M of q₁q₂ and q₂q₁, drawn beside the object
 //   normalized: { m, text } | null          M of q/‖q‖ for a stretched q
 //   gimbal:  { rings: [{ points, tick, letter }], aligned, near } | null
-//   legend:  { world, body, paths }         the legend's two lines, translated; how many paths the scene's legend lists
+//   legend:  { world, body, paths }         the legend's two lines, translated (body null: no object drawn); how many paths the scene's legend lists
 // }
 import { transform } from './camera.js';
 import { palette } from './palette.js';
@@ -157,7 +157,7 @@ export function drawOverlay(ctx, overlay) {
   const y0 = overlay.height - 34;
   const legendBoxes = [
     { x: 60, y: 18 + 9 * overlay.legend.paths, w: 120, h: 26 + 18 * overlay.legend.paths },
-    ...[[world, y0], [body, y0 + 18]].map(([t, y]) => {
+    ...[[world, y0], [body ?? '', y0 + 18]].map(([t, y]) => {
       const b = textBox(ctx, small, t, 42, y);
       return { ...b, x: (12 + b.x + b.w / 2) / 2, w: b.x + b.w / 2 - 12 };
     }),
@@ -176,6 +176,7 @@ export function drawOverlay(ctx, overlay) {
   ctx.setLineDash([]);
   ctx.fillStyle = palette.world;
   ctx.fillText(world, 42, y0);
+  if (body === null) return boxes; // no object drawn (q undefined there): no body axes to tell apart
   [palette.x, palette.y, palette.z].forEach((c, i) => {
     ctx.strokeStyle = c;
     ctx.lineWidth = 3;

@@ -50,10 +50,11 @@ export function createPictures(app, { view, space, currentOf, paths }) {
   const stretchNote = el('stretch-note');
   const tooltip = el('qspace-tip');
 
-  // ---- the gimbal: shown while an Euler field of q₁ or q₂ holds the focus ----
+  // ---- the gimbal: shown from the first keystroke in an Euler field of q₁ or q₂ until the focus leaves
+  // those fields (merely tabbing through them changes nothing drawn) ----
   let gimbalOf = null; // 'q1' | 'q2' | null
   const eulerOwner = (target) => (target instanceof Element && target.closest('fieldset.euler') ? target.closest('[id^="editor-q"]')?.id.slice(7) ?? null : null);
-  document.addEventListener('focusin', (e) => {
+  document.addEventListener('input', (e) => {
     const k = eulerOwner(e.target);
     if (k !== gimbalOf) {
       gimbalOf = k;
@@ -266,7 +267,7 @@ export function createPictures(app, { view, space, currentOf, paths }) {
         compose: o.compose && o.compose.map((g) => ({ ...g, offset: offset(g.side) })),
         normalized: o.normalized,
         gimbal: o.gimbal,
-        legend: { world: i18n.t('legendWorld'), body: i18n.t('legendBody'), paths: methods.filter((m) => state.paths[m]).length },
+        legend: { world: i18n.t('legendWorld'), body: q ? i18n.t('legendBody') : null, paths: methods.filter((m) => state.paths[m]).length },
       });
       // For the tests and anyone inspecting: the ball, the labels drawn, the exact image of v.
       const ball = `${frame.ball.cx} ${frame.ball.cy} ${frame.ball.r}`;
