@@ -67,10 +67,19 @@ function dot(ctx, x, y, r, fill, stroke) {
   }
 }
 
-export function draw(ctx, view) {
-  const { width, height, dpr, t } = view;
-  const cam = spaceCamera(view.camera, width, height);
-  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+/** Records (and paints on ctx) a marked point: a dot, its label, and what hover shows. */
+function marker(ctx, cam, out, q, key, text, color, { r = 5, hollow = false } = {}) {
+  const at = q && placed(q);
+  if (!at) return;
+  const s = cam.project(at.p);
+  dot(ctx, s.x, s.y, r, hollow || at.far ? palette.background : color, hollow || at.far ? color : palette.background);
+  out.marks.push({ x: s.x, y: s.y, q, key, far: at.far });
+  if (text) out.labels.push({ p: { x: s.x + 10, y: s.y - 10 }, text: at.far ? `${text} →` : text, color, font });
+}
+
+/** What moves only with the camera, the canvas or q₁, q₂ (and the paths shown): painted once into a bitmap. */
+function paintStatic(ctx, view, cam) {
+  const { width, height } = view;
   ctx.globalAlpha = 1;
   ctx.setLineDash([]);
   ctx.fillStyle = palette.background;
@@ -97,17 +106,6 @@ export function draw(ctx, view) {
   ctx.beginPath();
   ctx.arc(cx, cy, cam.project([0, 0, 0]).scale * reach, 0, 2 * Math.PI);
   ctx.stroke();
-
-  const marks = []; // { x, y, q, key, method? }: what hover can show
-  const labels = [];
-  const mark = (q, key, text, color, { r = 5, hollow = false } = {}) => {
-    const at = q && placed(q);
-    if (!at) return;
-    const s = cam.project(at.p);
-    dot(ctx, s.x, s.y, r, hollow || at.far ? palette.background : color, hollow || at.far ? color : palette.background);
-    marks.push({ x: s.x, y: s.y, q, key, far: at.far });
-    if (text) labels.push({ p: { x: s.x + 10, y: s.y - 10 }, text: at.far ? `${text} →` : text, color, font });
-  };
   // q and −q: one line through the centre, on either side of it.
   ctx.setLineDash([1, 4]);
   ctx.strokeStyle = palette.ghost;
@@ -124,11 +122,10 @@ export function draw(ctx, view) {
   }
   // The three paths, then their samples: slerp's evenly spaced, nlerp's not, lerp's inside the ball.
   for (const method of Object.keys(view.samples)) {
-    const qs = view.samples[method];
     ctx.strokeStyle = palette.methods[method];
     ctx.lineWidth = method === 'slerp' ? 3 : 2;
     ctx.setLineDash(dashes[method]);
-    polyline(ctx, cam, qs);
+    polyline(ctx, cam, view.samples[method]);
   }
   ctx.setLineDash([]);
   for (const method of Object.keys(view.samples)) {
@@ -141,24 +138,52 @@ export function draw(ctx, view) {
       dot(ctx, s.x, s.y, method === 'slerp' ? 3 : 2.5, palette.methods[method], null);
     }
   }
-  mark({ w: 1, x: 0, y: 0, z: 0 }, 'identity', '1', palette.world, { r: 4 });
-  mark(view.q1, 'q1', 'q₁', palette.text);
-  mark(view.q2, 'q2', 'q₂', palette.text);
-  mark(view.minus.q1, '-q1', '−q₁', palette.text, { hollow: true });
-  mark(view.minus.q2, '-q2', '−q₂', palette.text, { hollow: true });
+  const out = { marks: [], labels: [] };
+  marker(ctx, cam, out, { w: 1, x: 0, y: 0, z: 0 }, 'identity', '1', palette.world, { r: 4 });
+  marker(ctx, cam, out, view.q1, 'q1', 'q₁', palette.text);
+  marker(ctx, cam, out, view.q2, 'q2', 'q₂', palette.text);
+  marker(ctx, cam, out, view.minus.q1, '-q1', '−q₁', palette.text, { hollow: true });
+  marker(ctx, cam, out, view.minus.q2, '-q2', '−q₂', palette.text, { hollow: true });
+  ctx.font = font;
+  ctx.textAlign = 'left';
+  ctx.textBaseline = 'middle';
+  ctx.fillStyle = palette.world;
+  ctx.fillText(view.labels.pole, 10, height - 12);
+  return out;
+}
+
+let backdrop = { sources: [], bitmap: null, cam: null, out: null };
+
+export function draw(ctx, view) {
+  const { width, height, dpr, t } = view;
+  // The backdrop is repainted only when one of these changed (the sample arrays stay the same while q₁, q₂ do).
+  const sources = [ctx, width, height, dpr, view.camera.yaw, view.camera.pitch, view.labels.pole, view.q1, view.q2, ...Object.entries(view.samples).flat()];
+  if (sources.length !== backdrop.sources.length || sources.some((x, i) => x !== backdrop.sources[i])) {
+    const cam = spaceCamera(view.camera, width, height);
+    const bitmap = backdrop.bitmap ?? document.createElement('canvas');
+    bitmap.width = Math.round(width * dpr);
+    bitmap.height = Math.round(height * dpr);
+    const b = bitmap.getContext('2d', { alpha: false });
+    b.setTransform(dpr, 0, 0, dpr, 0, 0);
+    backdrop = { sources, bitmap, cam, out: paintStatic(b, view, cam) };
+  }
+  const { cam } = backdrop;
+  ctx.setTransform(1, 0, 0, 1, 0, 0);
+  ctx.globalAlpha = 1;
+  ctx.drawImage(backdrop.bitmap, 0, 0);
+  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+  const out = { marks: [...backdrop.out.marks], labels: [...backdrop.out.labels] };
   for (const method of Object.keys(view.current)) {
     const q = view.current[method];
-    if (q) mark(q, method, `${method}(t)`, palette.methods[method], { r: 6 });
+    if (q) marker(ctx, cam, out, q, method, `${method}(t)`, palette.methods[method], { r: 6 });
   }
-  // t and the pole, in screen space.
+  // t and the pole, in screen space: no label goes on them.
   ctx.font = font;
   ctx.textAlign = 'left';
   ctx.textBaseline = 'middle';
   ctx.fillStyle = palette.text;
   ctx.fillText(`t = ${t.toFixed(3)}`, 10, 14);
-  ctx.fillStyle = palette.world;
-  ctx.fillText(view.labels.pole, 10, height - 12);
   const obstacles = [textBox(ctx, font, `t = ${t.toFixed(3)}`, 10, 14), textBox(ctx, font, view.labels.pole, 10, height - 12)];
-  const boxes = paintLabels(ctx, labels, { width, height }, obstacles);
-  return { marks, boxes, cam };
+  const boxes = paintLabels(ctx, out.labels, { width, height }, obstacles);
+  return { marks: out.marks, boxes, cam };
 }

@@ -211,7 +211,7 @@ export function createPictures(app, { view, space, currentOf, paths }) {
   }
 
   // ---- the quaternion-space canvas, and hover (pointer, or ← → on the focused canvas) ----
-  const spaceState = { ctx: null, key: '', sampled: null, marks: [], hover: null };
+  const spaceState = { ctx: null, key: '', sampled: null, version: 0, marks: [], hover: null };
   const spaceSize = fitCanvas(space, () => (spaceState.key = '', app.repaint()));
   spaceState.ctx = space.getContext('2d', { alpha: false });
   space.addEventListener('pointermove', (e) => {
@@ -310,10 +310,11 @@ export function createPictures(app, { view, space, currentOf, paths }) {
     if (!spaceState.ctx) return;
     const sampled = paths();
     const shown = methods.filter((m) => state.paths[m]);
-    const key = [spaceSize.width, spaceSize.height, spaceSize.dpr, state.camera.yaw, state.camera.pitch, state.t, shown.join(), state.lang, sampled === spaceState.sampled].join();
+    if (sampled !== spaceState.sampled) spaceState.version += 1; // new q₁, q₂ or arc
+    spaceState.sampled = sampled;
+    const key = [spaceSize.width, spaceSize.height, spaceSize.dpr, state.camera.yaw, state.camera.pitch, state.t, shown.join(), state.lang, spaceState.version].join();
     if (key === spaceState.key) return; // unchanged: the pixels stay
     spaceState.key = key;
-    spaceState.sampled = sampled;
     const current = Object.fromEntries(shown.map((m) => [m, currentOf(m)]));
     const drawn = drawSpace(spaceState.ctx, {
       ...spaceSize,
