@@ -5,11 +5,14 @@
 // near lock, the freedom lost said in both languages), the auto-fit and the
 // normalized ghost of a stretched q, labels that never collide, Shoemake's
 // arcball (the quaternion a drag defines, computed here from its two
-// points), wheel zoom and keyboard access.  Screenshots: build/screenshots/14-view-*.png.
+// points), wheel zoom and keyboard access.  Screenshots: build/screenshots/pictures-view-*.png.
 import { test, before } from 'node:test';
 import assert from 'node:assert/strict';
 import { createQuatkit } from 'quatkit';
+import { mkdirSync } from 'node:fs';
+import path from 'node:path';
 import { servedPlayground } from './support/served-playground.js';
+import { root } from '../../scripts/native.mjs';
 import { frame, readQ, screenshot } from './support/page-reading.js';
 import { coloursNear, shareDrawn, viewCamera } from './support/canvas-pixels.js';
 import { multiply, axisAngle, deg, difference } from './support/rotations.js';
@@ -17,7 +20,9 @@ import { colours } from '../../web/render/pictures.js';
 
 const playground = servedPlayground();
 let qk;
+const shots = path.join(root, 'build', 'screenshots');
 before(async () => {
+  mkdirSync(shots, { recursive: true });
   qk = await createQuatkit();
 });
 
@@ -32,7 +37,7 @@ const dataOf = (page, selector, key) => page.$eval(selector, (el, key) => el.dat
 const q = (w, x, y, z) => ({ w, x, y, z });
 const query = (v) => [v.w, v.x, v.y, v.z].join(',');
 const viewShot = async (page, name) => {
-  await page.locator('#view').screenshot({ path: `build/screenshots/${name}` });
+  await page.locator('#view').screenshot({ path: path.join(shots, name) });
 };
 /** Points along the segment a → b (3-D) between fractions from and to, projected. */
 const along = (cam, a, b, from = 0.3, to = 0.85, n = 8) =>
@@ -77,7 +82,7 @@ test('pictures: the image of v is quatkit’s rotate(q, v) of the quaternion sho
   await page.fill('#vector-z', '0.2');
   await frame(page);
   await check([-0.3, 0.8, 0.2]);
-  await viewShot(page, '14-view-vector.png');
+  await viewShot(page, 'pictures-view-vector.png');
   quiet(seen);
 });
 
@@ -154,7 +159,7 @@ test('pictures: the arcball drag sets q₁ to (b a*) q₁ for the drag’s two p
   await page.waitForTimeout(250);
   assert.notEqual(await page.evaluate(() => new URLSearchParams(location.search).get('cam')), camBefore);
   assert.deepEqual(await readQ(page, 'q1'), before);
-  await viewShot(page, '14-view-arcball.png');
+  await viewShot(page, 'pictures-view-arcball.png');
   quiet(seen);
 });
 
@@ -190,7 +195,7 @@ test('pictures: q₁q₂ and q₂q₁ are drawn as two ghosts beside the object,
   const labels = JSON.parse(await dataOf(page, '#view', 'labels')).map((l) => l[0]);
   assert.ok(labels.includes('q₁q₂') && labels.includes('q₂q₁'));
   await assertLabelsApart(page, 'compose');
-  await viewShot(page, '14-view-compose.png');
+  await viewShot(page, 'pictures-view-compose.png');
   quiet(seen);
 });
 
@@ -218,7 +223,7 @@ test('pictures: while an Euler field is edited (typed in) the three rings of the
   assert.ok((await shareDrawn(page, '#view', ring(1.5), colours.rings[0], { radius: 2 })) >= 0.7, 'ring 1 in the XY plane');
   assert.ok((await shareDrawn(page, '#view', ring(1.14), colours.rings[2], { radius: 4 })) >= 0.7, 'ring 3 almost in the same plane');
   await assertLabelsApart(page, 'gimbal');
-  await viewShot(page, '14-view-gimbal.png');
+  await viewShot(page, 'pictures-view-gimbal.png');
   await page.selectOption('#lang', 'fr');
   await page.click('#q1-euler-1');
   await frame(page);
@@ -227,7 +232,7 @@ test('pictures: while an Euler field is edited (typed in) the three rings of the
   await page.keyboard.type('89');
   await frame(page);
   assert.match(await page.textContent('#gimbal-note'), /les anneaux 1 \(Z\) et 3 \(X\) sont à 1\.0° de s’aligner.*un degré de liberté est perdu/);
-  await viewShot(page, '14-view-gimbal-fr.png');
+  await viewShot(page, 'pictures-view-gimbal-fr.png');
   // Away from lock the note only names the rings; leaving the Euler fields hides them.
   await page.keyboard.press('Control+A');
   await page.keyboard.type('20');
@@ -268,7 +273,7 @@ test('pictures: a stretched q is fitted into the view (the ball shrinks by the f
   const hits = await Promise.all(edges.map((e) => shareDrawn(page, '#view', e, colours.normalized, { radius: 2 })));
   assert.ok(Math.max(...hits) >= 0.5, `an edge of the normalized ghost is drawn (${hits})`);
   await assertLabelsApart(page, 'stretched');
-  await viewShot(page, '14-view-stretched.png');
+  await viewShot(page, 'pictures-view-stretched.png');
   quiet(seen);
   quiet(unit.seen);
 });
@@ -313,10 +318,29 @@ test('pictures: labels never collide in the default view and in the screenshots 
   for (const lang of ['en', 'fr']) {
     const { page, seen } = await open(`?lang=${lang}`);
     await assertLabelsApart(page, `default ${lang}`);
-    await viewShot(page, `14-view-default-${lang}.png`);
-    await page.locator('#pictures').screenshot({ path: `build/screenshots/14-pictures-card-${lang}.png` });
+    await viewShot(page, `pictures-view-default-${lang}.png`);
+    await page.locator('#pictures').screenshot({ path: path.join(shots, `pictures-card-${lang}.png`) });
     quiet(seen);
   }
   const { page } = await open('?lang=fr');
-  await screenshot(page, '14-page-fr.png');
+  await screenshot(page, 'pictures-page-fr.png');
+});
+
+test('pictures: a two-finger pinch zooms the view by the ratio of the fingers’ spans, and does not orbit', async () => {
+  const { page, seen } = await open('?cam=0.62,0.38');
+  const box = await page.$eval('#view', (c) => c.getBoundingClientRect().toJSON());
+  const r0 = Number((await dataOf(page, '#view', 'ball')).split(' ')[2]);
+  const cx = box.x + box.width / 2;
+  const cy = box.y + box.height / 2;
+  const cdp = await page.context().newCDPSession(page);
+  await cdp.send('Emulation.setTouchEmulationEnabled', { enabled: true, maxTouchPoints: 2 });
+  const fingers = (d) => [{ x: cx - d, y: cy, id: 1 }, { x: cx + d, y: cy, id: 2 }];
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: fingers(40) });
+  for (const d of [50, 60, 70]) await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: fingers(d) });
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+  await page.waitForTimeout(250);
+  const r1 = Number((await dataOf(page, '#view', 'ball')).split(' ')[2]);
+  assert.ok(Math.abs(r1 / r0 - 70 / 40) < 1e-9, `zoomed ×${r1 / r0}`);
+  assert.equal(await page.evaluate(() => new URLSearchParams(location.search).get('cam')), '0.62,0.38', 'the camera did not orbit');
+  quiet(seen);
 });

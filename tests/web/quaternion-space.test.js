@@ -7,11 +7,14 @@
 // the points drawn are the projections of quatkit's slerp, nlerp and lerp
 // values computed here (the canvas's pixels at those places), the current t
 // is marked on all three and moves with t, hover and the arrow keys show
-// the quaternion.  Screenshots: build/screenshots/14-qspace-*.png.
+// the quaternion.  Screenshots: build/screenshots/pictures-qspace-*.png.
 import { test, before } from 'node:test';
 import assert from 'node:assert/strict';
 import { createQuatkit } from 'quatkit';
+import { mkdirSync } from 'node:fs';
+import path from 'node:path';
 import { servedPlayground } from './support/served-playground.js';
+import { root } from '../../scripts/native.mjs';
 import { frame } from './support/page-reading.js';
 import { coloursNear, shareDrawn } from './support/canvas-pixels.js';
 import { deg } from './support/rotations.js';
@@ -21,7 +24,9 @@ import { palette } from '../../web/render/palette.js';
 
 const playground = servedPlayground();
 let qk;
+const shots = path.join(root, 'build', 'screenshots');
 before(async () => {
+  mkdirSync(shots, { recursive: true });
   qk = await createQuatkit();
 });
 
@@ -169,7 +174,7 @@ test('quaternion space (Chromium): the points drawn are the projections of quatk
     assert.ok(tip.startsWith(`${m}(t) = ${qk.format(value, 'sheet', 4)}`), tip);
     if (m === 'lerp') assert.ok(tip.includes(`‖q‖ = ${qk.norm(value).toFixed(4)} (not unit)`), tip);
   }
-  await page.locator('.qspace-card').screenshot({ path: 'build/screenshots/14-qspace-en.png' });
+  await page.locator('.qspace-card').screenshot({ path: path.join(shots, 'pictures-qspace-en.png') });
   await page.mouse.move(5, 5);
   await frame(page);
   assert.equal(await page.isHidden('#qspace-tip'), true);
@@ -194,6 +199,6 @@ test('quaternion space (Chromium): the points drawn are the projections of quatk
   await page.mouse.move(b3.x + lx, b3.y + ly);
   await frame(page);
   assert.match(await page.textContent('#qspace-tip'), /\(non unitaire\)$/);
-  await page.locator('.qspace-card').screenshot({ path: 'build/screenshots/14-qspace-fr.png' });
+  await page.locator('.qspace-card').screenshot({ path: path.join(shots, 'pictures-qspace-fr.png') });
   assert.deepEqual(seen.errors, []);
 });

@@ -241,6 +241,7 @@ export function createPictures(app, { view, space, currentOf, paths }) {
   let shownImage = '';
   let shownBall = '';
   let shownLabels = '';
+  let cardAt = -Infinity;
   return {
     /** Before the scene is drawn: its camera (zoom and auto-fit) and the list its labels go to. */
     prepare(q, size) {
@@ -280,7 +281,12 @@ export function createPictures(app, { view, space, currentOf, paths }) {
         imageText.dataset.v = JSON.stringify(state.vector);
         imageText.dataset.image = image;
       }
-      this.renderCard(o);
+      // The card's text follows the picture at most four times a second while playing (as main.js does for the readouts).
+      const now = performance.now();
+      if (!state.playing || now - cardAt >= 250) {
+        cardAt = now;
+        this.renderCard(o);
+      }
       paintSpace();
     },
     renderCard(o) {
