@@ -201,12 +201,12 @@ test('pictures: q₁q₂ and q₂q₁ are drawn as two ghosts beside the object,
 
 test('pictures: while an Euler field is edited (typed in) the three rings of the sequence are drawn; near lock two align and the page says which freedom is lost, in both languages', async () => {
   const { page, seen } = await open('?show=q1&seq=ZYX&cam=0.62,0.38');
-  assert.equal(await page.isHidden('#gimbal-note'), true);
+  assert.equal(await page.isHidden('#q1-gimbal-rings'), true);
   await page.click('#q1-euler-1');
   await page.keyboard.press('Control+A');
   await page.keyboard.type('89');
   await frame(page);
-  const note = await page.textContent('#gimbal-note');
+  const note = await page.textContent('#q1-gimbal-rings');
   assert.match(note, /rings 1 \(Z\) and 3 \(X\) are 1\.0° from aligned/); // ZYX: the pivots of rings 1 and 3 are 90° − |a₂| apart
   assert.match(note, /one freedom is lost/);
   // The freedom lost: about axis₁ × axis₂ = Z × (Rz(a₁) Y), computed here from the angles the fields hold.
@@ -227,20 +227,20 @@ test('pictures: while an Euler field is edited (typed in) the three rings of the
   await page.selectOption('#lang', 'fr');
   await page.click('#q1-euler-1');
   await frame(page);
-  assert.equal(await page.isHidden('#gimbal-note'), true, 'focusing an Euler field draws nothing new');
+  assert.equal(await page.isHidden('#q1-gimbal-rings'), true, 'focusing an Euler field draws nothing new');
   await page.keyboard.press('Control+A');
   await page.keyboard.type('89');
   await frame(page);
-  assert.match(await page.textContent('#gimbal-note'), /les anneaux 1 \(Z\) et 3 \(X\) sont à 1\.0° de s’aligner.*un degré de liberté est perdu/);
+  assert.match(await page.textContent('#q1-gimbal-rings'), /les anneaux 1 \(Z\) et 3 \(X\) sont à 1\.0° de s’aligner.*un degré de liberté est perdu/);
   await viewShot(page, 'pictures-view-gimbal-fr.png');
   // Away from lock the note only names the rings; leaving the Euler fields hides them.
   await page.keyboard.press('Control+A');
   await page.keyboard.type('20');
   await frame(page);
-  assert.match(await page.textContent('#gimbal-note'), /^Cardan de ZYX : l’anneau 1 tourne autour de Z/);
+  assert.match(await page.textContent('#q1-gimbal-rings'), /^Cardan de ZYX : l’anneau 1 tourne autour de Z/);
   await page.focus('#show-axis');
   await frame(page);
-  assert.equal(await page.isHidden('#gimbal-note'), true);
+  assert.equal(await page.isHidden('#q1-gimbal-rings'), true);
   quiet(seen);
 });
 

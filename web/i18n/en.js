@@ -220,4 +220,5 @@ export default {
   spacePole: 'projected from −1 (at infinity)',
   spaceTip: '{name} = {q}',
   spaceTipNorm: '{name} = {q}, ‖q‖ = {norm} (not unit)',
+  fitCaption: 'stretched: drawn at ×{fit} to fit',
 };

@@ -230,4 +230,5 @@ export default {
   spacePole: 'projetée depuis −1 (à l’infini)',
   spaceTip: '{name} = {q}',
   spaceTipNorm: '{name} = {q}, ‖q‖ = {norm} (non unitaire)',
+  fitCaption: 'étiré : dessiné à ×{fit} pour tenir',
 };

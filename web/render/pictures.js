@@ -14,6 +14,7 @@
 //   vector:  { v, image, cone } | null      v, rotate(q, v), the points rotate(q^s, v)
 //   compose: [{ m, label, offset }] | null  M of q₁q₂ and q₂q₁, drawn beside the object
 //   normalized: { m, text } | null          M of q/‖q‖ for a stretched q
+//   caption: text | null                    top right: the auto-fit of a stretched q
 //   gimbal:  { rings: [{ points, tick, letter }], aligned, near } | null
 //   legend:  { world, body, paths }         the legend's two lines, translated (body null: no object drawn); how many paths the scene's legend lists
 // }
@@ -162,7 +163,19 @@ export function drawOverlay(ctx, overlay) {
       return { ...b, x: (12 + b.x + b.w / 2) / 2, w: b.x + b.w / 2 - 12 };
     }),
   ];
+  if (overlay.caption) {
+    // top right: what the view does to show a stretched q (an obstacle for the labels too)
+    const b = textBox(ctx, small, overlay.caption, 0, 16);
+    legendBoxes.push({ ...b, x: overlay.width - 12 - b.w / 2 });
+  }
   const boxes = paintLabels(ctx, labels, { width: overlay.width, height: overlay.height }, legendBoxes);
+  if (overlay.caption) {
+    ctx.font = small;
+    ctx.textAlign = 'right';
+    ctx.textBaseline = 'middle';
+    ctx.fillStyle = colours.normalized;
+    ctx.fillText(overlay.caption, overlay.width - 12, 16);
+  }
   ctx.font = small;
   ctx.textAlign = 'left';
   ctx.textBaseline = 'middle';

@@ -46,7 +46,15 @@ export function createPictures(app, { view, space, currentOf, paths }) {
   const dragMode = el('drag-mode');
   dragMode.addEventListener('change', () => app.update({ dragMode: dragMode.value }));
   const imageText = el('vector-image');
-  const gimbalNote = el('gimbal-note');
+  // The gimbal's note sits under the Euler fields being typed in (q₁'s or q₂'s), where the eye is.
+  const gimbalNotes = Object.fromEntries(
+    ['q1', 'q2'].map((k) => {
+      const note = Object.assign(document.createElement('p'), { className: 'note gimbal-note', id: `${k}-gimbal-rings`, hidden: true });
+      note.setAttribute('role', 'status');
+      document.querySelector(`#editor-${k} fieldset.euler`).append(note);
+      return [k, note];
+    }),
+  );
   const stretchNote = el('stretch-note');
   const tooltip = el('qspace-tip');
 
@@ -267,6 +275,7 @@ export function createPictures(app, { view, space, currentOf, paths }) {
         vector: o.vector,
         compose: o.compose && o.compose.map((g) => ({ ...g, offset: offset(g.side) })),
         normalized: o.normalized,
+        caption: o.normalized && i18n.t('fitCaption', { fit: fixed(frame.fit, 2) }),
         gimbal: o.gimbal,
         legend: { world: i18n.t('legendWorld'), body: q ? i18n.t('legendBody') : null, paths: methods.filter((m) => state.paths[m]).length },
       });
@@ -299,8 +308,9 @@ export function createPictures(app, { view, space, currentOf, paths }) {
       const img = o.image;
       setText(imageText, img ? i18n.t('imageIs', { x: fixed(img[0], 4), y: fixed(img[1], 4), z: fixed(img[2], 4) }) : '');
       const g = o.gimbal;
-      show(gimbalNote, g !== null);
+      for (const [k, note] of Object.entries(gimbalNotes)) show(note, g !== null && g.owner === k);
       if (g) {
+        const gimbalNote = gimbalNotes[g.owner];
         const [a, b, c] = g.rings.map((r) => r.letter);
         const n = g.lost.map((v) => fixed(v, 3)).join(', ');
         setText(gimbalNote, g.near ? i18n.t('gimbalNear', { a, b, c, angle: fixed(g.aligned, 1), n }) : i18n.t('gimbalRings', { seq: state.eulerSeq, a, b, c }));
