@@ -110,6 +110,7 @@ test('pictures: the arcball drag sets q₁ to (b a*) q₁ for the drag’s two p
   const { page, seen } = await open(`?q1=${query(start)}&cam=0.5,0.3`);
   await page.selectOption('#drag-mode', 'q1');
   await frame(page);
+  assert.equal(await page.inputValue('#subject'), 'q1', 'the object shown is the q being turned');
   const before = await readQ(page, 'q1');
   const box = await page.$eval('#view', (c) => c.getBoundingClientRect().toJSON());
   const [cx, cy, r] = (await dataOf(page, '#view', 'ball')).split(' ').map(Number);

@@ -44,7 +44,8 @@ export function createPictures(app, { view, space, currentOf, paths }) {
     }),
   );
   const dragMode = el('drag-mode');
-  dragMode.addEventListener('change', () => app.update({ dragMode: dragMode.value }));
+  // Turning q₁ or q₂ by hand shows that quaternion as the object, so the object follows the drag.
+  dragMode.addEventListener('change', () => app.update(dragMode.value === 'orbit' ? { dragMode: 'orbit' } : { dragMode: dragMode.value, subject: dragMode.value }));
   const imageText = el('vector-image');
   // The gimbal's note sits under the Euler fields being typed in (q₁'s or q₂'s), where the eye is.
   const gimbalNotes = Object.fromEntries(
@@ -354,6 +355,8 @@ export function createPictures(app, { view, space, currentOf, paths }) {
     const text = qk.format(mark.q, 'sheet', 4);
     setText(tooltip, mark.key === 'lerp' ? i18n.t('spaceTipNorm', { name, q: text, norm: fixed(qk.norm(mark.q), 4) }) : i18n.t('spaceTip', { name, q: text }));
     tooltip.dataset.key = mark.key;
-    tooltip.style.transform = `translate(${Math.round(space.offsetLeft + mark.x + 12)}px, ${Math.round(space.offsetTop + mark.y + 12)}px)`;
+    // beside the point, on whichever side leaves it inside the card
+    const left = mark.x > space.clientWidth / 2 ? mark.x - 12 - tooltip.offsetWidth : mark.x + 12;
+    tooltip.style.transform = `translate(${Math.round(space.offsetLeft + Math.max(0, left))}px, ${Math.round(space.offsetTop + mark.y + 12)}px)`;
   }
 }
