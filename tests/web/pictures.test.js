@@ -312,6 +312,18 @@ test('pictures: keyboard — the toggles, v’s fields, the drag mode and + / �
   await page.keyboard.press('ArrowDown');
   await frame(page);
   assert.equal(await page.inputValue('#drag-mode'), 'q1');
+  assert.equal(await page.getAttribute('#drag-q1', 'aria-pressed'), 'true', 'the switch over the view shows the same choice');
+  // The switch over the view, by keyboard: Tab from the view reaches it.
+  await page.focus('#view');
+  await page.keyboard.press('Tab');
+  assert.equal(await page.evaluate(() => document.activeElement.id), 'drag-orbit');
+  await page.keyboard.press('Tab');
+  await page.keyboard.press('Tab');
+  await page.keyboard.press('Enter');
+  await frame(page);
+  assert.equal(await page.inputValue('#drag-mode'), 'q2');
+  assert.equal(await page.inputValue('#subject'), 'q2');
+  assert.deepEqual(await page.$$eval('.drag-switch button', (bs) => bs.map((b) => b.getAttribute('aria-pressed'))), ['false', 'false', 'true']);
   quiet(seen);
 });
 

@@ -15,6 +15,7 @@
 //   compose: [{ m, label, offset }] | null  M of q₁q₂ and q₂q₁, drawn beside the object
 //   normalized: { m, text } | null          M of q/‖q‖ for a stretched q
 //   caption: text | null                    top right: the auto-fit of a stretched q
+//   keepOff: { x, y, w, h } | null          a box over the canvas (the drag switch) no label may cover
 //   gimbal:  { rings: [{ points, tick, letter }], aligned, near } | null
 //   legend:  { world, body, paths }         the legend's two lines, translated (body null: no object drawn); how many paths the scene's legend lists
 // }
@@ -163,6 +164,7 @@ export function drawOverlay(ctx, overlay) {
       return { ...b, x: (12 + b.x + b.w / 2) / 2, w: b.x + b.w / 2 - 12 };
     }),
   ];
+  if (overlay.keepOff) legendBoxes.push(overlay.keepOff); // the drag switch over the canvas
   if (overlay.caption) {
     // top right: what the view does to show a stretched q (an obstacle for the labels too)
     const b = textBox(ctx, small, overlay.caption, 0, 16);

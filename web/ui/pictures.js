@@ -45,7 +45,12 @@ export function createPictures(app, { view, space, currentOf, paths }) {
   );
   const dragMode = el('drag-mode');
   // Turning q₁ or q₂ by hand shows that quaternion as the object, so the object follows the drag.
-  dragMode.addEventListener('change', () => app.update(dragMode.value === 'orbit' ? { dragMode: 'orbit' } : { dragMode: dragMode.value, subject: dragMode.value }));
+  const chooseDrag = (mode) => app.update(mode === 'orbit' ? { dragMode: 'orbit' } : { dragMode: mode, subject: mode });
+  dragMode.addEventListener('change', () => chooseDrag(dragMode.value));
+  // The same choice on the view itself, where a drag starts (buttons: Tab and Enter reach them).
+  const switches = [...document.querySelectorAll('.drag-switch button')];
+  for (const b of switches) b.addEventListener('click', () => chooseDrag(b.dataset.drag));
+  const switchBox = { key: '', box: null }; // the switch's box in the canvas, a place no label goes
   const imageText = el('vector-image');
   // The gimbal's note sits under the Euler fields being typed in (q₁'s or q₂'s), where the eye is.
   const gimbalNotes = Object.fromEntries(
@@ -245,6 +250,22 @@ export function createPictures(app, { view, space, currentOf, paths }) {
     showTip(marks[(at + step + marks.length + (at < 0 && step < 0 ? 1 : 0)) % marks.length]);
   });
 
+  /** The drag switch's box in the view's pixels, measured again only when the language or the canvas size changes. */
+  function switchArea(size) {
+    const key = `${state.lang} ${size.width} ${size.height}`;
+    if (key !== switchBox.key) {
+      const group = switches[0].parentElement;
+      switchBox.key = key;
+      switchBox.box = {
+        x: group.offsetLeft - view.offsetLeft + group.offsetWidth / 2,
+        y: group.offsetTop - view.offsetTop + group.offsetHeight / 2,
+        w: group.offsetWidth + 4,
+        h: group.offsetHeight + 4,
+      };
+    }
+    return switchBox.box;
+  }
+
   let labels = [];
   let current = null;
   let shownImage = '';
@@ -278,6 +299,7 @@ export function createPictures(app, { view, space, currentOf, paths }) {
         normalized: o.normalized,
         caption: o.normalized && i18n.t('fitCaption', { fit: fixed(frame.fit, 2) }),
         gimbal: o.gimbal,
+        keepOff: switchArea(size),
         legend: { world: i18n.t('legendWorld'), body: q ? i18n.t('legendBody') : null, paths: methods.filter((m) => state.paths[m]).length },
       });
       // For the tests and anyone inspecting: the ball, the labels drawn, the exact image of v.
@@ -306,6 +328,10 @@ export function createPictures(app, { view, space, currentOf, paths }) {
         if (document.activeElement !== input && input.value !== text) input.value = text;
       });
       if (dragMode.value !== state.dragMode) dragMode.value = state.dragMode;
+      for (const b of switches) {
+        const pressed = String(b.dataset.drag === state.dragMode);
+        if (b.getAttribute('aria-pressed') !== pressed) b.setAttribute('aria-pressed', pressed);
+      }
       const img = o.image;
       setText(imageText, img ? i18n.t('imageIs', { x: fixed(img[0], 4), y: fixed(img[1], 4), z: fixed(img[2], 4) }) : '');
       const g = o.gimbal;
