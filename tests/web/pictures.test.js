@@ -86,6 +86,30 @@ test('pictures: the image of v is quatkit’s rotate(q, v) of the quaternion sho
   quiet(seen);
 });
 
+test('pictures: the rotation axis n and the angle θ of the quaternion shown: the axis drawn along ±n, θ written as quatkit’s angle', async () => {
+  const axis = [1, 1, 0.3];
+  const shown = axisAngle(axis, deg(120));
+  const { page, seen } = await open(`?q1=${query(shown)}&show=q1&cam=0.62,0.38`);
+  const { cam } = await viewCamera(page);
+  const n = axis.map((v) => v / Math.hypot(...axis));
+  // the dash-dotted axis (dashes cover 10 of every 16 px): most points along it, both sides of the origin
+  for (const side of [1, -1]) {
+    const end = n.map((v) => side * 1.3 * v);
+    assert.ok((await shareDrawn(page, '#view', along(cam, [0, 0, 0], end, 0.55, 0.98, 12), colours.axis, { radius: 3 })) >= 0.5, `the axis towards ${side > 0 ? '+' : '−'}n`);
+  }
+  const labels = JSON.parse(await dataOf(page, '#view', 'labels'));
+  const theta = labels.find((l) => l[0].startsWith('θ = '));
+  assert.equal(theta[0], `θ = ${qk.angle(shown, { degrees: true }).toFixed(1)}°`);
+  const label = labels.find((l) => l[0] === 'n');
+  const at = cam.project(n.map((v) => 1.42 * v));
+  assert.ok(Math.hypot(label[1] - at.x, label[2] - at.y) < 30, 'the label n sits at the axis’s end');
+  // The same quaternion with the axis toggled off: no axis pixels there.
+  await page.uncheck('#show-axis');
+  await frame(page);
+  assert.ok((await shareDrawn(page, '#view', along(cam, [0, 0, 0], n.map((v) => 1.3 * v), 0.75, 0.98, 8), colours.axis, { radius: 1 })) < 0.3, 'gone when toggled off');
+  quiet(seen);
+});
+
 test('pictures: dragging the ringed tip of v moves v under the pointer, on the sphere of its length', async () => {
   const { page, seen } = await open('?cam=0.62,0.38');
   const box = await page.$eval('#view', (c) => c.getBoundingClientRect().toJSON());
