@@ -193,7 +193,6 @@ test('quaternion space (Chromium): the points drawn are the projections of quatk
   await page.selectOption('#lang', 'fr');
   await page.$eval('#qspace', (c) => c.scrollIntoView({ block: 'center' }));
   await frame(page);
-  await page.locator('#qspace').hover({ position: { x: 2, y: 2 } });
   const [lx, ly] = screen(cam, lerp(q1, q2, 0.8));
   const { box: b3 } = await spaceView(page);
   await page.mouse.move(b3.x + lx, b3.y + ly);
