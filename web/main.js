@@ -9,6 +9,9 @@ import { createReadout } from './ui/readout.js';
 import { createAnimationControls } from './ui/animation.js';
 import { createAlgebra } from './ui/algebra.js';
 import { createCopy } from './ui/copy.js';
+import { createSheetPanel } from './sheet/panel.js';
+import { createPresetsMenu } from './ui/presets-menu.js';
+import { createTour } from './ui/tour.js';
 import { bindOrbit } from './ui/orbit.js';
 import { fitCanvas } from './ui/canvas.js';
 import { setText, show } from './ui/dom.js';
@@ -271,6 +274,9 @@ editors.q2 = createEditor(document.getElementById('editor-q2'), app, 'q2');
 const animation = createAnimationControls(app);
 const algebra = createAlgebra(document.getElementById('algebra'), app);
 const copy = createCopy(document.getElementById('copy'), app);
+const sheet = createSheetPanel(document.getElementById('sheet'), app);
+const presetsMenu = createPresetsMenu(document.getElementById('presets'), app);
+const tour = createTour(app, sheet, { opener: document.querySelector('.top-controls') });
 i18n.apply(); // the editors' labels came from a template
 
 const currentCard = document.getElementById('current');
@@ -355,6 +361,9 @@ function paint() {
     editors.q1.render(force);
     editors.q2.render(force);
     algebra.render();
+    sheet.render();
+    presetsMenu.render();
+    tour.render();
     // (text above the plot may have changed height: the t cursor follows the canvas)
     Object.assign(plotOffset, { left: plotCanvas.offsetLeft, top: plotCanvas.offsetTop });
   }
@@ -375,6 +384,8 @@ function paint() {
   if (textDue) {
     lastText = now;
     copy.render();
+    sheet.renderT(); // (slerp's coefficients follow t)
+    tour.render();
     setText(currentTitle, i18n.t('currentTitle', { subject: i18n.t(subjectKeys[state.subject]) }));
     setText(currentAt, methods.includes(state.subject) ? i18n.t('atT', { t: fixed(state.t, 3) }) : '');
     show(currentUndefined, subjectQ === null);

@@ -25,6 +25,7 @@ import { fieldText, parseNumber } from './numbers.js';
 import { errorMessage, showError } from './errors.js';
 import { toUnit, fromUnit, angleDecimals } from './angles.js';
 import { readQuaternion, writeQuaternion, componentOrders } from '../model/quat-text.js';
+import { axisAngleOf as axisAngleFromModel } from '../model/axis-angle-of.js';
 
 const comps = ['w', 'x', 'y', 'z'];
 const axes = ['x', 'y', 'z'];
@@ -61,6 +62,10 @@ export function createEditor(container, app, key) {
   const angleRange = h('input', { type: 'range', id: id('angle-range'), min: '-360', max: '360', step: '1' });
   const angleLabel = h('label', { for: id('angle') });
   s.angle.append(angleLabel, angleRange, angleNum);
+  // The other descriptions of q and of −q (sheet §4), a readout beside the entry: it does not edit.
+  const axisAlt = h('p', { class: 'hint axis-alt', id: id('axis-alt'), 'aria-live': 'off' });
+  s.angle.after(axisAlt);
+  let axisAltFor = '';
   // ---- Euler ----
   const euler = [0, 1, 2].map((i) => numberInput(id(`euler-${i}`)));
   const eulerLabels = euler.map(() => h('span'));
@@ -309,17 +314,7 @@ export function createEditor(container, app, key) {
   /** Whether group g's fields still stand for q: they were made from it, or the user's entry made it. */
   const holds = (g, q) => sameQuat(base[g], q) || sameQuat(entry[g], q);
 
-  /** Axis and angle giving back q/‖q‖ sign included: the angle in [0°, 360°], more than 180° when w < 0. */
-  function axisAngleOf(q) {
-    const aa = qk.toAxisAngle(q); // q is never zero: the editors refuse it
-    let a = [aa.axis.x, aa.axis.y, aa.axis.z];
-    let angle = aa.angle;
-    if (qk.dot(qk.fromAxisAngle(a, angle), q) < 0) {
-      a = a.map((v) => -v);
-      angle = 2 * Math.PI - angle;
-    }
-    return { axis: a, angle };
-  }
+  const axisAngleOf = (q) => axisAngleFromModel(qk, q); // q is never zero: the editors refuse it
   /** Euler angles giving back q/‖q‖ sign included: scipy's, with 360° added to (or taken from) the first if they give −q. */
   function eulerOf(q, seq) {
     const e = qk.toEuler(q, seq);
@@ -389,6 +384,34 @@ export function createEditor(container, app, key) {
   }
 
   let shownWith = ''; // the sequence and unit the angle groups were last written in
+  /**
+   * q = Rot[θ, n] is also Rot[−θ, −n] (what the sheet's §4 calls −q), and −q
+   * is Rot[360° − θ, −n] = Rot[θ − 360°, n]: both checked by quatkit
+   * (fromAxisAngle of each description, kept in data-same / data-negated).
+   */
+  function renderAxisAlt(q, u, uText) {
+    const key = `${JSON.stringify(q)} ${u} ${app.state.lang}`;
+    if (key === axisAltFor) return;
+    axisAltFor = key;
+    const { axis: n, angle } = axisAngleOf(q);
+    const minusN = n.map((v) => -v);
+    const vec = (a) => `(${a.map((v) => fieldText(v, 4)).join(', ')})`;
+    const ang = (r) => `${fieldText(toUnit(qk, r, u), angleDecimals(u))}${u === 'rad' ? ' rad' : uText}`;
+    const same = qk.fromAxisAngle(minusN, -angle);
+    const negated = qk.fromAxisAngle(minusN, 2 * Math.PI - angle);
+    axisAlt.dataset.same = JSON.stringify([same.w, same.x, same.y, same.z]);
+    axisAlt.dataset.negated = JSON.stringify([negated.w, negated.x, negated.y, negated.z]);
+    setText(
+      axisAlt,
+      app.i18n.t('axisAltText', {
+        minusAngle: ang(-angle),
+        minusAxis: vec(minusN),
+        negAngle: ang(2 * Math.PI - angle),
+        negAngle2: ang(angle - 2 * Math.PI),
+        axis: vec(n),
+      }),
+    );
+  }
   return {
     /** Refills the groups that follow q; `force` (undo, redo, the page's switches) rewrites every group. */
     render(force) {
@@ -440,6 +463,7 @@ export function createEditor(container, app, key) {
         angleRange.step = u === 'rad' ? '0.001' : '1';
       }
       if (rewriteAngles || (!focusIn('axis') && !holds('axis', q))) showGroup.axis(q);
+      renderAxisAlt(q, u, uText);
       // Euler
       const seq = state.eulerSeq;
       const kind = i18n.t(seq === seq.toUpperCase() ? 'intrinsic' : 'extrinsic');
