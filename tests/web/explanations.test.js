@@ -9,7 +9,8 @@ import { mkdirSync } from 'node:fs';
 import path from 'node:path';
 import { createQuatkit } from 'quatkit';
 import { servedPlayground } from './support/served-playground.js';
-import { frame, readQ, screenshot as shot } from './support/page-reading.js';
+import { frame, readQ, screenshot as shot, typeInto } from './support/page-reading.js';
+import { sheetMatrix } from './support/rotations.js';
 import { root } from '../../scripts/native.mjs';
 
 const shots = path.join(root, 'build', 'screenshots');
@@ -24,15 +25,6 @@ before(async () => {
 const toDeg = (rad) => (rad * 180) / Math.PI;
 const norm4 = (q) => Math.hypot(q.w, q.x, q.y, q.z);
 const dot4 = (a, b) => a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z;
-/** The sheet's M_q (section 6), column-major like quatkit's toMat3, written out here from the sheet. */
-function sheetMatrix({ w: s, x, y, z }) {
-  const rows = [
-    [1 - 2 * y * y - 2 * z * z, 2 * x * y - 2 * s * z, 2 * x * z + 2 * s * y],
-    [2 * x * y + 2 * s * z, 1 - 2 * x * x - 2 * z * z, 2 * y * z - 2 * s * x],
-    [2 * x * z - 2 * s * y, 2 * y * z + 2 * s * x, 1 - 2 * x * x - 2 * y * y],
-  ];
-  return [0, 1, 2].flatMap((c) => [0, 1, 2].map((r) => rows[r][c]));
-}
 const query = (q) => [q.w, q.x, q.y, q.z].join(',');
 const readMatrix = (page, id) =>
   page.$$eval(`#${id} table[data-role="m3"] td`, (tds) => {
@@ -50,15 +42,6 @@ async function open(q = '', size) {
 function assertQuiet(seen) {
   assert.deepEqual(seen.errors, [], 'console errors');
   assert.deepEqual(seen.failed, [], 'failed requests');
-}
-
-/** Types `value` into a field as a user does: click it, select what it holds, type, press Enter. */
-async function typeInto(page, selector, value) {
-  await page.click(selector);
-  await page.keyboard.press('Control+A');
-  await page.keyboard.type(value);
-  await page.keyboard.press('Enter');
-  await frame(page);
 }
 
 /** The plot's scale as the page drew it: top and step in ° per unit t, the frame in CSS pixels. */

@@ -191,7 +191,7 @@ export default {
   benchFailed: 'Failed: {message}',
   plotScale: 'Vertical axis: 0 to {top}° per unit t, a grid line every {step}°.',
   // ---- the sheet, live; presets; the guided tour (issue 14, teach-sheet) ----
-  axisAltText: 'Also q = Rot[{minusAngle}, {minusAxis}]: the sheet (§4) writes this for −q, but turning the other way about the opposite axis is q itself. −q = Rot[{negAngle}, {minusAxis}] = Rot[{negAngle2}, {axis}]: the other quaternion of the same rotation.',
+  axisAltText: 'Also q = Rot[{minusAngle}, {minusAxis}] (the sheet’s §4 “−q”); −q = Rot[{negAngle}, {minusAxis}] = Rot[{negAngle2}, {axis}].',
   presetLabel: 'Preset',
   presetTurn: '{angle}° about {axis}',
   preset_identity: 'identity [1, (0, 0, 0)]',

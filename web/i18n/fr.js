@@ -201,7 +201,7 @@ export default {
   'benchHeader:quatkit / best peer': 'quatkit / meilleur autre',
   plotScale: 'Axe vertical : de 0 à {top}° par unité de t, une ligne tous les {step}°.',
   // ---- la feuille en direct ; préréglages ; visite guidée (issue 14, teach-sheet) ----
-  axisAltText: 'Aussi q = Rot[{minusAngle}, {minusAxis}] : la feuille (§ 4) l\'écrit pour −q, mais tourner dans l\'autre sens autour de l\'axe opposé, c\'est q lui-même. −q = Rot[{negAngle}, {minusAxis}] = Rot[{negAngle2}, {axis}] : l\'autre quaternion de la même rotation.',
+  axisAltText: 'Aussi q = Rot[{minusAngle}, {minusAxis}] (le « −q » du § 4 de la feuille) ; −q = Rot[{negAngle}, {minusAxis}] = Rot[{negAngle2}, {axis}].',
   presetLabel: 'Préréglage',
   presetTurn: '{angle}° autour de {axis}',
   preset_identity: 'identité [1, (0, 0, 0)]',

@@ -68,7 +68,8 @@ export function quatSlots(role) {
   return {
     node,
     set(q, digits = 4) {
-      node.dataset.q = q === null ? '' : JSON.stringify([q.w, q.x, q.y, q.z]);
+      const exact = q === null ? '' : JSON.stringify([q.w, q.x, q.y, q.z]);
+      if (node.dataset.q !== exact) node.dataset.q = exact;
       for (const c of ['w', 'x', 'y', 'z']) put(el[c], q === null ? NaN : q[c], { digits });
     },
   };
@@ -81,7 +82,8 @@ export function vecSlots(role, { paren = false } = {}) {
   return {
     node,
     set(v, digits = 4) {
-      node.dataset.v = JSON.stringify(v);
+      const exact = JSON.stringify(v);
+      if (node.dataset.v !== exact) node.dataset.v = exact;
       v.forEach((x, i) => put(el[i], x, { digits, paren }));
     },
   };

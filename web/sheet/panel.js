@@ -28,9 +28,10 @@ export function createSheetPanel(container, app) {
   };
   const note = (key, params, role) => say('p', key, params, { class: 'note', 'data-role': role, hidden: true });
   const section = (id, titleKey, ...children) => h('section', { class: 'sheet-section', 'data-section': id }, say('h3', titleKey), ...children);
+  const labels = []; // [element, key]: named even while the panel is closed (a control always has a name)
   const button = (id, key, onclick) => {
     const b = h('button', { type: 'button', id, onclick });
-    texts.push([b, () => app.i18n.t(key)]);
+    labels.push([b, key]);
     return b;
   };
 
@@ -317,12 +318,15 @@ export function createSheetPanel(container, app) {
   );
 
   // ---- the panel ----
-  const summary = h('summary', {}, say('h2', 'sheetTitle', () => ({}), { id: 'sheet-title' }));
+  const whichLabel = h('span');
+  labels.push([whichLabel, 'sheetWhich']);
+  const summaryTitle = say('h2', 'sheetTitle', () => ({}), { id: 'sheet-title' });
+  const summary = h('summary', {}, summaryTitle);
   const body = h(
     'div',
     { class: 'sheet-body' },
     say('p', 'sheetIntro', () => ({}), { class: 'hint' }),
-    h('label', { class: 'field-inline', for: 'sheet-q' }, say('span', 'sheetWhich'), whichSelect),
+    h('label', { class: 'field-inline', for: 'sheet-q' }, whichLabel, whichSelect),
     sNotation,
     sOperations,
     sFlip,
@@ -333,6 +337,7 @@ export function createSheetPanel(container, app) {
   );
   const details = h('details', { class: 'sheet-panel', id: 'sheet-panel' }, summary, body);
   container.append(details);
+  container.hidden = false; // (hidden until the page is ready, like the rest of the app)
   details.addEventListener('toggle', () => app.repaint());
 
   // ---- rendering: the numbers, only when what they depend on changed ----
@@ -449,6 +454,8 @@ export function createSheetPanel(container, app) {
   return {
     /** After q₁, q₂ or a setting changed (only while the panel is open). */
     render() {
+      setText(summaryTitle, app.i18n.t('sheetTitle')); // (the summary shows while closed)
+      for (const [el, key] of labels) setText(el, app.i18n.t(key));
       if (!details.open) return;
       const { state } = app;
       const key = JSON.stringify([state.q1, state.q2, which, v, state.lang, state.angleUnit, state.keepNormalized]);

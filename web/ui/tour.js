@@ -58,9 +58,13 @@ function tourSteps(app, sheet) {
     },
     {
       id: 'fix',
-      enter: ({ q1 }) => (recorded.fix = { ...q1 }),
-      target: () => document.querySelector('#q1-readout button.primary') ?? document.querySelector('#editor-q1 [data-slot="normalize"]'),
-      check: ({ q1 }) => qk.isUnit(q1, 1e-6) && qk.sameRotation(q1, recorded.fix, 1e-9),
+      // Done when q₁ is unit again and the same rotation as the stretched q₁ this step saw (on entering, or since).
+      enter: ({ q1 }) => (recorded.fix = qk.isUnit(q1, 1e-6) ? null : { ...q1 }),
+      target: () => document.querySelector('#editor-q1 [data-slot="normalize"]'),
+      check: ({ q1 }) => {
+        if (!qk.isUnit(q1, 1e-6)) recorded.fix = { ...q1 };
+        return recorded.fix !== null && qk.isUnit(q1, 1e-6) && qk.sameRotation(q1, qk.normalize(recorded.fix), 1e-9);
+      },
     },
   ];
 }
@@ -137,6 +141,12 @@ export function createTour(app, sheet, { opener: openerHost }) {
 
   function render() {
     setText(opener, i18n.t('tourStart'));
+    // (the buttons are named while the tour is closed too: every control has a name)
+    setText(go, i18n.t('tourGo'));
+    setText(back, i18n.t('tourBack'));
+    setText(leave, i18n.t('tourClose'));
+    leave.setAttribute('aria-label', i18n.t('tourCloseAria'));
+    setText(next, i18n.t(index === steps.length - 1 ? 'tourFinish' : 'tourNext'));
     if (index < 0) return;
     const step = steps[index];
     const done = step.check(app.state);
@@ -146,12 +156,7 @@ export function createTour(app, sheet, { opener: openerHost }) {
     setText(status, i18n.t(done ? 'tourDone' : 'tourNotYet'));
     status.classList.toggle('done', done);
     dialog.dataset.done = String(done);
-    setText(go, i18n.t('tourGo'));
-    setText(back, i18n.t('tourBack'));
     back.disabled = index === 0;
-    setText(next, i18n.t(index === steps.length - 1 ? 'tourFinish' : 'tourNext'));
-    setText(leave, i18n.t('tourClose'));
-    leave.setAttribute('aria-label', i18n.t('tourCloseAria'));
     setText(keys, i18n.t('tourKeys'));
   }
   return { render };

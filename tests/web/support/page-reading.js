@@ -17,6 +17,14 @@ export const readQ = async (page, k = 'q1') => {
   const [w, x, y, z] = JSON.parse(await rawQ(page, k));
   return { w, x, y, z };
 };
+/** Types `value` into a field as a user does: click it, select what it holds, type, press Enter. */
+export async function typeInto(page, selector, value) {
+  await page.click(selector);
+  await page.keyboard.press('Control+A');
+  await page.keyboard.type(value);
+  await page.keyboard.press('Enter');
+  await frame(page);
+}
 export const value = (page, selector) => page.$eval(selector, (el) => el.value);
 /** A field's number as a person reads it (U+2212 minus, decimal comma). */
 export const shownNumber = async (page, selector) => Number((await value(page, selector)).replace('−', '-').replace(',', '.'));

@@ -41,3 +41,13 @@ const distance = (a, b, sign) => Math.hypot(a.w - sign * b.w, a.x - sign * b.x, 
 export const rotationAngle = (a, b) => 4 * Math.asin(Math.min(1, Math.min(distance(a, b, 1), distance(a, b, -1)) / 2));
 /** max |a − b| over the components: sign included. */
 export const difference = (a, b) => Math.max(...['w', 'x', 'y', 'z'].map((c) => Math.abs(a[c] - b[c])));
+
+/** The sheet's M_q (section 6), column-major like quatkit's toMat3, written out here from the sheet. */
+export function sheetMatrix({ w: s, x, y, z }) {
+  const rows = [
+    [1 - 2 * y * y - 2 * z * z, 2 * x * y - 2 * s * z, 2 * x * z + 2 * s * y],
+    [2 * x * y + 2 * s * z, 1 - 2 * x * x - 2 * z * z, 2 * y * z - 2 * s * x],
+    [2 * x * z - 2 * s * y, 2 * y * z + 2 * s * x, 1 - 2 * x * x - 2 * y * y],
+  ];
+  return [0, 1, 2].flatMap((c) => [0, 1, 2].map((r) => rows[r][c]));
+}
