@@ -209,7 +209,7 @@ export default {
   sheetNotationTitle: '§1 Notation',
   sheetNotationHint: 'The sheet writes s for the scalar part (w elsewhere, also in quatkit) and v = (x, y, z) for the vector part. Here q is {name}.',
   sheetOperationsTitle: '§3 Operations',
-  sheetOperationsHint: 'q is {name}. q⁻¹q comes out as [1, (0, 0, 0)] up to rounding.',
+  sheetOperationsHint: 'q is {name}. q⁻¹q comes out as [1, (0, 0, 0)] up to rounding, and (q₁q₂)⁻¹ as q₂⁻¹q₁⁻¹ — the order reversed.',
   sheetHamiltonTitle: 'Multiplication, term by term',
   sheetHamiltonHint: 'The sixteen products of the components: each is quatkit\'s product of the two one-component quaternions, each sum a component of quatkit\'s multiply(q₁, q₂).',
   sheetFlipTitle: '§4 q and −q',

@@ -219,7 +219,7 @@ export default {
   sheetNotationTitle: '§ 1 Notation',
   sheetNotationHint: 'La feuille note s la partie scalaire (w ailleurs, et dans quatkit) et v = (x, y, z) la partie vectorielle. Ici q est {name}.',
   sheetOperationsTitle: '§ 3 Opérations',
-  sheetOperationsHint: 'q est {name}. q⁻¹q vaut [1, (0, 0, 0)] aux arrondis près.',
+  sheetOperationsHint: 'q est {name}. q⁻¹q vaut [1, (0, 0, 0)] aux arrondis près, et (q₁q₂)⁻¹ vaut q₂⁻¹q₁⁻¹ — l\'ordre inversé.',
   sheetHamiltonTitle: 'La multiplication, terme à terme',
   sheetHamiltonHint: 'Les seize produits des composantes : chacun est le produit, par quatkit, des deux quaternions à une seule composante ; chaque somme est une composante de multiply(q₁, q₂) de quatkit.',
   sheetFlipTitle: '§ 4 q et −q',

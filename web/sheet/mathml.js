@@ -2,7 +2,7 @@
 // Firefox and Safari — no library, nothing to download).  Formulas are built
 // once; only the numbers substituted in them change (`put`), and only when
 // their value does, so the panel costs nothing while nothing moves.
-import { fixed } from '../ui/numbers.js';
+import { fixed, scientific } from '../ui/numbers.js';
 
 const NS = 'http://www.w3.org/1998/Math/MathML';
 
@@ -30,6 +30,8 @@ export const table = (rows) => m('mtable', { columnalign: 'right center left' },
 const operators = new Set(['=', '+', '−', '·', '×', '[', ']', '(', ')', ',', '‖', '≠', '/', '≤', '>', '<', '|', '∘']);
 /** One token: a number, an operator, a name; `a_b` is a subscript, `a^b` a superscript (b read the same way). */
 function token(t) {
+  const both = /^([^_^]+)_([^_^]+)\^(.+)$/.exec(t); // q_2^−1
+  if (both) return m('msubsup', {}, token(both[1]), token(both[2]), token(both[3]));
   const u = t.indexOf('_');
   if (u > 0) return sub(token(t.slice(0, u)), token(t.slice(u + 1)));
   const c = t.indexOf('^');
@@ -54,7 +56,7 @@ export function put(el, x, { digits = 4, paren = false, text } = {}) {
   if (el.dataset.value === exact && el.dataset.digits === String(digits)) return;
   el.dataset.value = exact;
   el.dataset.digits = String(digits);
-  let s = text ?? fixed(x, digits);
+  let s = text ?? (Math.abs(x) >= 1e6 && Number.isFinite(x) ? scientific(x, 3) : fixed(x, digits)); // (sin θ ≈ 0 makes huge coefficients)
   if (s === 'NaN') s = 'NaN';
   else if (s === 'Infinity' || s === '-Infinity') s = s.replace('Infinity', '∞').replace('-', '−');
   el.textContent = paren && s.startsWith('−') ? `(${s})` : s;

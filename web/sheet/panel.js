@@ -83,6 +83,8 @@ export function createSheetPanel(container, app) {
   const invQ = quatSlots('inverse');
   const invCheckQ = quatSlots('inverse-check');
   const unitQ = quatSlots('normalized');
+  const productInverseQ = quatSlots('product-inverse');
+  const inversesProductQ = quatSlots('inverses-product');
   const productQ = quatSlots('product');
   const termSlots = {};
   const sumSlots = {};
@@ -128,6 +130,8 @@ export function createSheetPanel(container, app) {
       ),
       block(...f('q^−1 ='), sup(row(fence('('), frac(mn('1'), row(...f('‖ q ‖'))), fence(')')), mn('2')), ...f('[ s , − v ] ='), invQ.node),
       block(...f('q^−1 q ='), invCheckQ.node),
+      block(...f('( q_1 q_2 )^−1 ='), productInverseQ.node),
+      block(...f('q_2^−1 q_1^−1 ='), inversesProductQ.node),
       block(...f('q / ‖ q ‖ ='), unitQ.node),
     ),
     say('p', 'sheetOperationsHint', () => ({ name: qName() }), { class: 'hint' }),
@@ -356,6 +360,8 @@ export function createSheetPanel(container, app) {
     invQ.set(qk.inverse(q));
     invCheckQ.set(qk.multiply(qk.inverse(q), q), 6);
     unitQ.set(qk.normalize(q));
+    productInverseQ.set(qk.inverse(qk.multiply(q1, q2)));
+    inversesProductQ.set(qk.multiply(qk.inverse(q2), qk.inverse(q1)));
     const ham = hamiltonTerms(qk, q1, q2);
     for (const c of comps) {
       ham.rows[c].terms.forEach((term, k) => put(termSlots[c][k], term.product, { paren: true }));

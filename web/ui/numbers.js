@@ -27,7 +27,13 @@ export function small(x) {
   if (!Number.isFinite(x)) return String(x);
   if (x === 0) return '0';
   if (Math.abs(x) >= 1e-3) return fixed(x, 4);
-  const [mantissa, exponent] = x.toExponential(1).split('e');
+  return scientific(x, 1);
+}
+
+/** x as "m × 10ⁿ" with `digits` decimals in m (NaN and ±∞ as String gives them). */
+export function scientific(x, digits = 3) {
+  if (!Number.isFinite(x)) return String(x);
+  const [mantissa, exponent] = x.toExponential(digits).split('e');
   const sup = exponent.replace(/^\+/, '').replace(/[-0-9]/g, (c) => superscripts[c]);
   return `${minus(mantissa)} × 10${sup}`;
 }
