@@ -452,3 +452,37 @@ test('the panel in French and in English, and it costs nothing while closed or w
   assertQuiet(seen);
   await page.close();
 });
+
+test('the panel with extreme quaternions (huge, tiny, a half-turn): every slot written, refusals shown as NaN, no exception', async () => {
+  // with a unit u across each one's axis (any such u: M_q scales them all by the same factor)
+  const cases = [
+    [{ w: 1e50, x: 1e50, y: 0, z: 0 }, [0, 0.6, 0.8]],
+    [{ w: 1e-200, x: 0, y: 3e-200, z: 0 }, [0.8, 0, -0.6]],
+    [{ w: 0, x: 0, y: 0, z: 1 }, [1, 0, 0]],
+  ];
+  for (const [q, u] of cases) {
+    const { page, seen } = await playground.open(`?q1=${encodeURIComponent(query(q))}&q2=${encodeURIComponent(query(q))}&norm=0`);
+    await openPanel(page);
+    const s = await slots(page);
+    closeQ(slotQ(s, 'notation-q'), q, 0, 'q as given');
+    // M_q = ‖q‖²R + (1 − ‖q‖²)I: the package's toMat3, whatever the scale
+    const m3 = qk.toMat3(q);
+    for (let i = 0; i < 9; ++i) assert.equal(s.values[`entry-${i}-value`], m3[i]);
+    // quatkit's slerp of q with itself is q/‖q‖; the sheet's formula: its dot overflows or underflows past 1
+    closeQ(slotQ(s, 'slerp-package'), qk.normalize(q), 1e-15, 'slerp(q, q, t)');
+    // (q₁q₂)⁻¹: where quatkit refuses it (‖q₁q₂‖² underflows to 0 for the tiny q) the panel shows NaN, not a made-up value
+    let inverse = null;
+    try {
+      inverse = qk.inverse(qk.multiply(q, q));
+    } catch (error) {
+      assert.equal(error.name, 'QuatkitError');
+    }
+    const shownInverse = slotQ(s, 'product-inverse');
+    if (inverse === null) assert.ok(comps.every((c) => Number.isNaN(shownInverse[c])), `refused: ${JSON.stringify(shownInverse)}`);
+    else closeQ(shownInverse, inverse, 0, '(q₁q₂)⁻¹');
+    const across = length(applyMatrix(sheetMatrix(q), u)) / length(u);
+    close(s.values['note8-across'], across, 1e-12 * across, 'the stretch across the axis, by the sheet\'s M_q written here');
+    assertQuiet(seen);
+    await page.close();
+  }
+});

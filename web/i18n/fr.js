@@ -277,7 +277,7 @@ export default {
   tour_compose_title: 'Composer deux rotations, dans les deux ordres',
   tour_compose_text: 'Faites de q₁ et q₂ des quarts de tour autour d\'axes différents — par exemple le préréglage « 90° autour de x » pour q₂ — et comparez Rot_(q₂q₁)(v) et Rot_(q₁q₂)(v) au § 5 du panneau : l\'ordre compte.',
   tour_flip_title: 'Passer à −q',
-  tour_flip_text: 'Feuille, § 4 : appuyez sur le bouton « −q » de q₂. Les quatre composantes changent de signe ; la matrice, donc la rotation, non. L\'éditeur axe–angle montre maintenant l\'angle 360° − θ autour de l\'axe opposé.',
+  tour_flip_text: 'Feuille, § 4 : appuyez sur le bouton « Changer le signe (−q) » de q₂. Les quatre composantes changent de signe ; la matrice, donc la rotation, non. L\'éditeur axe–angle montre maintenant l\'angle 360° − θ autour de l\'axe opposé.',
   tour_slerp_title: 'Comparer slerp et lerp',
   tour_slerp_text: 'Affichez « lerp(q₁, q₂, t), non normalisé » dans la vue 3D, gardez les chemins slerp et lerp, et placez t vers 0,5 : lerp rétrécit l\'objet (sa norme passe sous 1) là où slerp tourne à vitesse constante.',
   tour_break_title: 'Mettre la note 8 en défaut',

@@ -10,6 +10,7 @@ import { h, setText, show } from '../ui/dom.js';
 import { fixed, small, fieldText, parseNumber } from '../ui/numbers.js';
 import { toUnit } from '../ui/angles.js';
 import { axisAngleOf } from '../model/axis-angle-of.js';
+import { attempt } from '../model/interpolate.js';
 import { m, mi, mo, fence, mn, row, frac, sqrt, sub, sup, block, table, f, slot, put, quatSlots, vecSlots } from './mathml.js';
 import { hamiltonTerms, hamiltonRows, comps } from './hamilton-terms.js';
 import { sheetSlerp } from './sheet-slerp.js';
@@ -357,11 +358,11 @@ export function createSheetPanel(container, app) {
     put(dotS, qk.dot(q1, q2), { digits: 6 });
     comps.forEach((c, i) => put(normArgs[i], q[c]));
     put(normS, qk.norm(q), { digits: 6 });
-    invQ.set(qk.inverse(q));
-    invCheckQ.set(qk.multiply(qk.inverse(q), q), 6);
+    invQ.set(attempt(() => qk.inverse(q))); // (attempt: null, shown as NaN, where quatkit says undefined — ‖q‖² underflowing to 0)
+    invCheckQ.set(attempt(() => qk.multiply(qk.inverse(q), q)), 6);
     unitQ.set(qk.normalize(q));
-    productInverseQ.set(qk.inverse(qk.multiply(q1, q2)));
-    inversesProductQ.set(qk.multiply(qk.inverse(q2), qk.inverse(q1)));
+    productInverseQ.set(attempt(() => qk.inverse(qk.multiply(q1, q2))));
+    inversesProductQ.set(attempt(() => qk.multiply(qk.inverse(q2), qk.inverse(q1))));
     const ham = hamiltonTerms(qk, q1, q2);
     for (const c of comps) {
       ham.rows[c].terms.forEach((term, k) => put(termSlots[c][k], term.product, { paren: true }));
@@ -394,7 +395,7 @@ export function createSheetPanel(container, app) {
     rotAxisCloneSlots.forEach((el, i) => put(el, n[i]));
     rot.q.set(qk.fromAxisAngle(n, angle));
     const pure = qk.fromScalarVector(0, v);
-    vprime.set(qk.multiply(qk.multiply(q, pure), qk.inverse(q)));
+    vprime.set(attempt(() => qk.multiply(qk.multiply(q, pure), qk.inverse(q))));
     const fast = qk.rotate(q, v);
     vfast.set([fast.x, fast.y, fast.z]);
     show(rotFastNote, !qk.isUnit(q, 1e-6));
