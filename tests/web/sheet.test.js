@@ -91,6 +91,7 @@ test('the sheet, live: every substituted number is the package\'s, computed agai
   closeQ(slotQ(s, 'inverse'), qk.inverse(q1), 0, 'q⁻¹');
   closeQ(slotQ(s, 'inverse-check'), { w: 1, x: 0, y: 0, z: 0 }, 1e-15, 'q⁻¹q');
   closeQ(slotQ(s, 'normalized'), qk.normalize(q1), 0, 'q/‖q‖');
+  closeQ(slotQ(s, 'times-identity'), q1, 0, 'q [1, (0, 0, 0)] = q');
   closeQ(slotQ(s, 'product-inverse'), qk.inverse(qk.multiply(q1, q2)), 0, '(q₁q₂)⁻¹');
   closeQ(slotQ(s, 'inverses-product'), qk.multiply(qk.inverse(q2), qk.inverse(q1)), 0, 'q₂⁻¹q₁⁻¹');
   closeQ(slotQ(s, 'product-inverse'), slotQ(s, 'inverses-product'), 1e-15, '(q₁q₂)⁻¹ = q₂⁻¹q₁⁻¹');

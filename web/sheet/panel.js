@@ -84,6 +84,7 @@ export function createSheetPanel(container, app) {
   const invQ = quatSlots('inverse');
   const invCheckQ = quatSlots('inverse-check');
   const unitQ = quatSlots('normalized');
+  const identityQ = quatSlots('times-identity');
   const productInverseQ = quatSlots('product-inverse');
   const inversesProductQ = quatSlots('inverses-product');
   const productQ = quatSlots('product');
@@ -130,6 +131,7 @@ export function createSheetPanel(container, app) {
         normS,
       ),
       block(...f('q^−1 ='), sup(row(fence('('), frac(mn('1'), row(...f('‖ q ‖'))), fence(')')), mn('2')), ...f('[ s , − v ] ='), invQ.node),
+      block(...f('q [ 1 , ( 0 , 0 , 0 ) ] ='), identityQ.node),
       block(...f('q^−1 q ='), invCheckQ.node),
       block(...f('( q_1 q_2 )^−1 ='), productInverseQ.node),
       block(...f('q_2^−1 q_1^−1 ='), inversesProductQ.node),
@@ -231,7 +233,7 @@ export function createSheetPanel(container, app) {
   const sMatrix = section(
     'matrix',
     'sheetMatrixTitle',
-    h('div', { class: 'sheet-math' }, block(sub(mi('M'), mi('q')), mo('='), row(mo('['), symbolic, mo(']'))), block(mo('='), row(mo('['), mq, mo(']')))),
+    h('div', { class: 'sheet-math' }, block(sub(mi('M'), mi('q')), mo('='), row(fence('['), symbolic, fence(']'))), block(mo('='), row(fence('['), mq, fence(']')))),
     say('p', 'sheetMatrixHint', () => ({ name: qName() }), { class: 'hint' }),
     entryDetails,
   );
@@ -274,7 +276,7 @@ export function createSheetPanel(container, app) {
       block(frac(sinOf(row(mo('('), mn('1'), mo('−'), sl.t[0], mo(')')), sl.th[0]), sinOf(sl.th[1])), mo('='), sl.a, mo(','), frac(sinOf(sl.t[1], mo('·'), sl.th[2]), sinOf(sl.th[3])), mo('='), sl.b),
       block(sl.a.cloneNode(), ...f('q_1 +'), sl.b.cloneNode(), ...f('q_2 ='), sl.combined.node),
       block(mi('slerp'), mo('('), ...f('q_1 , q_2 ,'), sl.t[2], mo(')'), mo('='), sl.slerp.node),
-      block(...f('‖ difference ‖ ='), sl.error),
+      block(...f('‖ a q_1 + b q_2 − slerp ‖ ='), sl.error),
     ),
     say('p', 'sheetSlerpHint', () => ({}), { class: 'hint' }),
     sinNote,
@@ -361,6 +363,7 @@ export function createSheetPanel(container, app) {
     invQ.set(attempt(() => qk.inverse(q))); // (attempt: null, shown as NaN, where quatkit says undefined — ‖q‖² underflowing to 0)
     invCheckQ.set(attempt(() => qk.multiply(qk.inverse(q), q)), 6);
     unitQ.set(qk.normalize(q));
+    identityQ.set(qk.multiply(q, qk.identity()));
     productInverseQ.set(attempt(() => qk.inverse(qk.multiply(q1, q2))));
     inversesProductQ.set(attempt(() => qk.multiply(qk.inverse(q2), qk.inverse(q1))));
     const ham = hamiltonTerms(qk, q1, q2);
