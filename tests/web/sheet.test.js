@@ -228,6 +228,23 @@ test('§7\'s counterexamples, live: q₂ = q₁ (0/0), q₂ = −q₁ (sin θ �
   await page.$eval('#sheet', (el) => el.scrollIntoView());
   await page.locator('[data-section="slerp"]').screenshot({ path: screenshotPath('40-sheet-slerp-zero.png') });
 
+  // q₂ = q₁ = (1, 2, 3, 4)/‖·‖, typed into q₁'s text field: q₁·q₁ rounds just below 1, θ = acos(…) is rounding,
+  // the coefficients survive; the panel says so, with quatkit's accurate θ (0) beside the sheet's.
+  await typeInto(page, '#q1-text', '[1, 2, 3, 4]');
+  await page.click('#sheet-try-equal');
+  await frame(page);
+  const u = await readQ(page, 'q1');
+  closeQ(await readQ(page, 'q2'), u, 0, 'q₂ = q₁');
+  const dotUU = qk.dot(u, u);
+  assert.ok(dotUU < 1, `rounded below 1 (${dotUU})`);
+  assert.equal(await shown(page, 'slerp-sin-small'), true, 'the near-zero note');
+  assert.equal(await shown(page, 'slerp-nan'), false);
+  const smallText = await page.$eval('[data-role="slerp-sin-small"]', (el) => el.textContent);
+  const sheetTheta = Math.acos(dotUU);
+  assert.ok(smallText.includes(`θ = acos(q₁ · q₂) = ${sheetTheta.toExponential(1).replace('e-', ' × 10⁻').replace(/⁻(\d+)/, (m, d) => '⁻' + [...d].map((c) => '⁰¹²³⁴⁵⁶⁷⁸⁹'[c]).join(''))} rad`), smallText);
+  assert.ok(smallText.includes(': 0 rad)'), `quatkit's θ is 0: ${smallText}`);
+  assert.equal(qk.angularDistance(u, u), 0);
+
   // q₂ = −q₁ (the pointer on the panel's button), from a non-trivial q₁.
   await page.click('#preset');
   await page.selectOption('#preset', 'oblique120');
@@ -250,8 +267,8 @@ test('§7\'s counterexamples, live: q₂ = q₁ (0/0), q₂ = −q₁ (sin θ �
   assert.ok(s.values['slerp-error'] > 1e-3, `the sheet's combination is off the path: ${JSON.stringify(combined)}`);
   await page.locator('[data-section="slerp"]').screenshot({ path: screenshotPath('40-sheet-slerp-antipodal.png') });
 
-  // Back to the defaults (undo, Ctrl+Z, four times: q₂ = −q₁, the oblique q₁, both identities), then the long way.
-  for (let i = 0; i < 4; ++i) await page.keyboard.press('Control+Z');
+  // Back to the defaults (undo, Ctrl+Z, six times: q₂ = −q₁, the oblique q₁, q₂ = q₁, q₁ typed, both identities), then the long way.
+  for (let i = 0; i < 6; ++i) await page.keyboard.press('Control+Z');
   await frame(page);
   closeQ(await readQ(page, 'q1'), q1Default, 1e-15, 'q₁ undone to the start');
   closeQ(await readQ(page, 'q2'), q2Default, 1e-15, 'q₂ undone to the start');

@@ -232,6 +232,7 @@ export default {
   sheetMatrixEntries: 'Entry by entry, with the numbers',
   sheetSlerpTitle: '§7 slerp, as written',
   sheetSlerpHint: 'Evaluated exactly as the sheet writes it (θ = acos(q₁ · q₂), the two coefficients, then a q₁ + b q₂ by quatkit) and compared with quatkit\'s slerp(q₁, q₂, t, “as given”), which never divides by sin θ.',
+  sheetSlerpSinSmall: 'sin θ = {sin} here: q₂ is (nearly) q₁, and θ = acos(q₁ · q₂) = {theta} rad is mostly rounding — near 1, acos keeps only half the digits (θ from quatkit\'s angularDistance, which does not use acos there: {accurate} rad). The quotients survive here (a q₁ + b q₂ is off by {error}), but at q₁ · q₂ = 1 exactly they are 0/0.',
   sheetSlerpNaN: 'The sheet\'s formula breaks: q₁ · q₂ = {dot}, so θ = acos(q₁ · q₂) is 0 (or undefined past 1, by rounding) and both coefficients are 0/0 = NaN. quatkit\'s slerp gives {slerp}.',
   sheetSlerpSinZero: 'The sheet divides by sin θ = {sin} here (θ = {theta} rad): q₂ is (nearly) −q₁, every great circle through them is as good as another, and the coefficients are huge and arbitrary — their combination is no rotation path. quatkit\'s slerp takes a stated one and gives {slerp}.',
   sheetSlerpLong: 'q₁ · q₂ = {dot} < 0: the formula as written goes the long way — the object turns 2θ = {two}{unit}, where the same end rotation (−q₂) is {short}{unit} away. quatkit\'s slerp(…, “shortest”) heads for −q₂: here {shortest}.',

@@ -242,6 +242,7 @@ export default {
   sheetMatrixEntries: 'Coefficient par coefficient, avec les nombres',
   sheetSlerpTitle: '§ 7 slerp, tel qu\'écrit',
   sheetSlerpHint: 'Évalué exactement comme l\'écrit la feuille (θ = acos(q₁ · q₂), les deux coefficients, puis a q₁ + b q₂ par quatkit) et comparé à slerp(q₁, q₂, t, « tel quel ») de quatkit, qui ne divise jamais par sin θ.',
+  sheetSlerpSinSmall: 'sin θ = {sin} ici : q₂ vaut (presque) q₁, et θ = acos(q₁ · q₂) = {theta} rad n\'est presque que de l\'arrondi — près de 1, acos ne garde que la moitié des chiffres (θ d\'après angularDistance de quatkit, qui n\'y utilise pas acos : {accurate} rad). Les quotients survivent ici (a q₁ + b q₂ s\'écarte de {error}), mais pour q₁ · q₂ = 1 exactement ils valent 0/0.',
   sheetSlerpNaN: 'La formule de la feuille casse : q₁ · q₂ = {dot}, donc θ = acos(q₁ · q₂) vaut 0 (ou n\'existe pas au-delà de 1, par arrondi) et les deux coefficients valent 0/0 = NaN. Le slerp de quatkit donne {slerp}.',
   sheetSlerpSinZero: 'La feuille divise ici par sin θ = {sin} (θ = {theta} rad) : q₂ vaut (presque) −q₁, tous les grands cercles passant par eux se valent, et les coefficients sont énormes et arbitraires — leur combinaison n\'est pas un chemin de rotations. Le slerp de quatkit en prend un, documenté, et donne {slerp}.',
   sheetSlerpLong: 'q₁ · q₂ = {dot} < 0 : la formule telle qu\'écrite prend le long chemin — l\'objet tourne de 2θ = {two}{unit}, alors que la même rotation d\'arrivée (−q₂) est à {short}{unit}. slerp(…, « shortest ») de quatkit va vers −q₂ : ici {shortest}.',

@@ -253,6 +253,11 @@ export function createSheetPanel(container, app) {
   const sinOf = (...c) => row(mi('sin'), row(mo('('), ...c, mo(')')));
   let slerpNow = null;
   const sinNote = note('sheetSlerpSinZero', () => ({ sin: small(slerpNow.sinTheta), theta: fixed(slerpNow.theta, 10), slerp: qk.format(slerpNow.slerp, 'sheet', 4).replaceAll('-', '−') }), 'slerp-sin-zero');
+  const smallNote = note(
+    'sheetSlerpSinSmall',
+    () => ({ sin: small(slerpNow.sinTheta), theta: small(slerpNow.theta), accurate: small(slerpNow.accurateTheta), error: small(slerpNow.error) }),
+    'slerp-sin-small',
+  );
   const nanNote = note('sheetSlerpNaN', () => ({ dot: String(slerpNow.dot), slerp: qk.format(slerpNow.slerp, 'sheet', 4).replaceAll('-', '−') }), 'slerp-nan');
   const longNote = note(
     'sheetSlerpLong',
@@ -280,6 +285,7 @@ export function createSheetPanel(container, app) {
     ),
     say('p', 'sheetSlerpHint', () => ({}), { class: 'hint' }),
     sinNote,
+    smallNote,
     nanNote,
     longNote,
     h(
@@ -453,7 +459,9 @@ export function createSheetPanel(container, app) {
     sl.slerp.set(r.slerp);
     put(sl.error, r.error, { text: Number.isNaN(r.error) ? 'NaN' : small(r.error) });
     show(nanNote, Number.isNaN(r.a) || Number.isNaN(r.b));
-    show(sinNote, !(Number.isNaN(r.a) || Number.isNaN(r.b)) && Math.abs(r.sinTheta) < 1e-6);
+    const tiny = !(Number.isNaN(r.a) || Number.isNaN(r.b)) && Math.abs(r.sinTheta) < 1e-6;
+    show(sinNote, tiny && r.theta > Math.PI / 2); // q₂ ≈ −q₁
+    show(smallNote, tiny && r.theta <= Math.PI / 2); // q₂ ≈ q₁
     show(longNote, r.dot < 0);
   }
 

@@ -15,5 +15,8 @@ export function sheetSlerp(qk, q1, q2, t) {
   const slerp = qk.slerp(q1, q2, t, 'as_given');
   const shortest = qk.slerp(q1, q2, t, 'shortest');
   const error = combined === null ? NaN : qk.norm(qk.subtract(combined, slerp));
-  return { dot, theta, sinTheta, a, b, combined, slerp, shortest, error };
+  // θ without acos (which keeps half the digits near ±1): from quatkit's rotation angle 2·acos|q₁·q₂|, exact near 0
+  const distance = qk.angularDistance(q1, q2);
+  const accurateTheta = dot >= 0 ? distance / 2 : Math.PI - distance / 2;
+  return { dot, theta, sinTheta, a, b, combined, slerp, shortest, error, accurateTheta };
 }
