@@ -14,6 +14,7 @@ import { servedPlayground } from './support/served-playground.js';
 import { frame, screenshot as shot } from './support/page-reading.js';
 import { root } from '../../scripts/native.mjs';
 import { parseMessages, localizedCoreMessage } from '../../web/i18n/core-messages.js';
+import { luminance, contrast } from './support/contrast.js';
 
 const shots = path.join(root, 'build', 'screenshots');
 const playground = servedPlayground();
@@ -25,20 +26,6 @@ function assertQuiet(seen) {
   assert.deepEqual(seen.errors, [], 'console errors');
   assert.deepEqual(seen.failed, [], 'failed requests');
 }
-
-// WCAG 2 relative luminance and contrast ratio, from "rgb(r, g, b)" strings.
-const channels = (css) => css.match(/[\d.]+/g).slice(0, 3).map(Number);
-const luminance = (css) => {
-  const [r, g, b] = channels(css).map((v) => {
-    const c = v / 255;
-    return c <= 0.03928 ? c / 12.92 : ((c + 0.055) / 1.055) ** 2.4;
-  });
-  return 0.2126 * r + 0.7152 * g + 0.0722 * b;
-};
-const contrast = (a, b) => {
-  const [hi, lo] = [luminance(a), luminance(b)].sort((x, y) => y - x);
-  return (hi + 0.05) / (lo + 0.05);
-};
 
 /** The rectangle of `selector` is wholly inside the window. */
 async function inView(page, selector) {

@@ -10,6 +10,7 @@ import assert from 'node:assert/strict';
 import { createQuatkit } from '../../dist/index.js';
 import { servedPlayground } from './support/served-playground.js';
 import { frame, readQ, screenshot, assertQuiet, typeInto } from './support/page-reading.js';
+import { contrast } from './support/contrast.js';
 import { deg, axisAngle, difference, multiply, sheetMatrix } from './support/rotations.js';
 import { mkdirSync } from 'node:fs';
 import path from 'node:path';
@@ -500,6 +501,37 @@ test('the panel with extreme quaternions (huge, tiny, a half-turn): every slot w
     else closeQ(shownInverse, inverse, 0, '(q₁q₂)⁻¹');
     const across = length(applyMatrix(sheetMatrix(q), u)) / length(u);
     close(s.values['note8-across'], across, 1e-12 * across, 'the stretch across the axis, by the sheet\'s M_q written here');
+    assertQuiet(seen);
+    await page.close();
+  }
+});
+
+test('the panel in the dark theme and the light one: numbers, text, notes and the tour readable (4.5:1)', async () => {
+  for (const scheme of ['dark', 'light']) {
+    const { page, seen } = await playground.open(`?q1=${query(q1Default)}&q2=${query(q2Default)}`);
+    await page.emulateMedia({ colorScheme: scheme });
+    await openPanel(page);
+    await page.click('#sheet-try-note8'); // the "fooled" note shows
+    await page.click('#tour-start');
+    await frame(page);
+    const pairs = await page.evaluate(() => {
+      const style = (sel) => getComputedStyle(document.querySelector(sel));
+      const card = style('#sheet').backgroundColor;
+      return [
+        ['numbers', style('#sheet [data-role="notation-q-w"]').color, card],
+        ['formula', style('#sheet math mi').color, card],
+        ['hints', style('#sheet .hint').color, card],
+        ['where the sheet is wrong', style('#sheet .note.wrong').color, style('#sheet .note.wrong').backgroundColor],
+        ['a note', style('#sheet [data-role="note8-fooled"]').color, style('#sheet [data-role="note8-fooled"]').backgroundColor],
+        ['the tour', style('#tour-text').color, style('#tour').backgroundColor],
+        ['the tour\'s status', style('#tour-status').color, style('#tour').backgroundColor],
+      ];
+    });
+    for (const [what, fg, bg] of pairs) assert.ok(contrast(fg, bg) >= 4.5, `${scheme}, ${what}: ${fg} on ${bg} is ${contrast(fg, bg).toFixed(2)}:1`);
+    if (scheme === 'dark') {
+      await page.$eval('#sheet', (el) => el.scrollIntoView());
+      await page.locator('#sheet').screenshot({ path: screenshotPath('40-sheet-dark.png') });
+    }
     assertQuiet(seen);
     await page.close();
   }
