@@ -19,7 +19,44 @@ import { matrixEntries } from './matrix-entries.js';
 
 const sameTolerance = 1e-12;
 
+/**
+ * The panel: a closed <details> with its title, whose body (most of the
+ * panel's cost: 20–70 ms of building on a loaded 2-core machine) is made
+ * the first time it is opened, so it adds nothing to the page's start.
+ */
 export function createSheetPanel(container, app) {
+  const title = h('h2', { id: 'sheet-title' });
+  const details = h('details', { class: 'sheet-panel', id: 'sheet-panel' }, h('summary', {}, title));
+  container.append(details);
+  container.hidden = false; // (hidden until the page is ready, like the rest of the app)
+  let built = null;
+  const body = () => (built ??= buildSheetBody(details, app));
+  details.addEventListener('toggle', () => {
+    if (details.open) body();
+    app.repaint();
+  });
+  return {
+    /** After q₁, q₂ or a setting changed: the title always, the body while open. */
+    render() {
+      setText(title, app.i18n.t('sheetTitle'));
+      if (built !== null || details.open) body().render(); // (its buttons keep their names, in the language shown, while closed)
+    },
+    /** After t changed (while playing, at the page's text rate). Returns whether it rendered. */
+    renderT: () => (details.open ? body().renderT() : false),
+    /** Which quaternion the one-quaternion formulas use ('q1' or 'q2'). */
+    use: (key) => body().use(key),
+    /** The panel's vector v (the tour reads it). */
+    vector: () => body().vector(),
+    /** Opens the panel; returns the section `id`. */
+    open(id) {
+      details.open = true;
+      return body().section(id);
+    },
+  };
+}
+
+/** The body: every section's formulas, built once, and their rendering. */
+function buildSheetBody(details, app) {
   const { qk } = app;
   const texts = []; // [element, () => text]: rewritten on each render (language, numbers in prose)
   const say = (tag, key, params = () => ({}), attrs = {}) => {
@@ -333,8 +370,6 @@ export function createSheetPanel(container, app) {
   // ---- the panel ----
   const whichLabel = h('span');
   labels.push([whichLabel, 'sheetWhich']);
-  const summaryTitle = say('h2', 'sheetTitle', () => ({}), { id: 'sheet-title' });
-  const summary = h('summary', {}, summaryTitle);
   const body = h(
     'div',
     { class: 'sheet-body' },
@@ -348,10 +383,7 @@ export function createSheetPanel(container, app) {
     sSlerp,
     sNote8,
   );
-  const details = h('details', { class: 'sheet-panel', id: 'sheet-panel' }, summary, body);
-  container.append(details);
-  container.hidden = false; // (hidden until the page is ready, like the rest of the app)
-  details.addEventListener('toggle', () => app.repaint());
+  details.append(body);
 
   // ---- rendering: the numbers, only when what they depend on changed ----
   let renderedFor = '';
@@ -472,7 +504,6 @@ export function createSheetPanel(container, app) {
   return {
     /** After q₁, q₂ or a setting changed (only while the panel is open). */
     render() {
-      setText(summaryTitle, app.i18n.t('sheetTitle')); // (the summary shows while closed)
       for (const [el, key] of labels) setText(el, app.i18n.t(key));
       if (!details.open) return;
       const { state } = app;
@@ -495,20 +526,12 @@ export function createSheetPanel(container, app) {
       renderTexts();
       return true;
     },
-    details,
-    /** Which quaternion the one-quaternion formulas use ('q1' or 'q2'). */
     use(key) {
       which = key;
       whichSelect.value = key;
       app.repaint();
     },
-    /** The panel's vector v (the tour reads it). */
     vector: () => [...v],
-    /** Opens the panel at a section and focuses an element in it. */
-    open(sectionId) {
-      details.open = true;
-      app.repaint();
-      return body.querySelector(`[data-section="${sectionId}"]`);
-    },
+    section: (id) => body.querySelector(`[data-section="${id}"]`),
   };
 }
