@@ -1,20 +1,34 @@
 // Construction, component order, and the algebra of the sheet's sections
 // 3–4 (quatkit/algebra.hpp): sums, products, norms, conjugate, inverse,
 // normalization, comparisons, canonical form.
-import { R, readQuat, badQuat, finite4, readVec, readNumbers, num, choice, tolerance, checkOut } from './validate.js';
+import { R, readQuat, badQuat, finite4, numbers4, isObject, readVec, readNumbers, num, choice, tolerance, checkOut } from './validate.js';
 
 const orders = ['wxyz', 'xyzw'];
 
 /** Reads an array of 4 components in `order` into R[0..3]. */
 const fromArray = (fn, order, a) => readNumbers(fn, 'array', a, 4, R, `an array [${order.split('').join(', ')}]`, 'components');
 
-export function algebra({ raw, out, coreError, quatResult, pairScalar }) {
+/** std::isnormal(s2) for a sum of squares s2 (≥ 0 or NaN): the common path of norm, normalized. */
+export const isNormalSquare = (s2) => s2 >= 2 ** -1022 && s2 < Infinity;
+
+export function algebra({ raw, out, coreError, quatResult, quatOf }) {
   const add = raw('add'), subtract = raw('subtract'), negate = raw('negate'), scale = raw('scale'), divide = raw('divide');
   const multiply = raw('multiply'), compose = raw('compose'), dot = raw('dot'), norm = raw('norm');
-  const squaredNorm = raw('squared_norm'), conjugate = raw('conjugate'), inverse = raw('inverse');
+  const squaredNorm = raw('squared_norm'), inverse = raw('inverse');
   const normalize = raw('normalize'), isUnit = raw('is_unit'), approxEqual = raw('approx_equal');
   const sameRotation = raw('same_rotation'), canonical = raw('canonical');
 
+  /** multiply by the core: a NaN or infinity (or an overflow) reaches the product, and the core says so. */
+  function multiplyInCore(a, b, o, aw, ax, ay, az, bw, bx, by, bz) {
+    checkOut('multiply', o);
+    if (multiply(aw, ax, ay, az, bw, bx, by, bz) !== 0) {
+      // Name the argument from the values read.
+      if (!finite4(aw, ax, ay, az)) badQuat('multiply', 'a', a, aw, ax, ay, az);
+      if (!finite4(bw, bx, by, bz)) badQuat('multiply', 'b', b, bw, bx, by, bz);
+      throw coreError('multiply');
+    }
+    return quatResult('multiply', o);
+  }
   /**
    * One-quaternion export with a quaternion result, written into `o` when
    * given; `total`: the export cannot fail and returns no status.
@@ -90,30 +104,63 @@ export function algebra({ raw, out, coreError, quatResult, pairScalar }) {
     multiply(a, b, o) {
       if (typeof a !== 'object' || a === null) badQuat('multiply', 'a', a);
       const aw = a.w, ax = a.x, ay = a.y, az = a.z;
-      if (!(typeof aw === 'number' && typeof ax === 'number' && typeof ay === 'number' && typeof az === 'number')) badQuat('multiply', 'a', a, aw, ax, ay, az);
+      if (!numbers4(aw, ax, ay, az)) badQuat('multiply', 'a', a, aw, ax, ay, az);
       if (typeof b !== 'object' || b === null) badQuat('multiply', 'b', b);
       const bw = b.w, bx = b.x, by = b.y, bz = b.z;
-      if (!(typeof bw === 'number' && typeof bx === 'number' && typeof by === 'number' && typeof bz === 'number')) badQuat('multiply', 'b', b, bw, bx, by, bz);
-      checkOut('multiply', o);
-      if (multiply(aw, ax, ay, az, bw, bx, by, bz) !== 0) {
-        // A NaN or infinity reaches the result, and the core says so: name the argument from the values read.
-        if (!finite4(aw, ax, ay, az)) badQuat('multiply', 'a', a, aw, ax, ay, az);
-        if (!finite4(bw, bx, by, bz)) badQuat('multiply', 'b', b, bw, bx, by, bz);
-        throw coreError('multiply');
-      }
-      return quatResult('multiply', o);
+      if (!numbers4(bw, bx, by, bz)) badQuat('multiply', 'b', b, bw, bx, by, bz);
+      // The core's Hamilton product (algebra.hpp), the same operations in the same order.
+      const w = aw * bw - ax * bx - ay * by - az * bz, x = aw * bx + ax * bw + ay * bz - az * by;
+      const y = aw * by - ax * bz + ay * bw + az * bx, z = aw * bz + ax * by - ay * bx + az * bw;
+      if (w - w + (x - x) + (y - y) + (z - z) === 0) return quatOf('multiply', o, w, x, y, z);
+      return multiplyInCore(a, b, o, aw, ax, ay, az, bw, bx, by, bz);
     },
     compose: pair('compose', compose, 'second', 'first'),
-    dot: pairScalar('dot', dot),
+    dot(a, b) {
+      if (typeof a !== 'object' || a === null) badQuat('dot', 'a', a);
+      const aw = a.w, ax = a.x, ay = a.y, az = a.z;
+      if (!finite4(aw, ax, ay, az)) badQuat('dot', 'a', a, aw, ax, ay, az);
+      if (typeof b !== 'object' || b === null) badQuat('dot', 'b', b);
+      const bw = b.w, bx = b.x, by = b.y, bz = b.z;
+      if (!finite4(bw, bx, by, bz)) badQuat('dot', 'b', b, bw, bx, by, bz);
+      const d = aw * bw + ax * bx + ay * by + az * bz;
+      if (d - d === 0) return d;
+      if (dot(aw, ax, ay, az, bw, bx, by, bz) !== 0) throw coreError('dot'); // it overflowed
+      return out()[0];
+    },
     norm: measure('norm', norm),
     squaredNorm: measure('squaredNorm', squaredNorm),
-    conjugate: unary('conjugate', conjugate),
-    inverse: unary('inverse', inverse),
+    conjugate(q, o) {
+      if (typeof q !== 'object' || q === null) badQuat('conjugate', 'q', q);
+      const w = q.w, x = q.x, y = q.y, z = q.z;
+      if (!finite4(w, x, y, z)) badQuat('conjugate', 'q', q, w, x, y, z);
+      checkOut('conjugate', o);
+      return quatOf('conjugate', o, w, -x, -y, -z);
+    },
+    inverse(q, o) {
+      if (typeof q !== 'object' || q === null) badQuat('inverse', 'q', q);
+      const w = q.w, x = q.x, y = q.y, z = q.z;
+      if (!finite4(w, x, y, z)) badQuat('inverse', 'q', q, w, x, y, z);
+      checkOut('inverse', o);
+      const s2 = w * w + x * x + y * y + z * z;
+      // detail::square_sum_in_range: conjugate(q) · (1/s2); tiny, huge or zero q go to the core (rescaled, or the error).
+      if (s2 >= 2 ** -1020 && s2 <= 2 ** 1020) {
+        const k = 1 / s2;
+        return quatOf('inverse', o, w * k, -x * k, -y * k, -z * k);
+      }
+      if (inverse(w, x, y, z) !== 0) throw coreError('inverse');
+      return quatResult('inverse', o);
+    },
     normalize(q, o) {
       if (typeof q !== 'object' || q === null) badQuat('normalize', 'q', q);
       const w = q.w, x = q.x, y = q.y, z = q.z;
       if (!finite4(w, x, y, z)) badQuat('normalize', 'q', q, w, x, y, z);
       checkOut('normalize', o);
+      const s2 = w * w + x * x + y * y + z * z;
+      if (isNormalSquare(s2)) {
+        // try_normalized's common path: q · (1/√s2); the rescaling and the zero error are the core's.
+        const k = 1 / Math.sqrt(s2);
+        return quatOf('normalize', o, k * w, k * x, k * y, k * z);
+      }
       if (normalize(w, x, y, z) !== 0) throw coreError('normalize');
       return quatResult('normalize', o);
     },

@@ -1,6 +1,10 @@
 // The JavaScript API over one instantiated module: the area modules
-// assembled into one frozen object.  No math here or in them: every number
-// comes from the C++ core.
+// assembled into one frozen object.  Every number comes from the C++ core —
+// in wasm, or, for the common path of a few single operations where the call
+// costs more than the arithmetic, the core's formulas transcribed into JS
+// (algebra.js, rotation.js, interpolation.js), proved bit-identical with the
+// wasm exports by tests/wasm/js_path_identity.test.js through the
+// non-enumerable `Symbol.for('quatkit.core')` hook below.
 import { createBridge } from './bridge.js';
 import { num } from './validate.js';
 import { createStaging } from './staging.js';
@@ -21,7 +25,7 @@ export function createApi(module) {
   const bridge = createBridge(module);
   const staging = createStaging(module);
   const heapArrays = createHeapArrays(module);
-  return Object.freeze({
+  const api = {
     /** Which build is running: 'simd' or 'scalar', as the loaded binary says (whichever was asked for). */
     build: module.buildName() === 'simd' ? 'simd' : 'scalar',
     ...algebra(bridge),
@@ -47,5 +51,9 @@ export function createApi(module) {
     allocF32: heapArrays.allocF32,
     allocF64: heapArrays.allocF64,
     HeapArray: heapArrays.HeapArray,
-  });
+  };
+  // For the tests, not the API (no declaration, not enumerable): the raw exports, the output area and the
+  // core's errors, which tests/wasm/js_path_identity.test.js compares the JS paths with, bit for bit.
+  Object.defineProperty(api, Symbol.for('quatkit.core'), { value: { raw: bridge.raw, out: bridge.out, coreError: bridge.coreError } });
+  return Object.freeze(api);
 }

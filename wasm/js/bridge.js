@@ -10,7 +10,7 @@
 // once (harmless: with no arguments every export is a no-op or an error) and
 // keeps the raw function: the hot paths then pay one wasm call, nothing else.
 import { QuatkitError } from './errors.js';
-import { R, readQuat, writeQuat, writeVec } from './validate.js';
+import { R, readQuat, writeQuat, writeVec, isOut, badOut } from './validate.js';
 
 export function createBridge(module) {
   const raw = (name) => {
@@ -70,8 +70,15 @@ export function createBridge(module) {
     return convert ? toDegrees(r) : r;
   };
 
+  /**
+   * A quaternion result computed in JS: a new {w, x, y, z}, or written into
+   * `o`, checked here (the JS paths' arithmetic runs no user code, so `out` is
+   * checked after it; their fallbacks to the core call checkOut first).
+   */
+  const quatOf = (fn, o, w, x, y, z) => (o === undefined ? { w, x, y, z } : isOut(o) ? writeQuat(fn, o, w, x, y, z) : badOut(fn, o));
+
   // Degrees ↔ radians, by the core (radians_from_degrees / degrees_from_radians), for { degrees: true }.
   const toRadians = raw('radians_from_degrees'), toDegrees = raw('degrees_from_radians');
 
-  return { module, raw, out, coreError, fromCore, quatResult, vecResult, pairScalar, toRadians, toDegrees };
+  return { module, raw, out, coreError, fromCore, quatResult, vecResult, pairScalar, toRadians, toDegrees, quatOf };
 }

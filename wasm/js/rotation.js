@@ -1,8 +1,9 @@
 // Rotating vectors (quatkit/rotate.hpp), axis–angle (axis_angle.hpp) and the
 // rotation vector (rotation_vector.hpp).
-import { R, readQuat, badQuat, finite4, readVec, readVecAfterX, num, checkVecOut, degreesOption } from './validate.js';
+import { R, readQuat, badQuat, finite4, readVec, readVecAfterX, num, checkVecOut, degreesOption, writeVec } from './validate.js';
+import { sin, cos, TRIG_LIMIT } from './musl_math.js';
 
-export function rotation({ raw, out, coreError, quatResult, vecResult, toRadians, toDegrees }) {
+export function rotation({ raw, out, coreError, quatResult, vecResult, toRadians, toDegrees, quatOf }) {
   const rotate = raw('rotate'), rotateSandwich = raw('rotate_sandwich'), rotateInverse = raw('rotate_inverse');
   const fromAxisAngle = raw('from_axis_angle'), toAxisAngle = raw('to_axis_angle'), angle = raw('angle');
   const fromRotationVector = raw('from_rotation_vector'), toRotationVector = raw('to_rotation_vector');
@@ -16,6 +17,19 @@ export function rotation({ raw, out, coreError, quatResult, vecResult, toRadians
     if (f(w, x, y, z, vx, vy, vz) !== 0) throw coreError(fn);
     return vecResult(fn, o);
   };
+  /**
+   * rotate of the values read: rotate.hpp's t = 2 (u × v), v' = v + s t + u × t
+   * in JS, the same operations in the same order, or the core (an overflow:
+   * its error).  Its own function, so that rotate stays small enough to inline.
+   */
+  function rotated(o, w, x, y, z, vx, vy, vz) {
+    const tx = 2 * (y * vz - z * vy), ty = 2 * (z * vx - x * vz), tz = 2 * (x * vy - y * vx);
+    const rx = vx + w * tx + (y * tz - z * ty), ry = vy + w * ty + (z * tx - x * tz), rz = vz + w * tz + (x * ty - y * tx);
+    checkVecOut('rotate', o);
+    if (rx - rx + (ry - ry) + (rz - rz) === 0) return o === undefined ? { x: rx, y: ry, z: rz } : writeVec('rotate', o, rx, ry, rz);
+    if (rotate(w, x, y, z, vx, vy, vz) !== 0) throw coreError('rotate');
+    return vecResult('rotate', o);
+  }
   return {
     // The hot path (bench/): its own function, so its call site sees one wasm function, and its own locals, checked by finite4 (see validate.js).
     rotate(q, v, o) {
@@ -35,9 +49,7 @@ export function rotation({ raw, out, coreError, quatResult, vecResult, toRadians
         vy = R[1];
         vz = R[2];
       }
-      checkVecOut('rotate', o);
-      if (rotate(w, x, y, z, vx, vy, vz) !== 0) throw coreError('rotate');
-      return vecResult('rotate', o);
+      return rotated(o, w, x, y, z, vx, vy, vz);
     },
     rotateSandwich: rotator('rotateSandwich', rotateSandwich),
     rotateInverse: rotator('rotateInverse', rotateInverse),
@@ -46,6 +58,13 @@ export function rotation({ raw, out, coreError, quatResult, vecResult, toRadians
       const x = R[0], y = R[1], z = R[2];
       num('fromAxisAngle', 'angle', a);
       const angleRadians = degreesOption('fromAxisAngle', options) ? toRadians(a) : a;
+      const h = angleRadians / 2;
+      if ((x !== 0 || y !== 0 || z !== 0) && Math.abs(h) < TRIG_LIMIT) {
+        // axis_angle.hpp with vec3's normalized (axis / max|axisᵢ|, then / its norm) and musl's sin and cos.
+        const m = Math.max(Math.abs(x), Math.max(Math.abs(y), Math.abs(z)));
+        const ux = x / m, uy = y / m, uz = z / m, n = Math.sqrt(ux * ux + uy * uy + uz * uz), s = sin(h);
+        return quatOf('fromAxisAngle', undefined, cos(h), s * (ux / n), s * (uy / n), s * (uz / n));
+      }
       if (fromAxisAngle(x, y, z, angleRadians) !== 0) throw coreError('fromAxisAngle');
       return quatResult('fromAxisAngle');
     },

@@ -75,6 +75,10 @@ function badComponents(fn, name, keys, values) {
 /** True when w, x, y, z (components just read) are finite numbers: the hot paths' check. */
 export const finite4 = (w, x, y, z) =>
   typeof w === 'number' && typeof x === 'number' && typeof y === 'number' && typeof z === 'number' && w - w + (x - x) + (y - y) + (z - z) === 0;
+/** True for an object (not null): what the hot paths read components of. */
+export const isObject = (v) => typeof v === 'object' && v !== null;
+/** True when w, x, y, z are numbers (multiply: its finiteness is its product's). */
+export const numbers4 = (w, x, y, z) => typeof w === 'number' && typeof x === 'number' && typeof y === 'number' && typeof z === 'number';
 /** finite4 of two quaternions at once (one expression: composed of two finite4 calls, slerp took 20 ns more). */
 export const finite8 = (aw, ax, ay, az, bw, bx, by, bz) =>
   typeof aw === 'number' && typeof ax === 'number' && typeof ay === 'number' && typeof az === 'number' &&

@@ -1,0 +1,257 @@
+// The single operations whose common path is the core's formula transcribed
+// into JS (multiply, dot, conjugate, inverse, normalize, rotate,
+// fromAxisAngle, slerp: see wasm/js/api.js) give the wasm core's results bit
+// for bit, and its errors: each is run on 10⁶ seeded inputs (plus the named
+// edge cases) through the API and through its raw wasm export (reached by
+// the non-enumerable Symbol.for('quatkit.core') hook, no part of the API),
+// and the two are compared as bits (BigUint64Array views: −0 ≠ +0) and as
+// errors: the core's error (class, code, message) where the inputs are
+// finite, and where one is NaN or ±Infinity, an argument error from the API
+// (TypeError/RangeError: validate.js, tested by hostile.test.js) exactly
+// where the export refuses it too.
+// The inputs reach every path: unit and non-unit, 0°, 180°, q and −q,
+// equal, antipodal and nearly antipodal pairs, zero, subnormal and huge
+// components, angles near the multiples of π/2 where musl's argument
+// reduction changes method, |t|·θ past its range, NaN and ±Infinity (whose
+// errors must be the same errors).  The package's scalar API is double only
+// (the float kernels are batch ones, all in wasm), so there is no float run.
+import { test, before } from 'node:test';
+import assert from 'node:assert/strict';
+import createQuatkitDefault from 'quatkit';
+import { createRng } from './support/rng.js';
+
+const N = 1_000_000;
+let qk, core;
+before(async () => {
+  qk = await createQuatkitDefault();
+  core = qk[Symbol.for('quatkit.core')];
+});
+
+/**
+ * The wasm export `name` of `args`: its first `width` outputs, or the error
+ * the API must throw for them (the core's, named `fn`; an argument error
+ * when an input is not finite).
+ */
+function viaCore(fn, name, width, ...args) {
+  if (core.raw(name)(...args) === 0) return Array.from(core.out().subarray(0, width));
+  if (!args.every(Number.isFinite)) throw new TypeError('an argument error');
+  throw core.coreError(fn);
+}
+const Q = (q) => [q.w, q.x, q.y, q.z];
+const V = (v) => [v.x, v.y, v.z];
+
+const rng = createRng(0x11d);
+/** 2^k, exactly, for any k ≥ −1074 (in steps: 2^k itself need not be a double). */
+const pow2 = (k) => (k < -1000 ? 2 ** (k + 1000) * 2 ** -1000 : 2 ** k);
+const edges = [0, -0, 1, -1, 0.5, 5e-324, -5e-324, 2 ** -1022, 2 ** -1060, 1e-160, 1e-300, 1.7976931348623157e308, -1.7976931348623157e308, 1e154, 1e300, 2 ** 510];
+const nonFinite = [NaN, Infinity, -Infinity];
+
+/** A component: mostly ordinary, sometimes of a random binade (subnormal to huge), an edge value, or (rarely) NaN/±inf. */
+function component(scale) {
+  const r = rng.float();
+  if (r < 0.8) return scale * rng.range(-1, 1);
+  if (r < 0.9) return rng.range(-2, 2) * pow2(rng.int(2098) - 1074);
+  if (r < 0.998) return rng.pick(edges);
+  return rng.pick(nonFinite);
+}
+/** A quaternion: unit, scaled, per-component wild, 0°/180°, or a mix. */
+function quat() {
+  const r = rng.float();
+  if (r < 0.45) return rng.unitQuat();
+  if (r < 0.6) {
+    const u = rng.unitQuat(), s = pow2(rng.int(2040) - 1020);
+    return { w: u.w * s, x: u.x * s, y: u.y * s, z: u.z * s };
+  }
+  if (r < 0.65) return { w: 0, x: rng.range(-1, 1), y: rng.range(-1, 1), z: rng.range(-1, 1) }; // 180°
+  if (r < 0.68) return rng.pick([{ w: 1, x: 0, y: 0, z: 0 }, { w: -1, x: 0, y: 0, z: 0 }, { w: 0, x: 0, y: 0, z: 0 }, { w: -0, x: -0, y: 0, z: -0 }]);
+  const scale = rng.pick([1, 1e-150, 1e150, 2 ** -1030]);
+  return { w: component(scale), x: component(scale), y: component(scale), z: component(scale) };
+}
+const neg = (q) => ({ w: -q.w, x: -q.x, y: -q.y, z: -q.z });
+/** A second quaternion related to a: equal, −a, a nudged, −a nudged, or independent. */
+function partner(a) {
+  const r = rng.float();
+  if (r < 0.1) return { ...a };
+  if (r < 0.2) return neg(a);
+  if (r < 0.35) {
+    const e = pow2(-rng.int(60) - 1), s = r < 0.28 ? 1 : -1;
+    return { w: s * a.w + e * rng.normal(), x: s * a.x + e * rng.normal(), y: s * a.y + e * rng.normal(), z: s * a.z + e * rng.normal() };
+  }
+  return quat();
+}
+function vec() {
+  const r = rng.float();
+  if (r < 0.7) return rng.vec3(rng.pick([1, 10, 1e-3]));
+  if (r < 0.75) return { x: 0, y: 0, z: 0 };
+  const scale = rng.pick([1, 1e-200, 1e200]);
+  return { x: component(scale), y: component(scale), z: component(scale) };
+}
+/** An angle: ordinary, near k·π (half angles near k·π/2: musl's reduction boundaries), tiny, or large. */
+function angle() {
+  const r = rng.float();
+  if (r < 0.5) return rng.range(-10, 10);
+  if (r < 0.7) return rng.int(41) * Math.PI - 20 * Math.PI + rng.normal() * pow2(-rng.int(60));
+  if (r < 0.8) return rng.range(-1, 1) * pow2(-rng.int(1074));
+  if (r < 0.95) return rng.range(-1, 1) * pow2(rng.int(30));
+  return rng.pick([0, -0, 3294198, -3294198, 3294199, 1e300, ...nonFinite]);
+}
+function param() {
+  const r = rng.float();
+  if (r < 0.8) return rng.range(-0.5, 1.5);
+  if (r < 0.9) return rng.pick([0, 1, 0.5, -0, 1 / 3, 2, -1]);
+  return rng.range(-1, 1) * pow2(rng.int(2100) - 1074);
+}
+
+/** An error as the comparison sees it: the argument errors as one kind, the core's by class, code and message. */
+const describeError = (e) => (e instanceof TypeError || e instanceof RangeError ? 'an argument error' : `${e.constructor.name} ${e.code} ${e.message}`);
+
+/**
+ * Runs `api(i)` (the API) and `reference(i)` (viaCore) for i < n; each
+ * result is flattened into `width` doubles, errors recorded by index; then
+ * compares bits and errors.
+ */
+function compare(name, n, width, api, reference) {
+  const flat = (r, into, at) => {
+    if (typeof r === 'number') into[at] = r;
+    else if (Array.isArray(r)) into.set(r, at);
+    else if ('w' in r) ((into[at] = r.w), (into[at + 1] = r.x), (into[at + 2] = r.y), (into[at + 3] = r.z));
+    else ((into[at] = r.x), (into[at + 1] = r.y), (into[at + 2] = r.z));
+  };
+  const run = (call) => {
+    const values = new Float64Array(width * n), errors = new Map();
+    for (let i = 0; i < n; ++i) {
+      try {
+        flat(call(i), values, width * i);
+      } catch (error) {
+        errors.set(i, describeError(error));
+      }
+    }
+    return { values, errors };
+  };
+  const js = run(api), wasm = run(reference);
+  const a = new BigUint64Array(js.values.buffer), b = new BigUint64Array(wasm.values.buffer);
+  let mismatches = 0, first = -1;
+  for (let k = 0; k < a.length; ++k) {
+    if (a[k] !== b[k]) {
+      if (first < 0) first = k;
+      ++mismatches;
+    }
+  }
+  assert.equal(mismatches, 0, `${name}: ${mismatches} components differ; first at call ${Math.floor(first / width)}: JS ${js.values[first]}, wasm ${wasm.values[first]}`);
+  assert.deepEqual(js.errors, wasm.errors, `${name}: the errors differ`);
+  return { errors: wasm.errors.size };
+}
+
+/** Inputs for n calls, made once (both runs read the same objects). */
+const inputs = (n, make) => Array.from({ length: n }, make);
+
+test('multiply, dot: bit-identical with the core on 10⁶ seeded pairs', () => {
+  const pairs = inputs(N, () => {
+    const a = quat();
+    return [a, partner(a)];
+  });
+  const o = { w: 0, x: 0, y: 0, z: 0 };
+  const m = compare('multiply', N, 4, (i) => qk.multiply(pairs[i][0], pairs[i][1], o), (i) => viaCore('multiply', 'multiply', 4, ...Q(pairs[i][0]), ...Q(pairs[i][1])));
+  assert.ok(m.errors > 1000, `multiply: the inputs reach its errors (${m.errors})`);
+  compare('dot', N, 1, (i) => qk.dot(pairs[i][0], pairs[i][1]), (i) => viaCore('dot', 'dot', 1, ...Q(pairs[i][0]), ...Q(pairs[i][1])));
+});
+
+test('conjugate, inverse, normalize: bit-identical with the core on 10⁶ seeded quaternions', () => {
+  const qs = inputs(N, quat);
+  compare('conjugate', N, 4, (i) => qk.conjugate(qs[i]), (i) => viaCore('conjugate', 'conjugate', 4, ...Q(qs[i])));
+  const o = { w: 0, x: 0, y: 0, z: 0 };
+  const inv = compare('inverse', N, 4, (i) => qk.inverse(qs[i], o), (i) => viaCore('inverse', 'inverse', 4, ...Q(qs[i])));
+  const nrm = compare('normalize', N, 4, (i) => qk.normalize(qs[i], o), (i) => viaCore('normalize', 'normalize', 4, ...Q(qs[i])));
+  assert.ok(inv.errors > 1000 && nrm.errors > 1000, 'the inputs reach the zero and non-finite errors');
+});
+
+test('rotate: bit-identical with the core on 10⁶ seeded quaternion–vector pairs', () => {
+  const cases = inputs(N, () => [quat(), vec()]);
+  const o = { x: 0, y: 0, z: 0 };
+  compare('rotate', N, 3, (i) => qk.rotate(cases[i][0], cases[i][1], o), (i) => viaCore('rotate', 'rotate', 3, ...Q(cases[i][0]), ...V(cases[i][1])));
+});
+
+test('fromAxisAngle: bit-identical with the core (musl sin and cos) on 10⁶ seeded axes and angles', () => {
+  const cases = inputs(N, () => [vec(), angle()]);
+  const r = compare('fromAxisAngle', N, 4, (i) => qk.fromAxisAngle(cases[i][0], cases[i][1]), (i) => viaCore('fromAxisAngle', 'from_axis_angle', 4, ...V(cases[i][0]), cases[i][1]));
+  assert.ok(r.errors > 1000, 'the inputs reach the zero-axis and non-finite errors');
+  // Degrees: converted by the core, then the same path.
+  const radians = core.raw('radians_from_degrees');
+  compare('fromAxisAngle degrees', 10000, 4, (i) => qk.fromAxisAngle(cases[i][0], cases[i][1], { degrees: true }), (i) => viaCore('fromAxisAngle', 'from_axis_angle', 4, ...V(cases[i][0]), Number.isFinite(cases[i][1]) ? radians(cases[i][1]) : cases[i][1]));
+});
+
+test("fromAxisAngle: every half angle next to k·π/4 (where musl's reduction changes method), exactly", () => {
+  const hs = [];
+  for (let k = -4000; k <= 4000; ++k) {
+    let h = (k * Math.PI) / 4;
+    for (let s = 0; s < 8; ++s) {
+      hs.push(2 * h);
+      h = s % 2 === 0 ? nextUp(h) : -nextUp(-h);
+    }
+  }
+  for (const h of [2 ** 20 * Math.PI / 2, 1647099, 1647098.9, 2 ** -26, 2 ** -27, 2 ** -27 * Math.SQRT2, 0.7853981633974483, 2.356194490192345, 3.9269908169872414, 5.497787143782138, 7.0685834705770345]) {
+    for (const s of [1, -1]) hs.push(2 * s * h, 2 * s * nextUp(h), -2 * s * nextUp(-h));
+  }
+  const axis = { x: 0.3, y: -0.4, z: 1.2 };
+  compare('fromAxisAngle boundaries', hs.length, 4, (i) => qk.fromAxisAngle(axis, hs[i]), (i) => viaCore('fromAxisAngle', 'from_axis_angle', 4, ...V(axis), hs[i]));
+});
+
+test('slerp: bit-identical with the core on 10⁶ seeded pairs, parameters and arcs', () => {
+  const arcs = [undefined, 'shortest', 'longest', 'as_given'];
+  const cases = inputs(N, () => {
+    const a = quat();
+    return [a, partner(a), param(), rng.pick(arcs)];
+  });
+  const o = { w: 0, x: 0, y: 0, z: 0 };
+  const r = compare('slerp', N, 4, (i) => {
+    const [a, b, t, arc] = cases[i];
+    return arc === undefined ? qk.slerp(a, b, t, o) : qk.slerp(a, b, t, arc, o);
+  }, (i) => {
+    const [a, b, t, arc] = cases[i];
+    return viaCore('slerp', 'slerp', 4, ...Q(a), ...Q(b), t, Math.max(0, arcs.indexOf(arc) - 1));
+  });
+  assert.ok(r.errors > 1000, 'the inputs reach the zero and non-finite errors');
+});
+
+test('named edge cases: 0°, 180°, q and −q, antipodal, non-unit, zero, subnormal, huge, NaN, Infinity', () => {
+  const q90 = { w: Math.SQRT1_2, x: Math.SQRT1_2, y: 0, z: 0 }, q180 = { w: 0, x: 0, y: 1, z: 0 }, id = { w: 1, x: 0, y: 0, z: 0 };
+  const named = [id, q90, q180, neg(q90), { w: 2, x: -3, y: 0.5, z: 7 }, { w: 0, x: 0, y: 0, z: 0 }, { w: 5e-324, x: 0, y: -5e-324, z: 0 },
+    { w: 1e300, x: -1e300, y: 1e300, z: 1e-300 }, { w: 1.7976931348623157e308, x: 1.7976931348623157e308, y: 0, z: 0 },
+    { w: NaN, x: 0, y: 0, z: 0 }, { w: 1, x: Infinity, y: 0, z: 0 }, { w: 1e-160, x: 1e-160, y: 0, z: 0 }];
+  const pairs = named.flatMap((a) => named.map((b) => [a, b]));
+  const ts = [0, 1, 0.5, -0.25, 1.25, 1e-300, 1e300, -1e300];
+  const n = pairs.length;
+  const pair = (fn, name, width) => (i) => viaCore(fn, name, width, ...Q(pairs[i][0]), ...Q(pairs[i][1]));
+  compare('multiply (named)', n, 4, (i) => qk.multiply(...pairs[i]), pair('multiply', 'multiply', 4));
+  compare('dot (named)', n, 1, (i) => qk.dot(...pairs[i]), pair('dot', 'dot', 1));
+  for (const fn of ['conjugate', 'inverse', 'normalize']) compare(`${fn} (named)`, named.length, 4, (i) => qk[fn](named[i]), (i) => viaCore(fn, fn, 4, ...Q(named[i])));
+  compare('rotate (named)', named.length, 3, (i) => qk.rotate(named[i], { x: 1, y: -2, z: 3 }), (i) => viaCore('rotate', 'rotate', 3, ...Q(named[i]), 1, -2, 3));
+  for (const [which, arc] of ['shortest', 'longest', 'as_given'].entries()) {
+    const at = (i) => [pairs[i % n], ts[Math.floor(i / n)]];
+    compare(`slerp ${arc} (named)`, n * ts.length, 4, (i) => {
+      const [[a, b], t] = at(i);
+      return qk.slerp(a, b, t, arc);
+    }, (i) => {
+      const [[a, b], t] = at(i);
+      return viaCore('slerp', 'slerp', 4, ...Q(a), ...Q(b), t, which);
+    });
+  }
+  const axes = [{ x: 1, y: 0, z: 0 }, { x: 0, y: 0, z: 0 }, { x: 5e-324, y: 0, z: 0 }, { x: 1e308, y: 1e308, z: 1e308 }, { x: NaN, y: 0, z: 1 }];
+  const angles = [0, -0, Math.PI, -Math.PI, 2 * Math.PI, Math.PI / 2, 1e-300, 3294198, 3294199, 1e300, Infinity, NaN];
+  const aa = (i) => [axes[i % axes.length], angles[Math.floor(i / axes.length)]];
+  compare('fromAxisAngle (named)', axes.length * angles.length, 4, (i) => qk.fromAxisAngle(...aa(i)), (i) => viaCore('fromAxisAngle', 'from_axis_angle', 4, ...V(aa(i)[0]), aa(i)[1]));
+});
+
+test('the hook is no part of the API: a non-enumerable symbol, not in the declarations', async () => {
+  assert.equal(Object.getOwnPropertyDescriptor(qk, Symbol.for('quatkit.core')).enumerable, false);
+  const { readFile } = await import('node:fs/promises');
+  const declarations = await readFile(new URL('../../wasm/quatkit.d.ts', import.meta.url), 'utf8');
+  assert.ok(!declarations.includes('quatkit.core'));
+});
+/** The next double above x. */
+function nextUp(x) {
+  const f = new Float64Array([x]), u = new BigInt64Array(f.buffer);
+  if (x === 0) return 5e-324;
+  u[0] += x > 0 ? 1n : -1n;
+  return f[0];
+}
