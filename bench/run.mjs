@@ -99,7 +99,7 @@ for (const group of ['f32', 'f64', 'single']) {
   js.push(...out.rows);
 }
 console.log('[bench] JavaScript in Chromium: web/bench.html (a few minutes)');
-const browserRun = await runBenchPage({ reps, sizes: [1000, 1000000] });
+const browserRun = await runBenchPage({ reps, sizes: [100, 1000, 1000000] });
 // quatkit's rows must be within its stated accuracy; a peer's error is its own and is shown in the table.
 const wrongInBrowser = browserRun.rows.filter((r) => r.lib.startsWith('quatkit') && !(r.error <= r.bound));
 if (wrongInBrowser.length > 0) {

@@ -12,7 +12,10 @@
 //
 // Single-operation rows: one call per operation on {w, x, y, z} objects
 // (quatkit), gl-matrix quats (Float32Array(4), its default) and three.js
-// Quaternion objects, results written into a reused output object.
+// Quaternion objects, results written into a reused output object (except
+// quatkit's fromAxisAngle, which has no `out` and returns a new object, and
+// dot, a number); fromAxisAngle's axes are unit (gl-matrix and three.js
+// assume it; quatkit normalizes any axis).
 //
 // Every row checks its output against a double-precision reference from the
 // same inputs and reports the max absolute component error.  Times: the
@@ -21,6 +24,7 @@
 import { createQuatkit } from 'quatkit';
 import { quat, vec3, mat3, glMatrix } from 'gl-matrix';
 import * as THREE from 'three';
+import { singleOps } from './table.mjs';
 
 // ---- inputs and the reference (double, plain formulas in x y z w) ----
 
@@ -239,22 +243,26 @@ const M = 1024; // inputs cycled through per sample: in cache, not constant-fold
 function singleInputs() {
   const u = rng(0x51), g = gaussian(u);
   const A = new Float64Array(4 * M), B = new Float64Array(4 * M), V = new Float64Array(3 * M), q = new Float64Array(4);
+  const U = new Float64Array(3 * M), ANG = new Float64Array(M); // fromAxisAngle: unit axes (gl-matrix and three.js assume them), angles in [−π, π)
   randomQuat(g, q, 0);
   for (let i = 0; i < M; ++i) {
     randomQuat(g, A, 4 * i, 0.5 + 1.5 * u()); // non-unit: normalize has work to do; the others normalize first
     randomQuat(g, B, 4 * i);
     for (let c = 0; c < 3; ++c) V[3 * i + c] = 2 * u() - 1;
+    const axis = [g(), g(), g()], n = Math.hypot(...axis);
+    for (let c = 0; c < 3; ++c) U[3 * i + c] = axis[c] / n;
+    ANG[i] = 2 * Math.PI * u() - Math.PI;
   }
   for (let i = 0; i < 4 * M; i += 4) { // the unit inputs of multiply, rotate and slerp
     const un = ref.unit(A, i);
     for (let c = 0; c < 4; ++c) A[i + c] = un[c];
   }
-  return { A, B, V, q };
+  return { A, B, V, q, U, ANG };
 }
 
 /** The single-op cases of one library: op → { run() (M calls), results() (M outputs, flat x y z w / x y z) }. */
 function singleCases(lib, qk, s, normInputs) {
-  const { A, B, V, q } = s;
+  const { A, B, V, q, U, ANG } = s;
   const rows = {};
   const N = normInputs; // normalize's non-unit inputs
   if (lib === 'quatkit') {
@@ -271,6 +279,12 @@ function singleCases(lib, qk, s, normInputs) {
     rows.rotate = { run: () => { for (let i = 0; i < M; ++i) qk.rotate(qq, v[i], ov); }, one: (i) => (qk.rotate(qq, v[i], ov), [ov.x, ov.y, ov.z]) };
     rows.normalize = { run: () => { for (let i = 0; i < M; ++i) qk.normalize(nq[i], o); }, one: (i) => (qk.normalize(nq[i], o), [o.x, o.y, o.z, o.w]) };
     rows.slerp = { run: () => { for (let i = 0; i < M; ++i) qk.slerp(a[i], b[i], T, o); }, one: (i) => (qk.slerp(a[i], b[i], T, o), [o.x, o.y, o.z, o.w]) };
+    rows.conjugate = { run: () => { for (let i = 0; i < M; ++i) qk.conjugate(a[i], o); }, one: (i) => (qk.conjugate(a[i], o), [o.x, o.y, o.z, o.w]) };
+    rows.inverse = { run: () => { for (let i = 0; i < M; ++i) qk.inverse(a[i], o); }, one: (i) => (qk.inverse(a[i], o), [o.x, o.y, o.z, o.w]) };
+    const d = new Float64Array(1), axes = [];
+    for (let i = 0; i < M; ++i) axes.push({ x: U[3 * i], y: U[3 * i + 1], z: U[3 * i + 2] });
+    rows.dot = { run: () => { for (let i = 0; i < M; ++i) d[0] += qk.dot(a[i], b[i]); }, one: (i) => [qk.dot(a[i], b[i])] };
+    rows.fromAxisAngle = { run: () => { for (let i = 0; i < M; ++i) qk.fromAxisAngle(axes[i], ANG[i]); }, one: (i) => { const r = qk.fromAxisAngle(axes[i], ANG[i]); return [r.x, r.y, r.z, r.w]; } };
   } else if (lib === 'gl-matrix') {
     const a = [], b = [], v = [], nq = [], qq = quat.fromValues(q[0], q[1], q[2], q[3]);
     for (let i = 0; i < M; ++i) {
@@ -284,6 +298,12 @@ function singleCases(lib, qk, s, normInputs) {
     rows.rotate = { run: () => { for (let i = 0; i < M; ++i) vec3.transformQuat(ov, v[i], qq); }, one: (i) => [...vec3.transformQuat(ov, v[i], qq)] };
     rows.normalize = { run: () => { for (let i = 0; i < M; ++i) quat.normalize(o, nq[i]); }, one: (i) => [...quat.normalize(o, nq[i])] };
     rows.slerp = { run: () => { for (let i = 0; i < M; ++i) quat.slerp(o, a[i], b[i], T); }, one: (i) => [...quat.slerp(o, a[i], b[i], T)] };
+    rows.conjugate = { run: () => { for (let i = 0; i < M; ++i) quat.conjugate(o, a[i]); }, one: (i) => [...quat.conjugate(o, a[i])] };
+    rows.inverse = { run: () => { for (let i = 0; i < M; ++i) quat.invert(o, a[i]); }, one: (i) => [...quat.invert(o, a[i])] };
+    const d = new Float64Array(1), axes = [];
+    for (let i = 0; i < M; ++i) axes.push(vec3.fromValues(U[3 * i], U[3 * i + 1], U[3 * i + 2]));
+    rows.dot = { run: () => { for (let i = 0; i < M; ++i) d[0] += quat.dot(a[i], b[i]); }, one: (i) => [quat.dot(a[i], b[i])] };
+    rows.fromAxisAngle = { run: () => { for (let i = 0; i < M; ++i) quat.setAxisAngle(o, axes[i], ANG[i]); }, one: (i) => [...quat.setAxisAngle(o, axes[i], ANG[i])] };
   } else {
     const a = [], b = [], v = [], nq = [], qq = new THREE.Quaternion().fromArray(q);
     for (let i = 0; i < M; ++i) {
@@ -297,14 +317,28 @@ function singleCases(lib, qk, s, normInputs) {
     rows.rotate = { run: () => { for (let i = 0; i < M; ++i) ov.copy(v[i]).applyQuaternion(qq); }, one: (i) => ov.copy(v[i]).applyQuaternion(qq).toArray() };
     rows.normalize = { run: () => { for (let i = 0; i < M; ++i) o.copy(nq[i]).normalize(); }, one: (i) => o.copy(nq[i]).normalize().toArray() };
     rows.slerp = { run: () => { for (let i = 0; i < M; ++i) o.slerpQuaternions(a[i], b[i], T); }, one: (i) => o.slerpQuaternions(a[i], b[i], T).toArray() };
+    // three.js's invert() is its conjugate (it assumes a unit quaternion, as the inputs here are).
+    rows.conjugate = { run: () => { for (let i = 0; i < M; ++i) o.copy(a[i]).conjugate(); }, one: (i) => o.copy(a[i]).conjugate().toArray() };
+    rows.inverse = { run: () => { for (let i = 0; i < M; ++i) o.copy(a[i]).invert(); }, one: (i) => o.copy(a[i]).invert().toArray() };
+    const d = new Float64Array(1), axes = [];
+    for (let i = 0; i < M; ++i) axes.push(new THREE.Vector3().fromArray(U, 3 * i));
+    rows.dot = { run: () => { for (let i = 0; i < M; ++i) d[0] += a[i].dot(b[i]); }, one: (i) => [a[i].dot(b[i])] };
+    rows.fromAxisAngle = { run: () => { for (let i = 0; i < M; ++i) o.setFromAxisAngle(axes[i], ANG[i]); }, one: (i) => o.setFromAxisAngle(axes[i], ANG[i]).toArray() };
   }
   return rows;
 }
 
 function singleExpected(s, N) {
-  const { A, B, V, q } = s;
-  const e = { multiply: new Float64Array(4 * M), rotate: new Float64Array(3 * M), normalize: new Float64Array(4 * M), slerp: new Float64Array(4 * M) };
+  const { A, B, V, q, U, ANG } = s;
+  const e = { multiply: new Float64Array(4 * M), rotate: new Float64Array(3 * M), normalize: new Float64Array(4 * M), slerp: new Float64Array(4 * M),
+    conjugate: new Float64Array(4 * M), inverse: new Float64Array(4 * M), dot: new Float64Array(M), fromAxisAngle: new Float64Array(4 * M) };
   for (let i = 0; i < M; ++i) {
+    const k = 4 * i, n2 = A[k] ** 2 + A[k + 1] ** 2 + A[k + 2] ** 2 + A[k + 3] ** 2;
+    e.conjugate.set([-A[k], -A[k + 1], -A[k + 2], A[k + 3]], k);
+    e.inverse.set([-A[k] / n2, -A[k + 1] / n2, -A[k + 2] / n2, A[k + 3] / n2], k);
+    e.dot[i] = A[k] * B[k] + A[k + 1] * B[k + 1] + A[k + 2] * B[k + 2] + A[k + 3] * B[k + 3];
+    const h = ANG[i] / 2, sh = Math.sin(h);
+    e.fromAxisAngle.set([sh * U[3 * i], sh * U[3 * i + 1], sh * U[3 * i + 2], Math.cos(h)], k);
     ref.mul(A, 4 * i, B, 4 * i, e.multiply, 4 * i);
     ref.rotate(q, V, 3 * i, e.rotate, 3 * i);
     e.normalize.set(ref.unit(N, 4 * i), 4 * i);
@@ -362,7 +396,7 @@ export function bound(lib, kind) {
  * median, min, max, reps, error, bound}.
  */
 export async function runJsBench({
-  sizes = [1000, 1000000],
+  sizes = [100, 1000, 1000000],
   reps = 7,
   check = false,
   groups = ['f32', 'f64', 'single'],
@@ -405,9 +439,9 @@ export async function runJsBench({
   const expected = singleExpected(s, normInputs);
   for (const lib of ['quatkit', 'gl-matrix', 'three']) {
     const cases = singleCases(lib, qk, s, normInputs);
-    for (const op of ['multiply', 'rotate', 'normalize', 'slerp']) {
+    for (const op of singleOps) {
       const c = cases[op];
-      const width = op === 'rotate' ? 3 : 4;
+      const width = op === 'rotate' ? 3 : op === 'dot' ? 1 : 4;
       const got = new Float64Array(width * M);
       const result = () => {
         for (let i = 0; i < M; ++i) got.set(c.one(i), width * i);
@@ -428,7 +462,7 @@ export async function runJsBench({
 if (typeof process !== 'undefined' && import.meta.url === `file://${process.argv[1]}`) {
   const arg = (name) => process.argv.find((a) => a.startsWith(`--${name}=`))?.slice(name.length + 3);
   const check = process.argv.includes('--check');
-  const options = { check, sizes: check ? [7] : [1000, 1000000] };
+  const options = { check, sizes: check ? [7] : [100, 1000, 1000000] };
   if (arg('only')) options.groups = arg('only').split(',');
   if (arg('reps')) options.reps = Number(arg('reps'));
   const { rows, build } = await runJsBench(options);

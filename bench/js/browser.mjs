@@ -11,7 +11,7 @@ import { buildWeb, ensureDist, distIsMissing, serveWeb } from '../../scripts/web
  * Resolves to { build, userAgent, rows, console } — rows as runJsBench
  * returns them.  Rejects if the page reports an error or a console error.
  */
-export async function runBenchPage({ sizes = [1000, 1000000], reps = 7, groups = ['f32', 'f64', 'single'], check = false, timeout = 900_000 } = {}) {
+export async function runBenchPage({ sizes = [100, 1000, 1000000], reps = 7, groups = ['f32', 'f64', 'single'], check = false, timeout = 900_000 } = {}) {
   if (distIsMissing()) await ensureDist({ force: true });
   await buildWeb({ quiet: true });
   const server = await serveWeb({ port: 0 });

@@ -15,7 +15,7 @@ export const best = (...ms) => {
 };
 
 export const batchOps = ['rotate', 'multiply', 'slerp', 'normalize', 'toMat3'];
-export const singleOps = ['multiply', 'rotate', 'normalize', 'slerp'];
+export const singleOps = ['multiply', 'rotate', 'normalize', 'conjugate', 'inverse', 'dot', 'fromAxisAngle', 'slerp'];
 
 /** { headers, rows: string[][] } of the batch table (sizes: the N present in the rows). */
 export function batchTable(rows) {

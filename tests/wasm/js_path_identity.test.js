@@ -1,6 +1,7 @@
 // The single operations whose common path is the core's formula transcribed
-// into JS (multiply, dot, conjugate, inverse, normalize, rotate,
-// fromAxisAngle, slerp: see wasm/js/api.js) give the wasm core's results bit
+// into JS (multiply, dot, conjugate, inverse, normalize, rotate: see
+// wasm/js/api.js; fromAxisAngle and slerp stay in wasm, bench/notes.md says
+// why) give the wasm core's results bit
 // for bit, and its errors: each is run on 10⁶ seeded inputs (plus the named
 // edge cases) through the API and through its raw wasm export (reached by
 // the non-enumerable Symbol.for('quatkit.core') hook, no part of the API),
@@ -11,9 +12,9 @@
 // where the export refuses it too.
 // The inputs reach every path: unit and non-unit, 0°, 180°, q and −q,
 // equal, antipodal and nearly antipodal pairs, zero, subnormal and huge
-// components, angles near the multiples of π/2 where musl's argument
-// reduction changes method, |t|·θ past its range, NaN and ±Infinity (whose
-// errors must be the same errors).  The package's scalar API is double only
+// components (the rescaled paths, which the JS paths leave to the core),
+// products that overflow, NaN and ±Infinity (whose errors must be the same
+// errors).  The package's scalar API is double only
 // (the float kernels are batch ones, all in wasm), so there is no float run.
 import { test, before } from 'node:test';
 import assert from 'node:assert/strict';
@@ -86,22 +87,6 @@ function vec() {
   const scale = rng.pick([1, 1e-200, 1e200]);
   return { x: component(scale), y: component(scale), z: component(scale) };
 }
-/** An angle: ordinary, near k·π (half angles near k·π/2: musl's reduction boundaries), tiny, or large. */
-function angle() {
-  const r = rng.float();
-  if (r < 0.5) return rng.range(-10, 10);
-  if (r < 0.7) return rng.int(41) * Math.PI - 20 * Math.PI + rng.normal() * pow2(-rng.int(60));
-  if (r < 0.8) return rng.range(-1, 1) * pow2(-rng.int(1074));
-  if (r < 0.95) return rng.range(-1, 1) * pow2(rng.int(30));
-  return rng.pick([0, -0, 3294198, -3294198, 3294199, 1e300, ...nonFinite]);
-}
-function param() {
-  const r = rng.float();
-  if (r < 0.8) return rng.range(-0.5, 1.5);
-  if (r < 0.9) return rng.pick([0, 1, 0.5, -0, 1 / 3, 2, -1]);
-  return rng.range(-1, 1) * pow2(rng.int(2100) - 1074);
-}
-
 /** An error as the comparison sees it: the argument errors as one kind, the core's by class, code and message. */
 const describeError = (e) => (e instanceof TypeError || e instanceof RangeError ? 'an argument error' : `${e.constructor.name} ${e.code} ${e.message}`);
 
@@ -171,75 +156,18 @@ test('rotate: bit-identical with the core on 10⁶ seeded quaternion–vector pa
   compare('rotate', N, 3, (i) => qk.rotate(cases[i][0], cases[i][1], o), (i) => viaCore('rotate', 'rotate', 3, ...Q(cases[i][0]), ...V(cases[i][1])));
 });
 
-test('fromAxisAngle: bit-identical with the core (musl sin and cos) on 10⁶ seeded axes and angles', () => {
-  const cases = inputs(N, () => [vec(), angle()]);
-  const r = compare('fromAxisAngle', N, 4, (i) => qk.fromAxisAngle(cases[i][0], cases[i][1]), (i) => viaCore('fromAxisAngle', 'from_axis_angle', 4, ...V(cases[i][0]), cases[i][1]));
-  assert.ok(r.errors > 1000, 'the inputs reach the zero-axis and non-finite errors');
-  // Degrees: converted by the core, then the same path.
-  const radians = core.raw('radians_from_degrees');
-  compare('fromAxisAngle degrees', 10000, 4, (i) => qk.fromAxisAngle(cases[i][0], cases[i][1], { degrees: true }), (i) => viaCore('fromAxisAngle', 'from_axis_angle', 4, ...V(cases[i][0]), Number.isFinite(cases[i][1]) ? radians(cases[i][1]) : cases[i][1]));
-});
-
-test("fromAxisAngle: every half angle next to k·π/4 (where musl's reduction changes method), exactly", () => {
-  const hs = [];
-  for (let k = -4000; k <= 4000; ++k) {
-    let h = (k * Math.PI) / 4;
-    for (let s = 0; s < 8; ++s) {
-      hs.push(2 * h);
-      h = s % 2 === 0 ? nextUp(h) : -nextUp(-h);
-    }
-  }
-  for (const h of [2 ** 20 * Math.PI / 2, 1647099, 1647098.9, 2 ** -26, 2 ** -27, 2 ** -27 * Math.SQRT2, 0.7853981633974483, 2.356194490192345, 3.9269908169872414, 5.497787143782138, 7.0685834705770345]) {
-    for (const s of [1, -1]) hs.push(2 * s * h, 2 * s * nextUp(h), -2 * s * nextUp(-h));
-  }
-  const axis = { x: 0.3, y: -0.4, z: 1.2 };
-  compare('fromAxisAngle boundaries', hs.length, 4, (i) => qk.fromAxisAngle(axis, hs[i]), (i) => viaCore('fromAxisAngle', 'from_axis_angle', 4, ...V(axis), hs[i]));
-});
-
-test('slerp: bit-identical with the core on 10⁶ seeded pairs, parameters and arcs', () => {
-  const arcs = [undefined, 'shortest', 'longest', 'as_given'];
-  const cases = inputs(N, () => {
-    const a = quat();
-    return [a, partner(a), param(), rng.pick(arcs)];
-  });
-  const o = { w: 0, x: 0, y: 0, z: 0 };
-  const r = compare('slerp', N, 4, (i) => {
-    const [a, b, t, arc] = cases[i];
-    return arc === undefined ? qk.slerp(a, b, t, o) : qk.slerp(a, b, t, arc, o);
-  }, (i) => {
-    const [a, b, t, arc] = cases[i];
-    return viaCore('slerp', 'slerp', 4, ...Q(a), ...Q(b), t, Math.max(0, arcs.indexOf(arc) - 1));
-  });
-  assert.ok(r.errors > 1000, 'the inputs reach the zero and non-finite errors');
-});
-
-test('named edge cases: 0°, 180°, q and −q, antipodal, non-unit, zero, subnormal, huge, NaN, Infinity', () => {
+test('named edge cases: 0°, 180°, q and −q, non-unit, zero, subnormal, huge, NaN, Infinity', () => {
   const q90 = { w: Math.SQRT1_2, x: Math.SQRT1_2, y: 0, z: 0 }, q180 = { w: 0, x: 0, y: 1, z: 0 }, id = { w: 1, x: 0, y: 0, z: 0 };
   const named = [id, q90, q180, neg(q90), { w: 2, x: -3, y: 0.5, z: 7 }, { w: 0, x: 0, y: 0, z: 0 }, { w: 5e-324, x: 0, y: -5e-324, z: 0 },
     { w: 1e300, x: -1e300, y: 1e300, z: 1e-300 }, { w: 1.7976931348623157e308, x: 1.7976931348623157e308, y: 0, z: 0 },
     { w: NaN, x: 0, y: 0, z: 0 }, { w: 1, x: Infinity, y: 0, z: 0 }, { w: 1e-160, x: 1e-160, y: 0, z: 0 }];
   const pairs = named.flatMap((a) => named.map((b) => [a, b]));
-  const ts = [0, 1, 0.5, -0.25, 1.25, 1e-300, 1e300, -1e300];
   const n = pairs.length;
   const pair = (fn, name, width) => (i) => viaCore(fn, name, width, ...Q(pairs[i][0]), ...Q(pairs[i][1]));
   compare('multiply (named)', n, 4, (i) => qk.multiply(...pairs[i]), pair('multiply', 'multiply', 4));
   compare('dot (named)', n, 1, (i) => qk.dot(...pairs[i]), pair('dot', 'dot', 1));
   for (const fn of ['conjugate', 'inverse', 'normalize']) compare(`${fn} (named)`, named.length, 4, (i) => qk[fn](named[i]), (i) => viaCore(fn, fn, 4, ...Q(named[i])));
   compare('rotate (named)', named.length, 3, (i) => qk.rotate(named[i], { x: 1, y: -2, z: 3 }), (i) => viaCore('rotate', 'rotate', 3, ...Q(named[i]), 1, -2, 3));
-  for (const [which, arc] of ['shortest', 'longest', 'as_given'].entries()) {
-    const at = (i) => [pairs[i % n], ts[Math.floor(i / n)]];
-    compare(`slerp ${arc} (named)`, n * ts.length, 4, (i) => {
-      const [[a, b], t] = at(i);
-      return qk.slerp(a, b, t, arc);
-    }, (i) => {
-      const [[a, b], t] = at(i);
-      return viaCore('slerp', 'slerp', 4, ...Q(a), ...Q(b), t, which);
-    });
-  }
-  const axes = [{ x: 1, y: 0, z: 0 }, { x: 0, y: 0, z: 0 }, { x: 5e-324, y: 0, z: 0 }, { x: 1e308, y: 1e308, z: 1e308 }, { x: NaN, y: 0, z: 1 }];
-  const angles = [0, -0, Math.PI, -Math.PI, 2 * Math.PI, Math.PI / 2, 1e-300, 3294198, 3294199, 1e300, Infinity, NaN];
-  const aa = (i) => [axes[i % axes.length], angles[Math.floor(i / axes.length)]];
-  compare('fromAxisAngle (named)', axes.length * angles.length, 4, (i) => qk.fromAxisAngle(...aa(i)), (i) => viaCore('fromAxisAngle', 'from_axis_angle', 4, ...V(aa(i)[0]), aa(i)[1]));
 });
 
 test('the hook is no part of the API: a non-enumerable symbol, not in the declarations', async () => {
@@ -248,10 +176,3 @@ test('the hook is no part of the API: a non-enumerable symbol, not in the declar
   const declarations = await readFile(new URL('../../wasm/quatkit.d.ts', import.meta.url), 'utf8');
   assert.ok(!declarations.includes('quatkit.core'));
 });
-/** The next double above x. */
-function nextUp(x) {
-  const f = new Float64Array([x]), u = new BigInt64Array(f.buffer);
-  if (x === 0) return 5e-324;
-  u[0] += x > 0 ? 1n : -1n;
-  return f[0];
-}

@@ -9,7 +9,7 @@ const orders = ['wxyz', 'xyzw'];
 const fromArray = (fn, order, a) => readNumbers(fn, 'array', a, 4, R, `an array [${order.split('').join(', ')}]`, 'components');
 
 /** std::isnormal(s2) for a sum of squares s2 (≥ 0 or NaN): the common path of norm, normalized. */
-export const isNormalSquare = (s2) => s2 >= 2 ** -1022 && s2 < Infinity;
+const isNormalSquare = (s2) => s2 >= 2 ** -1022 && s2 < Infinity;
 
 export function algebra({ raw, out, coreError, quatResult, quatOf }) {
   const add = raw('add'), subtract = raw('subtract'), negate = raw('negate'), scale = raw('scale'), divide = raw('divide');

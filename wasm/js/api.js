@@ -2,7 +2,8 @@
 // assembled into one frozen object.  Every number comes from the C++ core —
 // in wasm, or, for the common path of a few single operations where the call
 // costs more than the arithmetic, the core's formulas transcribed into JS
-// (algebra.js, rotation.js, interpolation.js), proved bit-identical with the
+// (multiply, dot, conjugate, inverse, normalize in algebra.js; rotate in
+// rotation.js), proved bit-identical with the
 // wasm exports by tests/wasm/js_path_identity.test.js through the
 // non-enumerable `Symbol.for('quatkit.core')` hook below.
 import { createBridge } from './bridge.js';

@@ -32,6 +32,9 @@ const bytesOf = { f32: 4, f64: 8 };
 const domain = { f32: '9.2e18', f64: '6.7e153' };
 const F32_MAX = 3.4028234663852886e38;
 
+const inFloat = (x) => Number.isFinite(Math.fround(x));
+/** The first of w, x, y, z (0 … 3) that float data cannot hold, else -1. */
+const lostInFloat = (w, x, y, z) => (!inFloat(w) ? 0 : !inFloat(x) ? 1 : !inFloat(y) ? 2 : !inFloat(z) ? 3 : -1);
 /** The QuatkitError for a finite `value` that float data cannot hold (it would become ±Infinity). */
 function beyondFloat(fn, name, value) {
   return new QuatkitError(`${fn}: \`${name}\` = ${value} is beyond the float range of Float32Array data (|x| ≤ ${F32_MAX})`, 'non_finite', 0);
@@ -75,7 +78,7 @@ function notOurs(fn, name, value, HeapArray) {
   return null;
 }
 
-export function batch({ module, raw, out: bridgeOut }, staging, { HeapArray, inspect, owns }) {
+export function batch({ module, raw, out: bridgeOut }, staging, { HeapArray, inspect, pointerOf, lengthOf, kindOf, owns }) {
   // The kernels' component_order values, from the core's enum (surface.js).
   const orderValue = orders.map((name) => module.ComponentOrder[name].value);
   const kernels = {};
@@ -128,14 +131,50 @@ export function batch({ module, raw, out: bridgeOut }, staging, { HeapArray, ins
    * anything is measured.
    */
   function optionsOf(fn, options, matrices = false) {
-    if (options === undefined) return { order: orderValue[0], out: undefined, rowMajor: false };
+    if (options === undefined) return set(orderValue[0], undefined, false);
     if (typeof options !== 'object' || options === null) {
       throw new TypeError(`${fn}: \`options\` must be an object {order?, out?${matrices ? ', layout?' : ''}}, got ${describe(options)}`);
     }
     const order = options.order;
     const out = options.out;
     const rowMajor = matrices && rowMajorOption(fn, options);
-    return { order: orderValue[choice(fn, 'options.order', order, orders, 0)], out, rowMajor };
+    return set(orderValue[choice(fn, 'options.order', order, orders, 0)], out, rowMajor);
+  }
+  // optionsOf's result, one object reused (no garbage per call): read it into locals at once, before
+  // anything can call quatkit again.  Written after the getters ran, so a nested call cannot leave its own.
+  const opts = { order: 0, out: undefined, rowMajor: false };
+  const set = (order, out, rowMajor) => ((opts.order = order), (opts.out = out), (opts.rowMajor = rowMajor), opts);
+
+  // ---- the allocation-free path: every operand a live HeapArray of this instance, `out` given ----
+  let fastKind = 'f32';
+  /** No overlap between p (l scalars) and the output at po (lo scalars), or exactly it (in place). */
+  const apart = (p, l, po, lo) => (p === po ? l === lo : p + l <= po || po + lo <= p);
+  /**
+   * The element count n of a call whose inputs `a` (sa scalars per element)
+   * and `b` (sb; null when there is none) and output `out` (so) are live
+   * HeapArrays of this instance of one kind and matching sizes, the output
+   * exactly an input or apart from them; -1 otherwise, and the general path
+   * (run) takes the call, to stage typed arrays or to say what is wrong.
+   * Runs no user code and allocates nothing; sets fastKind.
+   */
+  function heapCount(a, sa, b, sb, out, so) {
+    const pa = pointerOf(a), po = pointerOf(out);
+    if (pa <= 0 || po <= 0) return -1;
+    const kind = kindOf(a), la = lengthOf(a), lo = lengthOf(out), B = bytesOf[kind];
+    if (kindOf(out) !== kind || la % sa !== 0 || lo !== (la / sa) * so || !apart(pa, la * B, po, lo * B)) return -1;
+    if (b !== null) {
+      const pb = pointerOf(b);
+      if (pb <= 0 || kindOf(b) !== kind || lengthOf(b) !== (la / sa) * sb || !apart(pb, lengthOf(b) * B, po, lo * B)) return -1;
+    }
+    fastKind = kind;
+    return la / sa;
+  }
+  /** A kernel's status on the fast path: 0, or the error run would give (notFinite) for the inputs named. */
+  function fastStatus(fn, status, out, a, nameA, sa, b, nameB, sb) {
+    if (status === 0) return out;
+    const inputs = [[nameA, { pointer: pointerOf(a) }, sa]];
+    if (b !== null) inputs.push([nameB, { pointer: pointerOf(b) }, sb]);
+    throw notFinite(fn, fastKind, fastKind === 'f32' ? module.HEAPF32 : module.HEAPF64, inputs, pointerOf(out), bytesOf[fastKind], bridgeOut()[0]);
   }
 
   /** The output HeapArray of a call, named after `fn` when the heap cannot hold it. */
@@ -249,53 +288,87 @@ export function batch({ module, raw, out: bridgeOut }, staging, { HeapArray, ins
       const fn = 'rotateVectors';
       readQuat(fn, 'q', q);
       const w = R[0], x = R[1], y = R[2], z = R[3];
-      const o = optionsOf(fn, options);
+      const o = optionsOf(fn, options), out = o.out;
+      const n = heapCount(vectors, 3, null, 0, out, 3);
+      if (n >= 0) {
+        // q staged w x y z in the staging region (no user code runs until the kernel returns).
+        const f32 = fastKind === 'f32';
+        const lost = f32 ? lostInFloat(w, x, y, z) : -1;
+        if (lost >= 0) throw beyondFloat(fn, `q.${'wxyz'[lost]}`, [w, x, y, z][lost]);
+        const p = staging.reserve(fn, 32), heap = f32 ? module.HEAPF32 : module.HEAPF64, at = f32 ? p >> 2 : p >> 3;
+        heap[at] = w;
+        heap[at + 1] = x;
+        heap[at + 2] = y;
+        heap[at + 3] = z;
+        const status = kernels[fastKind].rotateVectors(p, pointerOf(vectors), pointerOf(out), n, orderValue[0]);
+        staging.done();
+        return fastStatus(fn, status, out, vectors, 'vectors', 3, null);
+      }
       const v = operand(fn, 'vectors', vectors);
       const Kind = v.kind === 'f32' ? Float32Array : Float64Array;
       const one = { kind: v.kind, length: 4, pointer: -1, array: Kind.of(w, x, y, z), heap: null };
       const lost = [w, x, y, z].findIndex((c, k) => !Number.isFinite(one.array[k]));
       if (lost !== -1) throw beyondFloat(fn, `q.${'wxyz'[lost]}`, [w, x, y, z][lost]);
       // q is an object, staged w x y z: its kernel order is wxyz whatever `options.order` says.
-      return run(fn, [['vectors', v, 3]], 3, o.out, (k, [pq, pv], pout, n) => k.rotateVectors(pq, pv, pout, n, orderValue[0]), [one]);
+      return run(fn, [['vectors', v, 3]], 3, out, (k, [pq, pv], pout, n) => k.rotateVectors(pq, pv, pout, n, orderValue[0]), [one]);
     },
     rotateVectorsEach(quats, vectors, options) {
       const fn = 'rotateVectorsEach';
-      const o = optionsOf(fn, options);
+      const { order, out } = optionsOf(fn, options);
+      const n = heapCount(quats, 4, vectors, 3, out, 3);
+      if (n >= 0) {
+        const status = kernels[fastKind].rotateVectorsEach(pointerOf(quats), pointerOf(vectors), pointerOf(out), n, order);
+        return fastStatus(fn, status, out, quats, 'quats', 4, vectors, 'vectors', 3);
+      }
       const inputs = [['quats', operand(fn, 'quats', quats), 4], ['vectors', operand(fn, 'vectors', vectors), 3]];
-      return run(fn, inputs, 3, o.out, (k, [pq, pv], pout, n) => k.rotateVectorsEach(pq, pv, pout, n, o.order));
+      return run(fn, inputs, 3, out, (k, [pq, pv], pout, n) => k.rotateVectorsEach(pq, pv, pout, n, order));
     },
     multiplyPairs(a, b, options) {
       const fn = 'multiplyPairs';
-      const o = optionsOf(fn, options);
+      const { order, out } = optionsOf(fn, options);
+      const n = heapCount(a, 4, b, 4, out, 4);
+      if (n >= 0) return fastStatus(fn, kernels[fastKind].multiplyPairs(pointerOf(a), pointerOf(b), pointerOf(out), n, order), out, a, 'a', 4, b, 'b', 4);
       const inputs = [['a', operand(fn, 'a', a), 4], ['b', operand(fn, 'b', b), 4]];
-      return run(fn, inputs, 4, o.out, (k, [pa, pb], pout, n) => k.multiplyPairs(pa, pb, pout, n, o.order));
+      return run(fn, inputs, 4, out, (k, [pa, pb], pout, n) => k.multiplyPairs(pa, pb, pout, n, order));
     },
     slerpPairs(a, b, t, options) {
       const fn = 'slerpPairs';
-      const o = optionsOf(fn, options);
+      const { order, out } = optionsOf(fn, options);
+      const n = typeof t === 'number' ? heapCount(a, 4, b, 4, out, 4) : -1;
+      if (n >= 0) {
+        num(fn, 't', t);
+        if (fastKind === 'f32' && !Number.isFinite(Math.fround(t))) throw beyondFloat(fn, 't', t);
+        return fastStatus(fn, kernels[fastKind].slerpPairs(pointerOf(a), pointerOf(b), t, pointerOf(out), n, order), out, a, 'a', 4, b, 'b', 4);
+      }
       const inputs = [['a', operand(fn, 'a', a), 4], ['b', operand(fn, 'b', b), 4]];
       if (typeof t === 'number') {
         num(fn, 't', t);
         if (inputs[0][1].kind === 'f32' && !Number.isFinite(Math.fround(t))) throw beyondFloat(fn, 't', t);
-        return run(fn, inputs, 4, o.out, (k, [pa, pb], pout, n) => k.slerpPairs(pa, pb, t, pout, n, o.order));
+        return run(fn, inputs, 4, out, (k, [pa, pb], pout, n) => k.slerpPairs(pa, pb, t, pout, n, order));
       }
       inputs.push(['t', operand(fn, 't', t), 1]);
-      return run(fn, inputs, 4, o.out, (k, [pa, pb, pt], pout, n) => k.slerpPairsEach(pa, pb, pt, pout, n, o.order));
+      return run(fn, inputs, 4, out, (k, [pa, pb, pt], pout, n) => k.slerpPairsEach(pa, pb, pt, pout, n, order));
     },
     normalizeArray(quats, options) {
       const fn = 'normalizeArray';
-      const o = optionsOf(fn, options);
-      return run(fn, [['quats', operand(fn, 'quats', quats), 4]], 4, o.out, (k, [pq], pout, n) => k.normalize(pq, pout, n, o.order));
+      const { order, out } = optionsOf(fn, options);
+      const n = heapCount(quats, 4, null, 0, out, 4);
+      if (n >= 0) return fastStatus(fn, kernels[fastKind].normalize(pointerOf(quats), pointerOf(out), n, order), out, quats, 'quats', 4, null);
+      return run(fn, [['quats', operand(fn, 'quats', quats), 4]], 4, out, (k, [pq], pout, n) => k.normalize(pq, pout, n, order));
     },
     toMat3Array(quats, options) {
       const fn = 'toMat3Array';
-      const o = optionsOf(fn, options, true);
-      return run(fn, [['quats', operand(fn, 'quats', quats), 4]], 9, o.out, (k, [pq], pout, n) => k.toMat3(pq, pout, n, o.order), [], o.rowMajor);
+      const { order, out, rowMajor } = optionsOf(fn, options, true);
+      const n = rowMajor ? -1 : heapCount(quats, 4, null, 0, out, 9);
+      if (n >= 0) return fastStatus(fn, kernels[fastKind].toMat3(pointerOf(quats), pointerOf(out), n, order), out, quats, 'quats', 4, null);
+      return run(fn, [['quats', operand(fn, 'quats', quats), 4]], 9, out, (k, [pq], pout, n) => k.toMat3(pq, pout, n, order), [], rowMajor);
     },
     toMat4Array(quats, options) {
       const fn = 'toMat4Array';
-      const o = optionsOf(fn, options, true);
-      return run(fn, [['quats', operand(fn, 'quats', quats), 4]], 16, o.out, (k, [pq], pout, n) => k.toMat4(pq, pout, n, o.order), [], o.rowMajor);
+      const { order, out, rowMajor } = optionsOf(fn, options, true);
+      const n = rowMajor ? -1 : heapCount(quats, 4, null, 0, out, 16);
+      if (n >= 0) return fastStatus(fn, kernels[fastKind].toMat4(pointerOf(quats), pointerOf(out), n, order), out, quats, 'quats', 4, null);
+      return run(fn, [['quats', operand(fn, 'quats', quats), 4]], 16, out, (k, [pq], pout, n) => k.toMat4(pq, pout, n, order), [], rowMajor);
     },
   };
 }

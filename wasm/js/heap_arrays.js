@@ -66,7 +66,7 @@ export function createHeapArrays(module) {
     live.delete(ptr);
     module._free(ptr);
   });
-  let inspect;
+  let inspect, pointerOf, lengthOf, kindOf;
 
   class HeapArray {
     #ptr;
@@ -128,6 +128,11 @@ export function createHeapArrays(module) {
     static {
       /** {pointer (0 once disposed), length, kind} of a HeapArray of this instance, else null; runs no user code. */
       inspect = (h) => (typeof h === 'object' && h !== null && #ptr in h ? { pointer: h.#ptr, length: h.#length, kind: h.#kind } : null);
+      // inspect without the object, for the batch calls' allocation-free path: the pointer (0 once
+      // disposed) of a HeapArray of this instance, else -1; then its length and kind.
+      pointerOf = (h) => (typeof h === 'object' && h !== null && #ptr in h ? h.#ptr : -1);
+      lengthOf = (h) => h.#length;
+      kindOf = (h) => h.#kind;
     }
   }
 
@@ -140,6 +145,9 @@ export function createHeapArrays(module) {
   return {
     HeapArray,
     inspect,
+    pointerOf,
+    lengthOf,
+    kindOf,
     owns,
     allocF32: (length) => new HeapArray('f32', length),
     allocF64: (length) => new HeapArray('f64', length),

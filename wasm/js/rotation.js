@@ -1,9 +1,8 @@
 // Rotating vectors (quatkit/rotate.hpp), axis–angle (axis_angle.hpp) and the
 // rotation vector (rotation_vector.hpp).
 import { R, readQuat, badQuat, finite4, readVec, readVecAfterX, num, checkVecOut, degreesOption, writeVec } from './validate.js';
-import { sin, cos, TRIG_LIMIT } from './musl_math.js';
 
-export function rotation({ raw, out, coreError, quatResult, vecResult, toRadians, toDegrees, quatOf }) {
+export function rotation({ raw, out, coreError, quatResult, vecResult, toRadians, toDegrees }) {
   const rotate = raw('rotate'), rotateSandwich = raw('rotate_sandwich'), rotateInverse = raw('rotate_inverse');
   const fromAxisAngle = raw('from_axis_angle'), toAxisAngle = raw('to_axis_angle'), angle = raw('angle');
   const fromRotationVector = raw('from_rotation_vector'), toRotationVector = raw('to_rotation_vector');
@@ -58,13 +57,6 @@ export function rotation({ raw, out, coreError, quatResult, vecResult, toRadians
       const x = R[0], y = R[1], z = R[2];
       num('fromAxisAngle', 'angle', a);
       const angleRadians = degreesOption('fromAxisAngle', options) ? toRadians(a) : a;
-      const h = angleRadians / 2;
-      if ((x !== 0 || y !== 0 || z !== 0) && Math.abs(h) < TRIG_LIMIT) {
-        // axis_angle.hpp with vec3's normalized (axis / max|axisᵢ|, then / its norm) and musl's sin and cos.
-        const m = Math.max(Math.abs(x), Math.max(Math.abs(y), Math.abs(z)));
-        const ux = x / m, uy = y / m, uz = z / m, n = Math.sqrt(ux * ux + uy * uy + uz * uz), s = sin(h);
-        return quatOf('fromAxisAngle', undefined, cos(h), s * (ux / n), s * (uy / n), s * (uz / n));
-      }
       if (fromAxisAngle(x, y, z, angleRadians) !== 0) throw coreError('fromAxisAngle');
       return quatResult('fromAxisAngle');
     },

@@ -262,11 +262,10 @@ export function transpose(T, n, at = 0) {
 /** The index of `value` in `names`; `fallback` (an index) when undefined and optional. */
 export function choice(fn, name, value, names, fallback) {
   if (value === undefined && fallback !== undefined) return fallback;
+  const i = typeof value === 'string' ? names.indexOf(value) : -1;
+  if (i >= 0) return i;
   const list = names.map((n) => `'${n}'`).join(', ');
-  if (typeof value !== 'string') throw new TypeError(`${fn}: \`${name}\` must be one of ${list}, got ${describe(value)}`);
-  const i = names.indexOf(value);
-  if (i < 0) throw new RangeError(`${fn}: \`${name}\` must be one of ${list}, got ${describe(value)}`);
-  return i;
+  throw new (typeof value === 'string' ? RangeError : TypeError)(`${fn}: \`${name}\` must be one of ${list}, got ${describe(value)}`);
 }
 
 /** An integer in [lo, hi]. */
