@@ -29,17 +29,27 @@ before(async () => {
 });
 
 /**
- * The wasm export `name` of `args`: its first `width` outputs, or the error
- * the API must throw for them (the core's, named `fn`; an argument error
- * when an input is not finite).
+ * The reference of a JS path: `call(i)` calls the raw wasm export of the
+ * i-th inputs and returns its status; `inputs(i)` lists those inputs (numbers).
+ * Its outcome is the export's first `width` outputs, or the error the API must
+ * throw: the core's (named `fn`), or an argument error when an input is not finite.
  */
-function viaCore(fn, name, width, ...args) {
-  if (core.raw(name)(...args) === 0) return Array.from(core.out().subarray(0, width));
-  if (!args.every(Number.isFinite)) throw new TypeError('an argument error');
-  throw core.coreError(fn);
-}
+const viaCore = (fn, call, inputs) => ({ fn, call, inputs });
 const Q = (q) => [q.w, q.x, q.y, q.z];
 const V = (v) => [v.x, v.y, v.z];
+/** The references of a one-quaternion export over `qs`, a two-quaternion one over `pairs`, and rotate's over [q, v] `cases`. */
+function quatRef(fn, qs) {
+  const f = core.raw(fn);
+  return viaCore(fn, (i) => { const q = qs[i]; return f(q.w, q.x, q.y, q.z); }, (i) => Q(qs[i]));
+}
+function pairRef(fn, pairs) {
+  const f = core.raw(fn);
+  return viaCore(fn, (i) => { const [a, b] = pairs[i]; return f(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z); }, (i) => [...Q(pairs[i][0]), ...Q(pairs[i][1])]);
+}
+function rotateRef(cases) {
+  const f = core.raw('rotate');
+  return viaCore('rotate', (i) => { const [q, v] = cases[i]; return f(q.w, q.x, q.y, q.z, v.x, v.y, v.z); }, (i) => [...Q(cases[i][0]), ...V(cases[i][1])]);
+}
 
 const rng = createRng(0x11d);
 /** 2^k, exactly, for any k ≥ −1074 (in steps: 2^k itself need not be a double). */
@@ -91,7 +101,7 @@ function vec() {
 const describeError = (e) => (e instanceof TypeError || e instanceof RangeError ? 'an argument error' : `${e.constructor.name} ${e.code} ${e.message}`);
 
 /**
- * Runs `api(i)` (the API) and `reference(i)` (viaCore) for i < n; each
+ * Runs `api(i)` (the API) and the `reference` (viaCore) for i < n; each
  * result is flattened into `width` doubles, errors recorded by index; then
  * compares bits and errors.
  */
@@ -113,7 +123,13 @@ function compare(name, n, width, api, reference) {
     }
     return { values, errors };
   };
-  const js = run(api), wasm = run(reference);
+  const js = run(api);
+  const wasm = { values: new Float64Array(width * n), errors: new Map() };
+  const out = core.out();
+  for (let i = 0; i < n; ++i) {
+    if (reference.call(i) === 0) for (let k = 0; k < width; ++k) wasm.values[width * i + k] = out[k];
+    else wasm.errors.set(i, reference.inputs(i).every(Number.isFinite) ? describeError(core.coreError(reference.fn)) : 'an argument error');
+  }
   const a = new BigUint64Array(js.values.buffer), b = new BigUint64Array(wasm.values.buffer);
   let mismatches = 0, first = -1;
   for (let k = 0; k < a.length; ++k) {
@@ -136,24 +152,24 @@ test('multiply, dot: bit-identical with the core on 10⁶ seeded pairs', () => {
     return [a, partner(a)];
   });
   const o = { w: 0, x: 0, y: 0, z: 0 };
-  const m = compare('multiply', N, 4, (i) => qk.multiply(pairs[i][0], pairs[i][1], o), (i) => viaCore('multiply', 'multiply', 4, ...Q(pairs[i][0]), ...Q(pairs[i][1])));
+  const m = compare('multiply', N, 4, (i) => qk.multiply(pairs[i][0], pairs[i][1], o), pairRef('multiply', pairs));
   assert.ok(m.errors > 1000, `multiply: the inputs reach its errors (${m.errors})`);
-  compare('dot', N, 1, (i) => qk.dot(pairs[i][0], pairs[i][1]), (i) => viaCore('dot', 'dot', 1, ...Q(pairs[i][0]), ...Q(pairs[i][1])));
+  compare('dot', N, 1, (i) => qk.dot(pairs[i][0], pairs[i][1]), pairRef('dot', pairs));
 });
 
 test('conjugate, inverse, normalize: bit-identical with the core on 10⁶ seeded quaternions', () => {
   const qs = inputs(N, quat);
-  compare('conjugate', N, 4, (i) => qk.conjugate(qs[i]), (i) => viaCore('conjugate', 'conjugate', 4, ...Q(qs[i])));
+  compare('conjugate', N, 4, (i) => qk.conjugate(qs[i]), quatRef('conjugate', qs));
   const o = { w: 0, x: 0, y: 0, z: 0 };
-  const inv = compare('inverse', N, 4, (i) => qk.inverse(qs[i], o), (i) => viaCore('inverse', 'inverse', 4, ...Q(qs[i])));
-  const nrm = compare('normalize', N, 4, (i) => qk.normalize(qs[i], o), (i) => viaCore('normalize', 'normalize', 4, ...Q(qs[i])));
+  const inv = compare('inverse', N, 4, (i) => qk.inverse(qs[i], o), quatRef('inverse', qs));
+  const nrm = compare('normalize', N, 4, (i) => qk.normalize(qs[i], o), quatRef('normalize', qs));
   assert.ok(inv.errors > 1000 && nrm.errors > 1000, 'the inputs reach the zero and non-finite errors');
 });
 
 test('rotate: bit-identical with the core on 10⁶ seeded quaternion–vector pairs', () => {
   const cases = inputs(N, () => [quat(), vec()]);
   const o = { x: 0, y: 0, z: 0 };
-  compare('rotate', N, 3, (i) => qk.rotate(cases[i][0], cases[i][1], o), (i) => viaCore('rotate', 'rotate', 3, ...Q(cases[i][0]), ...V(cases[i][1])));
+  compare('rotate', N, 3, (i) => qk.rotate(cases[i][0], cases[i][1], o), rotateRef(cases));
 });
 
 test('named edge cases: 0°, 180°, q and −q, non-unit, zero, subnormal, huge, NaN, Infinity', () => {
@@ -163,11 +179,11 @@ test('named edge cases: 0°, 180°, q and −q, non-unit, zero, subnormal, huge,
     { w: NaN, x: 0, y: 0, z: 0 }, { w: 1, x: Infinity, y: 0, z: 0 }, { w: 1e-160, x: 1e-160, y: 0, z: 0 }];
   const pairs = named.flatMap((a) => named.map((b) => [a, b]));
   const n = pairs.length;
-  const pair = (fn, name, width) => (i) => viaCore(fn, name, width, ...Q(pairs[i][0]), ...Q(pairs[i][1]));
-  compare('multiply (named)', n, 4, (i) => qk.multiply(...pairs[i]), pair('multiply', 'multiply', 4));
-  compare('dot (named)', n, 1, (i) => qk.dot(...pairs[i]), pair('dot', 'dot', 1));
-  for (const fn of ['conjugate', 'inverse', 'normalize']) compare(`${fn} (named)`, named.length, 4, (i) => qk[fn](named[i]), (i) => viaCore(fn, fn, 4, ...Q(named[i])));
-  compare('rotate (named)', named.length, 3, (i) => qk.rotate(named[i], { x: 1, y: -2, z: 3 }), (i) => viaCore('rotate', 'rotate', 3, ...Q(named[i]), 1, -2, 3));
+  compare('multiply (named)', n, 4, (i) => qk.multiply(...pairs[i]), pairRef('multiply', pairs));
+  compare('dot (named)', n, 1, (i) => qk.dot(...pairs[i]), pairRef('dot', pairs));
+  for (const fn of ['conjugate', 'inverse', 'normalize']) compare(`${fn} (named)`, named.length, 4, (i) => qk[fn](named[i]), quatRef(fn, named));
+  const v = { x: 1, y: -2, z: 3 }, withV = named.map((q) => [q, v]);
+  compare('rotate (named)', named.length, 3, (i) => qk.rotate(...withV[i]), rotateRef(withV));
 });
 
 test('the hook is no part of the API: a non-enumerable symbol, not in the declarations', async () => {
