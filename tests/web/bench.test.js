@@ -12,9 +12,9 @@ test('bench.html at N = 64: every batch and single-op row is timed and matches t
   const { rows, build, userAgent } = await runBenchPage({ sizes: [64], reps: 1 });
   assert.match(userAgent, /Chrome/);
   assert.match(build, /simd|scalar/);
-  // batch: 5 operations × 2 types × 4 (quatkit heap, quatkit typed, gl-matrix, three); single: 4 operations × 3 libraries.
+  // batch: 5 operations × 2 types × 4 (quatkit heap, quatkit typed, gl-matrix, three); single: 8 operations × 3 libraries.
   assert.equal(rows.filter((r) => r.group === 'batch').length, 40);
-  assert.equal(rows.filter((r) => r.group === 'single').length, 12);
+  assert.equal(rows.filter((r) => r.group === 'single').length, 24);
   for (const r of rows) {
     const what = `${r.group} ${r.op} ${r.kind} ${r.lib}`;
     assert.ok(r.error <= r.bound, `${what}: max error ${r.error} > ${r.bound}`);
@@ -40,7 +40,7 @@ test('a visitor presses Run: the tables fill in and every result is within its b
   assert.equal(await page.getAttribute('body', 'data-state'), 'done', await page.textContent('#bench-status'));
   // One table row per (type, operation) at one N, one per single operation.
   assert.equal(await page.$$eval('#bench-batch tbody tr', (trs) => trs.length), 10);
-  assert.equal(await page.$$eval('#bench-single tbody tr', (trs) => trs.length), 4);
+  assert.equal(await page.$$eval('#bench-single tbody tr', (trs) => trs.length), 8);
   assert.deepEqual(seen.errors, []);
   assert.deepEqual(seen.failed, []);
   // And the playground links to it.
