@@ -1,6 +1,6 @@
 // Rotating vectors (quatkit/rotate.hpp), axis–angle (axis_angle.hpp) and the
 // rotation vector (rotation_vector.hpp).
-import { R, readQuat, badQuat, finite4, readVec, readVecAfterX, num, checkVecOut, degreesOption } from './validate.js';
+import { R, readQuat, badQuat, finite4, readVec, readVecAfterX, num, checkVecOut, degreesOption, writeVec } from './validate.js';
 
 export function rotation({ raw, out, coreError, quatResult, vecResult, toRadians, toDegrees }) {
   const rotate = raw('rotate'), rotateSandwich = raw('rotate_sandwich'), rotateInverse = raw('rotate_inverse');
@@ -16,6 +16,19 @@ export function rotation({ raw, out, coreError, quatResult, vecResult, toRadians
     if (f(w, x, y, z, vx, vy, vz) !== 0) throw coreError(fn);
     return vecResult(fn, o);
   };
+  /**
+   * rotate of the values read: rotate.hpp's t = 2 (u × v), v' = v + s t + u × t
+   * in JS, the same operations in the same order, or the core (an overflow:
+   * its error).  Its own function, so that rotate stays small enough to inline.
+   */
+  function rotated(o, w, x, y, z, vx, vy, vz) {
+    const tx = 2 * (y * vz - z * vy), ty = 2 * (z * vx - x * vz), tz = 2 * (x * vy - y * vx);
+    const rx = vx + w * tx + (y * tz - z * ty), ry = vy + w * ty + (z * tx - x * tz), rz = vz + w * tz + (x * ty - y * tx);
+    checkVecOut('rotate', o);
+    if (rx - rx + (ry - ry) + (rz - rz) === 0) return o === undefined ? { x: rx, y: ry, z: rz } : writeVec('rotate', o, rx, ry, rz);
+    if (rotate(w, x, y, z, vx, vy, vz) !== 0) throw coreError('rotate');
+    return vecResult('rotate', o);
+  }
   return {
     // The hot path (bench/): its own function, so its call site sees one wasm function, and its own locals, checked by finite4 (see validate.js).
     rotate(q, v, o) {
@@ -35,9 +48,7 @@ export function rotation({ raw, out, coreError, quatResult, vecResult, toRadians
         vy = R[1];
         vz = R[2];
       }
-      checkVecOut('rotate', o);
-      if (rotate(w, x, y, z, vx, vy, vz) !== 0) throw coreError('rotate');
-      return vecResult('rotate', o);
+      return rotated(o, w, x, y, z, vx, vy, vz);
     },
     rotateSandwich: rotator('rotateSandwich', rotateSandwich),
     rotateInverse: rotator('rotateInverse', rotateInverse),

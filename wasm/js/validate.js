@@ -75,6 +75,10 @@ function badComponents(fn, name, keys, values) {
 /** True when w, x, y, z (components just read) are finite numbers: the hot paths' check. */
 export const finite4 = (w, x, y, z) =>
   typeof w === 'number' && typeof x === 'number' && typeof y === 'number' && typeof z === 'number' && w - w + (x - x) + (y - y) + (z - z) === 0;
+/** True for an object (not null): what the hot paths read components of. */
+export const isObject = (v) => typeof v === 'object' && v !== null;
+/** True when w, x, y, z are numbers (multiply: its finiteness is its product's). */
+export const numbers4 = (w, x, y, z) => typeof w === 'number' && typeof x === 'number' && typeof y === 'number' && typeof z === 'number';
 /** finite4 of two quaternions at once (one expression: composed of two finite4 calls, slerp took 20 ns more). */
 export const finite8 = (aw, ax, ay, az, bw, bx, by, bz) =>
   typeof aw === 'number' && typeof ax === 'number' && typeof ay === 'number' && typeof az === 'number' &&
@@ -258,11 +262,10 @@ export function transpose(T, n, at = 0) {
 /** The index of `value` in `names`; `fallback` (an index) when undefined and optional. */
 export function choice(fn, name, value, names, fallback) {
   if (value === undefined && fallback !== undefined) return fallback;
+  const i = typeof value === 'string' ? names.indexOf(value) : -1;
+  if (i >= 0) return i;
   const list = names.map((n) => `'${n}'`).join(', ');
-  if (typeof value !== 'string') throw new TypeError(`${fn}: \`${name}\` must be one of ${list}, got ${describe(value)}`);
-  const i = names.indexOf(value);
-  if (i < 0) throw new RangeError(`${fn}: \`${name}\` must be one of ${list}, got ${describe(value)}`);
-  return i;
+  throw new (typeof value === 'string' ? RangeError : TypeError)(`${fn}: \`${name}\` must be one of ${list}, got ${describe(value)}`);
 }
 
 /** An integer in [lo, hi]. */

@@ -1,0 +1,194 @@
+// The single operations whose common path is the core's formula transcribed
+// into JS (multiply, dot, conjugate, inverse, normalize, rotate: see
+// wasm/js/api.js; fromAxisAngle and slerp stay in wasm, bench/notes.md says
+// why) give the wasm core's results bit
+// for bit, and its errors: each is run on 10⁶ seeded inputs (plus the named
+// edge cases) through the API and through its raw wasm export (reached by
+// the non-enumerable Symbol.for('quatkit.core') hook, no part of the API),
+// and the two are compared as bits (BigUint64Array views: −0 ≠ +0) and as
+// errors: the core's error (class, code, message) where the inputs are
+// finite, and where one is NaN or ±Infinity, an argument error from the API
+// (TypeError/RangeError: validate.js, tested by hostile.test.js) exactly
+// where the export refuses it too.
+// The inputs reach every path: unit and non-unit, 0°, 180°, q and −q,
+// equal, antipodal and nearly antipodal pairs, zero, subnormal and huge
+// components (the rescaled paths, which the JS paths leave to the core),
+// products that overflow, NaN and ±Infinity (whose errors must be the same
+// errors).  The package's scalar API is double only
+// (the float kernels are batch ones, all in wasm), so there is no float run.
+import { test, before } from 'node:test';
+import assert from 'node:assert/strict';
+import createQuatkitDefault from 'quatkit';
+import { createRng } from './support/rng.js';
+
+const N = 1_000_000;
+let qk, core;
+before(async () => {
+  qk = await createQuatkitDefault();
+  core = qk[Symbol.for('quatkit.core')];
+});
+
+/**
+ * The reference of a JS path: `call(i)` calls the raw wasm export of the
+ * i-th inputs and returns its status; `inputs(i)` lists those inputs (numbers).
+ * Its outcome is the export's first `width` outputs, or the error the API must
+ * throw: the core's (named `fn`), or an argument error when an input is not finite.
+ */
+const viaCore = (fn, call, inputs) => ({ fn, call, inputs });
+const Q = (q) => [q.w, q.x, q.y, q.z];
+const V = (v) => [v.x, v.y, v.z];
+/** The references of a one-quaternion export over `qs`, a two-quaternion one over `pairs`, and rotate's over [q, v] `cases`. */
+function quatRef(fn, qs) {
+  const f = core.raw(fn);
+  return viaCore(fn, (i) => { const q = qs[i]; return f(q.w, q.x, q.y, q.z); }, (i) => Q(qs[i]));
+}
+function pairRef(fn, pairs) {
+  const f = core.raw(fn);
+  return viaCore(fn, (i) => { const [a, b] = pairs[i]; return f(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z); }, (i) => [...Q(pairs[i][0]), ...Q(pairs[i][1])]);
+}
+function rotateRef(cases) {
+  const f = core.raw('rotate');
+  return viaCore('rotate', (i) => { const [q, v] = cases[i]; return f(q.w, q.x, q.y, q.z, v.x, v.y, v.z); }, (i) => [...Q(cases[i][0]), ...V(cases[i][1])]);
+}
+
+const rng = createRng(0x11d);
+/** 2^k, exactly, for any k ≥ −1074 (in steps: 2^k itself need not be a double). */
+const pow2 = (k) => (k < -1000 ? 2 ** (k + 1000) * 2 ** -1000 : 2 ** k);
+const edges = [0, -0, 1, -1, 0.5, 5e-324, -5e-324, 2 ** -1022, 2 ** -1060, 1e-160, 1e-300, 1.7976931348623157e308, -1.7976931348623157e308, 1e154, 1e300, 2 ** 510];
+const nonFinite = [NaN, Infinity, -Infinity];
+
+/** A component: mostly ordinary, sometimes of a random binade (subnormal to huge), an edge value, or (rarely) NaN/±inf. */
+function component(scale) {
+  const r = rng.float();
+  if (r < 0.8) return scale * rng.range(-1, 1);
+  if (r < 0.9) return rng.range(-2, 2) * pow2(rng.int(2098) - 1074);
+  if (r < 0.998) return rng.pick(edges);
+  return rng.pick(nonFinite);
+}
+/** A quaternion: unit, scaled, per-component wild, 0°/180°, or a mix. */
+function quat() {
+  const r = rng.float();
+  if (r < 0.45) return rng.unitQuat();
+  if (r < 0.6) {
+    const u = rng.unitQuat(), s = pow2(rng.int(2040) - 1020);
+    return { w: u.w * s, x: u.x * s, y: u.y * s, z: u.z * s };
+  }
+  if (r < 0.65) return { w: 0, x: rng.range(-1, 1), y: rng.range(-1, 1), z: rng.range(-1, 1) }; // 180°
+  if (r < 0.68) return rng.pick([{ w: 1, x: 0, y: 0, z: 0 }, { w: -1, x: 0, y: 0, z: 0 }, { w: 0, x: 0, y: 0, z: 0 }, { w: -0, x: -0, y: 0, z: -0 }]);
+  const scale = rng.pick([1, 1e-150, 1e150, 2 ** -1030]);
+  return { w: component(scale), x: component(scale), y: component(scale), z: component(scale) };
+}
+const neg = (q) => ({ w: -q.w, x: -q.x, y: -q.y, z: -q.z });
+/** A second quaternion related to a: equal, −a, a nudged, −a nudged, or independent. */
+function partner(a) {
+  const r = rng.float();
+  if (r < 0.1) return { ...a };
+  if (r < 0.2) return neg(a);
+  if (r < 0.35) {
+    const e = pow2(-rng.int(60) - 1), s = r < 0.28 ? 1 : -1;
+    return { w: s * a.w + e * rng.normal(), x: s * a.x + e * rng.normal(), y: s * a.y + e * rng.normal(), z: s * a.z + e * rng.normal() };
+  }
+  return quat();
+}
+function vec() {
+  const r = rng.float();
+  if (r < 0.7) return rng.vec3(rng.pick([1, 10, 1e-3]));
+  if (r < 0.75) return { x: 0, y: 0, z: 0 };
+  const scale = rng.pick([1, 1e-200, 1e200]);
+  return { x: component(scale), y: component(scale), z: component(scale) };
+}
+/** An error as the comparison sees it: the argument errors as one kind, the core's by class, code and message. */
+const describeError = (e) => (e instanceof TypeError || e instanceof RangeError ? 'an argument error' : `${e.constructor.name} ${e.code} ${e.message}`);
+
+/**
+ * Runs `api(i)` (the API) and the `reference` (viaCore) for i < n; each
+ * result is flattened into `width` doubles, errors recorded by index; then
+ * compares bits and errors.
+ */
+function compare(name, n, width, api, reference) {
+  const flat = (r, into, at) => {
+    if (typeof r === 'number') into[at] = r;
+    else if (Array.isArray(r)) into.set(r, at);
+    else if ('w' in r) ((into[at] = r.w), (into[at + 1] = r.x), (into[at + 2] = r.y), (into[at + 3] = r.z));
+    else ((into[at] = r.x), (into[at + 1] = r.y), (into[at + 2] = r.z));
+  };
+  const run = (call) => {
+    const values = new Float64Array(width * n), errors = new Map();
+    for (let i = 0; i < n; ++i) {
+      try {
+        flat(call(i), values, width * i);
+      } catch (error) {
+        errors.set(i, describeError(error));
+      }
+    }
+    return { values, errors };
+  };
+  const js = run(api);
+  const wasm = { values: new Float64Array(width * n), errors: new Map() };
+  const out = core.out();
+  for (let i = 0; i < n; ++i) {
+    if (reference.call(i) === 0) for (let k = 0; k < width; ++k) wasm.values[width * i + k] = out[k];
+    else wasm.errors.set(i, reference.inputs(i).every(Number.isFinite) ? describeError(core.coreError(reference.fn)) : 'an argument error');
+  }
+  const a = new BigUint64Array(js.values.buffer), b = new BigUint64Array(wasm.values.buffer);
+  let mismatches = 0, first = -1;
+  for (let k = 0; k < a.length; ++k) {
+    if (a[k] !== b[k]) {
+      if (first < 0) first = k;
+      ++mismatches;
+    }
+  }
+  assert.equal(mismatches, 0, `${name}: ${mismatches} components differ; first at call ${Math.floor(first / width)}: JS ${js.values[first]}, wasm ${wasm.values[first]}`);
+  assert.deepEqual(js.errors, wasm.errors, `${name}: the errors differ`);
+  return { errors: wasm.errors.size };
+}
+
+/** Inputs for n calls, made once (both runs read the same objects). */
+const inputs = (n, make) => Array.from({ length: n }, make);
+
+test('multiply, dot: bit-identical with the core on 10⁶ seeded pairs', () => {
+  const pairs = inputs(N, () => {
+    const a = quat();
+    return [a, partner(a)];
+  });
+  const o = { w: 0, x: 0, y: 0, z: 0 };
+  const m = compare('multiply', N, 4, (i) => qk.multiply(pairs[i][0], pairs[i][1], o), pairRef('multiply', pairs));
+  assert.ok(m.errors > 1000, `multiply: the inputs reach its errors (${m.errors})`);
+  compare('dot', N, 1, (i) => qk.dot(pairs[i][0], pairs[i][1]), pairRef('dot', pairs));
+});
+
+test('conjugate, inverse, normalize: bit-identical with the core on 10⁶ seeded quaternions', () => {
+  const qs = inputs(N, quat);
+  compare('conjugate', N, 4, (i) => qk.conjugate(qs[i]), quatRef('conjugate', qs));
+  const o = { w: 0, x: 0, y: 0, z: 0 };
+  const inv = compare('inverse', N, 4, (i) => qk.inverse(qs[i], o), quatRef('inverse', qs));
+  const nrm = compare('normalize', N, 4, (i) => qk.normalize(qs[i], o), quatRef('normalize', qs));
+  assert.ok(inv.errors > 1000 && nrm.errors > 1000, 'the inputs reach the zero and non-finite errors');
+});
+
+test('rotate: bit-identical with the core on 10⁶ seeded quaternion–vector pairs', () => {
+  const cases = inputs(N, () => [quat(), vec()]);
+  const o = { x: 0, y: 0, z: 0 };
+  compare('rotate', N, 3, (i) => qk.rotate(cases[i][0], cases[i][1], o), rotateRef(cases));
+});
+
+test('named edge cases: 0°, 180°, q and −q, non-unit, zero, subnormal, huge, NaN, Infinity', () => {
+  const q90 = { w: Math.SQRT1_2, x: Math.SQRT1_2, y: 0, z: 0 }, q180 = { w: 0, x: 0, y: 1, z: 0 }, id = { w: 1, x: 0, y: 0, z: 0 };
+  const named = [id, q90, q180, neg(q90), { w: 2, x: -3, y: 0.5, z: 7 }, { w: 0, x: 0, y: 0, z: 0 }, { w: 5e-324, x: 0, y: -5e-324, z: 0 },
+    { w: 1e300, x: -1e300, y: 1e300, z: 1e-300 }, { w: 1.7976931348623157e308, x: 1.7976931348623157e308, y: 0, z: 0 },
+    { w: NaN, x: 0, y: 0, z: 0 }, { w: 1, x: Infinity, y: 0, z: 0 }, { w: 1e-160, x: 1e-160, y: 0, z: 0 }];
+  const pairs = named.flatMap((a) => named.map((b) => [a, b]));
+  const n = pairs.length;
+  compare('multiply (named)', n, 4, (i) => qk.multiply(...pairs[i]), pairRef('multiply', pairs));
+  compare('dot (named)', n, 1, (i) => qk.dot(...pairs[i]), pairRef('dot', pairs));
+  for (const fn of ['conjugate', 'inverse', 'normalize']) compare(`${fn} (named)`, named.length, 4, (i) => qk[fn](named[i]), quatRef(fn, named));
+  const v = { x: 1, y: -2, z: 3 }, withV = named.map((q) => [q, v]);
+  compare('rotate (named)', named.length, 3, (i) => qk.rotate(...withV[i]), rotateRef(withV));
+});
+
+test('the hook is no part of the API: a non-enumerable symbol, not in the declarations', async () => {
+  assert.equal(Object.getOwnPropertyDescriptor(qk, Symbol.for('quatkit.core')).enumerable, false);
+  const { readFile } = await import('node:fs/promises');
+  const declarations = await readFile(new URL('../../wasm/quatkit.d.ts', import.meta.url), 'utf8');
+  assert.ok(!declarations.includes('quatkit.core'));
+});
