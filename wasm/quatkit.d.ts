@@ -74,6 +74,7 @@ export type ErrorCode = 'zero_norm' | 'non_finite' | 'parallel_vectors' | 'not_a
  * ```
  */
 export class QuatkitError extends Error {
+  /** Made by the library; `position` defaults to 0. */
   constructor(message: string, code: ErrorCode, position?: number);
   /** The core's error code. */
   readonly code: ErrorCode;
@@ -116,6 +117,7 @@ export interface HeapArray<K extends HeapKind = HeapKind> {
 }
 /** The HeapArray class of one loaded module (for instanceof, or `new HeapArray('f32', n)`). */
 export interface HeapArrayConstructor {
+  /** `length` scalars of `kind` in the wasm heap, as allocF32 / allocF64 make them. */
   new <K extends HeapKind>(kind: K, length: number): HeapArray<K>;
   readonly prototype: HeapArray;
 }

@@ -36,14 +36,50 @@ template <class T> constexpr quaternion<T> operator*(const quaternion<T>& a, con
           a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
           a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
 }
+/// In-place a = a + b (and a − b, a·b, a·k, a / k below).
+/// @code
+/// quatd q{1, 0, 0, 0};
+/// q += quatd{0, 1, 0, 0};
+/// q *= 2.0;
+/// std::cout << q << '\n';
+/// // → [2, (2, 0, 0)]
+/// @endcode
 template <class T> constexpr quaternion<T>& operator+=(quaternion<T>& a, const quaternion<T>& b) noexcept { return a = a + b; }
+/// In-place a = a − b.
+/// @code
+/// quatd q{1, 1, 0, 0};
+/// q -= quatd{0, 1, 0, 0};
+/// std::cout << q << '\n';
+/// // → [1, (0, 0, 0)]
+/// @endcode
 template <class T> constexpr quaternion<T>& operator-=(quaternion<T>& a, const quaternion<T>& b) noexcept { return a = a - b; }
+/// In-place a = a · b (b applied first as rotations), or a = a · k.
+/// @code
+/// quatd q = from_axis_angle(vec3d{0, 0, 1}, radians_from_degrees(30.0));
+/// q *= from_axis_angle(vec3d{0, 0, 1}, radians_from_degrees(60.0));
+/// std::cout << degrees_from_radians(angle(q)) << '\n';
+/// // → 90
+/// @endcode
 template <class T> constexpr quaternion<T>& operator*=(quaternion<T>& a, const quaternion<T>& b) noexcept { return a = a * b; }
 template <class T> constexpr quaternion<T>& operator*=(quaternion<T>& a, typename quaternion<T>::value_type k) noexcept { return a = a * k; }
+/// In-place a = a / k.
+/// @code
+/// quatd q{2, 0, 0, 2};
+/// q /= 2.0;
+/// std::cout << q << '\n';
+/// // → [1, (0, 0, 1)]
+/// @endcode
 template <class T> constexpr quaternion<T>& operator/=(quaternion<T>& a, typename quaternion<T>::value_type k) noexcept { return a = a / k; }
 
 /// Composition of rotations, named: `compose(second, first)` = second * first,
 /// the rotation that applies `first`, then `second`.
+/// @code
+/// // a quarter turn about z first, then a half turn about x
+/// const quatd first = from_axis_angle(vec3d{0, 0, 1}, radians_from_degrees(90.0));
+/// const quatd second = from_axis_angle(vec3d{1, 0, 0}, radians_from_degrees(180.0));
+/// std::cout << format(compose(second, first), notation::array_wxyz, 6) << '\n';
+/// // → [4.32978e-17, 0.707107, -0.707107, 4.32978e-17]
+/// @endcode
 template <class T> constexpr quaternion<T> compose(const quaternion<T>& second, const quaternion<T>& first) noexcept {
   return second * first;
 }
@@ -70,6 +106,10 @@ template <class T> T norm(const quaternion<T>& q) noexcept {
 }
 
 /// The conjugate [s, −v]; for a unit quaternion, also its inverse.
+/// @code
+/// std::cout << conjugate(quatd{1, 2, 3, 4}) << '\n';
+/// // → [1, (-2, -3, -4)]
+/// @endcode
 template <class T> constexpr quaternion<T> conjugate(const quaternion<T>& q) noexcept { return {q.w, -q.x, -q.y, -q.z}; }
 
 namespace detail {
@@ -134,6 +174,12 @@ quaternion<T> normalized_rare(const quaternion<T>& q, T s2) noexcept {
 /// Where `normalized` succeeds the two agree bit for bit: the common case (a
 /// sum of squares in the normal range) is the same one multiply, and only a
 /// tiny, huge or non-finite q takes the slower checked path.
+/// @code
+/// std::cout << try_normalized(quatd{0, 3, 0, 4}).value() << '\n';
+/// std::cout << to_string(try_normalized(quatd::zero()).error().code) << '\n';
+/// // → [0, (0.6000000000000001, 0, 0.8)]
+/// // → zero_norm
+/// @endcode
 template <class T> result<quaternion<T>> try_normalized(const quaternion<T>& q) noexcept {
   const T s2 = squared_norm(q);
   if (std::isnormal(s2)) return q * (T(1) / std::sqrt(s2));
@@ -174,6 +220,10 @@ template <class T> QUATKIT_DETAIL_RARE quaternion<T> inverse_rare(const quaterni
 /// component or when q⁻¹ overflows (‖q‖ below ~1/max, only for q of
 /// subnormal size).  Where it succeeds it equals `inverse` bit for bit (the same
 /// two paths).
+/// @code
+/// std::cout << try_inverse(quatd{1, 1, 0, 0}).value() << '\n';
+/// // → [0.5, (-0.5, -0, -0)]
+/// @endcode
 template <class T> result<quaternion<T>> try_inverse(const quaternion<T>& q) noexcept {
   if (!is_finite(q)) return error{errc::non_finite, "inverse: q has a NaN or infinite component"};
   if (q.w == 0 && q.x == 0 && q.y == 0 && q.z == 0)
@@ -194,6 +244,11 @@ template <class T> result<quaternion<T>> try_inverse(const quaternion<T>& q) noe
 /// reports it).  Precondition: q ≠ 0.  Fallback: the inverse of zero is zero
 /// (finite, documented, as in Eigen).  NaN/inf components propagate.  For a
 /// unit quaternion `conjugate` is the same and cheaper.
+/// @code
+/// const quatd q{1, 1, 0, 0};
+/// std::cout << inverse(q) << ' ' << q * inverse(q) << '\n';
+/// // → [0.5, (-0.5, -0, -0)] [1, (0, 0, 0)]
+/// @endcode
 template <class T> quaternion<T> inverse(const quaternion<T>& q) noexcept {
   const T s2 = squared_norm(q);
   if (detail::square_sum_in_range(s2)) return conjugate(q) * (T(1) / s2);
@@ -203,12 +258,21 @@ template <class T> quaternion<T> inverse(const quaternion<T>& q) noexcept {
 /// True when |‖q‖ − 1| ≤ tol.  The default tolerance suits values that went
 /// through a few dozen operations.  A non-unit q does not describe an
 /// isometry through the sheet's matrix M_q (sheet, note 8).
+/// @code
+/// std::cout << is_unit(quatd{0.6, 0, 0.8, 0}) << ' ' << is_unit(quatd{1, 0, 0, 1}) << '\n';
+/// // → 1 0
+/// @endcode
 template <class T> bool is_unit(const quaternion<T>& q, typename quaternion<T>::value_type tol = T(16) * std::numeric_limits<T>::epsilon()) noexcept {
   return std::fabs(norm(q) - T(1)) <= tol;
 }
 
 /// Component-wise comparison within an absolute tolerance: max |aᵢ − bᵢ| ≤ tol.
 /// Does not treat q and −q as equal; see `same_rotation`.
+/// @code
+/// const quatd q{0.6, 0, 0.8, 0};
+/// std::cout << approx_equal(q, quatd{0.6, 0, 0.8000001, 0}, 1e-6) << ' ' << approx_equal(q, -q, 1e-6) << '\n';
+/// // → 1 0
+/// @endcode
 template <class T> bool approx_equal(const quaternion<T>& a, const quaternion<T>& b, typename quaternion<T>::value_type tol) noexcept {
   return std::fabs(a.w - b.w) <= tol && std::fabs(a.x - b.x) <= tol && std::fabs(a.y - b.y) <= tol &&
          std::fabs(a.z - b.z) <= tol;
@@ -216,6 +280,11 @@ template <class T> bool approx_equal(const quaternion<T>& a, const quaternion<T>
 
 /// True when a and b describe the same rotation (sheet, section 4: q and −q
 /// do): a ≈ b or a ≈ −b component-wise within tol.  Compare unit quaternions.
+/// @code
+/// const quatd q{0.6, 0, 0.8, 0};
+/// std::cout << same_rotation(q, -q, 1e-12) << '\n';
+/// // → 1
+/// @endcode
 template <class T> bool same_rotation(const quaternion<T>& a, const quaternion<T>& b, typename quaternion<T>::value_type tol) noexcept {
   return approx_equal(a, b, tol) || approx_equal(a, -b, tol);
 }
@@ -224,6 +293,10 @@ template <class T> bool same_rotation(const quaternion<T>& a, const quaternion<T
 /// the first non-zero of x, y, z is made positive.  Signed zeros are cleared
 /// to +0, so two quaternions for the same rotation have bit-identical
 /// canonical forms.  Idempotent.
+/// @code
+/// std::cout << canonical(quatd{-0.6, 0, -0.8, 0}) << '\n';
+/// // → [0.6, (0, 0.8, 0)]
+/// @endcode
 template <class T> constexpr quaternion<T> canonical(const quaternion<T>& q) noexcept {
   bool flip = q.w < 0;
   if (q.w == 0) flip = q.x < 0 || (q.x == 0 && (q.y < 0 || (q.y == 0 && q.z < 0)));

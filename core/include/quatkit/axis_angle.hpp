@@ -21,6 +21,10 @@ struct axis_angle {
 
 /// The rotation by `angle` radians about `axis` (any non-zero length).
 /// Precondition: axis ≠ 0.  Fallback: a zero axis gives the identity.
+/// @code
+/// std::cout << from_axis_angle(vec3d{0, 0, 2}, radians_from_degrees(90.0)) << '\n';
+/// // → [0.7071067811865476, (0, 0, 0.7071067811865475)]
+/// @endcode
 template <class T> quaternion<T> from_axis_angle(const vec3<T>& axis, T angle) noexcept {
   if (axis.x == 0 && axis.y == 0 && axis.z == 0) return quaternion<T>::identity();
   const vec3<T> u = normalized(axis);
@@ -31,6 +35,11 @@ template <class T> quaternion<T> from_axis_angle(const vec3<T>& axis, T angle) n
 /// The rotation by `angle` radians about `axis` (normalized here, so any
 /// non-zero length will do).  Checked: errc::zero_norm for a zero axis,
 /// errc::non_finite for NaN/inf input.
+/// @code
+/// const auto r = try_from_axis_angle(vec3d{0, 0, 0}, 1.0);
+/// std::cout << r.has_value() << ' ' << r.error().message << '\n';
+/// // → 0 from_axis_angle: axis is the zero vector
+/// @endcode
 template <class T> result<quaternion<T>> try_from_axis_angle(const vec3<T>& axis, T angle) noexcept {
   if (!is_finite(axis) || !std::isfinite(angle))
     return error{errc::non_finite, "from_axis_angle: axis or angle has a NaN or infinite component"};
@@ -81,6 +90,11 @@ template <class T> inline axis_angle<T> to_axis_angle_in_range(const quaternion<
 /// accurate near 0 and needs no clamping; the axis is flipped with s so that
 /// q and −q give the same answer.  For the identity (angle 0) the axis is
 /// the conventional (1, 0, 0).  Zero q gives angle 0 about (1, 0, 0).
+/// @code
+/// const auto aa = to_axis_angle(quatd{0.5, 0.5, 0.5, 0.5});
+/// std::cout << aa.axis.x << ' ' << aa.axis.y << ' ' << aa.axis.z << ' ' << degrees_from_radians(aa.angle) << '\n';
+/// // → 0.57735 0.57735 0.57735 120
+/// @endcode
 template <class T> axis_angle<T> to_axis_angle(const quaternion<T>& q) noexcept {
   // ‖q‖² out of the normal range (‖v‖ overflowing to inf gave the angle π for
   // 120° near the largest value; found by tests/core/test_magnitudes.cpp):
@@ -98,6 +112,10 @@ template <class T> QUATKIT_DETAIL_RARE axis_angle<T> to_axis_angle_rescaled(cons
 
 /// The rotation angle of q in [0, π]: 2·atan2(‖v‖, |s|) (as `to_axis_angle`
 /// computes it, also for a subnormal ‖v‖ and for q tiny or huge).
+/// @code
+/// std::cout << degrees_from_radians(angle(quatd{0.5, 0.5, 0.5, 0.5})) << '\n';
+/// // → 120
+/// @endcode
 template <class T> T angle(const quaternion<T>& q) noexcept {
   if (!detail::square_sum_in_range(squared_norm(q)) && is_finite(q) && !(q.w == 0 && q.x == 0 && q.y == 0 && q.z == 0))
     return detail::to_axis_angle_rescaled(q).angle;
@@ -108,8 +126,17 @@ template <class T> T angle(const quaternion<T>& q) noexcept {
 
 /// Convenience for user interfaces: degrees → radians (the library itself is radians only).
 /// Floating-point in, the same type out; an integer (`radians_from_degrees(90)`) gives a double.
+/// @code
+/// std::cout << radians_from_degrees(180.0) << ' ' << radians_from_degrees(90) << '\n';
+/// // → 3.14159 1.5708
+/// @endcode
 template <class T, std::enable_if_t<std::is_floating_point<T>::value, int> = 0>
 constexpr T radians_from_degrees(T degrees) noexcept { return degrees * (T(3.14159265358979323846264338327950288L) / 180); }
+/// radians · 180/π (an integer argument gives a double).
+/// @code
+/// std::cout << degrees_from_radians(1.0) << '\n';
+/// // → 57.2958
+/// @endcode
 template <class T, std::enable_if_t<std::is_floating_point<T>::value, int> = 0>
 constexpr T degrees_from_radians(T radians) noexcept { return radians * (180 / T(3.14159265358979323846264338327950288L)); }
 template <class I, std::enable_if_t<std::is_integral<I>::value, int> = 0>

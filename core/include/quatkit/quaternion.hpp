@@ -26,27 +26,71 @@ struct quaternion {
   T w = 1, x = 0, y = 0, z = 0;
 
   /// [w, (x, y, z)] from components given scalar first.
+  /// @code
+  /// std::cout << quatd::from_wxyz(0.5, 0.5, 0.5, 0.5) << '\n';
+  /// // → [0.5, (0.5, 0.5, 0.5)]
+  /// @endcode
   static constexpr quaternion from_wxyz(T w, T x, T y, T z) noexcept { return {w, x, y, z}; }
   /// From components given scalar last, as gl-matrix, three.js and glTF store them.
+  /// @code
+  /// // glTF, three.js and Eigen's coeffs() store the scalar last
+  /// std::cout << quatd::from_xyzw({0, 0, 0.6, 0.8}) << '\n';
+  /// // → [0.8, (0, 0, 0.6)]
+  /// @endcode
   static constexpr quaternion from_xyzw(T x, T y, T z, T w) noexcept { return {w, x, y, z}; }
   static constexpr quaternion from_wxyz(const std::array<T, 4>& a) noexcept { return {a[0], a[1], a[2], a[3]}; }
   static constexpr quaternion from_xyzw(const std::array<T, 4>& a) noexcept { return {a[3], a[0], a[1], a[2]}; }
   /// [s, v]: the sheet's notation, scalar part and vector part.
+  /// @code
+  /// std::cout << quatd::from_scalar_vector(0.8, vec3d{0, 0.6, 0}) << '\n';
+  /// // → [0.8, (0, 0.6, 0)]
+  /// @endcode
   static constexpr quaternion from_scalar_vector(T s, const vec3<T>& v) noexcept { return {s, v.x, v.y, v.z}; }
   /// The pure quaternion [0, v] that stands for the vector v in q v q⁻¹.
+  /// @code
+  /// std::cout << quatd::pure(vec3d{1, 2, 3}) << '\n';
+  /// // → [0, (1, 2, 3)]
+  /// @endcode
   static constexpr quaternion pure(const vec3<T>& v) noexcept { return {0, v.x, v.y, v.z}; }
   /// The identity [1, (0, 0, 0)]: the rotation that does nothing.
+  /// @code
+  /// std::cout << quatd::identity() << '\n';
+  /// // → [1, (0, 0, 0)]
+  /// @endcode
   static constexpr quaternion identity() noexcept { return {1, 0, 0, 0}; }
   /// The zero quaternion [0, (0, 0, 0)] (not a rotation).
+  /// @code
+  /// std::cout << quatd::zero() << ' ' << try_normalized(quatd::zero()).has_value() << '\n';
+  /// // → [0, (0, 0, 0)] 0
+  /// @endcode
   static constexpr quaternion zero() noexcept { return {0, 0, 0, 0}; }
 
   /// The scalar part s (= w).
+  /// @code
+  /// std::cout << quatd{0.8, 0, 0.6, 0}.scalar() << '\n';
+  /// // → 0.8
+  /// @endcode
   constexpr T scalar() const noexcept { return w; }
   /// The vector part v = (x, y, z).
+  /// @code
+  /// const vec3d v = quatd{0.8, 0, 0.6, 0}.vector();
+  /// std::cout << v.x << ' ' << v.y << ' ' << v.z << '\n';
+  /// // → 0 0.6 0
+  /// @endcode
   constexpr vec3<T> vector() const noexcept { return {x, y, z}; }
   /// Components scalar first: {w, x, y, z}.
+  /// @code
+  /// for (double c : quatd{0.8, 0, 0, 0.6}.to_wxyz()) std::cout << c << ' ';
+  /// std::cout << '\n';
+  /// // → 0.8 0 0 0.6
+  /// @endcode
   constexpr std::array<T, 4> to_wxyz() const noexcept { return {w, x, y, z}; }
   /// Components scalar last: {x, y, z, w}.
+  /// @code
+  /// for (double c : quatd{0.8, 0, 0, 0.6}.to_xyzw()) std::cout << c << ' ';
+  /// std::cout << '\n';
+  /// // → 0 0 0.6 0.8
+  /// @endcode
   constexpr std::array<T, 4> to_xyzw() const noexcept { return {x, y, z, w}; }
 
   /// Exact, component-wise equality (so q == −q is false, and NaN != NaN).

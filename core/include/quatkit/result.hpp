@@ -31,6 +31,10 @@ enum class errc {
 };
 
 /// A short, stable English name for an error code ("zero_norm", ...).
+/// @code
+/// std::cout << to_string(errc::zero_norm) << '\n';
+/// // → zero_norm
+/// @endcode
 constexpr const char* to_string(errc code) noexcept {
   switch (code) {
     case errc::zero_norm: return "zero_norm";
@@ -58,6 +62,15 @@ struct error {
 class bad_result_access : public std::logic_error {
  public:
   explicit bad_result_access(const error& e) : std::logic_error(e.message), error_(e) {}
+  /// The error the `result` held.
+  /// @code
+  /// try {
+  ///   try_normalized(quatd::zero()).value();
+  /// } catch (const bad_result_access& e) {
+  ///   std::cout << to_string(e.error().code) << ": " << e.what() << '\n';
+  /// }
+  /// // → zero_norm: normalized: q is the zero quaternion
+  /// @endcode
   const quatkit::error& error() const noexcept { return error_; }
 
  private:
@@ -72,11 +85,25 @@ class result {
   constexpr result(const T& value) noexcept : value_(value), ok_(true) {}  // NOLINT: implicit by design
   constexpr result(const quatkit::error& e) noexcept : value_(), error_(e), ok_(false) {}  // NOLINT
 
+  /// True when this holds a value (not an error).
+  /// @code
+  /// std::cout << try_normalized(quatd{1, 1, 0, 0}).has_value() << ' ' << try_normalized(quatd::zero()).has_value() << '\n';
+  /// // → 1 0
+  /// @endcode
   constexpr bool has_value() const noexcept { return ok_; }
+  /// has_value(), for `if (auto r = try_…(…))`.
+  /// @code
+  /// if (const auto r = try_inverse(quatd{0, 0, 2, 0})) std::cout << *r << '\n';
+  /// // → [0, (-0, -0.5, -0)]
+  /// @endcode
   constexpr explicit operator bool() const noexcept { return ok_; }
 
   /// The value; throws `bad_result_access` if this holds an error (aborts
   /// when compiled without exceptions — check has_value() first there).
+  /// @code
+  /// std::cout << try_from_axis_angle(vec3d{0, 0, 1}, 0.0).value() << '\n';
+  /// // → [1, (0, 0, 0)]
+  /// @endcode
   constexpr const T& value() const {
 #if defined(__cpp_exceptions) || defined(__EXCEPTIONS)
     if (!ok_) throw bad_result_access(error_);
@@ -86,11 +113,31 @@ class result {
     return value_;
   }
   /// The value, or `fallback` if this holds an error.
+  /// @code
+  /// std::cout << try_normalized(quatd::zero()).value_or(quatd::identity()) << '\n';
+  /// // → [1, (0, 0, 0)]
+  /// @endcode
   constexpr T value_or(const T& fallback) const noexcept { return ok_ ? value_ : fallback; }
   /// The value without checking; precondition: has_value().
+  /// @code
+  /// const auto r = try_normalized(quatd{0, 3, 0, 4});
+  /// if (r) std::cout << *r << '\n';
+  /// // → [0, (0.6000000000000001, 0, 0.8)]
+  /// @endcode
   constexpr const T& operator*() const noexcept { return value_; }
+  /// The value's members without checking; precondition: has_value().
+  /// @code
+  /// const auto r = try_to_euler(quatd::identity(), "ZYX");
+  /// if (r) std::cout << r->gimbal_lock << '\n';
+  /// // → 0
+  /// @endcode
   constexpr const T* operator->() const noexcept { return &value_; }
   /// The error; precondition: !has_value().
+  /// @code
+  /// const auto r = try_from_axis_angle(vec3d{0, 0, 0}, 1.0);
+  /// if (!r) std::cout << to_string(r.error().code) << ": " << r.error().message << '\n';
+  /// // → zero_norm: from_axis_angle: axis is the zero vector
+  /// @endcode
   constexpr const quatkit::error& error() const noexcept { return error_; }
 
  private:

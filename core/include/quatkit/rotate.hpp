@@ -14,6 +14,12 @@ namespace quatkit {
 /// no division.  Equals `to_mat3(q) * v`.
 /// Assumes ‖q‖ = 1.  For non-unit q this is M_q v: it scales and shears
 /// (sheet, note 8) — use `rotate_sandwich` to rotate by q/‖q‖.
+/// @code
+/// // a quarter turn about +z takes +x to +y
+/// const vec3d v = rotate(from_axis_angle(vec3d{0, 0, 1}, radians_from_degrees(90.0)), vec3d{1, 0, 0});
+/// std::cout << v.x << ' ' << v.y << ' ' << v.z << '\n';
+/// // → 2.22045e-16 1 0
+/// @endcode
 template <class T> constexpr vec3<T> rotate(const quaternion<T>& q, const vec3<T>& v) noexcept {
   const vec3<T> u{q.x, q.y, q.z};
   const vec3<T> t = T(2) * cross(u, v);
@@ -35,6 +41,12 @@ template <class T> inline vec3<T> rotate_sandwich_in_range(const quaternion<T>& 
 /// or huge (rescaled by an exact power of two out of the common range):
 /// ‖v'‖ = ‖v‖.  Precondition: q ≠ 0 (zero leaves v unchanged, as the
 /// identity would).  NaN/inf components of q propagate.
+/// @code
+/// // a non-unit quaternion still rotates (by q/‖q‖)
+/// const vec3d v = rotate_sandwich(quatd{2, 0, 0, 2}, vec3d{1, 0, 0});
+/// std::cout << v.x << ' ' << v.y << ' ' << v.z << '\n';
+/// // → 0 1 0
+/// @endcode
 template <class T> vec3<T> rotate_sandwich(const quaternion<T>& q, const vec3<T>& v) noexcept {
   const T s2 = squared_norm(q);
   if (!detail::square_sum_in_range(s2)) return detail::rotate_sandwich_rare(q, v, s2);
@@ -54,6 +66,11 @@ template <class T> QUATKIT_DETAIL_RARE vec3<T> rotate_sandwich_rare(const quater
 }  // namespace detail
 
 /// The inverse rotation applied to v: q⁻¹ v q, for unit q.
+/// @code
+/// const vec3d v = rotate_inverse(from_axis_angle(vec3d{0, 0, 1}, radians_from_degrees(90.0)), vec3d{0, 1, 0});
+/// std::cout << v.x << ' ' << v.y << ' ' << v.z << '\n';
+/// // → 1 2.22045e-16 0
+/// @endcode
 template <class T> constexpr vec3<T> rotate_inverse(const quaternion<T>& q, const vec3<T>& v) noexcept {
   return rotate(conjugate(q), v);
 }

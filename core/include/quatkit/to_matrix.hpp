@@ -19,6 +19,12 @@ namespace quatkit {
 /// and does not preserve distances (sheet, note 8; measure it with
 /// `orthogonality_error`).  Use `to_mat3_normalized` for a rotation matrix
 /// from any non-zero q.  Stored column-major (see matrix.hpp).
+/// @code
+/// const mat3d m = to_mat3(from_axis_angle(vec3d{0, 0, 1}, radians_from_degrees(90.0)));
+/// for (double v : m.to_row_major()) std::cout << std::round(v) << ' ';
+/// std::cout << '\n';
+/// // → 0 -1 0 1 0 0 0 0 1
+/// @endcode
 template <class T> constexpr mat3<T> to_mat3(const quaternion<T>& q) noexcept {
   const T s = q.w, x = q.x, y = q.y, z = q.z;
   const T xx = x * x, yy = y * y, zz = z * z;
@@ -38,6 +44,11 @@ template <class T> QUATKIT_DETAIL_RARE mat3<T> to_mat3_normalized_rare(const qua
 /// out of the normal range (tiny, subnormal, near the largest value) is
 /// first scaled by an exact power of two.  Precondition: q ≠ 0 (zero gives
 /// the identity).  NaN/inf components give a NaN matrix.
+/// @code
+/// // 2q: the same rotation; to_mat3 would scale by 4
+/// std::cout << is_rotation(to_mat3_normalized(quatd{2, 0, 0, 2}), 1e-12) << ' ' << is_rotation(to_mat3(quatd{2, 0, 0, 2}), 1e-12) << '\n';
+/// // → 1 0
+/// @endcode
 template <class T> constexpr mat3<T> to_mat3_normalized(const quaternion<T>& q) noexcept {
   const T n2 = q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
   if (!detail::square_sum_in_range(n2)) {
@@ -69,6 +80,12 @@ template <class T> QUATKIT_DETAIL_RARE mat3<T> to_mat3_normalized_rare(const qua
 
 /// The 4×4 homogeneous form of M_q (no translation), column-major.  Same
 /// assumption as `to_mat3`: unit q.
+/// @code
+/// const mat4d m = to_mat4(quatd::identity(), vec3d{1, 2, 3});
+/// for (double v : m.to_column_major()) std::cout << v << ' ';
+/// std::cout << '\n';
+/// // → 1 0 0 0 0 1 0 0 0 0 1 0 1 2 3 1
+/// @endcode
 template <class T> constexpr mat4<T> to_mat4(const quaternion<T>& q) noexcept {
   const mat3<T> r = to_mat3(q);
   return mat4<T>::from_column_major({r.m[0], r.m[1], r.m[2], 0, r.m[3], r.m[4], r.m[5], 0,

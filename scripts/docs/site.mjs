@@ -1,0 +1,121 @@
+// The pages of the documentation site that are not Doxygen's: the layout
+// every page shares, Markdown rendering (marked) with heading anchors, and the
+// mapping of the repository's documents to pages.
+import { Marked } from 'marked';
+
+export const escapeHtml = (s) => String(s).replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');
+
+/** GitHub's heading anchors: lower case, punctuation dropped, spaces to dashes. */
+export const slug = (text) =>
+  text
+    .toLowerCase()
+    .replace(/<[^>]+>/g, '')
+    .replace(/&[a-z]+;|&#\d+;/g, '')
+    .replace(/[^\p{L}\p{N}\s_-]/gu, '')
+    .trim()
+    .replace(/\s/g, '-');
+
+/**
+ * The repository's documents that become pages: source path → page (relative to the site's root).
+ * Markdown is rendered; text files are shown as they are.  A link to any other repository file is a broken link.
+ */
+export function documentPages(guides) {
+  const pages = {
+    'README.md': { page: 'guides/readme.html', title: 'Overview (README)' },
+    'CONTRIBUTING.md': { page: 'guides/contributing.html', title: 'Contributing' },
+    'bench/results.md': { page: 'guides/bench-results.html', title: 'Benchmark results' },
+    LICENSE: { page: 'guides/license.html', title: 'License', text: true },
+  };
+  for (const file of guides) {
+    const name = file.replace(/^docs\//, '').replace(/\.(md|txt)$/, '').replace(/\./g, '-');
+    pages[file] = { page: `guides/${name}.html`, text: file.endsWith('.txt') };
+  }
+  return pages;
+}
+
+/** A Markdown renderer whose relative links to repository documents point at their pages (from page `from`). */
+export function markdown({ source, pages, toSite, broken }) {
+  const marked = new Marked({ gfm: true });
+  const ids = new Map();
+  marked.use({
+    renderer: {
+      heading({ tokens, depth }) {
+        const html = this.parser.parseInline(tokens);
+        let id = slug(html);
+        const n = ids.get(id) ?? 0;
+        ids.set(id, n + 1);
+        if (n) id = `${id}-${n}`;
+        return `<h${depth} id="${id}"><a class="anchor" href="#${id}">#</a>${html}</h${depth}>\n`;
+      },
+      link({ href, title, tokens }) {
+        const text = this.parser.parseInline(tokens);
+        return `<a href="${escapeHtml(resolveLink(href, { source, pages, toSite, broken }))}"${title ? ` title="${escapeHtml(title)}"` : ''}>${text}</a>`;
+      },
+    },
+  });
+  return (text) => marked.parse(text);
+}
+
+/** A link of repository file `source` as a link of the site: documents to their pages, anchors kept. */
+export function resolveLink(href, { source, pages, toSite, broken }) {
+  if (/^[a-z][a-z0-9+.-]*:/i.test(href) || href.startsWith('#')) return href;
+  const [file, anchor] = href.split('#');
+  const dir = source.includes('/') ? source.slice(0, source.lastIndexOf('/') + 1) : '';
+  const target = normalize(dir + file);
+  const page = pages[target];
+  if (!page) {
+    broken.push(`${source}: a link to ${href}, which is not a page of the site`);
+    return href;
+  }
+  return toSite(page.page) + (anchor ? `#${anchor}` : '');
+}
+
+const normalize = (p) => {
+  const parts = [];
+  for (const part of p.split('/')) {
+    if (part === '..') parts.pop();
+    else if (part !== '.' && part !== '') parts.push(part);
+  }
+  return parts.join('/');
+};
+
+/** The path from page `from` to page `to` (both relative to the site's root). */
+export function relative(from, to) {
+  const up = from.split('/').length - 1;
+  return '../'.repeat(up) + to;
+}
+
+/** A page of the site: the shared header (navigation and search), then `body`. */
+export function layout({ page, title, body, nav }) {
+  const r = (to) => relative(page, to);
+  const links = nav.map(({ href, label }) => `<a href="${r(href)}"${href === page ? ' aria-current="page"' : ''}>${escapeHtml(label)}</a>`).join('\n      ');
+  return `<!doctype html>
+<html lang="en">
+<head>
+  <meta charset="utf-8">
+  <meta name="viewport" content="width=device-width, initial-scale=1">
+  <title>${escapeHtml(title)} — quatkit</title>
+  <link rel="icon" href="${r('favicon.svg')}" type="image/svg+xml">
+  <link rel="stylesheet" href="${r('assets/docs.css')}">
+  <script defer src="${r('assets/search-index.js')}"></script>
+  <script defer src="${r('assets/search.js')}" data-root="${r('')}"></script>
+</head>
+<body>
+  <header class="site">
+    <a class="brand" href="${r('index.html')}">quatkit docs</a>
+    <nav>
+      ${links}
+    </nav>
+    <div class="search">
+      <label for="search-box" class="visually-hidden">Search</label>
+      <input id="search-box" type="search" placeholder="Search functions, guides…" autocomplete="off">
+      <ol id="search-results" hidden></ol>
+    </div>
+  </header>
+  <main>
+${body}
+  </main>
+</body>
+</html>
+`;
+}
