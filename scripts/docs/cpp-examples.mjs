@@ -3,7 +3,7 @@
 // its `// → ` lines.  All examples go into one program,
 // build/docs-examples/cpp/examples.cpp, each in its own function, the body of
 // which is the example as written after `using namespace quatkit;` (with
-// <quatkit/quatkit.hpp>, <iostream> and <vector> included) — `#line` points
+// <quatkit/quatkit.hpp>, <array>, <cmath>, <iostream>, <random> and <vector> included) — `#line` points
 // a compiler error at the header line of the example.  Compiled with the
 // native build's compiler (g++, C++17, -Wall -Wextra -Werror) and run.
 //
@@ -20,7 +20,7 @@ const separator = '\u001e'; // a line of its own between two examples' output
 
 /** The program: one function per example, main() runs them in order with a separator line before each. */
 export function examplesProgram(examples) {
-  const parts = ['#include <quatkit/quatkit.hpp>', '#include <iostream>', '#include <vector>', ''];
+  const parts = ['#include <quatkit/quatkit.hpp>', '#include <array>', '#include <cmath>', '#include <iostream>', '#include <random>', '#include <vector>', ''];
   examples.forEach((ex, k) => {
     parts.push(`static void example_${k}() {`, '  using namespace quatkit;', `#line ${ex.line} "${path.join('core/include', ex.header)}"`, ex.code, '}', '');
   });

@@ -187,6 +187,11 @@ align_outcome<T> align_unchecked(const vec3<T>* from, const vec3<T>* to, const T
 /// errc::non_finite for a NaN/inf component of `from`, `to` or `weights`;
 /// errc::zero_norm when every pair has a zero vector (nothing to align).  For
 /// the per-element errors error::position is the offending index.
+/// @code
+/// const std::vector<vec3d> from = {vec3d{1, 0, 0}}, to = {vec3d{0, 1, 0}, vec3d{0, 0, 1}};
+/// std::cout << to_string(try_align_vectors(from, to).error().code) << '\n';
+/// // → invalid_argument
+/// @endcode
 template <class T>
 result<quaternion<T>> try_align_vectors(const vec3<T>* from, const vec3<T>* to, const typename vec3<T>::value_type* weights,
                                         std::size_t n) noexcept {
@@ -217,6 +222,14 @@ result<quaternion<T>> try_align_vectors(const vec3<T>* from, const vec3<T>* to, 
 /// Fallbacks (finite, documented): the identity when n = 0, a pointer is null,
 /// or no pair has two non-zero vectors and a positive weight; pairs with a
 /// negative weight are skipped.  NaN/inf input propagates (NaN result).
+/// @code
+/// const quatd q = from_axis_angle(vec3d{1, 1, 1}, 1.0);
+/// const std::vector<vec3d> from = {vec3d{1, 0, 0}, vec3d{0, 1, 0}, vec3d{0, 0, 1}};
+/// std::vector<vec3d> to;
+/// for (const vec3d& v : from) to.push_back(rotate(q, v));
+/// std::cout << same_rotation(align_vectors(from, to), q, 1e-12) << '\n';
+/// // → 1
+/// @endcode
 template <class T>
 quaternion<T> align_vectors(const vec3<T>* from, const vec3<T>* to, const typename vec3<T>::value_type* weights, std::size_t n) noexcept {
   return detail::align_unchecked(from, to, weights, n).q;

@@ -27,6 +27,12 @@ namespace quatkit {
 /// by how exactly a and b themselves are known (exact inputs 1e-9 rad apart
 /// give 1e-9 to full precision).  Precondition: a, b ≠ 0.  Fallback: a zero
 /// input counts as the identity (as `normalized`).  NaN/inf propagate as NaN.
+/// @code
+/// const quatd a = from_axis_angle(vec3d{0, 0, 1}, radians_from_degrees(10.0));
+/// const quatd b = from_axis_angle(vec3d{0, 0, 1}, radians_from_degrees(350.0));
+/// std::cout << degrees_from_radians(angular_distance(a, b)) << '\n';
+/// // → 20
+/// @endcode
 template <class T> T angular_distance(const quaternion<T>& a, const quaternion<T>& b) noexcept {
   const quaternion<T> p = normalized(a);
   quaternion<T> r = normalized(b);
@@ -36,6 +42,10 @@ template <class T> T angular_distance(const quaternion<T>& a, const quaternion<T
 
 /// Checked `angular_distance`: errc::non_finite for NaN/inf components,
 /// errc::zero_norm for a zero quaternion; the message names `a` or `b`.
+/// @code
+/// std::cout << to_string(try_angular_distance(quatd::identity(), quatd::zero()).error().code) << '\n';
+/// // → zero_norm
+/// @endcode
 template <class T> result<T> try_angular_distance(const quaternion<T>& a, const quaternion<T>& b) noexcept {
   if (!is_finite(a)) return error{errc::non_finite, "angular_distance: `a` has a NaN or infinite component"};
   if (!is_finite(b)) return error{errc::non_finite, "angular_distance: `b` has a NaN or infinite component"};

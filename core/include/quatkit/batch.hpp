@@ -117,6 +117,15 @@ template <class T> constexpr void store_vec3(T* p, const vec3<T>& v) noexcept {
 /// multiplies per vector, see rotate.hpp).  Bit-identical to `rotate(q, v)`.
 /// Assumes ‖q‖ = 1 (for non-unit q this applies M_q, which scales and shears).
 /// Arrays: 3n scalars each, (x, y, z) per vector; vectors_out == vectors_in is allowed.
+/// @code
+/// const quatd q = from_axis_angle(vec3d{0, 0, 1}, radians_from_degrees(90.0));
+/// const double in[6] = {1, 0, 0, 0, 2, 0};
+/// double out[6];
+/// rotate_vectors(q, in, out, 2);
+/// for (double v : out) std::cout << std::round(v) << ' ';
+/// std::cout << '\n';
+/// // → 0 1 0 -2 0 0
+/// @endcode
 template <class T>
 void rotate_vectors(const quaternion<T>& q, const T* vectors_in, T* vectors_out, std::size_t n) noexcept {
   const quaternion<T> r = q;  // a local copy: no reload of q after each store to vectors_out (which could alias it)
@@ -146,6 +155,15 @@ void rotate_vectors(const T* quats, const T* vectors_in, T* vectors_out, std::si
 /// a[i]).  Bit-identical to `operator*`.  No unit assumption (the product of
 /// any quaternions).  4n scalars each, all in `order`; out may be a, b or
 /// both (a == b == out squares in place).
+/// @code
+/// const double a[8] = {0, 1, 0, 0, 0, 0, 1, 0};  // i, j (wxyz)
+/// const double b[8] = {0, 0, 1, 0, 0, 0, 0, 1};  // j, k
+/// double out[8];
+/// multiply_pairs(a, b, out, 2, component_order::wxyz);  // i·j = k, j·k = i
+/// for (double v : out) std::cout << v << ' ';
+/// std::cout << '\n';
+/// // → 0 0 0 1 0 1 0 0
+/// @endcode
 template <class T>
 void multiply_pairs(const T* a, const T* b, T* out, std::size_t n, component_order order) noexcept {
   detail::with_layout(order, [=](auto lay) noexcept {
@@ -163,6 +181,14 @@ void multiply_pairs(const T* a, const T* b, T* out, std::size_t n, component_ord
 /// fallback: the zero quaternion becomes the identity (in the array's order,
 /// so [0, 0, 0, 1] for xyzw).  A NaN/inf component gives a non-finite
 /// result, as in `normalized`.  No unit assumption.  4n scalars each, in `order`; out == in is allowed.
+/// @code
+/// const float in[8] = {0, 0, 3, 4, 0, 0, 0, 0};  // xyzw; the second is zero
+/// float out[8];
+/// normalize(in, out, 2, component_order::xyzw);
+/// for (float v : out) std::cout << v << ' ';
+/// std::cout << '\n';
+/// // → 0 0 0.6 0.8 0 0 0 1
+/// @endcode
 template <class T>
 void normalize(const T* in, T* out, std::size_t n, component_order order) noexcept {
   detail::with_layout(order, [=](auto lay) noexcept {
@@ -193,6 +219,14 @@ void normalize(const T* in, T* out, std::size_t n, component_order order) noexce
 /// Every other element — t outside [0, 1] (extrapolation) or NaN, an input
 /// that is zero (taken as the identity), tiny, huge, NaN or infinite — gets
 /// exactly the scalar `slerp` result.
+/// @code
+/// const quatf b = from_axis_angle(vec3f{0, 0, 1}, radians_from_degrees(90.0f));
+/// const float a4[4] = {1, 0, 0, 0}, b4[4] = {b.w, b.x, b.y, b.z};
+/// float out[4];
+/// slerp_pairs(a4, b4, 0.5f, out, 1, component_order::wxyz);
+/// std::cout << out[0] << ' ' << out[3] << '\n';
+/// // → 0.92388 0.382683
+/// @endcode
 template <class T>
 void slerp_pairs(const T* a, const T* b, typename quaternion<T>::value_type t, T* out, std::size_t n,
                  component_order order) noexcept {

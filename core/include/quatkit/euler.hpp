@@ -50,6 +50,11 @@ struct euler_convention {
   /// `euler_convention_string_is_invalid`).  At run time a malformed string
   /// gives the default convention, extrinsic "xyz" (precondition: `seq` is
   /// valid); use `try_parse_euler_convention` for strings from users.
+  /// @code
+  /// constexpr euler_convention zyx = euler_convention::parse("ZYX");
+  /// std::cout << to_string(zyx) << ' ' << (zyx.frame == euler_frame::intrinsic) << '\n';
+  /// // → ZYX 1
+  /// @endcode
   static constexpr euler_convention parse(std::string_view seq) noexcept;
 
   friend constexpr bool operator==(const euler_convention& a, const euler_convention& b) noexcept {
@@ -60,6 +65,10 @@ struct euler_convention {
 
 /// True for the proper Euler sequences (first axis = third axis), whose
 /// middle angle lies in [0, π]; false for Tait–Bryan ([−π/2, π/2]).
+/// @code
+/// std::cout << is_proper_euler(euler_axes::zxz) << ' ' << is_proper_euler(euler_axes::zyx) << '\n';
+/// // → 1 0
+/// @endcode
 constexpr bool is_proper_euler(euler_axes axes) noexcept {
   return static_cast<int>(axes) >= static_cast<int>(euler_axes::xyx);
 }
@@ -101,6 +110,10 @@ struct euler_angles {
 /// scipy's 1e-7 exactly; for float it is 16 ε ≈ 1.9e-6, because the middle
 /// angle of a float quaternion built at gimbal lock is already off by up to
 /// ~1.3 ε (π/2 itself is not a float), and scipy's 1e-7 would miss it.
+/// @code
+/// std::cout << euler_gimbal_tolerance<double>() << ' ' << euler_gimbal_tolerance<float>() << '\n';
+/// // → 1e-07 1.90735e-06
+/// @endcode
 template <class T> constexpr T euler_gimbal_tolerance() noexcept {
   return T(1e-7) > T(16) * std::numeric_limits<T>::epsilon() ? T(1e-7) : T(16) * std::numeric_limits<T>::epsilon();
 }
@@ -202,6 +215,11 @@ template <class T> T euler_wrap(T x) noexcept {
 /// three letters, all lower or all upper case, no axis twice in a row.
 /// Errors (errc::invalid_argument, `position` = offending character): wrong
 /// length, a letter other than x/y/z, mixed case, a repeated adjacent axis.
+/// @code
+/// const auto r = try_parse_euler_convention("XYY");
+/// std::cout << r.has_value() << ' ' << r.error().message << '\n';
+/// // → 0 parse_euler_convention: `seq` names the same axis twice in a row
+/// @endcode
 constexpr result<euler_convention> try_parse_euler_convention(std::string_view seq) noexcept {
   return detail::parse_euler(seq, 0);
 }
@@ -232,6 +250,12 @@ constexpr const char* to_string(euler_convention c) noexcept {
 /// a quatd; `from_euler<float>({...}, ...)` chooses.
 /// Fallback: a `conv` outside the 24 conventions (an enum value cast from an
 /// integer out of range) gives the identity, reading no table out of bounds.
+/// @code
+/// // three.js new Euler(0.1, 0.2, 0.3, 'ZYX'): intrinsic z, then y, then x; angles in the sequence's order
+/// const quatd q = from_euler(std::array<double, 3>{0.3, 0.2, 0.1}, "ZYX");
+/// std::cout << format(q, notation::array_wxyz, 6) << '\n';
+/// // → [0.983347, 0.0342708, 0.106021, 0.143572]
+/// @endcode
 template <class T = double> quaternion<T> from_euler(const std::array<T, 3>& angles, euler_convention conv) noexcept {
   if (!detail::euler_convention_valid(conv)) return quaternion<T>::identity();
   const int* axis = detail::euler_axis_table[static_cast<int>(conv.axes)];
@@ -245,6 +269,10 @@ template <class T = double> quaternion<T> from_euler(const std::array<T, 3>& ang
 
 /// `from_euler`, checked: errc::non_finite when an angle is NaN or infinite,
 /// errc::invalid_argument for a `conv` outside the 24 conventions.
+/// @code
+/// std::cout << try_from_euler(std::array<double, 3>{0.3, 0.2, 0.1}, "ZYZX").error().message << '\n';
+/// // → from_euler: `seq` must be exactly 3 letters, like "xyz" (extrinsic) or "ZXZ" (intrinsic)
+/// @endcode
 template <class T = double>
 result<quaternion<T>> try_from_euler(const std::array<T, 3>& angles, euler_convention conv) noexcept {
   if (!detail::euler_convention_valid(conv)) return error{errc::invalid_argument, detail::euler_invalid_messages[0]};
@@ -319,6 +347,12 @@ result<quaternion<T>> try_from_euler(const T (&angles)[3], std::string_view seq)
 /// the reproduction error is bounded by the distance δ ≤
 /// `euler_gimbal_tolerance<T>()` of the middle angle from its singular value
 /// (exact, to rounding, when the middle angle is exactly singular).
+/// @code
+/// const quatd q = from_euler(std::array<double, 3>{0.3, 0.2, 0.1}, "ZYX");
+/// const euler_angles<double> e = to_euler(q, "ZYX");
+/// std::cout << e.angles[0] << ' ' << e.angles[1] << ' ' << e.angles[2] << ' ' << e.gimbal_lock << '\n';
+/// // → 0.3 0.2 0.1 0
+/// @endcode
 template <class T> euler_angles<T> to_euler(const quaternion<T>& q_in, euler_convention conv) noexcept {
   if (!detail::euler_convention_valid(conv)) return {};
   if (!is_finite(q_in)) {
@@ -401,6 +435,13 @@ template <class T> euler_angles<T> to_euler(const quaternion<T>& q_in, euler_con
 /// `to_euler`, checked: errc::non_finite for a NaN/inf component,
 /// errc::zero_norm for the zero quaternion (any other q: the norm does not matter),
 /// errc::invalid_argument for a `conv` outside the 24 conventions.
+/// @code
+/// // at gimbal lock the third angle is 0, as in scipy
+/// const quatd q = from_euler(std::array<double, 3>{0.5, radians_from_degrees(90.0), 0.2}, "ZYX");
+/// const auto e = try_to_euler(q, "ZYX").value();
+/// std::cout << e.angles[0] << ' ' << e.angles[1] << ' ' << e.angles[2] << ' ' << e.gimbal_lock << '\n';
+/// // → 0.3 1.5708 0 1
+/// @endcode
 template <class T>
 result<euler_angles<T>> try_to_euler(const quaternion<T>& q, euler_convention conv) noexcept {
   if (!detail::euler_convention_valid(conv)) return error{errc::invalid_argument, detail::euler_invalid_messages[1]};

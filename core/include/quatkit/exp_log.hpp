@@ -57,6 +57,12 @@ template <class T> constexpr T exp_log_pi() noexcept { return T(3.14159265358979
 /// Fallback: a vector part so long that ‖v‖ overflows has no meaningful
 /// cos/sin; the result is then e^w·[1, 0].  NaN input propagates; +inf in w
 /// is treated like overflow.  `try_exp` reports all of these.
+/// @code
+/// // exp of the pure quaternion (0, θ n̂) is the rotation by 2θ about n̂
+/// const quatd q = exp(quatd::pure(vec3d{0, 0, radians_from_degrees(45.0)}));
+/// std::cout << degrees_from_radians(angle(q)) << '\n';
+/// // → 90
+/// @endcode
 template <class T> quaternion<T> exp(const quaternion<T>& q) noexcept {
   const vec3<T> v = q.vector();
   const T theta = norm(v);
@@ -79,6 +85,10 @@ template <class T> quaternion<T> exp(const quaternion<T>& q) noexcept {
 /// also for a result that overflows (a component beyond the largest finite
 /// value: the checked form promises a finite result); errc::invalid_argument
 /// when ‖v‖ itself overflows (its cosine and sine are undefined).
+/// @code
+/// std::cout << try_exp(quatd{1000, 0, 0, 0}).has_value() << ' ' << try_exp(quatd{1, 0, 0, 0}).value() << '\n';
+/// // → 0 [2.718281828459045, (0, 0, 0)]
+/// @endcode
 template <class T> result<quaternion<T>> try_exp(const quaternion<T>& q) noexcept {
   if (!is_finite(q)) return error{errc::non_finite, "exp: q has a NaN or infinite component"};
   if (std::isinf(norm(q.vector())))
@@ -105,6 +115,10 @@ template <class T> result<quaternion<T>> try_exp(const quaternion<T>& q) noexcep
 /// Zero q: ln 0 = −∞.  Fallback: log(0) = [lowest(), 0, 0, 0], the finite value
 /// nearest −∞, so exp(log 0) = 0 exactly and pow(0, t) = 0 for t > 0.  Use
 /// `try_log` to detect it.  NaN/inf input propagates.
+/// @code
+/// std::cout << log(from_axis_angle(vec3d{0, 0, 1}, radians_from_degrees(90.0))) << '\n';
+/// // → [0, (0, 0, 0.7853981633974483)]
+/// @endcode
 template <class T> quaternion<T> log(const quaternion<T>& q) noexcept {
   const vec3<T> v = q.vector();
   const T n = norm(q);
@@ -144,6 +158,10 @@ template <class T> quaternion<T> log(const quaternion<T>& q) noexcept {
 
 /// log(q), checked: errc::non_finite for NaN/inf input, errc::zero_norm for
 /// q = 0 (ln 0 = −∞).
+/// @code
+/// std::cout << to_string(try_log(quatd::zero()).error().code) << '\n';
+/// // → zero_norm
+/// @endcode
 template <class T> result<quaternion<T>> try_log(const quaternion<T>& q) noexcept {
   if (!is_finite(q)) return error{errc::non_finite, "log: q has a NaN or infinite component"};
   if (norm(q) == 0) return error{errc::zero_norm, "log: q is the zero quaternion (ln 0 = -inf)"};
@@ -167,6 +185,11 @@ template <class T> result<quaternion<T>> try_log(const quaternion<T>& q) noexcep
 /// for t < 0 (exp's overflow rule).  Fallback when |t|·angle overflows
 /// (|t| > ~max/π): the rotation part is undefined and dropped, giving
 /// ‖q‖ᵗ·[1, 0].  NaN/inf input propagates.
+/// @code
+/// // a third of a half turn
+/// std::cout << degrees_from_radians(angle(pow(from_axis_angle(vec3d{1, 0, 0}, radians_from_degrees(180.0)), 1.0 / 3))) << '\n';
+/// // → 60
+/// @endcode
 template <class T> quaternion<T> pow(const quaternion<T>& q, typename quaternion<T>::value_type t) noexcept {
   if (t == 0) return quaternion<T>::identity();
   if (t == 1) return q;
@@ -179,6 +202,10 @@ template <class T> quaternion<T> pow(const quaternion<T>& q, typename quaternion
 /// pow(q, t), checked: errc::non_finite for NaN/inf in q or t and for a result
 /// that overflows; errc::zero_norm for q = 0 (even with t = 0: the checked form
 /// needs log q); errc::invalid_argument when t·angle overflows.
+/// @code
+/// std::cout << to_string(try_pow(quatd::zero(), 0.5).error().code) << '\n';
+/// // → zero_norm
+/// @endcode
 template <class T> result<quaternion<T>> try_pow(const quaternion<T>& q, typename quaternion<T>::value_type t) noexcept {
   if (!is_finite(q)) return error{errc::non_finite, "pow: q has a NaN or infinite component"};
   if (!std::isfinite(t)) return error{errc::non_finite, "pow: the exponent t is NaN or infinite"};

@@ -125,6 +125,11 @@ template <class T> result<quaternion<T>> try_from_mat3_checked(const mat3<T>& m,
 /// Never NaN for finite input (the largest candidate is ≥ s > 0).  NaN or
 /// infinite entries give a non-finite result.  Does not assume or take any
 /// quaternion as input.
+/// @code
+/// // the columns are the images of x, y, z: a quarter turn about z
+/// std::cout << from_mat3(mat3d::from_columns(vec3d{0, 1, 0}, vec3d{-1, 0, 0}, vec3d{0, 0, 1})) << '\n';
+/// // → [0.7071067811865475, (0, 0, 0.7071067811865475)]
+/// @endcode
 template <class T> quaternion<T> from_mat3(const mat3<T>& m) noexcept {
   mat3<T> a = m;
   T ss = 0;
@@ -164,6 +169,11 @@ template <class T> quaternion<T> from_mat3(const mat3<T>& m) noexcept {
 /// or when orthogonality_error(M) > tol or |det M − 1| > tol (scaled, sheared
 /// or noisy: use `from_mat3_orthogonalized`); errc::invalid_argument when tol
 /// is negative or NaN.  Default tol: √ε (3.5e-4 float, 1.5e-8 double).
+/// @code
+/// const auto r = try_from_mat3(mat3d::from_rows(2, 0, 0, 0, 1, 0, 0, 0, 1));
+/// std::cout << to_string(r.error().code) << '\n';
+/// // → not_a_rotation
+/// @endcode
 template <class T> result<quaternion<T>> try_from_mat3(const mat3<T>& m, typename mat3<T>::value_type tol = detail::from_matrix_default_tolerance<T>()) noexcept {
   return detail::try_from_mat3_checked(
       m, tol,
@@ -179,10 +189,20 @@ template <class T> result<quaternion<T>> try_from_mat3(const mat3<T>& m, typenam
 /// `decompose_trs`; `try_from_mat4_without_translation` reports a
 /// translation instead of dropping it.  Same precondition, algorithm,
 /// fallbacks and accuracy as `from_mat3`.
+/// @code
+/// const mat4d m = to_mat4(from_axis_angle(vec3d{0, 0, 1}, radians_from_degrees(90.0)), vec3d{5, 6, 7});
+/// std::cout << from_mat4(m) << '\n';
+/// // → [0.7071067811865476, (0, 0, 0.7071067811865475)]
+/// @endcode
 template <class T> quaternion<T> from_mat4(const mat4<T>& m) noexcept { return from_mat3(m.linear()); }
 
 /// Checked `from_mat4`: the checks of `try_from_mat3` on the upper-left 3×3
 /// block (entries outside it are not inspected).
+/// @code
+/// const mat4d m = to_mat4(quatd{0, 1, 0, 0}, vec3d{5, 6, 7});
+/// std::cout << try_from_mat4(m).value() << '\n';
+/// // → [0, (1, 0, 0)]
+/// @endcode
 template <class T> result<quaternion<T>> try_from_mat4(const mat4<T>& m, typename mat4<T>::value_type tol = detail::from_matrix_default_tolerance<T>()) noexcept {
   return detail::try_from_mat3_checked(
       m.linear(), tol,
@@ -195,6 +215,11 @@ template <class T> result<quaternion<T>> try_from_mat4(const mat4<T>& m, typenam
 /// of `try_from_mat4`, and errc::invalid_argument when the translation
 /// m[12..14] is not zero within tol ("use pose_from_mat4") or the bottom row
 /// is not (0, 0, 0, 1) within tol (a projective matrix).
+/// @code
+/// const auto r = try_from_mat4_without_translation(to_mat4(quatd::identity(), vec3d{5, 6, 7}));
+/// std::cout << to_string(r.error().code) << '\n';
+/// // → invalid_argument
+/// @endcode
 template <class T> result<quaternion<T>> try_from_mat4_without_translation(const mat4<T>& m, T tol = detail::from_matrix_default_tolerance<T>()) noexcept {
   for (std::size_t i = 0; i < 16; ++i)
     if (!std::isfinite(m.m[i])) return error{errc::non_finite, "from_mat4: `m` has a NaN or infinite entry"};
@@ -228,6 +253,12 @@ template <class T> result<quaternion<T>> try_from_mat4_without_translation(const
 /// result is one of the nearest rotations, chosen deterministically.  The zero
 /// matrix gives the identity (documented fallback; `try_` reports it).  NaN or
 /// infinite entries give a NaN result.
+/// @code
+/// // a rotation with rounding noise, scaled by 2: the nearest rotation
+/// const mat3d noisy = mat3d::from_rows(0, -2, 0, 2.001, 0, 0, 0, 0, 2);
+/// std::cout << format(from_mat3_orthogonalized(noisy), notation::array_wxyz, 6) << '\n';
+/// // → [0.707107, 0, 0, 0.707107]
+/// @endcode
 template <class T> quaternion<T> from_mat3_orthogonalized(const mat3<T>& m) noexcept {
   const auto eig = detail::nearest_rotation_eigen(m);
   const auto& v = eig.vector;  // unit in the work type
@@ -236,6 +267,11 @@ template <class T> quaternion<T> from_mat3_orthogonalized(const mat3<T>& m) noex
 
 /// Checked `from_mat3_orthogonalized`: errc::non_finite for a NaN or infinite
 /// entry, errc::zero_norm for the zero matrix (which has no nearest rotation).
+/// @code
+/// const mat3d zero = mat3d::from_rows(0, 0, 0, 0, 0, 0, 0, 0, 0);
+/// std::cout << to_string(try_from_mat3_orthogonalized(zero).error().code) << '\n';
+/// // → zero_norm
+/// @endcode
 template <class T> result<quaternion<T>> try_from_mat3_orthogonalized(const mat3<T>& m) noexcept {
   if (!detail::from_matrix_all_finite(m)) return error{errc::non_finite, "from_mat3_orthogonalized: `m` has a NaN or infinite entry"};
   bool zero = true;

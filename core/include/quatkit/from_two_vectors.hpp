@@ -58,6 +58,11 @@ template <class T> vec3<T> two_vectors_perpendicular(const vec3<T>& u) noexcept 
 /// from = ±y or ±z → axis +x; the result is [0, axis].
 /// Precondition: from, to ≠ 0.  Fallback: a zero vector gives the identity.
 /// NaN/inf propagate as NaN (`try_from_two_vectors` reports them).
+/// @code
+/// const vec3d v = rotate(from_two_vectors(vec3d{1, 0, 0}, vec3d{0, 0, 5}), vec3d{1, 0, 0});
+/// std::cout << v.x << ' ' << v.y << ' ' << v.z << '\n';
+/// // → -2.22045e-16 0 1
+/// @endcode
 template <class T> quaternion<T> from_two_vectors(const vec3<T>& from, const vec3<T>& to) noexcept {
   const vec3<T> u = normalized(from), v = normalized(to);  // rescaled: full precision for huge and subnormal input
   if ((u.x == 0 && u.y == 0 && u.z == 0) || (v.x == 0 && v.y == 0 && v.z == 0)) return quaternion<T>::identity();
@@ -74,6 +79,10 @@ template <class T> quaternion<T> from_two_vectors(const vec3<T>& from, const vec
 
 /// Checked `from_two_vectors`: errc::non_finite or errc::zero_norm, the
 /// message naming the argument ("from_two_vectors: `from` is the zero vector").
+/// @code
+/// std::cout << to_string(try_from_two_vectors(vec3d{0, 0, 0}, vec3d{1, 0, 0}).error().code) << '\n';
+/// // → zero_norm
+/// @endcode
 template <class T> result<quaternion<T>> try_from_two_vectors(const vec3<T>& from, const vec3<T>& to) noexcept {
   if (!is_finite(from)) return error{errc::non_finite, "from_two_vectors: `from` has a NaN or infinite component"};
   if (!is_finite(to)) return error{errc::non_finite, "from_two_vectors: `to` has a NaN or infinite component"};

@@ -52,6 +52,12 @@ template <class T> quaternion<T> integrate_start(const quaternion<T>& q) noexcep
 /// q is accepted and the result is always unit (q/‖q‖ advanced).
 /// Fallbacks (finite input): q = 0 gives the identity (as `normalized`);
 /// an ω·dt that overflows is treated as no rotation.  NaN/inf propagate.
+/// @code
+/// // spinning at 90°/s about the body's own z for one second
+/// const quatd q = integrate_body(quatd::identity(), vec3d{0, 0, radians_from_degrees(90.0)}, 1.0);
+/// std::cout << format(q, notation::array_wxyz, 6) << '\n';
+/// // → [0.707107, 0, 0, 0.707107]
+/// @endcode
 template <class T> quaternion<T> integrate_body(const quaternion<T>& q, const vec3<T>& omega_body, typename quaternion<T>::value_type dt) noexcept {
   bool overflow = false;
   const vec3<T> r = detail::integrate_step_vector(omega_body, dt, overflow);
@@ -62,6 +68,14 @@ template <class T> quaternion<T> integrate_body(const quaternion<T>& q, const ve
 /// world frame) over `dt`: from_rotation_vector(ω dt) · q, renormalized.
 /// integrate_world(q, rotate(q, ω_b), dt) = integrate_body(q, ω_b, dt).
 /// Same fallbacks as `integrate_body`.
+/// @code
+/// // tilted 90° about x, then spun about the world's z: not the body's z
+/// const quatd tilted = from_axis_angle(vec3d{1, 0, 0}, radians_from_degrees(90.0));
+/// const quatd q = integrate_world(tilted, vec3d{0, 0, radians_from_degrees(90.0)}, 1.0);
+/// const vec3d up = rotate(q, vec3d{0, 1, 0});
+/// std::cout << std::round(up.x) << ' ' << std::round(up.y) << ' ' << std::round(up.z) << '\n';
+/// // → -0 0 1
+/// @endcode
 template <class T> quaternion<T> integrate_world(const quaternion<T>& q, const vec3<T>& omega_world, typename quaternion<T>::value_type dt) noexcept {
   bool overflow = false;
   const vec3<T> r = detail::integrate_step_vector(omega_world, dt, overflow);
@@ -69,6 +83,11 @@ template <class T> quaternion<T> integrate_world(const quaternion<T>& q, const v
 }
 
 /// Either of the two, by frame.
+/// @code
+/// const vec3d omega{0, 0, radians_from_degrees(90.0)};
+/// std::cout << format(integrate(quatd::identity(), omega, 1.0, velocity_frame::world), notation::array_wxyz, 6) << '\n';
+/// // → [0.707107, 0, 0, 0.707107]
+/// @endcode
 template <class T>
 quaternion<T> integrate(const quaternion<T>& q, const vec3<T>& omega, typename quaternion<T>::value_type dt, velocity_frame frame) noexcept {
   return frame == velocity_frame::body ? integrate_body(q, omega, dt) : integrate_world(q, omega, dt);
@@ -77,6 +96,10 @@ quaternion<T> integrate(const quaternion<T>& q, const vec3<T>& omega, typename q
 /// Checked `integrate`: errc::non_finite for NaN/inf in q, ω or dt, or when
 /// ω·dt overflows; errc::zero_norm for q = 0; errc::invalid_argument for a
 /// `frame` outside the enum (the unchecked form treats it as world).
+/// @code
+/// std::cout << try_integrate(quatd::zero(), vec3d{0, 0, 1}, 1.0, velocity_frame::body).has_value() << '\n';
+/// // → 0
+/// @endcode
 template <class T>
 result<quaternion<T>> try_integrate(const quaternion<T>& q, const vec3<T>& omega, typename quaternion<T>::value_type dt, velocity_frame frame) noexcept {
   if (!is_finite(q)) return error{errc::non_finite, "integrate: `q` has a NaN or infinite component"};
@@ -101,6 +124,11 @@ result<quaternion<T>> try_integrate(const quaternion<T>& q, const vec3<T>& omega
 /// divided by dt.  Precondition: dt ≠ 0, q0, q1 ≠ 0.  Fallbacks (finite
 /// input): dt = 0 gives ω = 0; a zero quaternion counts as the identity (as
 /// in `normalized`); a subnormal dt may overflow ω to infinity.  NaN/inf propagate.
+/// @code
+/// const vec3d w = angular_velocity(quatd::identity(), from_axis_angle(vec3d{0, 0, 1}, 0.5), 0.25, velocity_frame::body);
+/// std::cout << w.x << ' ' << w.y << ' ' << w.z << '\n';
+/// // → 0 0 2
+/// @endcode
 template <class T>
 vec3<T> angular_velocity(const quaternion<T>& q0, const quaternion<T>& q1, typename quaternion<T>::value_type dt, velocity_frame frame) noexcept {
   if (dt == 0) return {0, 0, 0};
@@ -112,6 +140,11 @@ vec3<T> angular_velocity(const quaternion<T>& q0, const quaternion<T>& q1, typen
 /// Checked `angular_velocity`: errc::non_finite for NaN/inf input,
 /// errc::zero_norm for a zero q0 or q1, errc::invalid_argument for dt = 0 and
 /// for a `frame` outside the enum (the unchecked form treats it as world).
+/// @code
+/// const quatd q = quatd::identity();
+/// std::cout << to_string(try_angular_velocity(q, q, 0.0, velocity_frame::body).error().code) << '\n';
+/// // → invalid_argument
+/// @endcode
 template <class T>
 result<vec3<T>> try_angular_velocity(const quaternion<T>& q0, const quaternion<T>& q1, typename quaternion<T>::value_type dt, velocity_frame frame) noexcept {
   if (!is_finite(q0)) return error{errc::non_finite, "angular_velocity: `q0` has a NaN or infinite component"};

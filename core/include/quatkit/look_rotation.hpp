@@ -44,6 +44,13 @@ template <class T> constexpr T look_parallel_tolerance() noexcept { return 16 * 
 /// forward (the e_k of the smallest |forward_k|, first of x, y, z on ties):
 /// looking along ±Y, up becomes +X; along ±X, +Y; along ±Z, +X.
 /// NaN/inf propagate as NaN (`try_look_rotation` reports them).
+/// @code
+/// // a camera looking down +x with +y up: its local -z points along +x
+/// const quatd q = look_rotation(vec3d{1, 0, 0}, vec3d{0, 1, 0});
+/// const vec3d f = rotate(q, vec3d{0, 0, -1});
+/// std::cout << f.x << ' ' << f.y << ' ' << f.z << '\n';
+/// // → 1 0 -2.22045e-16
+/// @endcode
 template <class T>
 quaternion<T> look_rotation(const vec3<T>& forward, const vec3<T>& up,
                             look_forward convention = look_forward::negative_z) noexcept {
@@ -67,6 +74,10 @@ quaternion<T> look_rotation(const vec3<T>& forward, const vec3<T>& up,
 /// for a zero `forward` or `up`, errc::parallel_vectors when `up` is parallel
 /// to `forward` (sin of their angle ≤ 16 ulp), errc::invalid_argument for a
 /// `convention` outside the enum (the unchecked form treats it as positive_z).
+/// @code
+/// std::cout << to_string(try_look_rotation(vec3d{0, 1, 0}, vec3d{0, 2, 0}).error().code) << '\n';
+/// // → parallel_vectors
+/// @endcode
 template <class T>
 result<quaternion<T>> try_look_rotation(const vec3<T>& forward, const vec3<T>& up,
                                         look_forward convention = look_forward::negative_z) noexcept {

@@ -72,6 +72,10 @@ template <class T> quaternion<T> mean_unchecked(const quaternion<T>* q, const T*
 /// errc::non_finite for a NaN/inf element of `q` or `weights`; errc::zero_norm
 /// for a zero element of `q`.  For the per-element errors, error::position is
 /// the index i of the offending element (the message names the argument).
+/// @code
+/// std::cout << to_string(try_mean(std::vector<quatd>{}).error().code) << '\n';
+/// // → empty_input
+/// @endcode
 template <class T>
 result<quaternion<T>> try_mean(const quaternion<T>* q, const typename quaternion<T>::value_type* weights, std::size_t n) noexcept {
   if (n == 0) return error{errc::empty_input, "mean: `q` is empty (n = 0)"};
@@ -99,6 +103,12 @@ result<quaternion<T>> try_mean(const quaternion<T>* q, const typename quaternion
 /// identity; zero quaternions and pairs with a zero or negative weight are
 /// skipped; if nothing is left, the identity.  NaN/inf in `q` or `weights`
 /// propagate (NaN result).
+/// @code
+/// // signs do not matter: -q is the same rotation
+/// const std::vector<quatd> qs = {from_axis_angle(vec3d{0, 0, 1}, 0.1), from_axis_angle(vec3d{0, 0, 1}, 0.3), -from_axis_angle(vec3d{0, 0, 1}, 0.2)};
+/// std::cout << angle(mean(qs)) << '\n';
+/// // → 0.2
+/// @endcode
 template <class T>
 quaternion<T> mean(const quaternion<T>* q, const typename quaternion<T>::value_type* weights, std::size_t n) noexcept {
   return detail::mean_unchecked(q, weights, n);

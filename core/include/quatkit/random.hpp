@@ -30,6 +30,14 @@ namespace quatkit {
 /// Output: unit to within ~2 ulp and finite for every finite input; u1 is
 /// clamped to [0, 1] (1 is allowed, as are u2, u3 = 1), u2 and u3 may be any
 /// finite value (the map is 1-periodic in them).  NaN input propagates.
+/// @code
+/// std::cout << format(random_rotation(0.5, 0.25, 0.75), notation::array_wxyz, 6) << '\n';
+/// std::mt19937_64 rng(42);
+/// std::uniform_real_distribution<double> u01(0, 1);
+/// std::cout << is_unit(random_rotation<double>([&] { return u01(rng); })) << '\n';
+/// // → [0.707107, 4.32978e-17, -0.707107, -1.29893e-16]
+/// // → 1
+/// @endcode
 template <class T> quaternion<T> random_rotation(T u1, T u2, T u3) noexcept {
   static_assert(std::is_floating_point<T>::value, "random_rotation: u1, u2, u3 must be floating-point");
   u1 = u1 < 0 ? T(0) : (u1 > 1 ? T(1) : u1);  // comparisons are false for NaN: it propagates

@@ -44,6 +44,10 @@ template <class T> constexpr T atan_over_t_series(T t2) noexcept {
 /// Accuracy: a few ulp per component.  Result is unit to within ~2 ulp.
 /// No failure for finite input; NaN/inf in r propagates as NaN
 /// (`try_from_rotation_vector` reports it).
+/// @code
+/// std::cout << format(from_rotation_vector(vec3d{0, radians_from_degrees(90.0), 0}), notation::array_wxyz, 6) << '\n';
+/// // → [0.707107, 0, 0.707107, 0]
+/// @endcode
 template <class T> quaternion<T> from_rotation_vector(const vec3<T>& r) noexcept {
   const T theta = norm(r);
   if (theta < detail::rotvec_exp_threshold<T>()) {  // false for NaN: falls through and propagates
@@ -64,6 +68,10 @@ template <class T> quaternion<T> from_rotation_vector(const vec3<T>& r) noexcept
 
 /// Checked `from_rotation_vector`: errc::non_finite when a component of r is
 /// NaN or infinite; otherwise the same value.
+/// @code
+/// std::cout << try_from_rotation_vector(vec3d{0, 0, 1e308 * 10}).has_value() << '\n';
+/// // → 0
+/// @endcode
 template <class T> result<quaternion<T>> try_from_rotation_vector(const vec3<T>& r) noexcept {
   if (!is_finite(r)) return error{errc::non_finite, "from_rotation_vector: `r` has a NaN or infinite component"};
   return from_rotation_vector(r);
@@ -83,6 +91,11 @@ template <class T> result<quaternion<T>> try_from_rotation_vector(const vec3<T>&
 /// Accuracy: a few ulp of ‖r‖ (see tests/core/test_rotation_vector.cpp).
 /// Precondition: q ≠ 0.  Fallback: the zero quaternion gives r = 0 (the
 /// identity), as `normalized` does.  NaN/inf components propagate as NaN.
+/// @code
+/// const vec3d r = to_rotation_vector(from_axis_angle(vec3d{0, 0, 1}, 0.5));
+/// std::cout << r.x << ' ' << r.y << ' ' << r.z << '\n';
+/// // → 0 0 0.5
+/// @endcode
 template <class T> vec3<T> to_rotation_vector(const quaternion<T>& q) noexcept {
   const quaternion<T> u = canonical(normalized(q));  // w ≥ 0 ⇒ θ ∈ [0, π]
   const vec3<T> v = u.vector();
@@ -98,6 +111,10 @@ template <class T> vec3<T> to_rotation_vector(const quaternion<T>& q) noexcept {
 
 /// Checked `to_rotation_vector`: errc::non_finite for a NaN or infinite
 /// component, errc::zero_norm for the zero quaternion.
+/// @code
+/// std::cout << to_string(try_to_rotation_vector(quatd::zero()).error().code) << '\n';
+/// // → zero_norm
+/// @endcode
 template <class T> result<vec3<T>> try_to_rotation_vector(const quaternion<T>& q) noexcept {
   if (!is_finite(q)) return error{errc::non_finite, "to_rotation_vector: `q` has a NaN or infinite component"};
   if (q.w == 0 && q.x == 0 && q.y == 0 && q.z == 0)

@@ -132,6 +132,12 @@ template <class T> quaternion<T> nlerp_unit(const quaternion<T>& a, const quater
 /// normalized(a), as at t = 0.  Precondition: a ≠ 0, b ≠ 0.
 /// Fallback: a zero input is taken as the identity (`normalized`'s fallback).
 /// NaN/inf input propagates; `try_slerp` reports it.
+/// @code
+/// const quatd a = quatd::identity();
+/// const quatd b = from_axis_angle(vec3d{0, 0, 1}, radians_from_degrees(90.0));
+/// std::cout << degrees_from_radians(angle(slerp(a, b, 0.5))) << ' ' << degrees_from_radians(angle(slerp(a, b, 0.5, arc::longest))) << '\n';
+/// // → 45 135
+/// @endcode
 template <class T>
 quaternion<T> slerp(const quaternion<T>& a, const quaternion<T>& b, typename quaternion<T>::value_type t,
                     arc which = arc::shortest) noexcept {
@@ -145,6 +151,10 @@ quaternion<T> slerp(const quaternion<T>& a, const quaternion<T>& b, typename qua
 /// slerp(a, b, t, which), checked: errc::non_finite for a NaN/infinite
 /// component of a or b or a non-finite t; errc::zero_norm for a zero a or b;
 /// errc::invalid_argument for a `which` outside the enum.
+/// @code
+/// std::cout << to_string(try_slerp(quatd::identity(), quatd::zero(), 0.5).error().code) << '\n';
+/// // → zero_norm
+/// @endcode
 template <class T>
 result<quaternion<T>> try_slerp(const quaternion<T>& a, const quaternion<T>& b, typename quaternion<T>::value_type t,
                                 arc which = arc::shortest) noexcept {
@@ -171,6 +181,11 @@ result<quaternion<T>> try_slerp(const quaternion<T>& a, const quaternion<T>& b, 
 /// â → p for t < ½ and p → b̃ for t ≥ ½, through slerp's perpendicular
 /// p = i·â, so it stays continuous and unit.  Zero inputs are taken as the
 /// identity (use `try_nlerp`); NaN/inf propagates.  No unit-input assumption.
+/// @code
+/// const quatd b = from_axis_angle(vec3d{0, 0, 1}, radians_from_degrees(90.0));
+/// std::cout << format(nlerp(quatd::identity(), b, 0.25), notation::array_wxyz, 6) << '\n';
+/// // → [0.98229, 0, 0, 0.187366]
+/// @endcode
 template <class T>
 quaternion<T> nlerp(const quaternion<T>& a, const quaternion<T>& b, typename quaternion<T>::value_type t,
                     arc which = arc::shortest) noexcept {
@@ -190,6 +205,10 @@ quaternion<T> nlerp(const quaternion<T>& a, const quaternion<T>& b, typename qua
 }
 
 /// nlerp(a, b, t, which), checked: errors as `try_slerp` (the same checks, named nlerp).
+/// @code
+/// std::cout << try_nlerp(quatd::identity(), quatd{0, 0, 0, 1}, 0.5).has_value() << '\n';
+/// // → 1
+/// @endcode
 template <class T>
 result<quaternion<T>> try_nlerp(const quaternion<T>& a, const quaternion<T>& b, typename quaternion<T>::value_type t,
                                 arc which = arc::shortest) noexcept {

@@ -34,6 +34,13 @@ template <class T> quaternion<T> squad_align(const quaternion<T>& reference, con
 /// is slerp(q₁, q₂, t).  Passes through q₁ and q₂ (to rounding; not bitwise).
 /// Precondition: no zero input (fallback: slerp's, a zero is the identity);
 /// NaN/inf propagates.
+/// @code
+/// quatd k[3] = {quatd::identity(), from_axis_angle(vec3d{0, 0, 1}, 1.0), from_axis_angle(vec3d{0, 0, 1}, 2.0)};
+/// const quatd s1 = squad_control_point(k[0], k[0], k[1]);
+/// const quatd s2 = squad_control_point(k[0], k[1], k[2]);
+/// std::cout << angle(squad(k[0], k[1], s1, s2, 0.5)) << '\n';
+/// // → 0.4375
+/// @endcode
 template <class T>
 quaternion<T> squad(const quaternion<T>& q1, const quaternion<T>& q2, const quaternion<T>& s1, const quaternion<T>& s2,
                     typename quaternion<T>::value_type t) noexcept {
@@ -47,6 +54,11 @@ quaternion<T> squad(const quaternion<T>& q1, const quaternion<T>& q2, const quat
 
 /// squad(q₁, q₂, s₁, s₂, t), checked: errc::non_finite for NaN/inf in any
 /// input or t, errc::zero_norm for a zero quaternion.
+/// @code
+/// const quatd q = quatd::identity();
+/// std::cout << to_string(try_squad(q, quatd::zero(), q, q, 0.5).error().code) << '\n';
+/// // → zero_norm
+/// @endcode
 template <class T>
 result<quaternion<T>> try_squad(const quaternion<T>& q1, const quaternion<T>& q2, const quaternion<T>& s1,
                                 const quaternion<T>& s2, typename quaternion<T>::value_type t) noexcept {
@@ -67,6 +79,13 @@ result<quaternion<T>> try_squad(const quaternion<T>& q1, const quaternion<T>& q2
 /// the sign of q (dot(q, s) > 0).  For keys evenly spaced on one great circle,
 /// s = q.  End keys: pass q_prev = q (or q_next = q), i.e. duplicate the end key.
 /// Precondition: no zero input (fallback: identity, via `normalized`).
+/// @code
+/// // keys evenly spaced on one axis: the control point is the key itself
+/// const quatd k1 = from_axis_angle(vec3d{0, 0, 1}, 1.0);
+/// const quatd s = squad_control_point(quatd::identity(), k1, from_axis_angle(vec3d{0, 0, 1}, 2.0));
+/// std::cout << same_rotation(s, k1, 1e-12) << '\n';
+/// // → 1
+/// @endcode
 template <class T>
 quaternion<T> squad_control_point(const quaternion<T>& q_prev, const quaternion<T>& q, const quaternion<T>& q_next) noexcept {
   const quaternion<T> c = normalized(q);
@@ -79,6 +98,11 @@ quaternion<T> squad_control_point(const quaternion<T>& q_prev, const quaternion<
 }
 
 /// squad_control_point, checked: errc::non_finite / errc::zero_norm for a bad input.
+/// @code
+/// const quatd q = quatd::identity();
+/// std::cout << try_squad_control_point(q, q, q).value() << '\n';
+/// // → [1, (0, 0, 0)]
+/// @endcode
 template <class T>
 result<quaternion<T>> try_squad_control_point(const quaternion<T>& q_prev, const quaternion<T>& q,
                                               const quaternion<T>& q_next) noexcept {
@@ -91,6 +115,14 @@ result<quaternion<T>> try_squad_control_point(const quaternion<T>& q_prev, const
 
 /// Flips keys[i] to −keys[i] where needed so that dot(keys[i−1], keys[i]) ≥ 0
 /// for every i (same rotations, each step the short way).  In place; no allocation.
+/// @code
+/// const quatd q = from_axis_angle(vec3d{0, 0, 1}, 0.1);
+/// std::vector<quatd> keys = {q, -q, q};
+/// make_sign_consistent(keys.data(), keys.size());
+/// for (const quatd& k : keys) std::cout << (k.w > 0) << ' ';
+/// std::cout << '\n';
+/// // → 1 1 1
+/// @endcode
 template <class T> void make_sign_consistent(quaternion<T>* keys, std::size_t count) noexcept {
   for (std::size_t i = 1; i < count; ++i) keys[i] = detail::squad_align(keys[i - 1], keys[i]);
 }
@@ -111,6 +143,11 @@ template <class T> void make_sign_consistent(quaternion<T>* keys, std::size_t co
 /// Fallbacks: count = 0 gives the identity; count = 1 gives normalized(keys[0]);
 /// i ≥ count − 1 is clamped to the last segment, i = count − 2.  A zero key is
 /// taken as the identity.  NaN/inf propagates.  `try_squad_keys` reports all.
+/// @code
+/// const std::vector<quatd> keys = {quatd::identity(), from_axis_angle(vec3d{0, 0, 1}, 1.0), from_axis_angle(vec3d{0, 0, 1}, 2.0)};
+/// std::cout << angle(squad_keys(keys.data(), keys.size(), 1, 0.5)) << '\n';
+/// // → 1.5625
+/// @endcode
 template <class T>
 quaternion<T> squad_keys(const quaternion<T>* keys, std::size_t count, std::size_t i,
                          typename quaternion<T>::value_type t) noexcept {
@@ -128,6 +165,10 @@ quaternion<T> squad_keys(const quaternion<T>* keys, std::size_t count, std::size
 /// errc::invalid_argument for count = 1 (no segment) or i ≥ count − 1,
 /// errc::non_finite for a non-finite t or a NaN/inf among the keys used
 /// (keys[i−1 .. i+2]), errc::zero_norm for a zero key among them.
+/// @code
+/// std::cout << to_string(try_squad_keys<double>(nullptr, 0, 0, 0.5).error().code) << '\n';
+/// // → empty_input
+/// @endcode
 template <class T>
 result<quaternion<T>> try_squad_keys(const quaternion<T>* keys, std::size_t count, std::size_t i,
                                      typename quaternion<T>::value_type t) noexcept {

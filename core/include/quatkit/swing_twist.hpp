@@ -53,6 +53,12 @@ template <class T> inline swing_twist<T> swing_twist_in_range(const quaternion<T
 /// Accuracy: recomposition and the perpendicularity of the swing to a few
 /// ulp.  Precondition: axis ≠ 0.  Fallback: a zero axis gives
 /// {swing = q, twist = identity}.  NaN/inf propagate as NaN.
+/// @code
+/// const quatd q = from_euler(std::array<double, 3>{0.4, 0.3, 0.0}, "ZYX");
+/// const swing_twist<double> st = decompose_swing_twist(q, vec3d{0, 0, 1});
+/// std::cout << angle(st.twist) << ' ' << same_rotation(st.swing * st.twist, q, 1e-12) << '\n';
+/// // → 0.4 1
+/// @endcode
 template <class T> swing_twist<T> decompose_swing_twist(const quaternion<T>& q, const vec3<T>& axis) noexcept {
   if (!detail::square_sum_in_range(squared_norm(q))) return detail::swing_twist_rescaled(q, axis);
   return detail::swing_twist_in_range(q, axis);  // (not recursive: it stays inlinable)
@@ -75,6 +81,10 @@ template <class T> QUATKIT_DETAIL_RARE swing_twist<T> swing_twist_rescaled(const
 /// axis and for a swing that overflows (‖q‖ near the largest value),
 /// errc::zero_norm for a zero q or axis.  The degenerate 180° swing is
 /// not an error (twist = identity, as documented above).
+/// @code
+/// std::cout << to_string(try_decompose_swing_twist(quatd::identity(), vec3d{0, 0, 0}).error().code) << '\n';
+/// // → zero_norm
+/// @endcode
 template <class T>
 result<swing_twist<T>> try_decompose_swing_twist(const quaternion<T>& q, const vec3<T>& axis) noexcept {
   if (!is_finite(q)) return error{errc::non_finite, "decompose_swing_twist: `q` has a NaN or infinite component"};

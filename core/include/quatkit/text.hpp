@@ -748,6 +748,13 @@ template <class T> result<quaternion<T>> try_parse_quaternion_with(std::string_v
 /// `try_parse_quaternion` refuses: it reads finite quaternions only).
 /// In Hamilton form a negative (or −0) x, y, z is written " - |x|i".
 /// Any quaternion, unit or not.  Locale-independent.
+/// @code
+/// const quatd q = from_axis_angle(vec3d{0, 0, 1}, radians_from_degrees(90.0));
+/// std::cout << format(q) << '\n' << format(q, notation::hamilton, 4) << '\n' << format(q, notation::array_wxyz, 4) << '\n';
+/// // → [0.7071067811865476, (0, 0, 0.7071067811865475)]
+/// // → 0.7071 + 0i + 0j + 0.7071k
+/// // → [0.7071, 0, 0, 0.7071]
+/// @endcode
 template <class T> std::string format(const quaternion<T>& q, notation n = notation::sheet) {
   return detail::format_shortest(q, n, detail::text_backend::standard);
 }
@@ -763,6 +770,10 @@ template <class T> std::string format(const quaternion<T>& q, notation n, int si
 
 /// Writes format(q), the sheet notation with shortest round-trip components
 /// (ignores the stream's precision and locale).
+/// @code
+/// std::cout << quatd{0.5, -0.5, 0.5, -0.5} << '\n';
+/// // → [0.5, (-0.5, 0.5, -0.5)]
+/// @endcode
 template <class T> std::ostream& operator<<(std::ostream& os, const quaternion<T>& q) { return os << format(q); }
 
 /// Reads a quaternion in any of the three notations:
@@ -782,12 +793,23 @@ template <class T> std::ostream& operator<<(std::ostream& os, const quaternion<T
 /// error.position is the byte offset in `text`.  Reads only [data, data+size)
 /// (no NUL needed), work linear in the length, allocates nothing, never
 /// throws.
+/// @code
+/// const auto r = try_parse_quaternion<double>("[1, (0, nan, 0)]");
+/// std::cout << to_string(r.error().code) << " at " << r.error().position << '\n';
+/// std::cout << try_parse_quaternion<double>("0.5 + 0.5i + 0.5j + 0.5k").value() << '\n';
+/// // → parse_error at 8
+/// // → [0.5, (0.5, 0.5, 0.5)]
+/// @endcode
 template <class T> result<quaternion<T>> try_parse_quaternion(std::string_view text) {
   return detail::try_parse_quaternion_with<T>(text, detail::text_backend::standard);
 }
 
 /// Unchecked form of try_parse_quaternion.  Precondition: `text` is a valid
 /// quaternion.  Fallback: malformed text gives the identity.
+/// @code
+/// std::cout << parse_quaternion<double>("[0.5, (0.5, 0.5, 0.5)]") << '\n';
+/// // → [0.5, (0.5, 0.5, 0.5)]
+/// @endcode
 template <class T> quaternion<T> parse_quaternion(std::string_view text) {
   return try_parse_quaternion<T>(text).value_or(quaternion<T>::identity());
 }
