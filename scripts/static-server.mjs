@@ -25,8 +25,8 @@ export const mimeTypes = {
 
 const typeOf = (pathname) => mimeTypes[path.extname(pathname).toLowerCase()] ?? 'application/octet-stream';
 
-function handler(folder, files, requests) {
-  const base = path.resolve(folder);
+function handler(folder, files, requests, mounts) {
+  const bases = [...Object.entries(mounts).map(([prefix, dir]) => [prefix, path.resolve(dir)]), ['/', path.resolve(folder)]].sort((a, b) => b[0].length - a[0].length);
   return async (req, res) => {
     if (req.method !== 'GET' && req.method !== 'HEAD') {
       res.writeHead(405, { allow: 'GET, HEAD' }).end();
@@ -54,7 +54,13 @@ function handler(folder, files, requests) {
       send(files[pathname]);
       return;
     }
-    const file = path.join(base, pathname);
+    // The folder mounted at the longest matching prefix (the playground's at /), as if it were a subfolder.
+    if (Object.hasOwn(mounts, `${pathname}/`)) {
+      res.writeHead(301, { location: `${pathname}/` }).end();
+      return;
+    }
+    const [prefix, base] = bases.find(([p]) => pathname.startsWith(p));
+    const file = path.join(base, pathname.slice(prefix.length - 1));
     if (file !== base && !file.startsWith(base + path.sep)) {
       res.writeHead(403).end();
       return;
@@ -71,14 +77,16 @@ function handler(folder, files, requests) {
 /**
  * Serves `folder` (and the in-memory `files`, keyed by URL path) on
  * 127.0.0.1 at `port` (0 = any free port), or with `tryNext` at the first
- * free port from `port` up.  `/` serves /index.html.  Resolves to
+ * free port from `port` up.  `/` serves /index.html.  `mounts` serves other
+ * folders under URL prefixes (`{ '/docs/': 'build/docs' }`; `/docs` redirects
+ * to `/docs/`).  Resolves to
  * { url (ends with '/'), port, requests (every path asked for), close() }.
  * @param {string} folder
- * @param {{ port?: number, tryNext?: boolean, files?: Record<string, string | Uint8Array> }} [options]
+ * @param {{ port?: number, tryNext?: boolean, files?: Record<string, string | Uint8Array>, mounts?: Record<string, string> }} [options]
  */
-export async function serveFolder(folder, { port = 0, tryNext = false, files = {} } = {}) {
+export async function serveFolder(folder, { port = 0, tryNext = false, files = {}, mounts = {} } = {}) {
   const requests = [];
-  const server = http.createServer(handler(folder, files, requests));
+  const server = http.createServer(handler(folder, files, requests, mounts));
   for (let p = port; ; ++p) {
     try {
       await new Promise((resolve, reject) => {

@@ -43,3 +43,6 @@ export const browserPackages = ['chromium'];
 
 /** Debian packages for the native benchmarks (`npm run bench`, and their build check in `npm test`). */
 export const benchPackages = ['libbenchmark-dev', 'libeigen3-dev', 'libglm-dev'];
+
+/** Debian packages for the documentation site (`npm run build:docs`): Doxygen for the C++ reference, clang for the list of what quatkit.hpp exports, g++ for the C++ examples. */
+export const docsPackages = ['doxygen', 'clang', 'g++'];

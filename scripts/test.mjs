@@ -9,8 +9,11 @@
 //   wasm      (Emscripten): the npm package in dist/, its node:test suites (tests/wasm/)
 //   bench     the benchmark programs build and answer correctly on a tiny N (tests/bench/; nothing is timed)
 //   web       the playground built with Vite, driven in Debian's Chromium (tests/web/)
+//   docs      the documentation site (npm run build:docs: fails on an undocumented symbol or a
+//             broken link), every example of the d.ts and the headers run, the API lists
+//             against the runtime and clang, the site crawled in Chromium (tests/docs/)
 // A failed build stops the stages that need it (scripts/stages.mjs); the others still run.
-import { ensureSystemPackages, nativePackages, hardeningPackages, wasmPackages, browserPackages, benchPackages } from './system-packages.mjs';
+import { ensureSystemPackages, nativePackages, hardeningPackages, wasmPackages, browserPackages, benchPackages, docsPackages } from './system-packages.mjs';
 import { ensureNpmDependencies } from './npm-dependencies.mjs';
 import { buildNative, testNative, run } from './native.mjs';
 import { buildWasm } from './wasm.mjs';
@@ -31,6 +34,7 @@ const stages = {
   // tests/bench builds build/bench itself; its JS side runs on dist/.
   bench: { packages: [...nativePackages, ...wasmPackages, ...benchPackages, ...browserPackages], builds: ['wasm'], test: nodeTests('tests/bench/') },
   web: { packages: [...nativePackages, ...wasmPackages, ...browserPackages], builds: ['wasm'], test: nodeTests('tests/web/') },
+  docs: { packages: [...nativePackages, ...wasmPackages, ...browserPackages, ...docsPackages], builds: ['wasm', 'docs'], test: nodeTests('tests/docs/') },
 };
 
 const builds = {
@@ -38,6 +42,7 @@ const builds = {
   sanitize: () => buildNative('sanitize'),
   fuzz: buildFuzz,
   wasm: buildWasm,
+  docs: async () => (await import('./docs/build.mjs')).buildDocs(),
 };
 
 const requested = process.argv.slice(2);

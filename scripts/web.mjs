@@ -36,6 +36,9 @@ const stamp = (name) => {
   writeFileSync(path.join(stampDir, name), `${new Date().toISOString()}\n`);
 };
 
+/** True when `output` is missing or older than a file under `inputs` (folders walked). */
+export const isStale = (output, inputs) => !existsSync(output) || newest(inputs) > mtime(output);
+
 // ---- dist/: the wasm package the page imports ----
 const distOutputs = ['index.js', 'create.js', 'index.cjs', 'quatkit.d.ts', 'quatkit_simd.mjs', 'quatkit_simd.wasm', 'quatkit_scalar.mjs', 'quatkit_scalar.wasm'].map(
   (f) => path.join(distDir, f),
@@ -87,9 +90,10 @@ export async function buildWeb({ force = false, quiet = false } = {}) {
 // ---- serving ----
 /**
  * Serves build/web (or `folder`) on 127.0.0.1: `port` (0 = any free port), or with
- * `tryNext` the first free one from `port` up.  Resolves to { url, port, close() }.
+ * `tryNext` the first free one from `port` up; `mounts` as serveFolder's
+ * (`{ '/docs/': 'build/docs' }`).  Resolves to { url, port, close() }.
  */
-export const serveWeb = ({ folder = webOut, port = 5173, tryNext = true } = {}) => serveFolder(folder, { port, tryNext });
+export const serveWeb = ({ folder = webOut, port = 5173, tryNext = true, mounts = {} } = {}) => serveFolder(folder, { port, tryNext, mounts });
 
 // ---- command line ----
 if (import.meta.url === pathToFileURL(process.argv[1] ?? '').href) {

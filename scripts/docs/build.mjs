@@ -19,10 +19,10 @@ import { jsPage, undocumentedJs, pageOf } from './js-reference.mjs';
 import { cppDocumented, cppExamples, cppExports } from './cpp-api.mjs';
 import { documentPages, escapeHtml, layout, markdown, relative, slug } from './site.mjs';
 import { checkLinks } from './links.mjs';
+import { writeDiagrams } from './diagrams.mjs';
 
 const root = fileURLToPath(new URL('../..', import.meta.url));
 export const docsOut = path.join(root, 'build', 'docs');
-const doxygenOut = path.join(root, 'build', 'docs-doxygen');
 const siteSource = path.join(root, 'docs', 'site');
 
 export class DocsFailure extends Error {}
@@ -33,15 +33,14 @@ const write = (file, text) => {
 };
 
 /** Runs Doxygen with docs/site/Doxyfile: HTML into build/docs/cpp, XML into build/docs-doxygen/xml. */
-function doxygen() {
+function doxygen(docsOut, doxygenOut) {
   if (spawnSync('doxygen', ['--version']).status !== 0) {
     throw new DocsFailure('doxygen is not installed (Debian: apt-get install -y doxygen; `npm test -- docs` installs it)');
   }
   rmSync(doxygenOut, { recursive: true, force: true });
   const config = [
     readFileSync(path.join(siteSource, 'Doxyfile'), 'utf8'),
-    `INPUT = ${path.join(root, 'core', 'include', 'quatkit')} ${path.join(siteSource, 'cpp-mainpage.md')}`,
-    `USE_MDFILE_AS_MAINPAGE = ${path.join(siteSource, 'cpp-mainpage.md')}`,
+    `INPUT = ${path.join(root, 'core', 'include', 'quatkit')} ${path.join(siteSource, 'cpp-mainpage.dox')}`,
     `STRIP_FROM_PATH = ${path.join(root, 'core', 'include')}`,
     `STRIP_FROM_INC_PATH = ${path.join(root, 'core', 'include')}`,
     `OUTPUT_DIRECTORY = ${doxygenOut}`,
@@ -50,6 +49,8 @@ function doxygen() {
   ].join('\n');
   const r = spawnSync('doxygen', ['-'], { input: config, cwd: root, encoding: 'utf8' });
   if (r.status !== 0) throw new DocsFailure(`doxygen failed:\n${r.stderr}`);
+  // The main page's own "file reference" page: nothing links to it (it is the index, cpp/index.html).
+  rmSync(path.join(docsOut, 'cpp', 'cpp-mainpage_8dox.html'), { force: true });
   return { xml: path.join(doxygenOut, 'xml'), warnings: r.stderr.split('\n').filter(Boolean) };
 }
 
@@ -76,15 +77,20 @@ const guideFiles = () =>
 
 const titleOf = (text, fallback) => text.match(/^# (.+)$/m)?.[1].replace(/`/g, '') ?? fallback;
 
-/** Builds the site; returns { problems, figures }.  Writes the site even when there are problems. */
-export function buildSite({ quiet = false } = {}) {
+/** Builds the site (needs dist/: the pictures are drawn with the package); resolves to { problems, figures }.  Writes the site even when there are problems. */
+export async function buildSite({ out = docsOut, quiet = false } = {}) {
+  return buildInto(out, `${out}-doxygen`, quiet);
+}
+
+async function buildInto(docsOut, doxygenOut, quiet) {
   const log = quiet ? () => {} : (m) => console.log(m);
   rmSync(docsOut, { recursive: true, force: true });
   mkdirSync(docsOut, { recursive: true });
   const problems = [];
   const search = [];
 
-  // ---- guides ----
+  // ---- guides, their pictures drawn with the package (scripts/docs/diagrams.mjs) ----
+  await writeDiagrams(path.join(docsOut, 'guides', 'img'));
   const pages = documentPages(guideFiles());
   for (const [source, p] of Object.entries(pages)) {
     const text = readFileSync(path.join(root, source), 'utf8');
@@ -97,6 +103,7 @@ export function buildSite({ quiet = false } = {}) {
     { href: 'js/quatkit.html', label: 'JavaScript' },
     { href: 'cpp/index.html', label: 'C++' },
     { href: 'guides/coming-from.html', label: 'Coming from…' },
+    { href: 'guides/reference-sheet.html', label: 'Reference sheet' },
     { href: '../index.html', label: 'Playground' },
   ];
   for (const [source, p] of Object.entries(pages)) {
@@ -131,7 +138,7 @@ export function buildSite({ quiet = false } = {}) {
   const jsWithExample = jsMembers.filter((d) => d.examples.length > 0);
 
   // ---- C++ ----
-  const { xml, warnings } = doxygen();
+  const { xml, warnings } = doxygen(docsOut, doxygenOut);
   for (const w of warnings) if (/warning/.test(w) && !quiet) console.warn(`[quatkit] doxygen: ${w}`);
   const cpp = cppCoverage(xml);
   problems.push(...cpp.problems);
@@ -157,6 +164,10 @@ export function buildSite({ quiet = false } = {}) {
     const f = jsFiles.find((j) => j.parsed.file === e.types);
     return `<li><code>import … from '${escapeHtml(e.specifier)}'</code>: ${f ? `<a href="${f.page}">${escapeHtml(e.types)}</a>` : `the loader of <a href="${pageOf('quatkit.d.ts')}#createQuatkit">createQuatkit</a> (${escapeHtml(e.types)} re-exports it)`}</li>`;
   });
+  // Declaration files no ES entry names (index.d.cts: require('quatkit')).
+  for (const f of jsFiles.filter((j) => !api.entries.some((e) => e.types === j.parsed.file))) {
+    entryList.push(`<li><a href="${f.page}">${escapeHtml(f.parsed.file)}</a>${f.parsed.file.endsWith('.d.cts') ? ` (<code>require('quatkit')</code>)` : ''}</li>`);
+  }
   const body = `<h1>quatkit documentation</h1>
 <p>Quaternions and 3-D rotations: one C++17 core, exact at the edges, for C++, JavaScript (WebAssembly) and the browser.
 Everything here is generated from the sources by <code>npm run build:docs</code>; every example is run by <code>npm test -- docs</code>.</p>
@@ -189,12 +200,15 @@ function inlineText(md) {
   return md.replace(/`([^`]*)`/g, '$1').replace(/\[([^\]]*)\]\([^)]*\)/g, '$1').replace(/[*_]/g, '');
 }
 
+/** What the site is made from: when one is newer than build/docs/index.html, the site is stale. */
+export const docsInputs = () => ['wasm', 'core/include', 'docs', 'scripts/docs', 'README.md', 'CONTRIBUTING.md', 'bench/results.md', 'LICENSE', 'package.json'].map((p) => path.join(root, p));
+
 /** For scripts/test.mjs and scripts/start.mjs: builds the site, throws a BuildFailure listing the problems. */
 export async function buildDocs() {
   const { BuildFailure } = await import('../native.mjs');
   let result;
   try {
-    result = buildSite();
+    result = await buildSite();
   } catch (error) {
     if (error instanceof DocsFailure) throw new BuildFailure(error.message);
     throw error;
@@ -208,7 +222,7 @@ export async function buildDocs() {
 
 if (import.meta.url === pathToFileURL(process.argv[1] ?? '').href) {
   try {
-    const { problems } = buildSite();
+    const { problems } = await buildSite();
     if (problems.length) {
       console.error(problems.map((p) => `[quatkit] docs: ${p}`).join('\n'));
       console.error(`[quatkit] docs: ${problems.length} problem${problems.length > 1 ? 's' : ''} (the site is in ${path.relative(root, docsOut)}/ anyway)`);

@@ -62,6 +62,8 @@ export function resolveLink(href, { source, pages, toSite, broken }) {
   const [file, anchor] = href.split('#');
   const dir = source.includes('/') ? source.slice(0, source.lastIndexOf('/') + 1) : '';
   const target = normalize(dir + file);
+  // A page the build generates (the references), named by its path in the site.
+  if (/^(js|cpp)\//.test(target)) return toSite(target) + (anchor ? `#${anchor}` : '');
   const page = pages[target];
   if (!page) {
     broken.push(`${source}: a link to ${href}, which is not a page of the site`);

@@ -8,6 +8,7 @@ export default {
   keepNormalized: 'Keep normalized',
   showMat4: 'Show 4×4 matrices',
   benchmarks: 'Benchmarks',
+  documentation: 'Documentation',
   editorsTitle: 'The two quaternions',
   eulerSequence: 'Euler sequence',
   intrinsic: 'intrinsic (moving axes)',

@@ -8,6 +8,7 @@ export default {
   keepNormalized: 'Garder normalisé',
   showMat4: 'Afficher les matrices 4×4',
   benchmarks: 'Mesures de vitesse',
+  documentation: 'Documentation',
   editorsTitle: 'Les deux quaternions',
   eulerSequence: 'Séquence d\'Euler',
   intrinsic: 'intrinsèque (axes mobiles)',

@@ -50,17 +50,52 @@ struct dual_quaternion {
   quaternion<T> real{};
   quaternion<T> dual = quaternion<T>::zero();
 
+  /// The identity motion 1 + ε 0.
+  /// @code
+  /// std::cout << dualquatd::identity().real << ' ' << dualquatd::identity().dual << '\n';
+  /// // → [1, (0, 0, 0)] [0, (0, 0, 0)]
+  /// @endcode
   static constexpr dual_quaternion identity() noexcept { return {}; }
+  /// σ = r + ε d from its two parts (no check: see `is_unit`).
+  /// @code
+  /// // a translation by (2, 0, 0): 1 + ε ½ t
+  /// const dualquatd s = dualquatd::from_real_dual(quatd::identity(), quatd::pure(vec3d{1, 0, 0}));
+  /// std::cout << format(to_pose(s)) << '\n';
+  /// // → {q: [1, (0, 0, 0)], t: (2, 0, 0)}
+  /// @endcode
   static constexpr dual_quaternion from_real_dual(const quaternion<T>& r, const quaternion<T>& d) noexcept { return {r, d}; }
   /// [x, y, z, w, dx, dy, dz, dw]: gl-matrix quat2, scipy's default dual_quat order.
+  /// @code
+  /// // a gl-matrix quat2: the identity rotation, translation (2, 0, 0)
+  /// const dualquatd s = dualquatd::from_xyzw_xyzw({0, 0, 0, 1, 1, 0, 0, 0});
+  /// std::cout << format(to_pose(s)) << '\n';
+  /// // → {q: [1, (0, 0, 0)], t: (2, 0, 0)}
+  /// @endcode
   static constexpr dual_quaternion from_xyzw_xyzw(const std::array<T, 8>& a) noexcept {
     return {quaternion<T>::from_xyzw(a[0], a[1], a[2], a[3]), quaternion<T>::from_xyzw(a[4], a[5], a[6], a[7])};
   }
   /// [w, x, y, z, dw, dx, dy, dz]: scipy's dual_quat with scalar_first=True.
+  /// @code
+  /// const dualquatd s = dualquatd::from_wxyz_wxyz({1, 0, 0, 0, 0, 0, 1.5, 0});
+  /// std::cout << format(to_pose(s)) << '\n';
+  /// // → {q: [1, (0, 0, 0)], t: (0, 3, 0)}
+  /// @endcode
   static constexpr dual_quaternion from_wxyz_wxyz(const std::array<T, 8>& a) noexcept {
     return {quaternion<T>::from_wxyz(a[0], a[1], a[2], a[3]), quaternion<T>::from_wxyz(a[4], a[5], a[6], a[7])};
   }
+  /// [x, y, z, w, dx, dy, dz, dw]: gl-matrix quat2, scipy's default dual_quat order.
+  /// @code
+  /// for (double v : from_pose(posed::from_translation(vec3d{2, 0, 0})).to_xyzw_xyzw()) std::cout << v << ' ';
+  /// std::cout << '\n';
+  /// // → 0 0 0 1 1 0 0 0
+  /// @endcode
   constexpr std::array<T, 8> to_xyzw_xyzw() const noexcept { return {real.x, real.y, real.z, real.w, dual.x, dual.y, dual.z, dual.w}; }
+  /// [w, x, y, z, dw, dx, dy, dz]: scipy's dual_quat with scalar_first=True.
+  /// @code
+  /// for (double v : from_pose(posed::from_translation(vec3d{2, 0, 0})).to_wxyz_wxyz()) std::cout << v << ' ';
+  /// std::cout << '\n';
+  /// // → 1 0 0 0 0 1 0 0
+  /// @endcode
   constexpr std::array<T, 8> to_wxyz_wxyz() const noexcept { return {real.w, real.x, real.y, real.z, dual.w, dual.x, dual.y, dual.z}; }
 
   /// Exact, component-wise equality (σ and −σ differ here; see `same_motion`).
@@ -93,11 +128,23 @@ template <class T> constexpr dual_quaternion<T> operator*(const dual_quaternion<
 }
 
 /// The unit dual quaternion of the pose (q, t): q + ε ½ t q.
+/// @code
+/// const posed p{from_axis_angle(vec3d{0, 0, 1}, radians_from_degrees(90.0)), vec3d{1, 2, 3}};
+/// const dualquatd s = from_pose(p);
+/// const vec3d x = transform_point(s, vec3d{1, 0, 0});
+/// std::cout << x.x << ' ' << x.y << ' ' << x.z << ' ' << is_unit(s) << '\n';
+/// // → 1 3 3 1
+/// @endcode
 template <class T> constexpr dual_quaternion<T> from_pose(const pose<T>& p) noexcept {
   return {p.rotation, T(0.5) * (quaternion<T>::pure(p.translation) * p.rotation)};
 }
 /// The pose of a unit dual quaternion: (r, 2 d r*).  Assumes σ unit (both
 /// constraints); use `try_to_pose` for any σ with a non-zero real part.
+/// @code
+/// const posed p{from_axis_angle(vec3d{1, 0, 0}, 0.5), vec3d{1, 2, 3}};
+/// std::cout << approx_equal(to_pose(from_pose(p)), p, 1e-12) << '\n';
+/// // → 1
+/// @endcode
 template <class T> constexpr pose<T> to_pose(const dual_quaternion<T>& s) noexcept {
   const quaternion<T> t = s.dual * conjugate(s.real);
   return {s.real, {2 * t.x, 2 * t.y, 2 * t.z}};
@@ -105,13 +152,30 @@ template <class T> constexpr pose<T> to_pose(const dual_quaternion<T>& s) noexce
 
 /// Quaternion conjugate (r* + ε d*): the inverse of a unit σ, so
 /// σ σ* = 1 and from_pose(inverse(p)) = quaternion_conjugate(from_pose(p)).
+/// @code
+/// // for a unit σ the inverse motion
+/// const dualquatd s = from_pose(posed{from_axis_angle(vec3d{0, 0, 1}, 0.5), vec3d{1, 2, 3}});
+/// std::cout << same_motion(s * quaternion_conjugate(s), dualquatd::identity(), 1e-12) << '\n';
+/// // → 1
+/// @endcode
 template <class T> constexpr dual_quaternion<T> quaternion_conjugate(const dual_quaternion<T>& s) noexcept {
   return {conjugate(s.real), conjugate(s.dual)};
 }
 /// Dual-number conjugate (r − ε d).
+/// @code
+/// const dualquatd s = from_pose(posed::from_translation(vec3d{2, 0, 0}));
+/// std::cout << format(to_pose(dual_conjugate(s))) << '\n';
+/// // → {q: [1, (0, 0, 0)], t: (-2, 0, 0)}
+/// @endcode
 template <class T> constexpr dual_quaternion<T> dual_conjugate(const dual_quaternion<T>& s) noexcept { return {s.real, -s.dual}; }
 /// Both conjugates (r* − ε d*): the one of the point sandwich
 /// σ (1 + ε x) σ̄ = 1 + ε (R x + t).
+/// @code
+/// const dualquatd s = from_pose(posed::from_translation(vec3d{2, 0, 0}));
+/// const dualquatd c = combined_conjugate(s);
+/// std::cout << c.real << ' ' << c.dual << '\n';
+/// // → [1, (-0, -0, -0)] [-0, (1, 0, 0)]
+/// @endcode
 template <class T> constexpr dual_quaternion<T> combined_conjugate(const dual_quaternion<T>& s) noexcept {
   return {conjugate(s.real), -conjugate(s.dual)};
 }
@@ -186,6 +250,10 @@ template <class T> result<dual_quaternion<T>> try_inverse(const dual_quaternion<
 
 /// The pose of any σ with a non-zero real part (normalized first), checked:
 /// errc::zero_norm for r = 0, errc::non_finite for NaN/inf.
+/// @code
+/// std::cout << to_string(try_to_pose(dualquatd::from_real_dual(quatd::zero(), quatd::zero())).error().code) << '\n';
+/// // → zero_norm
+/// @endcode
 template <class T> result<pose<T>> try_to_pose(const dual_quaternion<T>& s) noexcept {
   const result<dual_quaternion<T>> u = try_normalized(s);
   if (!u) return u.error();
@@ -198,6 +266,11 @@ template <class T> constexpr vec3<T> transform_point(const dual_quaternion<T>& s
 }
 
 /// The same rigid motion within tol: σ ≈ τ or σ ≈ −τ, all eight components.
+/// @code
+/// const dualquatd s = from_pose(posed{from_axis_angle(vec3d{0, 1, 0}, 1.0), vec3d{1, 0, 0}});
+/// std::cout << same_motion(s, -1.0 * s, 1e-12) << ' ' << (s == -1.0 * s) << '\n';
+/// // → 1 0
+/// @endcode
 template <class T> bool same_motion(const dual_quaternion<T>& a, const dual_quaternion<T>& b, T tol) noexcept {
   return (approx_equal(a.real, b.real, tol) && approx_equal(a.dual, b.dual, tol)) ||
          (approx_equal(a.real, -b.real, tol) && approx_equal(a.dual, -b.dual, tol));

@@ -41,12 +41,34 @@ struct pose {
   vec3<T> translation{};
 
   /// The motion that does nothing: (1, 0).
+  /// @code
+  /// const vec3d x = transform_point(posed::identity(), vec3d{1, 2, 3});
+  /// std::cout << x.x << ' ' << x.y << ' ' << x.z << '\n';
+  /// // → 1 2 3
+  /// @endcode
   static constexpr pose identity() noexcept { return {}; }
   /// Rotate by the unit quaternion q, then translate by t.
+  /// @code
+  /// // rotate a quarter turn about z, then move by (10, 0, 0)
+  /// const posed p = posed::from_rotation_translation(from_axis_angle(vec3d{0, 0, 1}, radians_from_degrees(90.0)), vec3d{10, 0, 0});
+  /// const vec3d x = transform_point(p, vec3d{1, 0, 0});
+  /// std::cout << x.x << ' ' << x.y << ' ' << x.z << '\n';
+  /// // → 10 1 0
+  /// @endcode
   static constexpr pose from_rotation_translation(const quaternion<T>& q, const vec3<T>& t) noexcept { return {q, t}; }
   /// A pure rotation about the origin.
+  /// @code
+  /// const posed p = posed::from_rotation(from_axis_angle(vec3d{0, 0, 1}, radians_from_degrees(180.0)));
+  /// const vec3d x = transform_point(p, vec3d{1, 0, 0});
+  /// std::cout << std::round(x.x) << ' ' << std::round(x.y) << ' ' << x.z << '\n';
+  /// // → -1 0 0
+  /// @endcode
   static constexpr pose from_rotation(const quaternion<T>& q) noexcept { return {q, {}}; }
   /// A pure translation.
+  /// @code
+  /// std::cout << format(posed::from_translation(vec3d{1, 2, 3})) << '\n';
+  /// // → {q: [1, (0, 0, 0)], t: (1, 2, 3)}
+  /// @endcode
   static constexpr pose from_translation(const vec3<T>& t) noexcept { return {quaternion<T>::identity(), t}; }
 
   /// Exact, component-wise equality (q and −q differ here; see `approx_equal`).
@@ -66,6 +88,12 @@ template <class T> bool is_finite(const pose<T>& p) noexcept { return is_finite(
 
 /// The pose (q/‖q‖, t), checked: errc::non_finite for a NaN or infinite
 /// component, errc::zero_norm for a zero q (no rotation).
+/// @code
+/// std::cout << to_string(try_make_pose(quatd::zero(), vec3d{1, 2, 3}).error().code) << '\n';
+/// std::cout << format(try_make_pose(quatd{2, 0, 0, 0}, vec3d{1, 2, 3}).value()) << '\n';
+/// // → zero_norm
+/// // → {q: [1, (0, 0, 0)], t: (1, 2, 3)}
+/// @endcode
 template <class T> result<pose<T>> try_make_pose(const quaternion<T>& q, const vec3<T>& t) noexcept {
   if (!is_finite(q) || !is_finite(t)) return error{errc::non_finite, "make_pose: `rotation` or `translation` has a NaN or infinite component"};
   const result<quaternion<T>> u = try_normalized(q);
@@ -74,10 +102,23 @@ template <class T> result<pose<T>> try_make_pose(const quaternion<T>& q, const v
 }
 
 /// The image of the point x: R x + t.  Assumes a unit rotation.
+/// @code
+/// const posed p{from_axis_angle(vec3d{0, 0, 1}, radians_from_degrees(90.0)), vec3d{10, 0, 0}};
+/// const vec3d x = transform_point(p, vec3d{1, 0, 0});
+/// std::cout << x.x << ' ' << x.y << ' ' << x.z << '\n';
+/// // → 10 1 0
+/// @endcode
 template <class T> constexpr vec3<T> transform_point(const pose<T>& p, const vec3<T>& x) noexcept {
   return rotate(p.rotation, x) + p.translation;
 }
 /// The image of the direction d (a difference of points): R d, no translation.
+/// @code
+/// // a direction turns but does not move
+/// const posed p{from_axis_angle(vec3d{0, 0, 1}, radians_from_degrees(90.0)), vec3d{10, 0, 0}};
+/// const vec3d d = transform_direction(p, vec3d{1, 0, 0});
+/// std::cout << std::round(d.x) << ' ' << d.y << ' ' << d.z << '\n';
+/// // → 0 1 0
+/// @endcode
 template <class T> constexpr vec3<T> transform_direction(const pose<T>& p, const vec3<T>& d) noexcept {
   return rotate(p.rotation, d);
 }
@@ -190,9 +231,20 @@ template <class T> class pose_parser {
 /// `try_parse_quaternion` reads them, whitespace between tokens.  The
 /// rotation is returned as written (not normalized: format/parse round-trips
 /// bit for bit).  Errors: errc::parse_error with the byte offset in `text`.
+/// @code
+/// const auto p = try_parse_pose<double>("{q: [1, (0, 0, 0)], t: (1, 2, 3)}");
+/// std::cout << p.value().translation.z << '\n';
+/// std::cout << try_parse_pose<double>("{q: [1, (0, 0, 0)]}").error().message << '\n';
+/// // → 3
+/// // → parse_pose: expected ', t: (' after the rotation
+/// @endcode
 template <class T> result<pose<T>> try_parse_pose(std::string_view text) { return detail::pose_parser<T>(text).run(); }
 
 /// Unchecked form of try_parse_pose.  Fallback: malformed text gives the identity.
+/// @code
+/// std::cout << format(parse_pose<double>("{q: [0, (0, 0, 1)], t: (4, 5, 6)}")) << '\n';
+/// // → {q: [0, (0, 0, 1)], t: (4, 5, 6)}
+/// @endcode
 template <class T> pose<T> parse_pose(std::string_view text) { return try_parse_pose<T>(text).value_or(pose<T>::identity()); }
 
 }  // namespace quatkit

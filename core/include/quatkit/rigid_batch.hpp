@@ -41,6 +41,15 @@ template <class L, class T> void store_pose(T* p, const pose<T>& v) noexcept {
 /// mat4 loop).  Equal to `transform_point(p, x)` to a few ulp (not bit for
 /// bit: the matrix and the quaternion sandwich round differently).
 /// points_out == points_in is allowed.
+/// @code
+/// const posed p{from_axis_angle(vec3d{0, 0, 1}, radians_from_degrees(90.0)), vec3d{10, 0, 0}};
+/// const double in[6] = {1, 0, 0, 0, 1, 0};
+/// double out[6];
+/// transform_points(p, in, out, 2);
+/// for (double v : out) std::cout << std::round(v) << ' ';
+/// std::cout << '\n';
+/// // → 10 1 0 9 0 0
+/// @endcode
 template <class T>
 void transform_points(const pose<T>& p, const T* points_in, T* points_out, std::size_t n) noexcept {
   const mat3<T> r = to_mat3(p.rotation);
@@ -57,6 +66,16 @@ void transform_points(const pose<T>& p, const T* points_in, T* points_out, std::
 /// out[i] = transform_point(poses[i], points_in[i]), bit for bit (the
 /// quaternion form of rotate.hpp).  poses: 7n scalars in `order`;
 /// points_out == points_in is allowed, points_out must not overlap poses.
+/// @code
+/// // two poses, each 7 numbers: the quaternion (here wxyz), then the translation
+/// const double poses[14] = {1, 0, 0, 0, 1, 2, 3,  0, 0, 0, 1, 0, 0, 0};
+/// const double in[6] = {1, 0, 0, 1, 0, 0};
+/// double out[6];
+/// transform_points_each(poses, component_order::wxyz, in, out, 2);
+/// for (double v : out) std::cout << v << ' ';
+/// std::cout << '\n';
+/// // → 2 2 3 -1 0 0
+/// @endcode
 template <class T>
 void transform_points_each(const T* poses, component_order order, const T* points_in, T* points_out, std::size_t n) noexcept {
   detail::with_layout(order, [&](auto layout) {
@@ -70,6 +89,15 @@ void transform_points_each(const T* poses, component_order order, const T* point
 
 /// out[i] = a[i] * b[i] (b[i] first, then a[i]), bit for bit as pose's
 /// operator*.  7n scalars each, all in `order`; out may be a, b or both.
+/// @code
+/// // a translation by (1, 0, 0) after a half turn about z: out = a * b, b first
+/// const double a[7] = {1, 0, 0, 0, 1, 0, 0}, b[7] = {0, 0, 0, 1, 0, 0, 0};
+/// double out[7];
+/// compose_pairs(a, b, out, 1, component_order::wxyz);
+/// for (double v : out) std::cout << v << ' ';
+/// std::cout << '\n';
+/// // → 0 0 0 1 1 0 0
+/// @endcode
 template <class T>
 void compose_pairs(const T* a, const T* b, T* out, std::size_t n, component_order order) noexcept {
   detail::with_layout(order, [&](auto layout) {

@@ -52,6 +52,11 @@ template <class T> constexpr mat4<T> to_mat4(const pose<T>& p) noexcept { return
 /// (`from_mat3`, canonical w ≥ 0), translation m[12..14].  The bottom row
 /// is not read.  Same precondition and fallbacks as `from_mat3`; use
 /// `try_pose_from_mat4` to check.
+/// @code
+/// const mat4d m = to_mat4(from_axis_angle(vec3d{0, 0, 1}, radians_from_degrees(90.0)), vec3d{5, 6, 7});
+/// std::cout << format(pose_from_mat4(m)) << '\n';
+/// // → {q: [0.7071067811865476, (0, 0, 0.7071067811865475)], t: (5, 6, 7)}
+/// @endcode
 template <class T> pose<T> pose_from_mat4(const mat4<T>& m) noexcept {
   return {from_mat3(m.linear()), {m.m[12], m.m[13], m.m[14]}};
 }
@@ -73,6 +78,12 @@ template <class T> bool mat4_is_affine(const mat4<T>& m, T tol) noexcept {
 /// (a projective matrix) or a negative / NaN tol; errc::not_a_rotation when
 /// the 3×3 block is not a rotation within tol (scaled, sheared or
 /// reflected: use `try_decompose_trs`).  Default tol: √ε.
+/// @code
+/// mat4d m = to_mat4(quatd::identity(), vec3d{5, 6, 7});
+/// m.at(0, 0) = 2;  // scaled: not a rigid motion
+/// std::cout << to_string(try_pose_from_mat4(m).error().code) << '\n';
+/// // → not_a_rotation
+/// @endcode
 template <class T> result<pose<T>> try_pose_from_mat4(const mat4<T>& m, T tol = detail::from_matrix_default_tolerance<T>()) noexcept {
   if (!detail::mat4_all_finite(m)) return error{errc::non_finite, "pose_from_mat4: `m` has a NaN or infinite entry"};
   if (!(tol >= 0)) return error{errc::invalid_argument, "pose_from_mat4: `tol` is negative or NaN"};
@@ -126,6 +137,14 @@ template <class T> trs<T> decompose_trs_parts(const mat4<T>& m, mat3<T>& unit_co
 /// a zero column keeps scale 0 and the identity's column in its place; a
 /// sheared block gives a unit quaternion that is not the "rotation" of any
 /// TRS.  `try_decompose_trs` reports both.
+/// @code
+/// // M = T·R·S, as glTF and three.js compose it
+/// mat4d m = to_mat4(from_axis_angle(vec3d{0, 0, 1}, radians_from_degrees(90.0)), vec3d{1, 2, 3});
+/// for (int c = 0; c < 3; ++c) for (int r = 0; r < 3; ++r) m.at(r, c) *= 2.0;
+/// const trs<double> d = decompose_trs(m);
+/// std::cout << d.scale.x << ' ' << d.scale.y << ' ' << d.scale.z << ' ' << degrees_from_radians(angle(d.rotation)) << ' ' << d.translation.x << '\n';
+/// // → 2 2 2 90 1
+/// @endcode
 template <class T> trs<T> decompose_trs(const mat4<T>& m) noexcept {
   mat3<T> unit_columns = mat3<T>::identity();
   detail::trs_parts_status status;
@@ -140,6 +159,12 @@ template <class T> trs<T> decompose_trs(const mat4<T>& m) noexcept {
 /// 3×3 block is zero (a zero scale); errc::not_a_rotation when the
 /// normalized columns are not orthogonal within tol (a sheared matrix, or a
 /// non-uniform scale applied after the rotation).  Default tol: √ε.
+/// @code
+/// mat4d m = mat4d::identity();
+/// m.at(2, 2) = 0;  // a zero scale: no rotation to find
+/// std::cout << try_decompose_trs(m).has_value() << '\n';
+/// // → 0
+/// @endcode
 template <class T> result<trs<T>> try_decompose_trs(const mat4<T>& m, T tol = detail::from_matrix_default_tolerance<T>()) noexcept {
   if (!detail::mat4_all_finite(m)) return error{errc::non_finite, "decompose_trs: `m` has a NaN or infinite entry"};
   if (!(tol >= 0)) return error{errc::invalid_argument, "decompose_trs: `tol` is negative or NaN"};
