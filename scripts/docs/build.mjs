@@ -51,6 +51,13 @@ function doxygen(docsOut, doxygenOut) {
   if (r.status !== 0) throw new DocsFailure(`doxygen failed:\n${r.stderr}`);
   // The main page's own "file reference" page: nothing links to it (it is the index, cpp/index.html).
   rmSync(path.join(docsOut, 'cpp', 'cpp-mainpage_8dox.html'), { force: true });
+  // Doxygen 1.9 has no favicon option: without one a browser asks the server for /favicon.ico.
+  for (const [dir, up] of [['cpp', '../'], [path.join('cpp', 'search'), '../../']]) {
+    for (const f of readdirSync(path.join(docsOut, dir)).filter((n) => n.endsWith('.html'))) {
+      const file = path.join(docsOut, dir, f);
+      writeFileSync(file, readFileSync(file, 'utf8').replace('<head>', `<head>\n<link rel="icon" href="${up}favicon.svg" type="image/svg+xml">`));
+    }
+  }
   return { xml: path.join(doxygenOut, 'xml'), warnings: r.stderr.split('\n').filter(Boolean) };
 }
 

@@ -2,8 +2,10 @@
 // playground at /, build/docs at /docs/), loaded in Debian's Chromium.
 //  - the build reports no problem (no undocumented public symbol, no broken link);
 //  - a broken link and an undocumented declaration are reported (the checks can fail);
-//  - every page is reachable from the index, following links in Chromium, and
-//    none logs a console error (Doxygen's search frames, loaded by its search box, aside);
+//  - every page is reachable from the index (its links followed as served), and
+//    in Chromium our pages and one page of each kind Doxygen makes (index,
+//    namespace, header, header source, type, lists) load with no console error
+//    or failed request, Doxygen's search box included;
 //  - the search finds a function of each language and a guide.
 // Needs the site (`npm test -- docs` builds it; otherwise this builds it).
 import { test, before, after } from 'node:test';
@@ -14,7 +16,7 @@ import os from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { buildSite, docsOut } from '../../scripts/docs/build.mjs';
-import { checkLinks, filesUnder } from '../../scripts/docs/links.mjs';
+import { checkLinks, filesUnder, linksOf } from '../../scripts/docs/links.mjs';
 import { readDeclarationFile } from '../../scripts/docs/js-api.mjs';
 import { undocumentedJs } from '../../scripts/docs/js-reference.mjs';
 import { serveFolder } from '../../scripts/static-server.mjs';
@@ -67,35 +69,59 @@ test('an undocumented declaration or API member is reported', async () => {
 });
 
 test('every page is reachable from the index, and none logs a console error in Chromium', async () => {
-  const start = `${server.url}docs/index.html`;
+  // Reachability: every link of every page, followed from the index (the files themselves, as served).
   const base = `${server.url}docs/`;
-  const page = await browser.newPage();
-  const seen = watchPage(page);
-  const visited = new Set();
-  const queue = [start];
-  const errors = [];
+  const reached = new Set();
+  const queue = ['index.html'];
   while (queue.length) {
-    const url = queue.shift();
-    if (visited.has(url)) continue;
-    visited.add(url);
-    const before = seen.errors.length;
-    const response = await page.goto(url, { waitUntil: 'load' });
-    assert.equal(response.status(), 200, url);
-    if (seen.errors.length > before) errors.push(`${url}: ${seen.errors.slice(before).join(' | ')}`);
-    const links = await page.$$eval('a[href]', (as) => as.map((a) => a.href));
-    for (const link of links) {
-      const target = link.split('#')[0];
-      if (target.startsWith(base) && target.endsWith('.html') && !visited.has(target)) queue.push(target);
+    const rel = queue.shift();
+    if (reached.has(rel)) continue;
+    reached.add(rel);
+    const html = await (await fetch(base + rel)).text();
+    for (const link of linksOf(html)) {
+      const target = new URL(link, base + rel);
+      if (target.origin !== new URL(base).origin || !target.pathname.startsWith('/docs/') || !target.pathname.endsWith('.html')) continue;
+      const next = target.pathname.slice('/docs/'.length);
+      if (!reached.has(next)) queue.push(next);
     }
   }
-  await page.close();
-  assert.deepEqual(errors, []);
-  assert.deepEqual(seen.failed, []);
   const pages = filesUnder(docsOut)
     .filter((f) => f.endsWith('.html') && !f.includes(`${path.sep}cpp${path.sep}search${path.sep}`))
-    .map((f) => base + path.relative(docsOut, f).split(path.sep).join('/'));
-  assert.deepEqual(pages.filter((p) => !visited.has(p)), [], 'pages no link leads to');
-  assert.ok(visited.size > 100, `only ${visited.size} pages`);
+    .map((f) => path.relative(docsOut, f).split(path.sep).join('/'));
+  assert.deepEqual(pages.filter((p) => !reached.has(p)), [], 'pages no link leads to');
+  assert.ok(pages.length > 100, `only ${pages.length} pages`);
+
+  // Chromium: every page of ours, and one page of each kind Doxygen makes (they share its templates and scripts).
+  const kinds = new Map();
+  for (const p of pages) {
+    const kind = p.startsWith('cpp/') ? p.replace(/^cpp\/(struct|class|namespace)?.*?(_8hpp_source|_8hpp|)\.html$/, '$1$2') || p : p;
+    if (!kinds.has(kind) || !p.startsWith('cpp/')) kinds.set(kind === p ? p : kind, p);
+  }
+  const toLoad = [...new Set([...kinds.values(), 'cpp/index.html', 'cpp/namespacequatkit.html', 'cpp/files.html', 'cpp/annotated.html'])];
+  const page = await browser.newPage();
+  const seen = watchPage(page);
+  const errors = [];
+  for (const rel of toLoad) {
+    const before = seen.errors.length;
+    const response = await page.goto(base + rel, { waitUntil: 'load' });
+    assert.equal(response.status(), 200, rel);
+    if (seen.errors.length > before) errors.push(`${rel}: ${seen.errors.slice(before).join(' | ')}`);
+  }
+  // Doxygen's own search box loads its result frames.
+  await page.goto(`${base}cpp/index.html`);
+  const frameLoaded = page.waitForResponse((r) => r.url().includes('/docs/cpp/search/') && r.url().includes('.html'));
+  await page.click('#MSearchField');
+  await page.keyboard.type('slerp');
+  await frameLoaded;
+  const frame = await (await page.waitForSelector('#MSearchResults')).contentFrame();
+  // Its script shows the entries that match what was typed.
+  await frame.waitForFunction(() => [...document.querySelectorAll('.SRSymbol')].some((a) => a.textContent === 'slerp' && a.offsetParent !== null));
+  await page.close();
+  assert.deepEqual(errors, []);
+  assert.deepEqual(seen.errors, []);
+  // A request still running when the next page is opened is aborted (the favicon, typically): not a failure.
+  assert.deepEqual(seen.failed.filter((f) => !f.endsWith('net::ERR_ABORTED')), []);
+  assert.deepEqual(seen.responses.filter((r) => r.status >= 400), []);
 });
 
 test('the search finds a JS function, a C++ function and a guide', async () => {
@@ -109,7 +135,7 @@ test('the search finds a JS function, a C++ function and a guide', async () => {
   assert.ok((await results('slerp')).includes('../js/quatkit.html#slerp'));
   assert.ok((await results('from_axis_angle')).some((href) => href.startsWith('../cpp/namespacequatkit.html#')));
   assert.ok((await results('conventions')).some((href) => href.startsWith('../guides/conventions.html')));
-  await page.click('#search-results a');
+  await page.click('#search-results a[href^="../guides/conventions.html"]');
   await page.waitForURL(/conventions\.html/);
   assert.deepEqual(seen.errors, []);
   await page.close();
