@@ -57,6 +57,10 @@ struct gltf_rotation_sampler {
 };
 
 /// The number of output scalars per keyframe: 4, or 12 for CUBICSPLINE.
+/// @code
+/// std::cout << gltf_output_stride(gltf_interpolation::linear) << ' ' << gltf_output_stride(gltf_interpolation::cubic_spline) << '\n';
+/// // → 4 12
+/// @endcode
 constexpr std::size_t gltf_output_stride(gltf_interpolation mode) noexcept {
   return mode == gltf_interpolation::cubic_spline ? 12 : 4;
 }
@@ -89,6 +93,14 @@ template <class T> quaternion<T> gltf_hermite(const gltf_rotation_sampler<T>& s,
 /// input MUST be strictly increasing), or a value (not a tangent) whose norm
 /// differs from 1 by more than `unit_tolerance`; errc::non_finite for a
 /// NaN/infinite time or output scalar; errc::zero_norm for a zero value.  O(N).
+/// @code
+/// // the accessors of a glTF rotation channel: times, then x y z w per key
+/// const float input[2] = {0, 1};
+/// const float output[8] = {0, 0, 0, 1, 0, 0, 0.7071068f, 0.7071068f};
+/// const auto s = try_make_gltf_rotation_sampler(input, 2, output, 8, gltf_interpolation::linear);
+/// std::cout << s.has_value() << ' ' << s.value().count << '\n';
+/// // → 1 2
+/// @endcode
 template <class T>
 result<gltf_rotation_sampler<T>> try_make_gltf_rotation_sampler(const T* input, std::size_t count, const T* output,
                                                                 std::size_t output_count, gltf_interpolation mode,
@@ -134,6 +146,13 @@ result<gltf_rotation_sampler<T>> try_make_gltf_rotation_sampler(const T* input, 
 /// the spec tells exporters not to write, v_k = −v_{k+1} with such tangents)
 /// gives the identity, as `normalized`; one that overflows (tangents times
 /// a huge t_d) gives the LINEAR value.
+/// @code
+/// const float input[2] = {0, 1};
+/// const float output[8] = {0, 0, 0, 1, 0, 0, 0.7071068f, 0.7071068f};
+/// const gltf_rotation_sampler<float> s = try_make_gltf_rotation_sampler(input, 2, output, 8, gltf_interpolation::step).value();
+/// std::cout << gltf_sample(s, 0.9f) << ' ' << gltf_sample(s, 1.0f) << '\n';
+/// // → [1, (0, 0, 0)] [0.7071068, (0, 0, 0.7071068)]
+/// @endcode
 template <class T> quaternion<T> gltf_sample(const gltf_rotation_sampler<T>& s, T t) noexcept {
   if (s.count == 0) return quaternion<T>::identity();
   const std::size_t last = s.count - 1;
@@ -160,6 +179,13 @@ template <class T> quaternion<T> gltf_sample(const gltf_rotation_sampler<T>& s, 
 /// errc::non_finite for a NaN/infinite t or a CUBICSPLINE value that
 /// overflows, errc::zero_norm when a CUBICSPLINE value comes out zero (the
 /// exporter wrote v_k = −v_{k+1}).
+/// @code
+/// const float input[2] = {0, 1};
+/// const float output[8] = {0, 0, 0, 1, 0, 0, 0.7071068f, 0.7071068f};
+/// const gltf_rotation_sampler<float> s = try_make_gltf_rotation_sampler(input, 2, output, 8, gltf_interpolation::linear).value();
+/// std::cout << degrees_from_radians(angle(try_gltf_sample(s, 0.5f).value())) << '\n';
+/// // → 45
+/// @endcode
 template <class T> result<quaternion<T>> try_gltf_sample(const gltf_rotation_sampler<T>& s, T t) noexcept {
   if (s.count == 0 || s.input == nullptr || s.output == nullptr)
     return error{errc::invalid_argument, "gltf_sample: the sampler has no keyframes"};

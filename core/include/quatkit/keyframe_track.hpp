@@ -50,6 +50,10 @@ struct keyframe_track {
 /// (1.5e-8 in double, 3.5e-4 in float) — loose enough for keys rounded to
 /// float (glTF) or to 8 decimals, tight enough that an unnormalized key is
 /// caught rather than silently renormalized.
+/// @code
+/// std::cout << keyframe_unit_tolerance<double>() << ' ' << keyframe_unit_tolerance<float>() << '\n';
+/// // → 1.49012e-08 0.000345267
+/// @endcode
 template <class T> T keyframe_unit_tolerance() noexcept { return std::sqrt(std::numeric_limits<T>::epsilon()); }
 
 namespace detail {
@@ -125,6 +129,13 @@ quaternion<T> keyframe_on_segment(const keyframe_track<T>& track, std::size_t i,
 /// a decrease), and for a key whose norm differs from 1 by more than
 /// `unit_tolerance`; errc::non_finite for a NaN/infinite time or key
 /// component; errc::zero_norm for a zero key.  O(N).
+/// @code
+/// const double times[2] = {0, 1};
+/// const quatd keys[2] = {quatd::identity(), quatd{2, 0, 0, 0}};  // not unit
+/// const auto r = try_make_keyframe_track(times, keys, 2);
+/// std::cout << to_string(r.error().code) << " at " << r.error().position << '\n';
+/// // → invalid_argument at 1
+/// @endcode
 template <class T>
 result<keyframe_track<T>> try_make_keyframe_track(const T* times, const quaternion<T>* keys, std::size_t count,
                                                   T unit_tolerance = keyframe_unit_tolerance<T>()) noexcept {
@@ -149,6 +160,13 @@ result<keyframe_track<T>> try_make_keyframe_track(const T* times, const quaterni
 /// clamped to [0, count − 2] (the first segment before t₀, the last one from
 /// t_{N−1} on).  O(log N).  Precondition: a valid track (count ≥ 2);
 /// fallback: 0 for count < 2.
+/// @code
+/// const double times[3] = {0, 1, 3};
+/// const quatd keys[3] = {quatd::identity(), quatd::identity(), quatd::identity()};
+/// const keyframe_track<double> track = try_make_keyframe_track(times, keys, 3).value();
+/// std::cout << keyframe_segment(track, 0.5) << ' ' << keyframe_segment(track, 2.0) << ' ' << keyframe_segment(track, 9.0) << '\n';
+/// // → 0 1 1
+/// @endcode
 template <class T> std::size_t keyframe_segment(const keyframe_track<T>& track, T t) noexcept {
   return track.count < 2 ? 0 : detail::keyframe_segment_search(track.times, track.count, t);
 }
@@ -167,6 +185,14 @@ template <class T> std::size_t keyframe_segment(const keyframe_track<T>& track, 
 /// Precondition: a valid track.  Fallbacks: count = 0 gives the identity,
 /// count = 1 the key; an extrapolation so far that (t − tᵢ)/hᵢ overflows
 /// gives the nearer end key.  A NaN t propagates; `try_keyframe_at` reports it.
+/// @code
+/// // glTF LINEAR: slerp within the segment that holds t
+/// const double times[2] = {0, 2};
+/// const quatd keys[2] = {quatd::identity(), from_axis_angle(vec3d{0, 0, 1}, radians_from_degrees(90.0))};
+/// const keyframe_track<double> track = try_make_keyframe_track(times, keys, 2).value();
+/// std::cout << degrees_from_radians(angle(keyframe_at(track, 0.5))) << ' ' << degrees_from_radians(angle(keyframe_at(track, 5.0))) << '\n';
+/// // → 22.5 90
+/// @endcode
 template <class T>
 quaternion<T> keyframe_at(const keyframe_track<T>& track, T t, out_of_range outside = out_of_range::clamp,
                           arc which = arc::shortest) noexcept {
@@ -178,6 +204,13 @@ quaternion<T> keyframe_at(const keyframe_track<T>& track, T t, out_of_range outs
 /// keyframe_at, checked: errc::invalid_argument for a track of fewer than
 /// two keys, errc::non_finite for a NaN/infinite t.  (The track's arrays were
 /// checked by `try_make_keyframe_track`.)
+/// @code
+/// const double times[2] = {0, 2};
+/// const quatd keys[2] = {quatd::identity(), from_axis_angle(vec3d{0, 0, 1}, 1.0)};
+/// const keyframe_track<double> track = try_make_keyframe_track(times, keys, 2).value();
+/// std::cout << to_string(try_keyframe_at(track, 0.0 / 0.0).error().code) << '\n';
+/// // → non_finite
+/// @endcode
 template <class T>
 result<quaternion<T>> try_keyframe_at(const keyframe_track<T>& track, T t, out_of_range outside = out_of_range::clamp,
                                       arc which = arc::shortest) noexcept {
@@ -240,6 +273,17 @@ void keyframes_blocked(const keyframe_track<T>& track, TimeOf time_of, std::size
 /// polynomial one (batch.hpp): within 8 ulp of keyframe_at, unit to ~1 ulp.
 /// O(N + M) when `times` is sorted (non-decreasing), O(M log N) in general.
 /// `out` may not alias the track's arrays.  Same fallbacks as keyframe_at.
+/// @code
+/// const double times[2] = {0, 2};
+/// const quatd keys[2] = {quatd::identity(), from_axis_angle(vec3d{0, 0, 1}, 1.0)};
+/// const keyframe_track<double> track = try_make_keyframe_track(times, keys, 2).value();
+/// const double at[3] = {0, 1, 2};
+/// quatd out[3];
+/// keyframes_at(track, at, 3, out);
+/// for (const quatd& q : out) std::cout << angle(q) << ' ';
+/// std::cout << '\n';
+/// // → 0 0.5 1
+/// @endcode
 template <class T>
 void keyframes_at(const keyframe_track<T>& track, const T* times, std::size_t m, quaternion<T>* out,
                   out_of_range outside = out_of_range::clamp, arc which = arc::shortest) noexcept {
@@ -254,6 +298,15 @@ void keyframes_at(const keyframe_track<T>& track, const T* times, std::size_t m,
 /// keyframes_at, checked: errc::invalid_argument for a track of fewer than
 /// two keys, errc::non_finite for a NaN/infinite time (error::position is
 /// its index; nothing is written then).  Returns m.
+/// @code
+/// const double times[2] = {0, 2};
+/// const quatd keys[2] = {quatd::identity(), from_axis_angle(vec3d{0, 0, 1}, 1.0)};
+/// const keyframe_track<double> track = try_make_keyframe_track(times, keys, 2).value();
+/// const double at[2] = {0.5, 1.5};
+/// quatd out[2];
+/// std::cout << try_keyframes_at(track, at, 2, out).value() << ' ' << angle(out[1]) << '\n';
+/// // → 2 0.75
+/// @endcode
 template <class T>
 result<std::size_t> try_keyframes_at(const keyframe_track<T>& track, const T* times, std::size_t m, quaternion<T>* out,
                                      out_of_range outside = out_of_range::clamp, arc which = arc::shortest) noexcept {
@@ -271,6 +324,17 @@ result<std::size_t> try_keyframes_at(const keyframe_track<T>& track, const T* ti
 /// accumulated, so there is no drift), exactly as `keyframes_at` samples
 /// those times.  O(N + M) for step ≥ 0.  Same fallbacks as keyframe_at; NaN
 /// propagates.
+/// @code
+/// // bake a two-key track at 4 frames per unit of time
+/// const double times[2] = {0, 1};
+/// const quatd keys[2] = {quatd::identity(), from_axis_angle(vec3d{0, 0, 1}, 1.0)};
+/// const keyframe_track<double> track = try_make_keyframe_track(times, keys, 2).value();
+/// quatd out[5];
+/// resample_keyframes(track, 0.0, 0.25, 5, out);
+/// for (const quatd& q : out) std::cout << angle(q) << ' ';
+/// std::cout << '\n';
+/// // → 0 0.25 0.5 0.75 1
+/// @endcode
 template <class T>
 void resample_keyframes(const keyframe_track<T>& track, T start, T step, std::size_t m, quaternion<T>* out,
                         out_of_range outside = out_of_range::clamp, arc which = arc::shortest) noexcept {
@@ -285,6 +349,14 @@ void resample_keyframes(const keyframe_track<T>& track, T start, T step, std::si
 /// resample_keyframes, checked: errc::invalid_argument for a track of fewer
 /// than two keys or a null `out` (m > 0); errc::non_finite for a NaN/infinite
 /// start or step, or when start + (m − 1)·step overflows.  Returns m.
+/// @code
+/// const double times[2] = {0, 1};
+/// const quatd keys[2] = {quatd::identity(), quatd::identity()};
+/// const keyframe_track<double> track = try_make_keyframe_track(times, keys, 2).value();
+/// quatd out[2];
+/// std::cout << to_string(try_resample_keyframes(track, 0.0, 1.0 / 0.0, 2, out).error().code) << '\n';
+/// // → non_finite
+/// @endcode
 template <class T>
 result<std::size_t> try_resample_keyframes(const keyframe_track<T>& track, T start, T step, std::size_t m,
                                            quaternion<T>* out, out_of_range outside = out_of_range::clamp,

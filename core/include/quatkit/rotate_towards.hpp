@@ -33,6 +33,17 @@ namespace quatkit {
 /// target's direction explicitly if moving away is wanted.
 /// Any non-zero inputs (normalized first); the result is unit.
 /// Fallback: a zero input counts as the identity.  NaN propagates.
+/// @code
+/// // turn at most 10° per call towards a target 25° away
+/// const quatd target = from_axis_angle(vec3d{0, 1, 0}, radians_from_degrees(25.0));
+/// quatd q = quatd::identity();
+/// for (int frame = 0; frame < 3; ++frame) {
+///   q = rotate_towards(q, target, radians_from_degrees(10.0));
+///   std::cout << degrees_from_radians(angle(q)) << ' ';
+/// }
+/// std::cout << '\n';
+/// // → 10 20 25
+/// @endcode
 template <class T>
 quaternion<T> rotate_towards(const quaternion<T>& from, const quaternion<T>& to, typename quaternion<T>::value_type max_angle) noexcept {
   const quaternion<T> a = normalized(from);
@@ -46,6 +57,10 @@ quaternion<T> rotate_towards(const quaternion<T>& from, const quaternion<T>& to,
 /// rotate_towards, checked: errc::non_finite for NaN/inf in a quaternion or
 /// a NaN max_angle (+inf is accepted: no limit), errc::zero_norm for a zero
 /// quaternion.
+/// @code
+/// std::cout << to_string(try_rotate_towards(quatd::identity(), quatd::identity(), 0.0 / 0.0).error().code) << '\n';
+/// // → non_finite
+/// @endcode
 template <class T>
 result<quaternion<T>> try_rotate_towards(const quaternion<T>& from, const quaternion<T>& to,
                                          typename quaternion<T>::value_type max_angle) noexcept {

@@ -231,6 +231,15 @@ constexpr int rotation_spline_max_iterations = 100;
 /// array of count elements.  Fallback: fewer than two keys write zero rates.
 /// `iterations`, when not null, receives the number of iterations taken
 /// (0 for two keys; rotation_spline_max_iterations + 1 if not converged).
+/// @code
+/// // keys at a constant rate of 1 rad/s about z: the fitted rates are that rate
+/// const double times[3] = {0, 1, 2};
+/// const quatd keys[3] = {quatd::identity(), from_axis_angle(vec3d{0, 0, 1}, 1.0), from_axis_angle(vec3d{0, 0, 1}, 2.0)};
+/// vec3d rates[3];
+/// const rotation_spline<double> s = fit_rotation_spline(try_make_keyframe_track(times, keys, 3).value(), rates);
+/// std::cout << s.count << ' ' << rates[1].z << '\n';
+/// // → 3 1
+/// @endcode
 template <class T> rotation_spline<T> fit_rotation_spline(const keyframe_track<T>& track, vec3<T>* rates, int* iterations = nullptr) {
   const std::size_t n = track.count;
   if (iterations != nullptr) *iterations = 0;
@@ -309,6 +318,14 @@ template <class T> rotation_spline<T> fit_rotation_spline(const keyframe_track<T
 /// 180° per segment with very unequal intervals), errc::non_finite when a
 /// rate overflows (intervals of subnormal length).  The track's arrays were
 /// checked by `try_make_keyframe_track`.
+/// @code
+/// const double times[2] = {0, 1};
+/// const quatd keys[2] = {quatd::identity(), from_axis_angle(vec3d{1, 0, 0}, 0.5)};
+/// vec3d rates[2];
+/// const auto s = try_fit_rotation_spline(try_make_keyframe_track(times, keys, 2).value(), rates);
+/// std::cout << s.has_value() << ' ' << rates[0].x << '\n';
+/// // → 1 0.5
+/// @endcode
 template <class T> result<rotation_spline<T>> try_fit_rotation_spline(const keyframe_track<T>& track, vec3<T>* rates) {
   if (track.count < 2 || track.times == nullptr || track.keys == nullptr)
     return error{errc::invalid_argument, "rotation_spline: the track has fewer than two keys"};
@@ -331,6 +348,15 @@ template <class T> result<rotation_spline<T>> try_fit_rotation_spline(const keyf
 /// Precondition: a fitted spline.  Fallbacks: count = 0 gives the identity at
 /// rest, count = 1 the key at rest; an extrapolation so far that the cubic
 /// overflows gives the nearer end key at rest.  A NaN t propagates.
+/// @code
+/// const double times[3] = {0, 1, 2};
+/// const quatd keys[3] = {quatd::identity(), from_axis_angle(vec3d{0, 0, 1}, 1.0), from_axis_angle(vec3d{0, 0, 1}, 2.0)};
+/// vec3d rates[3];
+/// const rotation_spline<double> s = fit_rotation_spline(try_make_keyframe_track(times, keys, 3).value(), rates);
+/// const rotation_motion<double> m = rotation_spline_at(s, 1.5);
+/// std::cout << angle(m.rotation) << ' ' << m.angular_velocity.z << '\n';
+/// // → 1.5 1
+/// @endcode
 template <class T>
 rotation_motion<T> rotation_spline_at(const rotation_spline<T>& s, T t, out_of_range outside = out_of_range::clamp) noexcept {
   if (s.count == 0) return {quaternion<T>::identity(), {0, 0, 0}, {0, 0, 0}};
@@ -355,6 +381,14 @@ rotation_motion<T> rotation_spline_at(const rotation_spline<T>& s, T t, out_of_r
 /// rotation_spline_at, checked: errc::invalid_argument for a spline of fewer
 /// than two keys, errc::non_finite for a NaN/infinite t or an extrapolation
 /// whose motion overflows.
+/// @code
+/// const double times[2] = {0, 1};
+/// const quatd keys[2] = {quatd::identity(), from_axis_angle(vec3d{0, 0, 1}, 1.0)};
+/// vec3d rates[2];
+/// const rotation_spline<double> s = fit_rotation_spline(try_make_keyframe_track(times, keys, 2).value(), rates);
+/// std::cout << to_string(try_rotation_spline_at(s, 1.0 / 0.0).error().code) << '\n';
+/// // → non_finite
+/// @endcode
 template <class T>
 result<rotation_motion<T>> try_rotation_spline_at(const rotation_spline<T>& s, T t,
                                                   out_of_range outside = out_of_range::clamp) noexcept {

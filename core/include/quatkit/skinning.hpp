@@ -40,6 +40,13 @@ namespace quatkit {
 /// Precondition: the aligned sum has a non-zero real part (fails only for
 /// weights summing to zero, or to nearly zero with negative weights).
 /// Fallback: the identity (`normalized`'s).  n = 0 gives the identity.
+/// @code
+/// // halfway between no motion and a translation by (2, 0, 0)
+/// const dualquatd bones[2] = {dualquatd::identity(), from_pose(posed::from_translation(vec3d{2, 0, 0}))};
+/// const double weights[2] = {0.5, 0.5};
+/// std::cout << format(to_pose(blend_dual_quaternions(bones, weights, 2))) << '\n';
+/// // → {q: [1, (0, 0, 0)], t: (1, 0, 0)}
+/// @endcode
 template <class T>
 dual_quaternion<T> blend_dual_quaternions(const dual_quaternion<T>* influences, const T* weights, std::size_t n,
                                           const quaternion<T>& pivot) noexcept {
@@ -60,6 +67,12 @@ dual_quaternion<T> blend_dual_quaternions(const dual_quaternion<T>* influences, 
 /// errc::non_finite for a NaN/inf weight or component (position: its
 /// index), errc::zero_norm when the weights sum to zero (or the aligned blend
 /// has a zero real part).
+/// @code
+/// const dualquatd bones[2] = {dualquatd::identity(), dualquatd::identity()};
+/// const double weights[2] = {0.5, -0.5};
+/// std::cout << to_string(try_blend_dual_quaternions(bones, weights, 2).error().code) << '\n';
+/// // → zero_norm
+/// @endcode
 template <class T>
 result<dual_quaternion<T>> try_blend_dual_quaternions(const dual_quaternion<T>* influences, const T* weights, std::size_t n) noexcept {
   if (n == 0) return error{errc::empty_input, "blend_dual_quaternions: no influences"};
@@ -189,6 +202,18 @@ result<std::size_t> check_skinning_input(const T* positions, const J* joints, co
 /// positions[v].  Unchecked: joint indices must be < the number of bones.
 /// Fallback: a vertex whose weights are all zero is copied unchanged.
 /// out == positions is allowed.
+/// @code
+/// // one vertex, bound half to a bone that stays and half to one that turns 90° about z
+/// const dualquatd bones[2] = {dualquatd::identity(), from_pose(posed::from_rotation(from_axis_angle(vec3d{0, 0, 1}, radians_from_degrees(90.0))))};
+/// const double position[3] = {1, 0, 0};
+/// const int joints[4] = {0, 1, 0, 0};
+/// const double weights[4] = {0.5, 0.5, 0, 0};
+/// double out[3];
+/// skin_dual_quaternion(position, joints, weights, 1, bones, out);
+/// // turned 45°, at distance 1 from the axis: no candy-wrapper collapse
+/// std::cout << out[0] << ' ' << out[1] << ' ' << std::hypot(out[0], out[1]) << '\n';
+/// // → 0.707107 0.707107 1
+/// @endcode
 template <class T, class J>
 void skin_dual_quaternion(const T* positions, const J* joints, const T* weights, std::size_t n_vertices,
                           const dual_quaternion<T>* bones, T* out) noexcept {
@@ -198,6 +223,17 @@ void skin_dual_quaternion(const T* positions, const J* joints, const T* weights,
 /// Linear blend skinning of n vertices: out[v] = Σ wₖ Mₖ positions[v] / Σ wₖ
 /// over the vertex's four (joint, weight) pairs, Mₖ column-major 4×4 bone
 /// matrices.  Same layout, preconditions and fallback as `skin_dual_quaternion`.
+/// @code
+/// // the same vertex with linear blending: the matrices' average pulls it inwards
+/// const mat4d bones[2] = {mat4d::identity(), to_mat4(from_axis_angle(vec3d{0, 0, 1}, radians_from_degrees(90.0)))};
+/// const double position[3] = {1, 0, 0};
+/// const int joints[4] = {0, 1, 0, 0};
+/// const double weights[4] = {0.5, 0.5, 0, 0};
+/// double out[3];
+/// skin_linear(position, joints, weights, 1, bones, out);
+/// std::cout << out[0] << ' ' << out[1] << ' ' << std::hypot(out[0], out[1]) << '\n';
+/// // → 0.5 0.5 0.707107
+/// @endcode
 template <class T, class J>
 void skin_linear(const T* positions, const J* joints, const T* weights, std::size_t n_vertices, const mat4<T>* bones, T* out) noexcept {
   for (std::size_t v = 0; v < n_vertices; ++v) detail::skin_one_linear(positions + 3 * v, joints + 4 * v, weights + 4 * v, bones, out + 3 * v);
@@ -210,6 +246,16 @@ void skin_linear(const T* positions, const J* joints, const T* weights, std::siz
 /// with a non-zero weight, errc::zero_norm for weights summing to zero.  Per
 /// bone (position: the bone): errc::non_finite for a NaN/inf component,
 /// errc::zero_norm for a zero real part.  Returns n_vertices.
+/// @code
+/// const dualquatd bones[1] = {dualquatd::identity()};
+/// const double position[3] = {1, 0, 0};
+/// const int joints[4] = {3, 0, 0, 0};  // no bone 3
+/// const double weights[4] = {1, 0, 0, 0};
+/// double out[3];
+/// const auto r = try_skin_dual_quaternion(position, joints, weights, 1, bones, 1, out);
+/// std::cout << to_string(r.error().code) << ": " << r.error().message << '\n';
+/// // → invalid_argument: skin_dual_quaternion: a joint index is out of range of the bones
+/// @endcode
 template <class T, class J>
 result<std::size_t> try_skin_dual_quaternion(const T* positions, const J* joints, const T* weights, std::size_t n_vertices,
                                              const dual_quaternion<T>* bones, std::size_t n_bones, T* out) noexcept {
@@ -233,6 +279,15 @@ result<std::size_t> try_skin_dual_quaternion(const T* positions, const J* joints
 
 /// Checked `skin_linear`: the checks of `try_skin_dual_quaternion` (bones:
 /// NaN/inf entries), nothing written on error.
+/// @code
+/// const mat4d bones[1] = {mat4d::identity()};
+/// const double position[3] = {1, 2, 3};
+/// const int joints[4] = {0, 0, 0, 0};
+/// const double weights[4] = {1, 0, 0, 0};
+/// double out[3];
+/// std::cout << try_skin_linear(position, joints, weights, 1, bones, 1, out).value() << ' ' << out[2] << '\n';
+/// // → 1 3
+/// @endcode
 template <class T, class J>
 result<std::size_t> try_skin_linear(const T* positions, const J* joints, const T* weights, std::size_t n_vertices,
                                     const mat4<T>* bones, std::size_t n_bones, T* out) noexcept {

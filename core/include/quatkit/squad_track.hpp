@@ -59,6 +59,14 @@ template <class T> void squad_track_tangents(const vec3<T>& l_prev, T h_prev, co
 /// O(log N).  Precondition: a valid track.  Fallbacks: count = 0 gives the
 /// identity, count = 1 the key; an extrapolation so far that (t − tᵢ)/hᵢ
 /// overflows gives the nearer end key.  A NaN t propagates.
+/// @code
+/// // C¹ through the keys: at a key it is the key
+/// const double times[3] = {0, 1, 2};
+/// const quatd keys[3] = {quatd::identity(), from_axis_angle(vec3d{0, 0, 1}, 1.0), from_axis_angle(vec3d{1, 0, 0}, 1.0)};
+/// const keyframe_track<double> track = try_make_keyframe_track(times, keys, 3).value();
+/// std::cout << same_rotation(squad_track_at(track, 1.0), keys[1], 1e-12) << '\n';
+/// // → 1
+/// @endcode
 template <class T>
 quaternion<T> squad_track_at(const keyframe_track<T>& track, T t, out_of_range outside = out_of_range::clamp) noexcept {
   const std::size_t n = track.count;
@@ -95,6 +103,13 @@ quaternion<T> squad_track_at(const keyframe_track<T>& track, T t, out_of_range o
 
 /// squad_track_at, checked: errc::invalid_argument for a track of fewer than
 /// two keys, errc::non_finite for a NaN/infinite t.
+/// @code
+/// const double times[2] = {0, 1};
+/// const quatd keys[2] = {quatd::identity(), from_axis_angle(vec3d{0, 0, 1}, 1.0)};
+/// const keyframe_track<double> track = try_make_keyframe_track(times, keys, 2).value();
+/// std::cout << angle(try_squad_track_at(track, 0.5).value()) << '\n';
+/// // → 0.5
+/// @endcode
 template <class T>
 result<quaternion<T>> try_squad_track_at(const keyframe_track<T>& track, T t, out_of_range outside = out_of_range::clamp) noexcept {
   if (track.count < 2 || track.times == nullptr || track.keys == nullptr)

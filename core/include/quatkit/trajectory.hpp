@@ -36,6 +36,16 @@ namespace quatkit {
 /// and two apart must differ by less than 180° (sample fast enough).
 /// Writes track.count vectors to `out`.  O(N).  Precondition: a valid track;
 /// fallback: fewer than two samples give ω = 0.
+/// @code
+/// // orientation samples of a body spinning at 2 rad/s about its z
+/// const double times[3] = {0, 0.5, 1};
+/// const quatd keys[3] = {quatd::identity(), from_axis_angle(vec3d{0, 0, 1}, 1.0), from_axis_angle(vec3d{0, 0, 1}, 2.0)};
+/// vec3d omega[3];
+/// sampled_angular_velocities(try_make_keyframe_track(times, keys, 3).value(), velocity_frame::body, omega);
+/// for (const vec3d& w : omega) std::cout << w.z << ' ';
+/// std::cout << '\n';
+/// // → 2 2 2
+/// @endcode
 template <class T> void sampled_angular_velocities(const keyframe_track<T>& track, velocity_frame frame, vec3<T>* out) noexcept {
   const std::size_t n = track.count;
   const T* t = track.times;
@@ -65,6 +75,13 @@ template <class T> void sampled_angular_velocities(const keyframe_track<T>& trac
 /// sampled_angular_velocities, checked: errc::invalid_argument for a track
 /// of fewer than two samples or a null `out`, errc::non_finite when a rate
 /// overflows (samples too close in time).  Returns the count written.
+/// @code
+/// const double times[2] = {0, 1};
+/// const quatd keys[2] = {quatd::identity(), from_axis_angle(vec3d{1, 0, 0}, 0.5)};
+/// vec3d omega[2];
+/// std::cout << try_sampled_angular_velocities(try_make_keyframe_track(times, keys, 2).value(), velocity_frame::world, omega).value() << ' ' << omega[0].x << '\n';
+/// // → 2 0.5
+/// @endcode
 template <class T>
 result<std::size_t> try_sampled_angular_velocities(const keyframe_track<T>& track, velocity_frame frame, vec3<T>* out) noexcept {
   if (track.count < 2 || track.times == nullptr || track.keys == nullptr)
@@ -79,6 +96,10 @@ result<std::size_t> try_sampled_angular_velocities(const keyframe_track<T>& trac
 
 /// The Gauss–Legendre nodes of `magnus4_step`: ω is sampled at
 /// t + c₁h and t + c₂h, c₁,₂ = ½ ∓ √3/6.
+/// @code
+/// std::cout << magnus4_node<double>(0) << ' ' << magnus4_node<double>(1) << '\n';
+/// // → 0.211325 0.788675
+/// @endcode
 template <class T> constexpr T magnus4_node(int which) noexcept {
   return which == 0 ? T(0.5L - 0.288675134594812882254574390250978727L) : T(0.5L + 0.288675134594812882254574390250978727L);
 }
@@ -93,6 +114,12 @@ template <class T> constexpr T magnus4_node(int which) noexcept {
 /// O(h⁴).  For a constant ω it is `integrate`, exact.  Negative h steps
 /// backwards.  Same fallbacks as integrate (a zero q is the identity; an Ω
 /// that overflows is no rotation).
+/// @code
+/// // one step of h = 1 s at a constant 1 rad/s about z: exact
+/// const vec3d w{0, 0, 1};
+/// std::cout << angle(magnus4_step(quatd::identity(), w, w, 1.0, velocity_frame::body)) << '\n';
+/// // → 1
+/// @endcode
 template <class T>
 quaternion<T> magnus4_step(const quaternion<T>& q, const vec3<T>& omega1, const vec3<T>& omega2, T h, velocity_frame frame) noexcept {
   const T k = T(0.144337567297406441127287195125489364L) * h * h;  // √3/12 · h²
@@ -111,6 +138,12 @@ quaternion<T> magnus4_step(const quaternion<T>& q, const vec3<T>& omega1, const 
 /// twice per step.  Global error O(h⁴): halving h divides it by ≈ 16
 /// (tests/core/test_trajectory.cpp).  t₁ < t₀ integrates backwards.
 /// Precondition: steps ≥ 1 (0 returns normalized(q0)), q0 ≠ 0.
+/// @code
+/// // ω(t) = (0, 0, 2t): the angle at t = 1 is ∫ 2t dt = 1
+/// const quatd q = integrate_angular_velocity(quatd::identity(), [](double t) { return vec3d{0, 0, 2 * t}; }, 0.0, 1.0, 10, velocity_frame::world);
+/// std::cout << angle(q) << '\n';
+/// // → 1
+/// @endcode
 template <class T, class Omega>
 quaternion<T> integrate_angular_velocity(const quaternion<T>& q0, Omega&& omega, T t0, T t1, std::size_t steps,
                                          velocity_frame frame) {
@@ -129,6 +162,11 @@ quaternion<T> integrate_angular_velocity(const quaternion<T>& q0, Omega&& omega,
 /// t0, t1, a non-finite ω(t) returned by `omega`, or ω times the step
 /// overflowing (error::position is the step); errc::zero_norm for q0 = 0;
 /// errc::invalid_argument for steps = 0.
+/// @code
+/// const auto r = try_integrate_angular_velocity(quatd::identity(), [](double) { return vec3d{0, 0, 1}; }, 0.0, 1.0, 0, velocity_frame::body);
+/// std::cout << to_string(r.error().code) << '\n';
+/// // → invalid_argument
+/// @endcode
 template <class T, class Omega>
 result<quaternion<T>> try_integrate_angular_velocity(const quaternion<T>& q0, Omega&& omega, T t0, T t1, std::size_t steps,
                                                      velocity_frame frame) {
