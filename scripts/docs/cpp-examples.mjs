@@ -5,7 +5,9 @@
 // which is the example as written after `using namespace quatkit;` (with
 // <quatkit/quatkit.hpp>, <array>, <cmath>, <iostream>, <random> and <vector> included) — `#line` points
 // a compiler error at the header line of the example.  Compiled with the
-// native build's compiler (g++, C++17, -Wall -Wextra -Werror) and run.
+// native build's compiler (g++, C++17, -Wall -Wextra -Werror) and run; the
+// examples of the interop headers (quatkit/interop/eigen.hpp, glm.hpp) are
+// compiled with them and Debian's Eigen and GLM (the native stage's packages).
 //
 //   node scripts/docs/cpp-examples.mjs          run them, report, exit 1 on a difference
 //   node scripts/docs/cpp-examples.mjs --print  also print what each printed
@@ -20,7 +22,9 @@ const separator = '\u001e'; // a line of its own between two examples' output
 
 /** The program: one function per example, main() runs them in order with a separator line before each. */
 export function examplesProgram(examples) {
-  const parts = ['#include <quatkit/quatkit.hpp>', '#include <array>', '#include <cmath>', '#include <iostream>', '#include <random>', '#include <vector>', ''];
+  // The interop adapters' examples need their header (and its library: Eigen, GLM, Debian's packages).
+  const interop = [...new Set(examples.map((ex) => ex.header).filter((h) => h.includes('/interop/')))].sort();
+  const parts = ['#include <quatkit/quatkit.hpp>', ...interop.map((h) => `#include <${h}>`), '#include <array>', '#include <cmath>', '#include <iostream>', '#include <random>', '#include <vector>', ''];
   examples.forEach((ex, k) => {
     parts.push(`static void example_${k}() {`, '  using namespace quatkit;', `#line ${ex.line} "${path.join('core/include', ex.header)}"`, ex.code, '}', '');
   });
@@ -37,7 +41,10 @@ export function runCppExamples({ examples = cppExamples(root), dir = path.join(r
   const source = path.join(dir, 'examples.cpp');
   const binary = path.join(dir, 'examples');
   writeFileSync(source, examplesProgram(examples));
-  const compiled = spawnSync(compiler, ['-std=c++17', '-O1', '-Wall', '-Wextra', '-Werror', `-I${includeDir(root)}`, source, '-o', binary], { cwd: root, encoding: 'utf8' });
+  // Eigen's headers are in /usr/include/eigen3 (pkg-config eigen3), as system headers (their warnings are not ours).
+  const eigen = spawnSync('pkg-config', ['--cflags-only-I', 'eigen3'], { encoding: 'utf8' }).stdout?.trim().replace(/^-I/, '') || '/usr/include/eigen3';
+  const flags = ['-std=c++17', '-O1', '-Wall', '-Wextra', '-Werror', `-I${includeDir(root)}`, '-isystem', eigen];
+  const compiled = spawnSync(compiler, [...flags, source, '-o', binary], { cwd: root, encoding: 'utf8' });
   if (compiled.status !== 0) throw new Error(`the C++ examples do not compile (${compiler}):\n${compiled.stderr}`);
   const stdout = execFileSync(binary, { encoding: 'utf8', maxBuffer: 64 << 20 });
   const printed = stdout.split(`${separator}\n`).slice(1);

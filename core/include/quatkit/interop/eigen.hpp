@@ -28,12 +28,24 @@
 namespace quatkit {
 
 /// The quaternion of an Eigen quaternion (also an Eigen::Map of one), component by name.
+/// @code
+/// // Eigen's constructor takes w first, its coeffs() store w last: from_eigen reads by name
+/// const Eigen::Quaterniond e(Eigen::AngleAxisd(radians_from_degrees(90.0), Eigen::Vector3d::UnitZ()));
+/// std::cout << from_eigen(e) << '\n';
+/// // → [0.7071067811865476, (0, 0, 0.7071067811865475)]
+/// @endcode
 template <class Derived>
 quaternion<typename Derived::Scalar> from_eigen(const Eigen::QuaternionBase<Derived>& q) noexcept {
   return quaternion<typename Derived::Scalar>::from_wxyz(q.w(), q.x(), q.y(), q.z());
 }
 
 /// The Eigen quaternion of q (Eigen's constructor is w first; its storage is w last).
+/// @code
+/// const Eigen::Quaterniond e = to_eigen(from_axis_angle(vec3d{0, 0, 1}, radians_from_degrees(90.0)));
+/// const Eigen::Vector3d v = e * Eigen::Vector3d::UnitX();
+/// std::cout << std::round(v.x()) << ' ' << v.y() << ' ' << v.z() << ' ' << e.coeffs()[3] << '\n';
+/// // → 0 1 0 0.707107
+/// @endcode
 template <class T> Eigen::Quaternion<T> to_eigen(const quaternion<T>& q) noexcept {
   return Eigen::Quaternion<T>(q.w, q.x, q.y, q.z);
 }

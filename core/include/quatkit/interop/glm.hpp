@@ -33,12 +33,23 @@
 namespace quatkit {
 
 /// The quaternion of a GLM quaternion, component by name.
+/// @code
+/// const glm::quat g = glm::angleAxis(radians_from_degrees(90.0f), glm::vec3(0, 0, 1));
+/// std::cout << format(from_glm(g), notation::array_wxyz, 6) << '\n';
+/// // → [0.707107, 0, 0, 0.707107]
+/// @endcode
 template <class T, glm::qualifier Q> quaternion<T> from_glm(const glm::qua<T, Q>& q) noexcept {
   return quaternion<T>::from_wxyz(q.w, q.x, q.y, q.z);
 }
 
 /// The GLM quaternion of q, components assigned by name (no constructor,
 /// whose argument order depends on GLM's version and configuration).
+/// @code
+/// const glm::quat g = to_glm(from_axis_angle(vec3f{0, 0, 1}, radians_from_degrees(90.0f)));
+/// const glm::vec3 v = g * glm::vec3(1, 0, 0);
+/// std::cout << std::round(v.x) << ' ' << v.y << ' ' << v.z << '\n';
+/// // → 0 1 0
+/// @endcode
 template <class T, glm::qualifier Q = glm::defaultp> glm::qua<T, Q> to_glm(const quaternion<T>& q) noexcept {
   glm::qua<T, Q> r;
   r.w = q.w;
