@@ -14,8 +14,8 @@ import { execFileSync, spawnSync } from 'node:child_process';
 import { copyFileSync, existsSync, mkdirSync, readdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
-import { readJsApi } from './js-api.mjs';
-import { jsPage, undocumentedJs, pageOf } from './js-reference.mjs';
+import { apiFunctions, readJsApi } from './js-api.mjs';
+import { anchorOf, jsPage, undocumentedJs, pageOf } from './js-reference.mjs';
 import { cppDocumented, cppExamples, cppExports } from './cpp-api.mjs';
 import { documentPages, escapeHtml, layout, markdown, relative, slug } from './site.mjs';
 import { checkLinks } from './links.mjs';
@@ -96,14 +96,6 @@ async function buildInto(docsOut, doxygenOut, quiet) {
   const problems = [];
   const search = [];
 
-  // ---- guides, their pictures drawn with the package (scripts/docs/diagrams.mjs) ----
-  await writeDiagrams(path.join(docsOut, 'guides', 'img'));
-  const pages = documentPages(guideFiles());
-  for (const [source, p] of Object.entries(pages)) {
-    const text = readFileSync(path.join(root, source), 'utf8');
-    p.title ??= p.text ? path.basename(source) : titleOf(text, source);
-    p.textContent = text;
-  }
   const nav = [
     { href: 'index.html', label: 'Index' },
     { href: 'guides/conventions.html', label: 'Conventions' },
@@ -113,21 +105,6 @@ async function buildInto(docsOut, doxygenOut, quiet) {
     { href: 'guides/reference-sheet.html', label: 'Reference sheet' },
     { href: '../index.html', label: 'Playground' },
   ];
-  for (const [source, p] of Object.entries(pages)) {
-    const toSite = (to) => relative(p.page, to);
-    let body;
-    if (p.text) {
-      body = `<h1>${escapeHtml(p.title)}</h1>\n<p class="source">The file <code>${escapeHtml(source)}</code> as it is.</p>\n<pre class="text">${escapeHtml(p.textContent)}</pre>`;
-    } else {
-      body = markdown({ source, pages, toSite, broken: problems })(p.textContent);
-      for (const m of p.textContent.matchAll(/^#{1,3} (.+)$/gm)) {
-        const heading = m[1].replace(/`/g, '');
-        search.push({ t: heading, u: `${p.page}#${slug(inlineText(m[1]))}`, k: 'guide', d: p.title });
-      }
-    }
-    search.push({ t: p.title, u: p.page, k: 'page', d: source });
-    write(path.join(docsOut, p.page), layout({ page: p.page, title: p.title, body, nav }));
-  }
 
   // ---- JavaScript ----
   const api = readJsApi(root);
@@ -140,8 +117,7 @@ async function buildInto(docsOut, doxygenOut, quiet) {
     jsFiles.push({ parsed, page });
     write(path.join(docsOut, page), layout({ page, title: `JavaScript: ${parsed.file}`, body, nav }));
   }
-  // The runtime API: the instance's members and each entry's value exports, once by name (index.d.cts repeats createQuatkit).
-  const jsMembers = [...new Map(api.files.flatMap((f) => f.declarations.filter((d) => d.owner === 'Quatkit' || (!d.owner && ['function', 'const', 'class'].includes(d.kind)))).reverse().map((d) => [d.name, d])).values()].reverse();
+  const jsMembers = apiFunctions(api);
   const jsWithExample = jsMembers.filter((d) => d.examples.length > 0);
 
   // ---- C++ ----
@@ -151,6 +127,34 @@ async function buildInto(docsOut, doxygenOut, quiet) {
   problems.push(...cpp.problems);
   for (const [name, d] of cpp.documented) {
     if (cpp.exported.has(name) || /interop\//.test(d.file)) search.push({ t: name, u: `cpp/${d.page}`, k: 'C++ function', d: d.file });
+  }
+
+  // ---- guides, their pictures drawn with the package (scripts/docs/diagrams.mjs) ----
+  // A code span naming a function links to its reference: the JS name first (camelCase), then the C++ one.
+  const symbols = new Map();
+  for (const d of jsMembers) symbols.set(d.name, `${pageOf(jsFiles.find((j) => j.parsed.declarations.includes(d))?.parsed.file ?? 'quatkit.d.ts')}#${d.owner ? d.name : anchorOf(d)}`);
+  for (const [name, d] of cpp.documented) if (!symbols.has(name) && !name.includes('::')) symbols.set(name, `cpp/${d.page}`);
+  await writeDiagrams(path.join(docsOut, 'guides', 'img'));
+  const pages = documentPages(guideFiles());
+  for (const [source, p] of Object.entries(pages)) {
+    const text = readFileSync(path.join(root, source), 'utf8');
+    p.title ??= p.text ? path.basename(source) : titleOf(text, source);
+    p.textContent = text;
+  }
+  for (const [source, p] of Object.entries(pages)) {
+    const toSite = (to) => relative(p.page, to);
+    let body;
+    if (p.text) {
+      body = `<h1>${escapeHtml(p.title)}</h1>\n<p class="source">The file <code>${escapeHtml(source)}</code> as it is.</p>\n<pre class="text">${escapeHtml(p.textContent)}</pre>`;
+    } else {
+      body = markdown({ source, pages, toSite, broken: problems, symbols })(p.textContent);
+      for (const m of p.textContent.matchAll(/^#{1,3} (.+)$/gm)) {
+        const heading = m[1].replace(/`/g, '');
+        search.push({ t: heading, u: `${p.page}#${slug(inlineText(m[1]))}`, k: 'guide', d: p.title });
+      }
+    }
+    search.push({ t: p.title, u: p.page, k: 'page', d: source });
+    write(path.join(docsOut, p.page), layout({ page: p.page, title: p.title, body, nav }));
   }
 
   // ---- assets, index ----

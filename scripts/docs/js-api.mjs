@@ -211,3 +211,25 @@ export function valueNames(parsed) {
   const names = parsed.declarations.filter((d) => !d.owner && ['function', 'const', 'class'].includes(d.kind)).map((d) => d.name);
   return [...names, ...parsed.bound.flatMap((b) => b.names)];
 }
+
+/** The interfaces whose members are the runtime API: `Quatkit` and any bound by `export declare const { … }: Owner`. */
+export function apiOwners(api) {
+  return new Set(['Quatkit', ...api.files.flatMap((f) => f.bound.map((b) => b.owner).filter(Boolean))]);
+}
+
+/**
+ * The functions and values of the runtime API, once by name (index.d.cts repeats createQuatkit; the
+ * first file's declaration wins): the members of the API interfaces and the top-level functions,
+ * constants and classes.
+ */
+export function apiFunctions(api) {
+  const owners = apiOwners(api);
+  const byName = new Map();
+  for (const f of api.files) {
+    for (const d of f.declarations) {
+      const isApi = d.owner ? owners.has(d.owner) : ['function', 'const', 'class'].includes(d.kind);
+      if (isApi && !byName.has(d.name)) byName.set(d.name, d);
+    }
+  }
+  return [...byName.values()];
+}

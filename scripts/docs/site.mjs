@@ -33,8 +33,13 @@ export function documentPages(guides) {
   return pages;
 }
 
-/** A Markdown renderer whose relative links to repository documents point at their pages (from page `from`). */
-export function markdown({ source, pages, toSite, broken }) {
+/**
+ * A Markdown renderer whose relative links to repository documents point at their pages, and whose
+ * code spans that name a function of the API (`slerp`, `compose(second, first)`, `quatkit::to_mat3`)
+ * link to its reference: `symbols` maps a name to its page in the site.  The documents stay plain
+ * Markdown that reads (and links) the same in the repository and in the npm package.
+ */
+export function markdown({ source, pages, toSite, broken, symbols = new Map() }) {
   const marked = new Marked({ gfm: true });
   const ids = new Map();
   marked.use({
@@ -47,9 +52,16 @@ export function markdown({ source, pages, toSite, broken }) {
         if (n) id = `${id}-${n}`;
         return `<h${depth} id="${id}"><a class="anchor" href="#${id}">#</a>${html}</h${depth}>\n`;
       },
+      codespan({ text }) {
+        const html = `<code>${text}</code>`; // marked has escaped `text` already
+        const name = text.replace(/&[a-z]+;/g, '').match(/^(?:quatkit::)?([A-Za-z_]\w*)(?:\(.*\))?$/)?.[1];
+        return name && symbols.has(name) && !this.inLink ? `<a href="${escapeHtml(toSite(symbols.get(name)))}">${html}</a>` : html;
+      },
       link({ href, title, tokens }) {
-        const text = this.parser.parseInline(tokens);
-        return `<a href="${escapeHtml(resolveLink(href, { source, pages, toSite, broken }))}"${title ? ` title="${escapeHtml(title)}"` : ''}>${text}</a>`;
+        this.inLink = true;
+        const inner = this.parser.parseInline(tokens);
+        this.inLink = false;
+        return `<a href="${escapeHtml(resolveLink(href, { source, pages, toSite, broken }))}"${title ? ` title="${escapeHtml(title)}"` : ''}>${inner}</a>`;
       },
     },
   });

@@ -5,21 +5,13 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { fileURLToPath } from 'node:url';
-import { readJsApi } from '../../scripts/docs/js-api.mjs';
+import { apiFunctions, readJsApi } from '../../scripts/docs/js-api.mjs';
 import { cppExamples, cppExports } from '../../scripts/docs/cpp-api.mjs';
 
 const root = fileURLToPath(new URL('../..', import.meta.url));
 
 test('JS: the functions of the API with an example in their own doc comment', (t) => {
-  const api = readJsApi(root);
-  const members = new Map();
-  for (const f of api.files) {
-    for (const d of f.declarations) {
-      if (d.owner === 'Quatkit' || (!d.owner && ['function', 'const', 'class'].includes(d.kind))) {
-        members.set(d.name, (members.get(d.name) ?? 0) + d.examples.length);
-      }
-    }
-  }
+  const members = new Map(apiFunctions(readJsApi(root)).map((d) => [d.name, d.examples.length]));
   const missing = [...members].filter(([, n]) => n === 0).map(([name]) => name);
   const examples = [...members.values()].reduce((a, b) => a + b, 0);
   t.diagnostic(`JS: ${members.size - missing.length} of ${members.size} functions have an example (${examples} examples)`);
