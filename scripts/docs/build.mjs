@@ -232,6 +232,14 @@ export async function buildDocs() {
 }
 
 if (import.meta.url === pathToFileURL(process.argv[1] ?? '').href) {
+  // As `npm start` does: what the site is drawn with (dist/) and built with (Doxygen, clang) first.
+  const { ensureNpmDependencies } = await import('../npm-dependencies.mjs');
+  const { ensureSystemPackages, docsPackages } = await import('../system-packages.mjs');
+  const { ensureDist } = await import('../web.mjs');
+  const { exitOnBuildFailure } = await import('../native.mjs');
+  ensureNpmDependencies();
+  ensureSystemPackages(docsPackages, 'the documentation site');
+  await exitOnBuildFailure(ensureDist);
   try {
     const { problems } = await buildSite();
     if (problems.length) {
