@@ -137,6 +137,17 @@ async function buildInto(docsOut, doxygenOut, quiet) {
   await writeDiagrams(path.join(docsOut, 'guides', 'img'));
   const pages = documentPages(guideFiles());
   for (const [source, p] of Object.entries(pages)) {
+    if (p.section) {
+      // One section of a document (its links resolve from that document), with a pointer to the rest.
+      const [from, heading] = p.section;
+      const whole = readFileSync(path.join(root, from), 'utf8');
+      const start = whole.indexOf(`\n## ${heading}\n`);
+      if (start < 0) throw new DocsFailure(`${from} has no section "## ${heading}" (the page ${p.page} shows it)`);
+      const end = whole.indexOf('\n## ', start + 1);
+      p.textContent = `# ${p.title}\n\nThe README's section [${heading}](${from}#${slug(heading)}), as it is; how it is tested: [hardening](docs/hardening.md).\n${whole.slice(start, end < 0 ? undefined : end).replace(/^## /m, '## ')}`;
+      p.source = from;
+      continue;
+    }
     const text = readFileSync(path.join(root, source), 'utf8');
     p.title ??= p.text ? path.basename(source) : titleOf(text, source);
     p.textContent = text;
@@ -147,7 +158,7 @@ async function buildInto(docsOut, doxygenOut, quiet) {
     if (p.text) {
       body = `<h1>${escapeHtml(p.title)}</h1>\n<p class="source">The file <code>${escapeHtml(source)}</code> as it is.</p>\n<pre class="text">${escapeHtml(p.textContent)}</pre>`;
     } else {
-      body = markdown({ source, pages, toSite, broken: problems, symbols })(p.textContent);
+      body = markdown({ source: p.source ?? source, pages, toSite, broken: problems, symbols })(p.textContent);
       for (const m of p.textContent.matchAll(/^#{1,3} (.+)$/gm)) {
         const heading = m[1].replace(/`/g, '');
         search.push({ t: heading, u: `${p.page}#${slug(inlineText(m[1]))}`, k: 'guide', d: p.title });

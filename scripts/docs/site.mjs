@@ -20,16 +20,27 @@ export const slug = (text) =>
  * Markdown is rendered; text files are shown as they are.  A link to any other repository file is a broken link.
  */
 export function documentPages(guides) {
-  const pages = {
+  const pages = {};
+  // The guides a user reads first, in this order, then the other docs/ files, then the project's pages.
+  const first = ['docs/conventions.md', 'docs/coming-from.md', 'docs/reference-sheet.md', 'docs/quaternions-reference-sheet.fr.txt', 'docs/hardening.md'];
+  const titles = { 'docs/quaternions-reference-sheet.fr.txt': 'The reference sheet itself (French, as written)' };
+  for (const file of [...first.filter((f) => guides.includes(f)), ...guides.filter((f) => !first.includes(f))]) {
+    const name = file.replace(/^docs\//, '').replace(/\.(md|txt)$/, '').replace(/\./g, '-');
+    pages[file] = { page: `guides/${name}.html`, text: file.endsWith('.txt'), title: titles[file] };
+  }
+  // The error policy, as the README states it (its section, not a copy): after the reference sheet.
+  const policy = { 'README.md#errors-and-degenerate-input': { page: 'guides/errors.html', title: 'The error policy', section: ['README.md', 'Errors and degenerate input'] } };
+  const ordered = Object.entries(pages);
+  const at = ordered.findIndex(([f]) => f === 'docs/hardening.md');
+  ordered.splice(at < 0 ? ordered.length : at, 0, ...Object.entries(policy));
+  for (const k of Object.keys(pages)) delete pages[k];
+  Object.assign(pages, Object.fromEntries(ordered));
+  Object.assign(pages, {
     'README.md': { page: 'guides/readme.html', title: 'Overview (README)' },
     'CONTRIBUTING.md': { page: 'guides/contributing.html', title: 'Contributing' },
     'bench/results.md': { page: 'guides/bench-results.html', title: 'Benchmark results' },
     LICENSE: { page: 'guides/license.html', title: 'License', text: true },
-  };
-  for (const file of guides) {
-    const name = file.replace(/^docs\//, '').replace(/\.(md|txt)$/, '').replace(/\./g, '-');
-    pages[file] = { page: `guides/${name}.html`, text: file.endsWith('.txt') };
-  }
+  });
   return pages;
 }
 

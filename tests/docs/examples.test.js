@@ -16,7 +16,17 @@ const root = fileURLToPath(new URL('../..', import.meta.url));
 assert.ok(existsSync(path.join(root, 'dist', 'index.js')), 'dist/ is not built: run `node scripts/build-wasm.mjs` first (`npm test -- docs` builds it)');
 
 const js = runJsExamples();
-const cpp = runCppExamples();
+// A C++ example that does not compile stops the program: one failing test with the compiler's messages (at the header lines).
+let cpp = [];
+let cppError = null;
+try {
+  cpp = runCppExamples();
+} catch (error) {
+  cppError = error;
+}
+test('the C++ examples compile', () => {
+  if (cppError) throw cppError;
+});
 
 test('the documentation has examples in both languages', () => {
   assert.ok(js.length >= 70, `only ${js.length} JS examples`);
