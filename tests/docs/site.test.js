@@ -148,4 +148,6 @@ test('the playground page links to the documentation and npm start serves it at 
   assert.equal(response.status, 301);
   assert.equal(response.headers.get('location'), '/docs/');
   assert.equal((await fetch(`${server.url}docs/`)).status, 200);
+  // The mounted folder is a boundary like the served one: no way out of it.
+  assert.equal((await fetch(`${server.url}docs/..%2F..%2Fpackage.json`)).status, 403);
 });
