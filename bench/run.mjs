@@ -1,6 +1,9 @@
 // `npm run bench`: installs what the benchmarks need, builds the native
 // benchmark (build/bench, -O3 -march=native) and the npm package (dist/),
-// runs the native suite, the JavaScript suite in Node, and the same
+// runs the native suite (batch kernels; keyframe tracks and rigid motion
+// against Eigen and GLM), the JavaScript suite in Node (batch and single
+// operations; quatkit/motion's track sampling and quatkit/rigid's transforms
+// and skinning against three.js and gl-matrix), and the same batch
 // JavaScript suite in Chromium (the playground's benchmark page,
 // web/bench.html), the playground's animation frame rate at 1× and 4× CPU
 // throttle (bench/web/fps.mjs), and prints the tables and writes them to
@@ -24,6 +27,8 @@ import { buildWasm } from '../scripts/wasm.mjs';
 import { runBenchPage } from './js/browser.mjs';
 import { measureFps, fpsTable } from './web/fps.mjs';
 import { cell, err, ratio, best, batchTable, singleTable, markdown } from './js/table.mjs';
+import { trackTable } from './js/track_bench.mjs';
+import { rigidTable } from './js/rigid_bench.mjs';
 
 const quick = process.argv.includes('--quick');
 const reps = quick ? 3 : 7;
@@ -85,6 +90,38 @@ const native = new Map();
   }
   for (const [name, e] of samples) native.set(name, { ...stats(e.times), error: e.error });
 }
+
+// ---- native: motion over time and rigid motion (issues 12 and 13) ----
+/** A Google Benchmark program's runs: run_name → {median, min, max (ms per iteration), maxErr}. */
+function googleBenchmark(program) {
+  console.log(`[bench] native: ${program}`);
+  const r = spawnSync(path.join(root, benchDir, 'bench', program), ['--benchmark_format=json', `--benchmark_repetitions=${reps}`, '--benchmark_min_time=0.05'],
+    { encoding: 'utf8', maxBuffer: 1 << 26, stdio: ['ignore', 'pipe', 'inherit'] });
+  if (r.status !== 0) process.exit(1);
+  const samples = new Map();
+  for (const b of JSON.parse(r.stdout).benchmarks) {
+    if (b.run_type !== 'iteration') continue;
+    const e = samples.get(b.run_name) ?? { times: [], maxErr: b.max_err };
+    const toMs = { ns: 1e-6, us: 1e-3, ms: 1, s: 1e3 }[b.time_unit];
+    e.times.push(b.cpu_time * toMs);
+    samples.set(b.run_name, e);
+  }
+  return new Map([...samples].map(([name, e]) => [name, { ...stats(e.times), maxErr: e.maxErr }]));
+}
+const trackNative = googleBenchmark('quatkit_track_bench');
+const rigidNative = googleBenchmark('quatkit_rigid_bench');
+
+// ---- JavaScript: the area entries' benchmarks, one process each ----
+/** A bench/js program's --json run. */
+function jsBench(file) {
+  console.log(`[bench] JavaScript: ${file}`);
+  const r = spawnSync(process.execPath, [path.join(root, 'bench', 'js', file), '--json', `--reps=${reps}`],
+    { encoding: 'utf8', maxBuffer: 1 << 26, cwd: root, stdio: ['ignore', 'pipe', 'inherit'] });
+  if (r.status !== 0) process.exit(1);
+  return JSON.parse(r.stdout);
+}
+const trackJs = jsBench('track_bench.mjs');
+const rigidJs = jsBench('rigid_bench.mjs');
 
 // ---- JavaScript: one process per group (see bench/js/bench.mjs) ----
 const js = [];
@@ -153,6 +190,33 @@ if (!quick) {
   }
 }
 
+out();
+out('## Motion over time and rigid motion, native (C++, g++ -O3 -march=native)');
+out();
+out('CPU ms per run (median (min–max)); the issue targets are quatkit at least as fast as the Eigen loop (quatkit / Eigen ≤ 1). Keyframe track: 1,000 keys sampled at 10⁶ sorted times (bench/native/track_bench.cpp); transform: 10⁶ points by one pose; skinning: 10⁵ vertices × 4 influences, 64 bones (bench/native/rigid_bench.cpp).');
+out();
+out('| benchmark | quatkit | peer | peer time | quatkit / peer | target | max err quatkit | peer |');
+out('|---|---:|---|---:|---:|---|---:|---:|');
+{
+  const ms = (x) => (x === undefined ? '—' : `${x.median.toFixed(2)} (${x.min.toFixed(2)}–${x.max.toFixed(2)})`);
+  const e = (x) => (x?.maxErr === undefined ? '' : x.maxErr.toExponential(1));
+  const row = (what, q, peerName, p, target = true) => {
+    const r = q && p ? q.median / p.median : undefined;
+    out(`| ${what} | ${ms(q)} | ${peerName} | ${ms(p)} | ${r === undefined ? '—' : r.toFixed(2)} | ${!target || r === undefined ? '' : r <= 1 ? 'met' : 'missed'} | ${e(q)} | ${e(p)} |`);
+  };
+  for (const type of ['float', 'double']) row(`track sample, ${type}`, trackNative.get(`track_sample/${type}/quatkit`), 'hand Eigen slerp loop', trackNative.get(`track_sample/${type}/eigen`));
+  row('C² spline evaluation, double', trackNative.get('spline_eval/double/quatkit'), '—', undefined, false);
+  row('transform 10⁶ points, float', rigidNative.get('transform_quatkit'), 'Eigen Isometry3', rigidNative.get('transform_eigen'));
+  row('transform 10⁶ points, float', rigidNative.get('transform_quatkit'), 'GLM mat4 loop', rigidNative.get('transform_glm'));
+  row('DQ skinning 10⁵ × 4, float', rigidNative.get('skin_dq_quatkit'), 'hand Eigen DLB loop', rigidNative.get('skin_dq_eigen'));
+  row('linear skinning 10⁵ × 4, float', rigidNative.get('skin_linear_quatkit'), '—', undefined, false);
+}
+out();
+out('## quatkit/motion and quatkit/rigid in Node (bench/js/track_bench.mjs, bench/js/rigid_bench.mjs)');
+out();
+trackTable(trackJs).forEach((l) => out(l));
+out();
+rigidTable(rigidJs).forEach((l) => out(l));
 out();
 out('## JavaScript batch (Node, x y z w typed arrays)');
 out();

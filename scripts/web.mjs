@@ -37,7 +37,11 @@ const stamp = (name) => {
 };
 
 // ---- dist/: the wasm package the page imports ----
-const distOutputs = ['index.js', 'create.js', 'index.cjs', 'quatkit.d.ts', 'quatkit_simd.mjs', 'quatkit_simd.wasm', 'quatkit_scalar.mjs', 'quatkit_scalar.wasm'].map(
+// The package's entries (quatkit, quatkit/rigid, quatkit/motion: the playground imports each) and their modules.
+const distOutputs = [
+  'index.js', 'create.js', 'index.cjs', 'quatkit.d.ts', 'rigid.js', 'rigid.d.ts', 'motion.js', 'motion.d.ts',
+  ...['quatkit', 'quatkit_rigid', 'quatkit_motion'].flatMap((m) => ['simd', 'scalar'].flatMap((f) => [`${m}_${f}.mjs`, `${m}_${f}.wasm`])),
+].map(
   (f) => path.join(distDir, f),
 );
 const distInputs = ['wasm', 'core/include', 'CMakeLists.txt'].map((p) => path.join(root, p));

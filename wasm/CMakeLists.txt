@@ -6,43 +6,56 @@
 # source tree.
 set(QUATKIT_WASM_DIST "${PROJECT_BINARY_DIR}/dist" CACHE PATH "Where the npm package's files are assembled")
 
-# One source per area of the core; each holds the raw exports of that area
-# (see src/scratch.hpp for the calling convention).  src/surface.cpp holds
-# those that take or return text (format, parse, error and convention
-# names), the enum values and the mean of an array; wasm/js/surface.js
-# converts their strings.
+# Three modules, each its own .wasm (and heap), each in a SIMD and a scalar
+# build: the main one (`import 'quatkit'`), and those of the package's area
+# entries `quatkit/rigid` and `quatkit/motion`, which the main download never
+# fetches (each area's layer added ~16 KB gzipped when it was in the main
+# module).  One source per area of the core; each holds the raw exports of
+# that area (see src/scratch.hpp for the calling convention).  src/runtime.cpp
+# (the output area, errors by name, enum values, heap statistics, build name)
+# is in every module.  src/surface.cpp holds the main module's exports that
+# take or return text (format, parse, Euler convention names) and the mean of
+# an array; wasm/js/surface.js converts their strings.
 set(quatkit_wasm_sources
+  src/runtime.cpp
   src/algebra.cpp src/rotation.cpp src/matrices.cpp src/slerp.cpp src/squad.cpp src/exp_log.cpp
   src/euler.cpp src/geometry.cpp src/sets.cpp src/random.cpp src/integration.cpp src/batch.cpp
   src/surface.cpp)
+set(quatkit_rigid_wasm_sources src/runtime.cpp src/rigid.cpp src/rigid_kernels.cpp src/rigid_text.cpp)
+set(quatkit_motion_wasm_sources src/runtime.cpp src/motion.cpp src/motion_sample.cpp)
 # The hot paths: single operations a frame calls thousands of times, and the
 # batch kernels.  -O3 there (at -Oz a multiply takes 29 ns instead of 6, a
 # batch multiply 31 ns per element instead of 3); everything else is built
-# for size (-Oz, below), which the download is judged by.
-set(quatkit_wasm_hot_sources src/algebra.cpp src/rotation.cpp src/slerp.cpp src/batch.cpp)
-set(quatkit_wasm_cold_sources ${quatkit_wasm_sources})
+# for size (-Oz, below), which the download is judged by.  Sampling tracks is
+# a batch kernel too (the block slerp of keyframes_at, motion_sample.cpp).
+set(quatkit_wasm_hot_sources src/algebra.cpp src/rotation.cpp src/slerp.cpp src/batch.cpp src/motion_sample.cpp)
+set(quatkit_wasm_cold_sources ${quatkit_wasm_sources} src/rigid.cpp src/rigid_text.cpp src/motion.cpp)
 list(REMOVE_ITEM quatkit_wasm_cold_sources ${quatkit_wasm_hot_sources})
 
 # The JS layer (wasm/js/, one module per area of the API; see api.js) is
 # bundled by bundle.mjs into ${QUATKIT_WASM_DIST}: index.js (the main entry,
-# ready on import), create.js (`quatkit/create`), their source maps, and
-# index.cjs (the CommonJS entry).
+# ready on import), create.js (`quatkit/create`), rigid.js and motion.js (the
+# area entries `quatkit/rigid` and `quatkit/motion`, ready on import), their
+# source maps, and index.cjs, rigid.cjs, motion.cjs (the CommonJS entries).
 # Every module of wasm/js/ (a new one is picked up at the next build).
 file(GLOB quatkit_wasm_js_paths CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/js/*.js" "${CMAKE_CURRENT_SOURCE_DIR}/js/*.cjs")
 find_program(QUATKIT_NODE NAMES node nodejs REQUIRED)
 file(MAKE_DIRECTORY "${QUATKIT_WASM_DIST}")
-set(quatkit_wasm_js_outputs index.js index.js.map create.js create.js.map index.cjs)
+set(quatkit_wasm_js_outputs index.js index.js.map create.js create.js.map index.cjs
+  rigid.js rigid.js.map rigid.cjs motion.js motion.js.map motion.cjs)
 list(TRANSFORM quatkit_wasm_js_outputs PREPEND "${QUATKIT_WASM_DIST}/")
 add_custom_command(
   OUTPUT ${quatkit_wasm_js_outputs}
   COMMAND "${QUATKIT_NODE}" "${CMAKE_CURRENT_SOURCE_DIR}/bundle.mjs" "${CMAKE_CURRENT_SOURCE_DIR}/js" "${QUATKIT_WASM_DIST}"
   DEPENDS ${quatkit_wasm_js_paths} bundle.mjs
-  COMMENT "Bundling wasm/js/ into ${QUATKIT_WASM_DIST}/index.js and create.js"
+  COMMENT "Bundling wasm/js/ into the entries of ${QUATKIT_WASM_DIST}"
   VERBATIM)
 add_custom_target(quatkit_wasm_js ALL DEPENDS ${quatkit_wasm_js_outputs})
 # The declarations: quatkit.d.ts (the API, and the main entry), create.d.ts
-# (`quatkit/create`), index.d.cts (`require('quatkit')`).
-foreach(declarations quatkit.d.ts create.d.ts index.d.cts)
+# (`quatkit/create`), index.d.cts (`require('quatkit')`), and the area
+# entries' rigid.d.ts / rigid.d.cts, motion.d.ts / motion.d.cts (their
+# quaternion and vector types are quatkit.d.ts's).
+foreach(declarations quatkit.d.ts create.d.ts index.d.cts rigid.d.ts rigid.d.cts motion.d.ts motion.d.cts)
   configure_file(${declarations} "${QUATKIT_WASM_DIST}/${declarations}" COPYONLY)
 endforeach()
 
@@ -51,33 +64,52 @@ endforeach()
 set_source_files_properties(${quatkit_wasm_hot_sources} PROPERTIES COMPILE_OPTIONS -O3)
 set_source_files_properties(${quatkit_wasm_cold_sources} PROPERTIES COMPILE_OPTIONS -Oz)
 
-foreach(flavour simd scalar)
-  set(target quatkit_${flavour})
-  add_executable(${target} ${quatkit_wasm_sources})
-  target_link_libraries(${target} PRIVATE quatkit::quatkit)
-  target_compile_features(${target} PRIVATE cxx_std_17)
-  # No fast-math at any optimization level: results are the native build's.
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Werror -ffp-contract=off -fno-exceptions)
-  if(flavour STREQUAL "simd")
-    target_compile_options(${target} PRIVATE -msimd128)
-    target_link_options(${target} PRIVATE -msimd128)
-  endif()
-  # No embind: its JS runtime was 8 of the loader's 10 KB gzipped, for the
-  # seven calls that src/surface.cpp now makes raw exports.
-  target_link_options(${target} PRIVATE
-    -Oz -fno-exceptions
-    -sMALLOC=emmalloc            # smaller than dlmalloc; the heap sees few, large allocations
-    -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createModule
-    -sENVIRONMENT=web            # the loader hands the module its bytes: no Node-only code
-    -sALLOW_MEMORY_GROWTH=1 -sINITIAL_MEMORY=2097152 -sTOTAL_STACK=65536
-    -sFILESYSTEM=0 -sDYNAMIC_EXECUTION=0 -sINCOMING_MODULE_JS_API=instantiateWasm,wasmBinary
-    -sEXPORTED_FUNCTIONS=_malloc,_free
-    -sEXPORTED_RUNTIME_METHODS=HEAPF32,HEAPF64,HEAPU8)
-  set_target_properties(${target} PROPERTIES
-    SUFFIX ".mjs"
-    RUNTIME_OUTPUT_DIRECTORY "${QUATKIT_WASM_DIST}")
-  # Emscripten's loader minified further (see minify_glue.mjs), after each link.
-  add_custom_command(TARGET ${target} POST_BUILD
-    COMMAND "${QUATKIT_NODE}" "${CMAKE_CURRENT_SOURCE_DIR}/minify_glue.mjs" "${QUATKIT_WASM_DIST}/${target}.mjs"
-    VERBATIM)
-endforeach()
+# The rigid-motion kernels: optimized for speed but not auto-vectorized — the
+# simd build's vectorized loops cost 4 KB gzipped, for a gain the loads and
+# stores of interleaved data mostly eat.  (At -Os they save 1 KB gzipped and
+# skinning takes 2-3x as long.)
+set_source_files_properties(src/rigid_kernels.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-vectorize;-fno-slp-vectorize")
+
+# One module `name` of `sources`: targets ${name}_simd and ${name}_scalar,
+# written as ${name}_<flavour>.mjs / .wasm into ${QUATKIT_WASM_DIST}.
+# `id`: what its qk_module_id() returns (src/runtime.cpp), by which the
+# loader tells bytes of another module handed to it as `wasmBinary` (the
+# export names are minified, so the glue of one module runs another's).
+function(quatkit_wasm_module name id)
+  foreach(flavour simd scalar)
+    set(target ${name}_${flavour})
+    add_executable(${target} ${ARGN})
+    target_compile_definitions(${target} PRIVATE QUATKIT_WASM_MODULE_ID=${id})
+    target_link_libraries(${target} PRIVATE quatkit::quatkit)
+    target_compile_features(${target} PRIVATE cxx_std_17)
+    # No fast-math at any optimization level: results are the native build's.
+    target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Werror -ffp-contract=off -fno-exceptions)
+    if(flavour STREQUAL "simd")
+      target_compile_options(${target} PRIVATE -msimd128)
+      target_link_options(${target} PRIVATE -msimd128)
+    endif()
+    # No embind: its JS runtime was 8 of the loader's 10 KB gzipped, for the
+    # seven calls that src/surface.cpp now makes raw exports.
+    target_link_options(${target} PRIVATE
+      -Oz -fno-exceptions
+      -sMALLOC=emmalloc            # smaller than dlmalloc; the heap sees few, large allocations
+      -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createModule
+      -sENVIRONMENT=web            # the loader hands the module its bytes: no Node-only code
+      -sALLOW_MEMORY_GROWTH=1 -sINITIAL_MEMORY=2097152 -sTOTAL_STACK=65536
+      -sFILESYSTEM=0 -sDYNAMIC_EXECUTION=0 -sINCOMING_MODULE_JS_API=instantiateWasm,wasmBinary
+      -sEXPORTED_FUNCTIONS=_malloc,_free
+      -sEXPORTED_RUNTIME_METHODS=HEAPF32,HEAPF64,HEAPU8)
+    set_target_properties(${target} PROPERTIES
+      SUFFIX ".mjs"
+      RUNTIME_OUTPUT_DIRECTORY "${QUATKIT_WASM_DIST}")
+    # Emscripten's loader minified further (see minify_glue.mjs), after each link.
+    add_custom_command(TARGET ${target} POST_BUILD
+      COMMAND "${QUATKIT_NODE}" "${CMAKE_CURRENT_SOURCE_DIR}/minify_glue.mjs" "${QUATKIT_WASM_DIST}/${target}.mjs"
+      VERBATIM)
+  endforeach()
+endfunction()
+
+# The ids are wasm/js/loader.js's mainFiles.moduleId and the area entries' (rigid_entry.js, motion_entry.js).
+quatkit_wasm_module(quatkit 20261201 ${quatkit_wasm_sources})
+quatkit_wasm_module(quatkit_rigid 20261202 ${quatkit_rigid_wasm_sources})
+quatkit_wasm_module(quatkit_motion 20261203 ${quatkit_motion_wasm_sources})

@@ -1,22 +1,51 @@
 // Build step of the npm package's JS (run by wasm/CMakeLists.txt):
 //   node wasm/bundle.mjs <wasm/js dir> <dist dir>
-// bundles the package's two ES entries — index.js (ready on import) and
-// create.js (`quatkit/create`, nothing loaded on import), which index.js
-// imports — with the modules they import into dist/index.js and
-// dist/create.js: two requests instead of twenty in a browser without a
-// bundler.  Minified (compressed, names kept) but not onto one line: an
-// uncaught error prints its line of the bundle, which stays short; and each
-// file has a source map (with the sources inside) that points the stack at
-// wasm/js/*.js under `node --enable-source-maps` and in browser devtools.
-// The Emscripten glue (quatkit_*.mjs) stays a separate file, loaded on
-// demand by the loader.  Also writes dist/index.cjs, the CommonJS entry, with
-// the names of the ES entry's exports.  Without rolldown (the bundler Vite
-// ships, a devDependency) the modules are copied as they are, which works the
-// same.
+// bundles each ES entry of the package (`entries` below) with the modules it
+// imports into one file of dist/: index.js (ready on import) and create.js
+// (`quatkit/create`, nothing loaded on import), which index.js imports; and
+// the area entries rigid.js (`quatkit/rigid`) and motion.js
+// (`quatkit/motion`), each ready on import with its own WebAssembly module
+// and its own copy of the boundary modules (validate.js, heap_arrays.js,
+// errors.js, …: an area entry loads nothing of the main one).  One request per
+// entry instead of twenty in a browser without a bundler.  Minified
+// (compressed, names kept) but not onto one line: an uncaught error prints
+// its line of the bundle, which stays short; and each file has a source map
+// (with the sources inside) that points the stack at wasm/js/*.js under
+// `node --enable-source-maps` and in browser devtools.  The Emscripten glue
+// (quatkit*_*.mjs) stays a separate file, loaded on demand by the loader.
+// Also writes each entry's CommonJS form (dist/index.cjs, rigid.cjs,
+// motion.cjs, from the template wasm/js/index.cjs) with the names of its ES
+// exports.  Without rolldown (the bundler Vite ships, a devDependency) the
+// modules are copied as they are, which works the same for the main entry
+// (the area entries are then their unbundled sources, copied under their
+// dist names).
 import { copyFile, readdir, readFile, rm, writeFile } from 'node:fs/promises';
 import path from 'node:path';
 
 const [jsDir, distDir] = process.argv.slice(2).map((p) => path.resolve(p));
+
+/**
+ * The ES entries, bundled in this order.  `external`: imports kept as
+ * imports (index.js keeps ./create.js: one copy of the API for both main
+ * entries).  `mangle`: index.js is the list of the API's names — mangled,
+ * each would be written three times (destructured, renamed, exported)
+ * instead of twice — and nothing else.  `commonJs`: the CommonJS form.
+ */
+const entries = [
+  { source: 'create.js', file: 'create.js', external: [], mangle: { keepNames: true } },
+  {
+    source: 'index.js', file: 'index.js', external: [/^\.\/create\.js$/], mangle: false,
+    commonJs: { file: 'index.cjs', entry: 'quatkit', factory: 'createQuatkit', module: './create.js' },
+  },
+  {
+    source: 'rigid_entry.js', file: 'rigid.js', external: [], mangle: { keepNames: true },
+    commonJs: { file: 'rigid.cjs', entry: 'quatkit/rigid', factory: 'createRigid', module: './rigid.js' },
+  },
+  {
+    source: 'motion_entry.js', file: 'motion.js', external: [], mangle: { keepNames: true },
+    commonJs: { file: 'motion.cjs', entry: 'quatkit/motion', factory: 'createMotion', module: './motion.js' },
+  },
+];
 
 // Our previous output (bundled or not); the glue and the wasm are .mjs / .wasm.
 for (const f of await readdir(distDir)) if (/\.(js|cjs|js\.map)$/.test(f)) await rm(path.join(distDir, f));
@@ -28,31 +57,33 @@ try {
   console.warn('[quatkit] rolldown not found (npm install): copying the JS modules unbundled');
 }
 
-let exportNames;
+/** The names `source` (an entry of wasm/js) exports, read from its text (the unbundled case). */
+async function exportNamesOf(source) {
+  const text = await readFile(path.join(jsDir, source), 'utf8');
+  const destructured = [...text.matchAll(/^export const \{([^}]*)\}/gm)].flatMap((m) => m[1].replace(/\/\/.*$/gm, '').split(','));
+  const direct = [...text.matchAll(/^export (?:const|function|class) (\w+)/gm)].map((m) => m[1]);
+  const reexported = [...text.matchAll(/^export \{([^}]*)\}/gm)].flatMap((m) => m[1].split(',').map((n) => n.trim().split(/\s+as\s+/).pop()));
+  return [...destructured, ...direct, ...reexported].map((n) => n.trim()).filter(Boolean);
+}
+
+const exportNames = new Map();
 if (rolldown === null) {
   for (const f of await readdir(jsDir)) if (f.endsWith('.js')) await copyFile(path.join(jsDir, f), path.join(distDir, f));
-  const entry = await readFile(path.join(jsDir, 'index.js'), 'utf8');
-  exportNames = [...entry.matchAll(/^export const \{([^}]*)\}/gm)].flatMap((m) => m[1].replace(/\/\/.*$/gm, '').split(','));
-  exportNames = [...exportNames.map((n) => n.trim()).filter(Boolean), 'QuatkitError', 'simdSupported'];
+  for (const { source, file } of entries) {
+    if (source !== file) await copyFile(path.join(jsDir, source), path.join(distDir, file));
+    exportNames.set(file, await exportNamesOf(source));
+  }
 } else {
-  // Two passes: create.js with everything it imports, then index.js with
-  // ./create.js kept as an import (one copy of the API for both entries).
-  const chunks = [];
-  // index.js is the list of the API's names: mangled, each would be written
-  // three times (destructured, renamed, exported) instead of twice.
-  for (const [entry, external, mangle] of [
-    ['create.js', [], { keepNames: true }],
-    ['index.js', [/^\.\/create\.js$/], false],
-  ]) {
+  for (const { source, file, external, mangle } of entries) {
     const bundle = await rolldown({
-      input: path.join(jsDir, entry),
-      external: [/quatkit_(simd|scalar)\.mjs$/, /^node:/, ...external],
+      input: path.join(jsDir, source),
+      external: [/quatkit(_\w+)?_(simd|scalar)\.mjs$/, /^node:/, ...external],
       platform: 'neutral',
       logLevel: 'warn',
     });
     const { output } = await bundle.generate({
       format: 'esm',
-      entryFileNames: entry,
+      entryFileNames: file,
       // keepNames: class names appear in messages ("got HeapArray") and stacks.
       minify: {
         compress: { keepNames: { function: true, class: true } },
@@ -66,15 +97,24 @@ if (rolldown === null) {
     });
     await bundle.close();
     const made = output.filter((o) => o.type === 'chunk');
-    if (made.length !== 1) throw new Error(`bundle: expected one chunk for ${entry}, got ${made.map((o) => o.fileName).join(', ')}`);
+    if (made.length !== 1) throw new Error(`bundle: expected one chunk for ${source}, got ${made.map((o) => o.fileName).join(', ')}`);
     for (const item of output) await writeFile(path.join(distDir, item.fileName), item.type === 'chunk' ? item.code : item.source);
-    chunks.push(made[0]);
+    exportNames.set(file, made[0].exports);
   }
-  exportNames = chunks.find((o) => o.fileName === 'index.js').exports;
 }
 
-const commonJs = await readFile(path.join(jsDir, 'index.cjs'), 'utf8');
-const esmOnly = exportNames.filter((n) => n !== 'default' && n !== 'createQuatkit').sort();
-const marker = '/* export names */ []';
-if (!commonJs.includes(marker)) throw new Error(`bundle: index.cjs has no \`${marker}\``);
-await writeFile(path.join(distDir, 'index.cjs'), commonJs.replace(marker, JSON.stringify(esmOnly)));
+const template = await readFile(path.join(jsDir, 'index.cjs'), 'utf8');
+/** Replaces the marked value `marker` of the template (it must be there). */
+function fill(text, marker, value) {
+  if (!text.includes(marker)) throw new Error(`bundle: index.cjs has no \`${marker}\``);
+  return text.replace(marker, value);
+}
+for (const { file, commonJs } of entries) {
+  if (commonJs === undefined) continue;
+  const esmOnly = exportNames.get(file).filter((n) => n !== 'default' && n !== commonJs.factory).sort();
+  let text = fill(template, '/* export names */ []', JSON.stringify(esmOnly));
+  text = fill(text, "/* entry */ 'quatkit'", JSON.stringify(commonJs.entry).replaceAll('"', "'"));
+  text = fill(text, "/* factory */ 'createQuatkit'", `'${commonJs.factory}'`);
+  text = fill(text, "/* module */ './create.js'", `'${commonJs.module}'`);
+  await writeFile(path.join(distDir, commonJs.file), text);
+}

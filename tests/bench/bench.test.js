@@ -10,6 +10,8 @@ import { existsSync } from 'node:fs';
 import path from 'node:path';
 import { nativeBuilds, root } from '../../scripts/native.mjs';
 import { runJsBench } from '../../bench/js/bench.mjs';
+import { runTrackBench } from '../../bench/js/track_bench.mjs';
+import { runRigidBench } from '../../bench/js/rigid_bench.mjs';
 
 const dir = path.join(root, 'build', 'bench');
 
@@ -46,4 +48,24 @@ test('native: the keyframe-track benchmark (quatkit vs a hand loop of Eigen sler
   const rows = r.stdout.split('\n').filter((l) => / (ok|FAIL)$/.test(l));
   assert.equal(rows.length, 3, r.stdout);
   assert.equal(r.status, 0, r.stdout + r.stderr);
+});
+
+test('native: the rigid-motion benchmark (quatkit vs Eigen Isometry3, a GLM mat4 loop, a hand Eigen DLB loop) gives correct answers', () => {
+  if (!existsSync(path.join(dir, 'CMakeCache.txt'))) cmake(['-S', '.', '-B', dir, ...nativeBuilds.bench]);
+  cmake(['--build', dir, '--parallel', '2', '--target', 'quatkit_rigid_bench']);
+  // One short repetition of each: its max_err counter is its output against quatkit's scalar functions.
+  const r = spawnSync(path.join(dir, 'bench', 'quatkit_rigid_bench'), ['--benchmark_format=json', '--benchmark_min_time=0.001'], { encoding: 'utf8', maxBuffer: 1 << 24 });
+  assert.equal(r.status, 0, r.stderr);
+  const runs = JSON.parse(r.stdout).benchmarks;
+  assert.deepEqual(runs.map((b) => b.name).sort(), ['skin_dq_eigen', 'skin_dq_quatkit', 'skin_linear_quatkit', 'transform_eigen', 'transform_glm', 'transform_quatkit']);
+  for (const b of runs) if (b.max_err !== undefined) assert.ok(b.max_err <= 1e-5, `${b.name}: max_err ${b.max_err}`);
+});
+
+test('JavaScript: the quatkit/motion track and quatkit/rigid benchmarks agree with three.js and gl-matrix on small inputs', async () => {
+  const track = await runTrackBench({ keysN: 20, samples: 500, reps: 1 });
+  assert.equal(track.rows.length, 2);
+  for (const r of track.rows) assert.ok(r.worst <= r.bound, `track ${r.kind}: differs from three.js by ${r.worst}`);
+  const rigid = await runRigidBench({ points: 300, vertices: 200, bones: 8, reps: 1 });
+  assert.equal(rigid.rows.length, 7);
+  for (const r of rigid.rows) assert.ok(r.error <= r.bound, `${r.op} ${r.lib}: error ${r.error}`);
 });

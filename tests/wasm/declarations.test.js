@@ -4,7 +4,12 @@
 //  - the members of the `Quatkit` interface (wasm/quatkit.d.ts) are the names
 //    of the object `createQuatkit()` resolves to;
 //  - the value exports of quatkit.d.ts, create.d.ts and index.d.cts are the
-//    exports of dist/index.js, dist/create.js and dist/index.cjs.
+//    exports of dist/index.js, dist/create.js and dist/index.cjs;
+//  - the same for each area entry (quatkit/rigid, quatkit/motion): the
+//    members of its API interface (QuatkitRigid in rigid.d.ts, QuatkitMotion
+//    in motion.d.ts) are the names of the object its factory resolves to,
+//    and the value exports of <area>.d.ts and <area>.d.cts those of
+//    dist/<area>.js and dist/<area>.cjs.
 // A function added to the JS layer without its declaration (or the reverse)
 // fails here; types.test-d.ts checks what the declarations say about each.
 // Needs dist/ built (`node scripts/build-wasm.mjs`; `npm test` does it).
@@ -21,7 +26,14 @@ import { SyntaxKind } from 'typescript/unstable/ast';
 
 const root = fileURLToPath(new URL('../../', import.meta.url));
 const dist = path.join(root, 'dist');
-const declarations = ['quatkit.d.ts', 'create.d.ts', 'index.d.cts'].map((f) => path.join(root, 'wasm', f));
+/** The area entries: their declaration files, API interface and factory. */
+const areas = [
+  { name: 'rigid', api: 'QuatkitRigid', factory: 'createRigid' },
+  { name: 'motion', api: 'QuatkitMotion', factory: 'createMotion' },
+];
+const declarations = ['quatkit.d.ts', 'create.d.ts', 'index.d.cts', ...areas.flatMap(({ name }) => [`${name}.d.ts`, `${name}.d.cts`])].map((f) =>
+  path.join(root, 'wasm', f),
+);
 
 let api;
 let work;
@@ -76,18 +88,36 @@ function assertSameNames(actual, declared, what) {
   assert.deepEqual({ missing, extra }, { missing: [], extra: [] }, `${what}: "missing" are at run time but not declared, "extra" declared but not there`);
 }
 
-test('the members of the Quatkit interface are the names of the API object', async () => {
-  const file = sourceFile('quatkit.d.ts');
-  const declaration = file.statements.find((s) => s.kind === SyntaxKind.InterfaceDeclaration && s.name.text === 'Quatkit');
-  assert.ok(declaration, 'quatkit.d.ts declares interface Quatkit');
+/** The member names of interface `name` of a declaration file (inherited ones included). */
+function interfaceMembers(file, name) {
+  const declaration = sourceFile(file).statements.find((s) => s.kind === SyntaxKind.InterfaceDeclaration && s.name.text === name);
+  assert.ok(declaration, `${file} declares interface ${name}`);
   const { checker } = project;
-  const members = checker.getPropertiesOfType(checker.getDeclaredTypeOfSymbol(checker.getSymbolAtLocation(declaration.name))).map((s) => s.name);
+  return checker.getPropertiesOfType(checker.getDeclaredTypeOfSymbol(checker.getSymbolAtLocation(declaration.name))).map((s) => s.name).sort();
+}
+
+test('the members of the Quatkit interface are the names of the API object', async () => {
+  const members = interfaceMembers('quatkit.d.ts', 'Quatkit');
   const { createQuatkit } = await import(pathToFileURL(path.join(dist, 'create.js')).href);
   for (const simd of [true, false]) {
     const qk = await createQuatkit({ simd });
-    assertSameNames(Object.keys(qk).sort(), members.sort(), `Quatkit (${qk.build} build)`);
+    assertSameNames(Object.keys(qk).sort(), members, `Quatkit (${qk.build} build)`);
   }
 });
+
+for (const { name, api: apiName, factory } of areas) {
+  test(`quatkit/${name}: ${apiName}'s members are its API object's names; ${name}.d.ts and ${name}.d.cts declare dist/${name}.js and .cjs`, async () => {
+    const members = interfaceMembers(`${name}.d.ts`, apiName);
+    const entry = await import(pathToFileURL(path.join(dist, `${name}.js`)).href);
+    for (const simd of [true, false]) {
+      const instance = await entry[factory]({ simd });
+      assertSameNames(Object.keys(instance).sort(), members, `${apiName} (${instance.build} build)`);
+    }
+    assertSameNames(Object.keys(entry).sort(), valueExports(`${name}.d.ts`), `quatkit/${name}`);
+    const commonJs = createRequire(import.meta.url)(path.join(dist, `${name}.cjs`));
+    assertSameNames(Object.keys(commonJs).sort(), valueExports(`${name}.d.cts`), `require('quatkit/${name}')`);
+  });
+}
 
 test('quatkit.d.ts declares the exports of dist/index.js, create.d.ts those of dist/create.js', async () => {
   const entry = await import(pathToFileURL(path.join(dist, 'index.js')).href);

@@ -18,6 +18,8 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import createQuatkitDefault, { createQuatkit, QuatkitError, simdSupported } from 'quatkit';
+import { createRigid } from 'quatkit/rigid';
+import { createMotion } from 'quatkit/motion';
 import { createRng } from './support/rng.js';
 import { validArgs } from './support/valid_calls.js';
 
@@ -91,6 +93,20 @@ function hostilePool(qk, heap) {
     g(() => throwingIndex([1, 2, 3], 1)), g(() => throwingIndex([1, 0, 0, 0], 3)), g(() => throwingIndex(new Array(9).fill(0), 8)),
     g(() => throwing(['order'])), g(() => throwing(['out'], { order: 'wxyz' })), g(() => throwing(['length'])),
     g(() => throwingIndex([{ w: 1, x: 0, y: 0, z: 0 }, { w: 0, x: 1, y: 0, z: 0 }], 1)), g(() => throwing(['constructor'])),
+    v(() => [[1, 0, 0], [0, 1, 0], [0, 0, 1]]), v(() => [1, 2, 3]),  // three vectors, three weights (alignVectors, mean)
+    v(() => 'combined'), v(() => 'dual'), v(() => 'CUBICSPLINE'), v(() => 'world'),  // dualQuatConjugate's, gltfSample's and the frames' names
+    // Rigid motion (wasm/js/rigid.js): poses, dual quaternions, TRS, screws, JOINTS_0 arrays.
+    v(() => ({ rotation: { w: 0.5, x: 0.5, y: 0.5, z: 0.5 }, translation: [1, -2, 3] })), v(() => ({ rotation: { w: 1, x: 0, y: 0, z: 0 }, translation: { x: 0, y: 0, z: 0 } })),
+    v(() => ({ rotation: { w: 0, x: 0, y: 0, z: 0 }, translation: [1, 2, 3] })), v(() => ({ rotation: { w: 1, x: 0, y: 0, z: 0 }, translation: [NaN, 0, 0] })),
+    v(() => ({ rotation: { w: 0.6, x: 0, y: 0.8, z: 0 }, translation: [big, -big, 1] })), v(() => ({ rotation: [1, 0, 0, 0], translation: [0, 0, 0] })),
+    v(() => ({ real: { w: 0.5, x: 0.5, y: 0.5, z: 0.5 }, dual: { w: 0, x: 1, y: 0, z: 0 } })), v(() => ({ real: { w: 0, x: 0, y: 0, z: 0 }, dual: { w: 1, x: 0, y: 0, z: 0 } })),
+    v(() => ({ real: { w: tiny, x: 0, y: 0, z: 0 }, dual: { w: big, x: big, y: 0, z: 0 } })), v(() => ({ real: { w: 1, x: 0, y: 0, z: 0 } })),
+    v(() => [{ real: { w: 1, x: 0, y: 0, z: 0 }, dual: { w: 0, x: 0, y: 0, z: 0 } }, { real: { w: -1, x: 0, y: 0, z: 0 }, dual: { w: 0, x: 1, y: 0, z: 0 } }]),
+    v(() => ({ translation: [1, 2, 3], rotation: { w: 1, x: 0, y: 0, z: 0 }, scale: [1, -2, 3] })), v(() => ({ translation: [0, 0, 0], rotation: { w: 1, x: 0, y: 0, z: 0 }, scale: [0, 1, 1] })),
+    v(() => ({ direction: [0, 0, 1], moment: [0, -1, 0], angle: 1, displacement: 2 })), v(() => ({ direction: [0, 0, 0], moment: [0, 0, 0], angle: 1, displacement: 0 })),
+    v(() => [0, 0, 0, 1, 0.5, 1, 1.5, 0]), v(() => [0.5, 0.5, 0.5, 0.5, 0, 1, -1, 0]), v(() => [0.1, 0, 0, 1, 2, 3]), v(() => [Math.PI, 0, 0, 0, 0, 1]),
+    v(() => ({ elements: [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 1, 2, 3, 1] })), v(() => Uint16Array.of(0, 1, 0, 0)), v(() => Uint8Array.of(0, 0, 0, 0)), v(() => Uint16Array.of(0, 9, 0, 0)),
+    v(() => Float64Array.of(0, 0, 0, 1, 1, 2, 3)), v(() => Float32Array.of(1, 0, 0, 0, 0, 0, 0)), v(() => Float64Array.of(1, 2, 3, 0.5, 0.5, 0, 0)),
   ];
 }
 
@@ -152,6 +168,20 @@ const oneOf = (name, values, optional = true) => param(name, (v) => (optional &&
 const tol = (name, optional) => param(name, (v) => (optional && v === undefined) || (finite(v) && v >= 0));
 const quatList = (name) => param(name, (v) => Array.isArray(v) && elements(v).every(isQuatValue), (v) => elements(v).map(plainQuat));
 const weights = param('weights', (v, args) => v === undefined || (isList(v) && v.length === args[0]?.length && elements(v).every((w) => finite(w) && w >= 0)), (v) => (v === undefined ? v : elements(v)));
+const plainOf = (v, keys) => Object.fromEntries(keys.map(([k, plain]) => [k, plain(v[k])]));
+const isObject = (v) => typeof v === 'object' && v !== null && !isList(v);
+const isPoseValue = (v) => isObject(v) && isQuatValue(v.rotation) && isVecValue(v.translation);
+const isDualQuatValue = (v) => isObject(v) && isQuatValue(v.real) && isQuatValue(v.dual);
+const pose = (name) => param(name, isPoseValue, (v) => plainOf(v, [['rotation', plainQuat], ['translation', plainVec]]));
+const dualQuat = (name) => param(name, isDualQuatValue, (v) => plainOf(v, [['real', plainQuat], ['dual', plainQuat]]));
+/** 16 numbers, or a three.js-like {elements} of 16 numbers. */
+const mat4 = (name) => param(name, (v) => isNumbers(v, 16) || (isObject(v) && isNumbers(v.elements, 16)), (v) => elements(isList(v) ? v : v.elements));
+const trsValue = param('trs', (v) => isObject(v) && isVecValue(v.translation) && isQuatValue(v.rotation) && isVecValue(v.scale),
+  (v) => plainOf(v, [['translation', plainVec], ['rotation', plainQuat], ['scale', plainVec]]));
+const screwValue = param('screw', (v) => isObject(v) && isVecValue(v.direction) && isVecValue(v.moment) && finite(v.angle) && finite(v.displacement),
+  (v) => plainOf(v, [['direction', plainVec], ['moment', plainVec], ['angle', same], ['displacement', same]]));
+const dualQuatList = param('influences', (v) => Array.isArray(v) && elements(v).every(isDualQuatValue), (v) => elements(v).map(dualQuat('d').plain));
+const blendWeights = param('weights', (v, args) => isList(v) && v.length === args[0]?.length && elements(v).every(finite), elements);
 const arcs = ['shortest', 'longest', 'as_given'];
 // slerp(a, b, t, arc?, out?) or slerp(a, b, t, out): an object in arc's place is the out.
 const arc = param('arc', (v, args) => v === undefined || arcs.includes(v) || (typeof v === 'object' && v !== null && args[4] === undefined && outVerdict(v)), (v) => (typeof v === 'object' ? undefined : v));
@@ -166,7 +196,14 @@ const generator = (f) => {
   }
 };
 
-/** Every function of the API object: its parameters, or a batch description. */
+/** The members every entry has for its own heap (instance.js). */
+const heapSpecs = {
+    allocF32: [param('length', heapLength(4))], allocF64: [param('length', heapLength(8))],
+    HeapArray: [oneOf('kind', ['f32', 'f64'], false), param('length', (n, args) => heapLength(args[0] === 'f32' ? 4 : 8)(n))],
+    heapBytes: [],
+};
+
+/** Every function of the main entry's API object: its parameters, or a batch description. */
 function specs(qk) {
   const q = quat('q'), a = quat('a'), b = quat('b'), v = vec('v'), t = num('t'), m = numbers('m', 9);
   const seq = oneOf('seq', qk.eulerConventions, false);
@@ -216,10 +253,109 @@ function specs(qk) {
     normalizeArray: batch([[0, 4]], 4, ['quats']),
     toMat3Array: batch([[0, 4]], 9, ['quats']),
     toMat4Array: batch([[0, 4]], 16, ['quats']),
-    allocF32: [param('length', heapLength(4))], allocF64: [param('length', heapLength(8))],
-    HeapArray: [oneOf('kind', ['f32', 'f64'], false), param('length', (n, args) => heapLength(args[0] === 'f32' ? 4 : 8)(n))],
-    heapBytes: [],
+    ...heapSpecs,
     radiansFromDegrees: [num('degrees')], degreesFromRadians: [param('radians', (r) => finite(r) && Number.isFinite(r * (180 / Math.PI)))],
+  };
+}
+
+/** Every function of quatkit/rigid's API object (wasm/js/rigid.js). */
+function rigidSpecs() {
+  const v = vec('v'), t = num('t');
+  const batch = (arrays, outStride, names) => ({ batch: true, arrays, outStride, names });
+  return {
+    identityPose: [], makePose: [quat('rotation'), vec('translation')], composePoses: [pose('a'), pose('b')], invertPose: [pose('p')],
+    transformPoint: [pose('p'), v], transformDirection: [pose('p'), v], posesApproxEqual: [pose('a'), pose('b'), tol('tol', false)],
+    formatPose: [pose('p')], parsePose: [param('text', (x) => typeof x === 'string')],
+    poseToMat4: [pose('p')], poseFromMat4: [mat4('m'), tol('tol', true)], fromMat4WithoutTranslation: [mat4('m'), tol('tol', true)],
+    composeTrs: [trsValue], decomposeTrs: [mat4('m'), tol('tol', true)],
+    dualQuatFromPose: [pose('p')], dualQuatToPose: [dualQuat('d')], multiplyDualQuats: [dualQuat('a'), dualQuat('b')],
+    dualQuatConjugate: [dualQuat('d'), oneOf('which', ['quaternion', 'dual', 'combined'])], dualQuatNorm: [dualQuat('d')],
+    normalizeDualQuat: [dualQuat('d')], invertDualQuat: [dualQuat('d')], dualQuatExp: [dualQuat('d')], dualQuatLog: [dualQuat('d')],
+    dualQuatPow: [dualQuat('d'), t], blendDualQuats: [dualQuatList, blendWeights],
+    dualQuatFromXYZW: [numbers('a', 8)], dualQuatFromWXYZ: [numbers('a', 8)], dualQuatToXYZW: [dualQuat('d')], dualQuatToWXYZ: [dualQuat('d')],
+    sclerp: [pose('a'), pose('b'), t], toExpCoords: [pose('p')], fromExpCoords: [numbers('xi', 6)], toScrew: [pose('p')], fromScrew: [screwValue],
+    transformPoints: { custom: (qk, args, owned) => isPoseValue(args[0]) && batchAcceptable(qk, { arrays: [[0, 3]], outStride: 3 }, args.slice(1), owned), names: ['pose', 'points'] },
+    transformPointsEach: batch([[0, 7], [1, 3]], 3, ['poses', 'points']),
+    composePosePairs: batch([[0, 7], [1, 7]], 7, ['a', 'b']),
+    skinDualQuat: { custom: skinAcceptable(7), names: ['positions', 'joints', 'weights', 'bones'] },
+    skinLinear: { custom: skinAcceptable(16), names: ['positions', 'joints', 'weights', 'boneMatrices'] },
+    ...heapSpecs,
+  };
+}
+
+// The motion functions (wasm/js/motion.js): typed arrays or HeapArrays of one kind, rotations 4 per time.
+const isDetached = (v) => {
+  try {
+    new Uint8Array(v.buffer);
+    return false;
+  } catch {
+    return true;
+  }
+};
+const motionKind = (v) => (v instanceof Float32Array || v instanceof Float64Array ? (isDetached(v) ? null : v instanceof Float32Array ? 'f32' : 'f64') : null);
+/** A function of time: acceptable when it returns a vector; 'own' when it throws its own error. */
+const omegaParam = param('omega', (f) => {
+  if (typeof f !== 'function') return false;
+  try {
+    return isVecValue(f(0.5));
+  } catch (e) {
+    return e instanceof GetterError ? 'own' : false;
+  }
+});
+
+/**
+ * Every function of quatkit/motion's API object.  `owned` (makeHeap's): a
+ * view of the wasm memory is acceptable only inside a live HeapArray of this
+ * instance; `options.out` must not view the wasm memory at all.
+ */
+function motionSpecs(qk, owned) {
+  const kind = (v) => (v instanceof qk.HeapArray ? (v.disposed ? null : v.kind) : motionKind(v) !== null && owned(v) ? motionKind(v) : null);
+  const plain = (v) => (v instanceof qk.HeapArray ? (v.kind === 'f32' ? Float32Array.from(v.array) : Float64Array.from(v.array)) : motionKind(v) ? v.slice() : v);
+  const array = (name) => param(name, (v) => kind(v) !== null, plain);
+  const rotations = (name, of = 0) => param(name, (v, args) => kind(v) !== null && kind(v) === kind(args[of]) && v.length === 4 * args[of]?.length, plain);
+  const sameKind = (name, of = 0) => param(name, (v, args) => kind(v) !== null && kind(v) === kind(args[of]), plain);
+  const at = (of = 0) => param('at', (v, args) => (typeof v === 'number' ? finite(v) : kind(v) !== null && kind(v) === kind(args[of])), plain);
+  const inWasm = (v) => motionKind(v) !== null && !(v instanceof qk.HeapArray) && v.buffer === qk.allocF64(0).array.buffer;
+  /** options: an object whose fields are valid; `out` (checked when the result is an array of `outLength(args)` numbers). */
+  const options = (outLength) => param('options', (o, args) => {
+    if (o === undefined) return true;
+    if (typeof o !== 'object' || o === null) return false;
+    if (![undefined, 'wxyz', 'xyzw'].includes(o.order) || ![undefined, true, false].includes(o.extrapolate)) return false;
+    if (![undefined, 'shortest', 'longest', 'as_given'].includes(o.path) || ![undefined, 'slerp', 'squad'].includes(o.method)) return false;
+    if (![undefined, 'body', 'world'].includes(o.frame)) return false;
+    const n = outLength?.(args);
+    if (o.out === undefined || n === undefined) return true;
+    return kind(o.out) !== null && !inWasm(o.out) && kind(o.out) === kind(args[0]) && o.out.length === n;
+  }, (o) => (typeof o === 'object' && o !== null ? { order: o.order, extrapolate: o.extrapolate, path: o.path, method: o.method, frame: o.frame } : o));
+  /** The length of an array result for the times `at` (none for one time). */
+  const arrayAt = (times, per) => (typeof times === 'number' ? undefined : per * times?.length);
+  const track = [array('times'), rotations('rotations')];
+  return {
+    sampleTrack: [...track, at(), options((args) => arrayAt(args[2], 4))],
+    resampleTrack: [...track, num('start'), num('step'), param('count', (n) => Number.isInteger(n) && n >= 0 && n <= 2 ** 24), options((args) => 4 * args[4])],
+    rotationSpline: [...track, at(), options()],
+    angularVelocities: [...track, options((args) => 3 * args[0]?.length)],
+    gltfSample: [array('input'), sameKind('output'), oneOf('interpolation', ['STEP', 'LINEAR', 'CUBICSPLINE'], false), at(), options((args) => arrayAt(args[3], 4))],
+    rotateTowards: [quat('from'), quat('to'), param('maxAngle', (x) => typeof x === 'number' && !Number.isNaN(x)), out],
+    integrateAngularVelocity: [quat('q0'), omegaParam, num('t0'), num('t1'), param('steps', (n) => Number.isInteger(n) && n >= 1 && n <= 2 ** 20), options()],
+    ...heapSpecs,
+  };
+}
+
+/**
+ * The skinning kernels (positions, joints, weights, bones, options): positions
+ * and weights as a batch of 3 and 4 per vertex; bones of positions' kind,
+ * `boneStride` numbers each; JOINTS_0 a Uint8Array or Uint16Array of 4 per
+ * vertex.  (Out-of-range joints, zero or negative weights are the core's
+ * QuatkitErrors: acceptable arguments.)
+ */
+function skinAcceptable(boneStride) {
+  return (qk, [positions, joints, weights, bones, options], owned) => {
+    if (!batchAcceptable(qk, { arrays: [[0, 3], [1, 4]], outStride: 3 }, [positions, weights, options], owned)) return false;
+    const kindOf = (x) => (x instanceof qk.HeapArray ? (x.disposed ? null : x.kind) : x instanceof Float32Array ? 'f32' : x instanceof Float64Array ? 'f64' : null);
+    if (kindOf(bones) === null || !(bones instanceof qk.HeapArray || owned(bones))) return false;
+    if (kindOf(bones) !== kindOf(positions) || bones.length % boneStride !== 0) return false;
+    return (joints instanceof Uint8Array || joints instanceof Uint16Array) && joints.length === (positions.length / 3) * 4;
   };
 }
 
@@ -268,14 +404,7 @@ function makeHeap(qk, rng) {
   f64v.array.set([1, -2, 3]);
   disposed.dispose();
   const live = [f64q, f32q, f64v];
-  const detached = (x) => {
-    try {
-      new Uint8Array(x.buffer);
-      return false;
-    } catch {
-      return true;
-    }
-  };
+  const detached = isDetached;
   /** Usable by a batch call: a live HeapArray, an ordinary typed array, or a view inside a live HeapArray. */
   const owned = (x) => {
     if (x instanceof qk.HeapArray) return !x.disposed;
@@ -300,8 +429,10 @@ const safe = (x) => {
 /** One hostile case: the call, and what it must do. */
 function makeCase(qk, rng, pool, heap, name, spec, replace = true) {
   const arity = spec.batch ? (spec.t !== undefined ? 4 : spec.arrays.length + (spec.quat !== undefined ? 1 : 0) + 1) : spec.length;
+  const custom = spec.custom !== undefined; // rigid.js's transformPoints and skinning: their own acceptance model, batch outcomes
+  const arityOf = custom ? spec.names.length + 1 : arity;
   const args = validArgs(name, rng).slice();
-  while (args.length < Math.max(arity, 1)) args.push(undefined);
+  while (args.length < Math.max(arityOf, 1)) args.push(undefined);
   const positions = new Set(replace ? [rng.int(args.length)] : []);
   if (replace && args.length > 1 && rng.float() < 0.2) positions.add(rng.int(args.length));
   let getter = false;
@@ -312,7 +443,10 @@ function makeCase(qk, rng, pool, heap, name, spec, replace = true) {
   }
   let expect, names;
   if (getter) expect = 'own';
-  else if (spec.batch) {
+  else if (custom) {
+    expect = spec.custom(qk, args, heap.owned) ? 'ok' : 'bad';
+    names = [...spec.names, 'options'];
+  } else if (spec.batch) {
     expect = batchAcceptable(qk, spec, args, heap.owned) ? 'ok' : 'bad';
     names = [...spec.names, 'options'];
   } else {
@@ -322,9 +456,10 @@ function makeCase(qk, rng, pool, heap, name, spec, replace = true) {
   }
   const plainArgs = () => {
     if (spec.batch) return args.map((x, i) => (i === arity - 1 ? (typeof x === 'object' && x !== null ? { order: x.order } : x) : plainBatch(qk, x)));
+    if (custom) return args.map((x, i) => (i === arityOf - 1 ? (typeof x === 'object' && x !== null ? { order: x.order } : x) : i === 0 && isPoseValue(x) ? pose('pose').plain(x) : plainBatch(qk, x)));
     return args.slice(0, spec.length).map((x, i) => spec[i].plain(x));
   };
-  return { name, batch: spec.batch === true, args, expect, names, plainArgs, describe: `${name}(${args.map(safe).join(', ')})` };
+  return { name, batch: spec.batch === true || custom, args, expect, names, plainArgs, describe: `${name}(${args.map(safe).join(', ')})` };
 }
 
 const invoke = (qk, name, args) => (name === 'HeapArray' ? new qk.HeapArray(...args) : qk[name](...args));
@@ -422,62 +557,123 @@ function knownGood(qk) {
 // ---- the tests ----
 const functionsOf = (qk) => Object.keys(qk).filter((k) => typeof qk[k] === 'function').sort();
 
-test('every function of the API is in the sweep; the API object and its lists are frozen', async () => {
-  const qk = await createQuatkit({});
-  assert.deepEqual(functionsOf(qk), Object.keys(specs(qk)).sort());
-  assert.deepEqual(Object.keys(qk).filter((k) => typeof qk[k] !== 'function').sort(), ['build', 'eulerConventions']);
-  assert.throws(() => { qk.multiply = null; }, TypeError);
-  assert.throws(() => { qk.eulerConventions[0] = 'xxx'; }, TypeError);
-  assert.ok(Object.isFrozen(qk) && Object.isFrozen(qk.eulerConventions));
-});
+/** A fixed computation through each path of quatkit/rigid (poses, text, staging, batch, skinning). */
+function rigidKnownGood(rk) {
+  const p = { rotation: { w: 0.5, x: 0.5, y: -0.5, z: 0.5 }, translation: { x: 1, y: -2, z: 0.5 } };
+  return [
+    rk.composePoses(p, rk.invertPose(p)), rk.parsePose('{q: [1, (0, 0, 0)], t: (1, 2, 3)}'), rk.decomposeTrs(rk.poseToMat4(p)),
+    rk.blendDualQuats([rk.dualQuatFromPose(p), rk.dualQuatFromPose(rk.identityPose())], [1, 3]),
+    Array.from(rk.transformPoints(p, Float64Array.of(1, 2, 3, -1, 0, 4))), rk.formatPose(p),
+    Array.from(rk.skinDualQuat(Float32Array.of(1, 2, 3), Uint16Array.of(0, 1, 0, 0), Float32Array.of(0.5, 0.5, 0, 0), Float32Array.of(1, 0, 0, 0, 0, 0, 0, 0.5, 0.5, -0.5, 0.5, 1, -2, 0.5))),
+  ];
+}
+/** A fixed computation through each path of quatkit/motion (float and double tracks, spline, glTF, stepping). */
+function motionKnownGood(mk) {
+  const times = Float64Array.of(0, 0.5, 2), keys = Float64Array.of(1, 0, 0, 0, 0.5, 0.5, -0.5, 0.5, 0, 0, 1, 0);
+  return [
+    Array.from(mk.sampleTrack(times, keys, Float64Array.of(0.25, 1, 3))), Array.from(mk.sampleTrack(Float32Array.from(times), Float32Array.from(keys), Float32Array.of(0.7), { method: 'squad' })),
+    mk.rotationSpline(times, keys, 1.2), Array.from(mk.angularVelocities(times, keys)),
+    mk.gltfSample(Float32Array.of(0, 1), Float32Array.of(0, 0, 0, 1, 0.6, 0, 0, 0.8), 'LINEAR', 0.25),
+    mk.rotateTowards({ w: 1, x: 0, y: 0, z: 0 }, { w: 0, x: 0, y: 1, z: 0 }, 0.5),
+    mk.integrateAngularVelocity({ w: 1, x: 0, y: 0, z: 0 }, (t) => [t, 0.5, -0.25], 0, 1, 3),
+  ];
+}
 
-test('seeded hostile sweep: 300 calls per function, each checked, the instance still right after each', async () => {
-  const qk = await createQuatkit({});
-  const expected = knownGood(await createQuatkit({}));
-  const rng = createRng(20261216);
-  const heap = makeHeap(qk, rng);
-  const pool = hostilePool(qk, heap);
-  const all = specs(qk);
-  const tally = {};
-  for (const [name, spec] of Object.entries(all)) {
-    tally[name] = { ok: 0, bad: 0, own: 0, late: 0 };
-    for (let k = 0; k < 300; ++k) {
-      const c = makeCase(qk, rng, pool, heap, name, spec, k > 0); // the first: the valid call itself
-      ++tally[name][check(qk, heap, c)];
-      assert.deepStrictEqual(knownGood(qk), expected, `after ${c.describe}`);
-    }
-  }
-  // Both sides of every function were exercised (identity and heapBytes take no arguments: extra ones are ignored),
-  // acceptable calls other than the valid one included.
-  for (const [name, t] of Object.entries(tally)) {
-    assert.ok(t.ok > 1, `${name}: no acceptable hostile call`);
-    if (!(Array.isArray(all[name]) && all[name].length === 0)) assert.ok(t.bad > 0, `${name}: no refused call`);
-  }
-  const sum = (k) => Object.values(tally).reduce((s, t) => s + t[k], 0);
-  console.log(`hostile sweep: ${sum('ok')} accepted, ${sum('bad')} refused, ${sum('own')} with a throwing getter, over ${Object.keys(tally).length} functions`);
-});
+/**
+ * The entries the sweep runs over: each instance's functions and their
+ * specs, its fixed computation, and the non-function members of its API.
+ * (A HeapArray of another entry is one more hostile value: refused.)
+ */
+const entries = [
+  { entry: 'quatkit', create: createQuatkit, specs: (qk) => specs(qk), knownGood, others: ['build', 'eulerConventions'], seed: 20261216 },
+  { entry: 'quatkit/rigid', create: createRigid, specs: () => rigidSpecs(), knownGood: rigidKnownGood, others: ['build'], seed: 20261216 },
+  { entry: 'quatkit/motion', create: createMotion, specs: (qk, heap) => motionSpecs(qk, heap.owned), knownGood: motionKnownGood, others: ['build'], seed: 20261218 },
+];
 
-test('the heap does not grow across 1,000,000 hostile calls, and the instance still computes', async () => {
-  const qk = await createQuatkit({});
-  const expected = knownGood(await createQuatkit({}));
-  const rng = createRng(7);
-  const heap = makeHeap(qk, rng);
-  const pool = hostilePool(qk, heap);
-  const all = Object.entries(specs(qk));
-  const cases = Array.from({ length: 4000 }, (_, k) => makeCase(qk, rng, pool, heap, ...all[k % all.length]));
-  const bytes = () => (typeof qk.heapBytes === 'function' ? qk.heapBytes() : heap.f64q.array.buffer.byteLength);
-  const run = (calls) => {
-    for (let k = 0; k < calls; ++k) {
-      check(qk, heap, cases[k % cases.length], { compare: false });
-      if (k % 20_000 === 0) assert.deepStrictEqual(knownGood(qk), expected, `after call ${k}`);
+for (const { entry, create, specs: specsOf, others } of entries) {
+  test(`${entry}: every function of the API is in the sweep; the API object is frozen`, async () => {
+    const qk = await create({});
+    const heap = makeHeap(qk, createRng(1));
+    assert.deepEqual(functionsOf(qk), Object.keys(specsOf(qk, heap)).sort());
+    assert.deepEqual(Object.keys(qk).filter((k) => typeof qk[k] !== 'function').sort(), others);
+    assert.throws(() => { qk.heapBytes = null; }, TypeError);
+    assert.ok(Object.isFrozen(qk));
+    if (entry === 'quatkit') {
+      assert.throws(() => { qk.eulerConventions[0] = 'xxx'; }, TypeError);
+      assert.ok(Object.isFrozen(qk.eulerConventions));
     }
-  };
-  run(40_000); // warm-up: the staging buffer reaches its size for the longest text and lists
-  const before = bytes();
-  run(1_000_000);
-  assert.equal(bytes(), before, `heap grew from ${before} to ${bytes()} bytes over 1,000,000 hostile calls`);
-  assert.deepStrictEqual(knownGood(qk), expected);
-});
+  });
+}
+
+for (const { entry, create, specs: specsOf, knownGood: good, seed } of entries) {
+  test(`${entry}: seeded hostile sweep, 300 calls per function, each checked, the instance still right after each`, async () => {
+    const qk = await create({});
+    const expected = good(await create({}));
+    const rng = createRng(seed);
+    const heap = makeHeap(qk, rng);
+    const pool = hostilePool(qk, heap);
+    // HeapArrays of the other entries' modules: refused (or, as a typed array's .array, read as a copy).
+    for (const other of entries.filter((e) => e.entry !== entry)) {
+      const foreign = (await other.create()).allocF64(4);
+      foreign.array.set([1, 0, 0, 0]);
+      pool.push([() => foreign, false], [() => foreign.array, false]);
+    }
+    const all = specsOf(qk, heap);
+    const tally = {};
+    for (const [name, spec] of Object.entries(all)) {
+      tally[name] = { ok: 0, bad: 0, own: 0, late: 0 };
+      for (let k = 0; k < 300; ++k) {
+        const c = makeCase(qk, rng, pool, heap, name, spec, k > 0); // the first: the valid call itself
+        ++tally[name][check(qk, heap, c)];
+        assert.deepStrictEqual(good(qk), expected, `after ${c.describe}`);
+      }
+    }
+    // Both sides of every function were exercised (functions without arguments ignore extra ones),
+    // acceptable calls other than the valid one included.
+    for (const [name, t] of Object.entries(tally)) {
+      assert.ok(t.ok > 1, `${name}: no acceptable hostile call`);
+      if (!(Array.isArray(all[name]) && all[name].length === 0)) assert.ok(t.bad > 0, `${name}: no refused call`);
+    }
+    const sum = (k) => Object.values(tally).reduce((s, t) => s + t[k], 0);
+    console.log(`hostile sweep of ${entry}: ${sum('ok')} accepted, ${sum('bad')} refused, ${sum('own')} with a throwing getter, over ${Object.keys(tally).length} functions`);
+  });
+}
+
+for (const { entry, create, specs: specsOf, knownGood: good, seed } of entries) {
+  // The main entry: a million calls; the area entries (fewer, heavier functions): 200,000.
+  const calls = entry === 'quatkit' ? 1_000_000 : 200_000;
+  test(`${entry}: the heap does not grow across ${calls.toLocaleString('en')} hostile calls, and the instance still computes`, async () => {
+    const qk = await create({});
+    const expected = good(await create({}));
+    const rng = createRng(seed + 7);
+    const heap = makeHeap(qk, rng);
+    const pool = hostilePool(qk, heap);
+    const all = Object.entries(specsOf(qk, heap));
+    const cases = Array.from({ length: 4000 }, (_, k) => makeCase(qk, rng, pool, heap, ...all[k % all.length]));
+    const bytes = () => qk.heapBytes();
+    const run = (n) => {
+      for (let k = 0; k < n; ++k) {
+        check(qk, heap, cases[k % cases.length], { compare: false });
+        if (k % 20_000 === 0) assert.deepStrictEqual(good(qk), expected, `after call ${k}`);
+      }
+    };
+    run(40_000); // warm-up: the staging buffer reaches its size for the longest text and lists
+    const before = bytes();
+    run(calls / 2);
+    const half = bytes();
+    run(calls / 2);
+    // The main entry's count is exact.  The area entries' may settle a few
+    // bytes after the warm-up (emmalloc counts region headers, which depend on
+    // how the free space is split): it must then stay put — a leak grows
+    // with the calls (one 8-byte block per call would be 800 KB here).
+    if (entry === 'quatkit') assert.equal(bytes(), before, `heap grew from ${before} to ${bytes()} bytes over ${calls} hostile calls`);
+    else {
+      assert.equal(bytes(), half, `heap grew from ${half} to ${bytes()} bytes over the last ${calls / 2} hostile calls`);
+      assert.ok(half - before <= 64, `heap grew from ${before} to ${half} bytes over ${calls / 2} hostile calls`);
+    }
+    assert.deepStrictEqual(good(qk), expected);
+  });
+}
 
 test('the module exports: createQuatkit refuses hostile options (a rejected promise, the argument named)', async () => {
   assert.equal(createQuatkitDefault, createQuatkit);

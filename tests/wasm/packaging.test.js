@@ -128,11 +128,13 @@ test('the tarball holds dist/, package.json, README.md, LICENSE and the files th
   assert.deepEqual(extra, [], `files outside dist/ in the tarball: ${extra.join(', ')}`);
   const sources = packedFiles.filter((f) => /\.(cpp|hpp|h|cmake|o|a)$|(^|\/)(tests?|build|wasm|core|src|scripts)\//.test(f));
   assert.deepEqual(sources, [], 'no sources, tests or build products');
-  for (const f of ['package.json', 'README.md', 'LICENSE', 'dist/index.js', 'dist/create.js', 'dist/index.cjs', 'dist/quatkit.d.ts']) {
+  for (const f of ['package.json', 'README.md', 'LICENSE', 'dist/index.js', 'dist/create.js', 'dist/index.cjs', 'dist/quatkit.d.ts', 'dist/rigid.js', 'dist/rigid.cjs', 'dist/rigid.d.ts', 'dist/motion.js', 'dist/motion.cjs', 'dist/motion.d.ts']) {
     assert.ok(packedFiles.includes(f), `${f} is in the tarball`);
   }
-  for (const flavour of ['simd', 'scalar']) {
-    for (const ext of ['mjs', 'wasm']) assert.ok(packedFiles.includes(`dist/quatkit_${flavour}.${ext}`), `dist/quatkit_${flavour}.${ext}`);
+  for (const module of ['quatkit', 'quatkit_rigid', 'quatkit_motion']) {
+    for (const flavour of ['simd', 'scalar']) {
+      for (const ext of ['mjs', 'wasm']) assert.ok(packedFiles.includes(`dist/${module}_${flavour}.${ext}`), `dist/${module}_${flavour}.${ext}`);
+    }
   }
   // Every file the package points at is in it.
   const installed = path.join(project, 'node_modules', 'quatkit');
@@ -259,6 +261,68 @@ quatkit.createQuatkit().then(async (qk) => {
   if (nodeResult) assert.deepEqual(r.q, nodeResult.q);
   assert.equal(r.sameInstance, true, 'the same default instance as the ES module');
   assert.equal(r.sameDefault, true);
+});
+
+test('the area entries from the installed tarball: `quatkit/rigid` and `quatkit/motion`, ESM (ready on import) and CommonJS', async () => {
+  const esm = `
+import { sclerp, transformPoints, allocF64, build as rigidBuild, createRigid, QuatkitError } from 'quatkit/rigid';
+import { sampleTrack, rotationSpline, createMotion, build as motionBuild } from 'quatkit/motion';
+import { QuatkitError as MainError } from 'quatkit';
+const half = sclerp({ rotation: { w: 1, x: 0, y: 0, z: 0 }, translation: [0, 0, 0] }, { rotation: { w: Math.SQRT1_2, x: 0, y: 0, z: Math.SQRT1_2 }, translation: [0, 0, 2] }, 0.5);
+const h = allocF64(3);
+h.array.set([1, 0, 0]);
+const moved = Array.from(transformPoints(half, h).array);
+const q = sampleTrack(Float64Array.of(0, 1), Float64Array.of(1, 0, 0, 0, 0, 0, 0, 1), 0.5);
+const spline = rotationSpline(Float64Array.of(0, 1, 2), Float64Array.of(1, 0, 0, 0, Math.SQRT1_2, 0, 0, Math.SQRT1_2, 0, 0, 0, 1), 1);
+let sameError = null;
+try { sampleTrack(Float64Array.of(1, 0), Float64Array.of(1, 0, 0, 0, 1, 0, 0, 0), 0.5); } catch (e) { sameError = e instanceof MainError && e instanceof QuatkitError; }
+console.log(JSON.stringify({
+  rigid: import.meta.resolve('quatkit/rigid'), motion: import.meta.resolve('quatkit/motion'), rigidBuild, motionBuild,
+  half, moved, q, rate: spline.angularVelocity, sameError,
+  scalar: (await createRigid({ simd: false })).build + ' ' + (await createMotion({ simd: false })).build,
+}));
+`;
+  await writeFile(path.join(project, 'areas-check.mjs'), esm);
+  const { stdout } = await timed('node ESM check of the area entries', () =>
+    run(process.execPath, ['areas-check.mjs'], { cwd: project, env: { NODE_PATH: '', NODE_OPTIONS: '' } }),
+  );
+  const r = JSON.parse(stdout);
+  const dist = path.join(project, 'node_modules', 'quatkit', 'dist');
+  assert.equal(fileURLToPath(r.rigid), path.join(dist, 'rigid.js'));
+  assert.equal(fileURLToPath(r.motion), path.join(dist, 'motion.js'));
+  assert.equal(r.rigidBuild, 'simd');
+  assert.equal(r.motionBuild, 'simd');
+  assert.equal(r.scalar, 'scalar scalar');
+  // Half of a quarter turn about z with a slide of 2 along z (a screw along the z axis): 45° about z and a slide of 1.
+  const c = Math.SQRT1_2, c8 = Math.cos(Math.PI / 8), s8 = Math.sin(Math.PI / 8);
+  assert.ok(Math.abs(r.half.rotation.w - c8) < 1e-15 && Math.abs(r.half.rotation.z - s8) < 1e-15, JSON.stringify(r.half));
+  assert.ok(Math.abs(r.half.translation.x) < 1e-15 && Math.abs(r.half.translation.y) < 1e-15 && Math.abs(r.half.translation.z - 1) < 1e-15, JSON.stringify(r.half));
+  assert.ok(Math.abs(r.moved[0] - c) < 1e-15 && Math.abs(r.moved[1] - c) < 1e-15 && Math.abs(r.moved[2] - 1) < 1e-15, `moved ${r.moved}`);
+  assert.ok(Math.abs(r.q.w - c) < 1e-15 && Math.abs(r.q.z - c) < 1e-15, JSON.stringify(r.q));
+  assert.ok(Math.abs(r.rate.z - Math.PI / 2) < 1e-12, `spline rate ${JSON.stringify(r.rate)}`);
+  assert.equal(r.sameError, true, "a motion error is a QuatkitError of 'quatkit' too");
+
+  const cjs = `
+const rigid = require('quatkit/rigid'), motion = require('quatkit/motion');
+let message = null;
+try { rigid.sclerp; } catch (error) { message = error.message; }
+Promise.all([rigid.createRigid(), motion.createMotion()]).then(async ([rk, mk]) => {
+  const esm = await import('quatkit/rigid');
+  console.log(JSON.stringify({
+    resolved: [require.resolve('quatkit/rigid'), require.resolve('quatkit/motion')], keys: [Object.keys(rigid).sort(), Object.keys(motion).sort()],
+    message, same: esm.sclerp === rk.sclerp, motionBuild: mk.build,
+  }));
+});
+`;
+  await writeFile(path.join(project, 'areas-check.cjs'), cjs);
+  const c2 = JSON.parse((await timed('node CJS check of the area entries', () =>
+    run(process.execPath, ['areas-check.cjs'], { cwd: project, env: { NODE_PATH: '', NODE_OPTIONS: '' } }))).stdout);
+  assert.deepEqual(c2.resolved, [path.join(dist, 'rigid.cjs'), path.join(dist, 'motion.cjs')]);
+  assert.deepEqual(c2.keys, [['createRigid', 'default'], ['createMotion', 'default']]);
+  assert.match(c2.message ?? '', /require\('quatkit\/rigid'\)\.sclerp is not available/);
+  assert.match(c2.message, /await require\('quatkit\/rigid'\)\.createRigid\(\)/);
+  assert.equal(c2.same, true, 'the same default instance as the ES module');
+  assert.equal(c2.motionBuild, 'simd');
 });
 
 test('an uncaught error prints a short line of the bundle, and its source with --enable-source-maps', async () => {

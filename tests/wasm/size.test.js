@@ -1,7 +1,10 @@
 // What a browser downloads for `import … from 'quatkit'`, gzipped (zlib level
 // 9): the .wasm the loader picks, its Emscripten glue .mjs, and our JS
 // modules (dist/index.js and dist/create.js, which it imports; not the source
-// maps, which only devtools fetch, nor the CommonJS entry). The SIMD set is
+// maps, which only devtools fetch, nor the CommonJS entry) — and the same for
+// each area entry, which the main download never fetches: `quatkit/rigid`
+// (dist/rigid.js, quatkit_rigid_*.wasm / .mjs) and `quatkit/motion`
+// (dist/motion.js, quatkit_motion_*.wasm / .mjs), each with its own guard. The SIMD set is
 // what current engines load; the scalar set is the fallback. Both must stay
 // under 85 KB (85,000 bytes): a guard against growth. The issue's target is
 // 60 KB, which this build misses (82 KB): the .wasm alone is 63 KB — a quarter
@@ -23,33 +26,52 @@ const limit = 85_000;
 const gzipped = (file) => gzipSync(readFileSync(path.join(dist, file)), { level: constants.Z_BEST_COMPRESSION }).length;
 const kb = (bytes) => `${(bytes / 1000).toFixed(1)} KB`;
 
-/** The gzipped download of one build: [file, raw bytes, gzipped bytes] each, and the total. */
-function download(flavour) {
+/**
+ * The entries: their JS files and module, and the guard (measured + ~2.5 KB).
+ * quatkit/rigid's .wasm holds the core's number formatting and parsing
+ * (printf, strtod) for formatPose / parsePose, as the main one does.
+ */
+const entries = [
+  { entry: 'quatkit', js: ['index.js', 'create.js'], module: 'quatkit', limit },
+  { entry: 'quatkit/rigid', js: ['rigid.js'], module: 'quatkit_rigid', limit: 57_000 },
+  { entry: 'quatkit/motion', js: ['motion.js'], module: 'quatkit_motion', limit: 45_000 },
+];
+
+/** The gzipped download of one entry's build: [file, raw bytes, gzipped bytes] each, and the total. */
+function download({ js, module }, flavour) {
   assert.ok(existsSync(path.join(dist, 'index.js')), 'dist/ is not built: run `node scripts/build-wasm.mjs` first (`npm test` builds it)');
-  const ours = readdirSync(dist).filter((f) => f.endsWith('.js')).sort();
-  const files = [`quatkit_${flavour}.wasm`, `quatkit_${flavour}.mjs`, ...ours];
+  const files = [`${module}_${flavour}.wasm`, `${module}_${flavour}.mjs`, ...js];
   const sizes = files.map((f) => [f, readFileSync(path.join(dist, f)).length, gzipped(f)]);
-  return { ours, sizes, total: sizes.reduce((sum, [, , gz]) => sum + gz, 0) };
+  return { ours: js, sizes, total: sizes.reduce((sum, [, , gz]) => sum + gz, 0) };
 }
 
-for (const flavour of ['simd', 'scalar']) {
-  test(`gzipped JS + wasm of the ${flavour} build < 85 KB`, () => {
-    const { ours, sizes, total } = download(flavour);
-    const oursTotal = sizes.slice(2).reduce((sum, [, , gz]) => sum + gz, 0);
-    console.log(
-      `# size (${flavour}), gzip -9: ${sizes[0][0]} ${kb(sizes[0][2])} (raw ${kb(sizes[0][1])}), ` +
-        `${sizes[1][0]} ${kb(sizes[1][2])} (raw ${kb(sizes[1][1])}), our ${ours.length} JS modules ${kb(oursTotal)}; ` +
-        `total ${kb(total)} of ${kb(limit)}`,
-    );
-    assert.ok(total < limit, `gzipped total ${total} bytes ≥ ${limit}: ${sizes.map(([f, , gz]) => `${f} ${gz}`).join(', ')}`);
-  });
+test('the main entry imports no file of the area entries (their modules are not in its download)', () => {
+  for (const f of ['index.js', 'create.js']) {
+    const text = readFileSync(path.join(dist, f), 'utf8');
+    assert.doesNotMatch(text, /quatkit_(rigid|motion)|\.\/(rigid|motion)\.js/, `dist/${f} refers to an area entry's file`);
+  }
+});
+
+for (const spec of entries) {
+  for (const flavour of ['simd', 'scalar']) {
+    test(`${spec.entry}: gzipped JS + wasm of the ${flavour} build < ${kb(spec.limit)}`, () => {
+      const { ours, sizes, total } = download(spec, flavour);
+      const oursTotal = sizes.slice(2).reduce((sum, [, , gz]) => sum + gz, 0);
+      console.log(
+        `# size of ${spec.entry} (${flavour}), gzip -9: ${sizes[0][0]} ${kb(sizes[0][2])} (raw ${kb(sizes[0][1])}), ` +
+          `${sizes[1][0]} ${kb(sizes[1][2])} (raw ${kb(sizes[1][1])}), our ${ours.length} JS ${ours.length === 1 ? 'bundle' : 'bundles'} ${kb(oursTotal)}; ` +
+          `total ${kb(total)} of ${kb(spec.limit)}`,
+      );
+      assert.ok(total < spec.limit, `gzipped total ${total} bytes ≥ ${spec.limit}: ${sizes.map(([f, , gz]) => `${f} ${gz}`).join(', ')}`);
+    });
+  }
 }
 
 // The issue's target for the default (SIMD) download, reported as a TODO while it is missed.
 const target = 60_000;
 const built = existsSync(path.join(dist, 'index.js'));
-const simdTotal = built ? download('simd').total : Infinity;
+const simdTotal = built ? download(entries[0], 'simd').total : Infinity;
 test(`the default download ≤ ${kb(target)} gzipped (the issue's target)`, { todo: built && simdTotal > target ? `missed: ${kb(simdTotal)}` : false }, () => {
-  const { total } = download('simd');
+  const { total } = download(entries[0], 'simd');
   assert.ok(total <= target, `${kb(total)} > ${kb(target)}`);
 });

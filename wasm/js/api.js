@@ -1,10 +1,9 @@
 // The JavaScript API over one instantiated module: the area modules
 // assembled into one frozen object.  No math here or in them: every number
 // comes from the C++ core.
-import { createBridge } from './bridge.js';
 import { num } from './validate.js';
-import { createStaging } from './staging.js';
-import { createHeapArrays } from './heap_arrays.js';
+import { createInstance } from './instance.js';
+import { mainSurface } from './surface.js';
 import { algebra } from './algebra.js';
 import { rotation } from './rotation.js';
 import { matrices } from './matrices.js';
@@ -18,12 +17,10 @@ import { text } from './text.js';
 import { batch } from './batch.js';
 
 export function createApi(module) {
-  const bridge = createBridge(module);
-  const staging = createStaging(module);
-  const heapArrays = createHeapArrays(module);
+  Object.assign(module, mainSurface(module));
+  const { bridge, staging, runner, build, heap } = createInstance(module, 'quatkit');
   return Object.freeze({
-    /** Which build is running: 'simd' or 'scalar', as the loaded binary says (whichever was asked for). */
-    build: module.buildName() === 'simd' ? 'simd' : 'scalar',
+    build,
     ...algebra(bridge),
     ...rotation(bridge),
     ...matrices(bridge),
@@ -34,7 +31,7 @@ export function createApi(module) {
     ...random(bridge),
     ...integration(bridge),
     ...text(bridge),
-    ...batch(bridge, staging, heapArrays),
+    ...batch(bridge, runner),
     /** Degrees as radians, and back (the core's radians_from_degrees / degrees_from_radians). */
     radiansFromDegrees: (degrees) => bridge.toRadians(num('radiansFromDegrees', 'degrees', degrees)),
     degreesFromRadians(radians) {
@@ -42,10 +39,6 @@ export function createApi(module) {
       if (d - d !== 0) throw new RangeError(`degreesFromRadians: \`radians\` = ${radians} is too large: in degrees it overflows`);
       return d;
     },
-    /** Bytes malloc'd in the wasm heap and not yet freed (emmalloc's count, headers included). */
-    heapBytes: () => module.heapBytes(),
-    allocF32: heapArrays.allocF32,
-    allocF64: heapArrays.allocF64,
-    HeapArray: heapArrays.HeapArray,
+    ...heap,
   });
 }

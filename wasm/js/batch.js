@@ -4,80 +4,19 @@
 // 'xyzw' for gl-matrix, three.js and glTF), vectors x y z, matrices
 // column-major.
 //
-// Operands are HeapArrays (zero-copy: the kernel works in place in the heap),
-// typed-array views of the wasm memory itself (also used in place), or
-// ordinary typed arrays, copied in and out through the staging buffer.  The
-// result goes to `options.out` when given, else to a new array of the
-// input's kind — a HeapArray when any operand is one.
+// Operands and results as batch_runner.js takes and makes them: HeapArrays,
+// views of the wasm heap, ordinary typed arrays, `options.out`.
 //
 // Each function reads its arguments first — `q`, then `options.order` and
 // `options.out`, each once: the only reads that can run user code — then
 // measures the arrays (brand check and the engine's own typed-array
 // getters, no user code), checks every size before allocating anything,
 // and releases whatever it allocated if it fails after that.
-import { R, readQuat, num, choice, describe, rowMajorOption, transpose } from './validate.js';
-import { typedArrayName, typedLength, typedByteOffset, typedBuffer, typedSet, unusable } from './intrinsics.js';
-import { anyHeapArray, lenderOf } from './heap_arrays.js';
-import { maxHeapBytes } from './staging.js';
-import { QuatkitError } from './errors.js';
+import { R, readQuat, num } from './validate.js';
+import { beyondFloat } from './batch_runner.js';
 
-const orders = ['wxyz', 'xyzw'];
-const typeName = { f32: 'Float32Array', f64: 'Float64Array' };
-const bytesOf = { f32: 4, f64: 8 };
-
-// NaN, ±Infinity and overflow as the scalar functions have them: the kernels
-// scan their output (wasm/src/batch.cpp) and return 1, the first element
-// whose result is not finite in the output area, instead of a silent NaN.
-// The raw arithmetic's domain, |component| ≤ √max / 2 (README, "Errors and degenerate input").
-const domain = { f32: '9.2e18', f64: '6.7e153' };
-const F32_MAX = 3.4028234663852886e38;
-
-/** The QuatkitError for a finite `value` that float data cannot hold (it would become ±Infinity). */
-function beyondFloat(fn, name, value) {
-  return new QuatkitError(`${fn}: \`${name}\` = ${value} is beyond the float range of Float32Array data (|x| ≤ ${F32_MAX})`, 'non_finite', 0);
-}
-
-/**
- * The QuatkitError for element i, whose result the kernel found not finite: it
- * names the input that was not finite where that input can still be read (one
- * used in place now holds results), else it is an overflow of finite input.
- */
-function notFinite(fn, kind, heap, inputs, outPointer, bytes, i) {
-  let cause = null;
-  let inPlace = false;
-  for (const [name, op, stride] of inputs) {
-    if (op.pointer === outPointer) inPlace = true;
-    else {
-      const at = op.pointer / bytes + i * stride;
-      if (!heap.subarray(at, at + stride).every(Number.isFinite)) {
-        cause = `\`${name}\`[${i}] has a NaN or infinite component`;
-        break;
-      }
-    }
-  }
-  cause ??= inPlace
-    ? `the result for element ${i} is not finite (a NaN or infinite input, or an overflow)`
-    : `the result for element ${i} overflows (finite input past the arithmetic's domain, |component| ≤ ${domain[kind]} for ${typeName[kind]} data)`;
-  return new QuatkitError(`${fn}: ${cause}`, 'non_finite', i);
-}
-
-/** The message for an operand that is not a HeapArray of this instance but is or looks like one; null otherwise. */
-function notOurs(fn, name, value, HeapArray) {
-  const must = `${fn}: \`${name}\` must be a HeapArray of this instance, a Float32Array or a Float64Array`;
-  if (anyHeapArray.has(value)) return `${must}, got a HeapArray of another quatkit instance (each instance has its own heap: copy it with .array.slice())`;
-  try {
-    if (value instanceof HeapArray || value?.constructor?.name === 'HeapArray') {
-      return `${must}, got an object that only looks like a HeapArray (a Proxy or copy of one, or an object with its prototype): pass the HeapArray itself`;
-    }
-  } catch {
-    /* a throwing trap: it is not one */
-  }
-  return null;
-}
-
-export function batch({ module, raw, out: bridgeOut }, staging, { HeapArray, inspect, owns }) {
-  // The kernels' component_order values, from the core's enum (surface.js).
-  const orderValue = orders.map((name) => module.ComponentOrder[name].value);
+export function batch({ raw }, runner) {
+  const { operand, optionsOf, orderValue } = runner;
   const kernels = {};
   for (const kind of ['f32', 'f64']) {
     const k = (name) => raw(`${name}_${kind}`);
@@ -92,157 +31,9 @@ export function batch({ module, raw, out: bridgeOut }, staging, { HeapArray, ins
       toMat4: k('to_mat4'),
     };
   }
-
-  /** What an argument is: its kind, length, and either a heap pointer or the array to copy.  Runs no user code. */
-  function operand(fn, name, value) {
-    const h = inspect(value);
-    if (h !== null) {
-      if (h.pointer === 0) throw new TypeError(`${fn}: \`${name}\` is a HeapArray that was disposed`);
-      return { kind: h.kind, length: h.length, pointer: h.pointer, array: null, heap: value };
-    }
-    const tag = typedArrayName(value);
-    if (tag !== 'Float32Array' && tag !== 'Float64Array') {
-      throw new TypeError(notOurs(fn, name, value, HeapArray) ?? `${fn}: \`${name}\` must be a Float32Array, a Float64Array or a HeapArray, got ${describe(value)}`);
-    }
-    if (unusable(value)) {
-      throw new TypeError(`${fn}: \`${name}\`'s buffer is detached or was shrunk below it (a view of the wasm heap from before it grew? re-read HeapArray.array)`);
-    }
-    const kind = tag === 'Float32Array' ? 'f32' : 'f64';
-    const length = typedLength(value), at = typedByteOffset(value);
-    const inHeap = typedBuffer(value) === typedBuffer(module.HEAPU8);
-    if (inHeap) {
-      const lender = lenderOf(value);
-      if (lender !== undefined && inspect(lender)?.pointer === 0) throw new TypeError(`${fn}: \`${name}\` is a view of a HeapArray that was disposed`);
-      // A view of the wasm memory is used in place: only inside a HeapArray, or
-      // a kernel would write over the module's own data (found by tests/wasm/hostile.test.js).
-      if (!owns(at, length * bytesOf[kind])) {
-        throw new RangeError(`${fn}: \`${name}\` views wasm memory that no live HeapArray owns (use a HeapArray's .array or a subarray of it)`);
-      }
-    }
-    return { kind, length, pointer: inHeap ? at : -1, array: inHeap ? null : value, heap: null };
-  }
-
-  /**
-   * `options.order` and `options.out` — and `options.layout` for the matrix
-   * kernels (`matrices`) — each read once: their getters run here, before
-   * anything is measured.
-   */
-  function optionsOf(fn, options, matrices = false) {
-    if (options === undefined) return { order: orderValue[0], out: undefined, rowMajor: false };
-    if (typeof options !== 'object' || options === null) {
-      throw new TypeError(`${fn}: \`options\` must be an object {order?, out?${matrices ? ', layout?' : ''}}, got ${describe(options)}`);
-    }
-    const order = options.order;
-    const out = options.out;
-    const rowMajor = matrices && rowMajorOption(fn, options);
-    return { order: orderValue[choice(fn, 'options.order', order, orders, 0)], out, rowMajor };
-  }
-
-  /** The output HeapArray of a call, named after `fn` when the heap cannot hold it. */
-  function allocateResult(fn, kind, length) {
-    try {
-      return new HeapArray(kind, length);
-    } catch (error) {
-      throw new RangeError(`${fn}: cannot allocate the result (${length} scalars) in the wasm heap: ${error.message.replace(/^\w+: /, '')}`);
-    }
-  }
-
-  /**
-   * Runs one kernel.  `inputs`: [name, operand, stride] with stride the
-   * scalars per element (all must hold the same number of elements n);
-   * `extras`: operands staged as they are (rotateVectors's one quaternion);
-   * `outStride`: scalars per result element; `outValue`: options.out;
-   * `rowMajor`: the matrix results transposed.
-   * Checks kinds, lengths, counts and sizes, then stages what is not in the
-   * heap, calls `call(kernels, pointers of extras then inputs, output
-   * pointer, n)`, and returns the output array.
-   */
-  function run(fn, inputs, outStride, outValue, call, extras = [], rowMajor = false) {
-    const [firstName, first, firstStride] = inputs[0];
-    const kind = first.kind;
-    const bytes = bytesOf[kind];
-    for (const [name, op, stride] of inputs) {
-      if (op.kind !== kind) throw new TypeError(`${fn}: \`${name}\` is a ${typeName[op.kind]} but \`${firstName}\` is a ${typeName[kind]}: use one kind`);
-      if (op.length % stride !== 0) throw new RangeError(`${fn}: \`${name}\`'s length must be a multiple of ${stride}, got ${op.length}`);
-    }
-    const n = first.length / firstStride;
-    for (const [name, op, stride] of inputs) {
-      if (op.length / stride !== n) {
-        throw new RangeError(`${fn}: \`${name}\` must hold ${n} elements (${n * stride} numbers) to match \`${firstName}\`, got ${op.length}`);
-      }
-    }
-    const anyHeap = inputs.some(([, op]) => op.heap !== null);
-    const outLength = n * outStride;
-    let out;
-    if (outValue === undefined) {
-      out = { kind, length: outLength, pointer: -1, array: null, heap: null };
-    } else {
-      out = operand(fn, 'options.out', outValue);
-      if (out.kind !== kind) throw new TypeError(`${fn}: \`options.out\` is a ${typeName[out.kind]} but \`${firstName}\` is a ${typeName[kind]}: use one kind`);
-      if (anyHeap && out.heap === null) throw new TypeError(`${fn}: \`options.out\` must be a HeapArray when an input is one`);
-      if (out.length !== outLength) throw new RangeError(`${fn}: \`options.out\` must have ${outLength} numbers (${n} × ${outStride}), got ${out.length}`);
-    }
-
-    // The kernels allow an output that is exactly an input, never a partial
-    // overlap (it would read elements already overwritten).
-    if (out.pointer >= 0) {
-      const outBytes = out.length * bytes;
-      for (const [name, op] of inputs) {
-        if (op.pointer < 0) continue;
-        const opBytes = op.length * bytes;
-        const overlap = op.pointer < out.pointer + outBytes && out.pointer < op.pointer + opBytes;
-        if (overlap && !(op.pointer === out.pointer && opBytes === outBytes)) {
-          throw new RangeError(`${fn}: \`options.out\` partially overlaps \`${name}\` in the wasm heap: use exactly \`${name}\` (in place) or separate memory`);
-        }
-      }
-    }
-
-    // Sizes, in plain arithmetic (no 32-bit wrap), all checked before anything is allocated.
-    const operands = [...extras, ...inputs.map(([, op]) => op)];
-    const newHeapOut = outValue === undefined && anyHeap;
-    const staged = operands.filter((op) => op.pointer < 0);
-    if (out.pointer < 0 && !newHeapOut) staged.push(out);
-    const size = (op) => Math.ceil((op.length * bytes) / 8) * 8;
-    const total = staged.reduce((sum, op) => sum + size(op), 0);
-    const resultBytes = newHeapOut ? Math.max(1, outLength) * bytes : 0;
-    if (total > maxHeapBytes || resultBytes > maxHeapBytes || total + resultBytes > maxHeapBytes) {
-      throw new RangeError(`${fn}: ${n} elements need ${total + resultBytes} bytes in the wasm heap, more than it can hold (2 GiB)`);
-    }
-
-    if (newHeapOut) {
-      out.heap = allocateResult(fn, kind, outLength);
-      out.pointer = inspect(out.heap).pointer;
-    }
-    let result = outValue;
-    try {
-      if (staged.length > 0) {
-        let at = staging.reserve(fn, total);
-        for (const op of staged) {
-          op.pointer = at;
-          at += size(op);
-        }
-      }
-      const heap = kind === 'f32' ? module.HEAPF32 : module.HEAPF64; // after reserve: it may have grown the memory
-      for (const op of operands) if (op.array !== null) typedSet(heap, op.array, op.pointer / bytes);
-
-      if (call(kernels[kind], operands.map((op) => op.pointer), out.pointer, n) !== 0) {
-        throw notFinite(fn, kind, heap, inputs, out.pointer, bytes, bridgeOut()[0]);
-      }
-
-      const from = out.pointer / bytes;
-      // Row-major matrices: each of the n blocks the kernel wrote column-major, transposed where it lies.
-      if (rowMajor) for (let i = 0, side = outStride === 9 ? 3 : 4; i < n; ++i) transpose(heap, side, from + i * outStride);
-      if (out.heap !== null) result = out.heap;
-      else if (outValue === undefined) result = heap.slice(from, from + outLength);
-      else if (out.array !== null) typedSet(out.array, heap.subarray(from, from + outLength));
-    } catch (error) {
-      if (newHeapOut) out.heap.dispose();
-      throw error;
-    } finally {
-      if (staged.length > 0) staging.done();
-    }
-    return result;
-  }
+  /** The runner's run(), its call given this file's kernels of the operands' kind. */
+  const run = (fn, inputs, outStride, outValue, call, ...more) =>
+    runner.run(fn, inputs, outStride, outValue, (kind, pointers, pout, n) => call(kernels[kind], pointers, pout, n), ...more);
 
   return {
     rotateVectors(q, vectors, options) {

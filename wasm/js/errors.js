@@ -3,6 +3,12 @@
 // the math itself (zero quaternion, zero axis, parse failure, ...) are
 // QuatkitError carrying the core's error code (the errc's name, which
 // comes from the core through module.lastError(), wasm/js/surface.js).
+//
+// Each entry of the package (quatkit, quatkit/rigid, quatkit/motion) is a
+// bundle with its own copy of this class; `instanceof QuatkitError` is true
+// for the errors of every copy (a registered symbol marks them), so one
+// `catch (e) { if (e instanceof QuatkitError) … }` serves all entries.
+const brand = Symbol.for('quatkit.QuatkitError');
 
 /** A degenerate-math failure reported by the C++ core (`try_*` forms). */
 export class QuatkitError extends Error {
@@ -16,6 +22,15 @@ export class QuatkitError extends Error {
     this.name = 'QuatkitError';
     this.code = code;
     this.position = position;
+    Object.defineProperty(this, brand, { value: true });
+  }
+
+  /** True for a QuatkitError of any entry's copy of this class . */
+  static [Symbol.hasInstance](value) {
+    try {
+      return typeof value === 'object' && value !== null && Object.prototype.hasOwnProperty.call(value, brand);
+    } catch {
+      return false; // a Proxy's throwing trap: not one of ours
+    }
   }
 }
-

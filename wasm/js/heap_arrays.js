@@ -18,12 +18,28 @@
 // functions: `inspect` reads the private fields (a brand check no Proxy,
 // subclass getter or forged prototype passes), and `anyHeapArray` knows the
 // HeapArrays of every instance, to say "another instance's" in messages.
+// Each entry of the package (quatkit, quatkit/rigid, quatkit/motion) has its
+// own module and heap: a HeapArray of another entry is refused too, with a
+// message naming that entry (a registered symbol marks every HeapArray with
+// its entry), while its `.array` — a view of another memory — is read as an
+// ordinary typed array (copied in).
 import { describe } from './validate.js';
 import { maxHeapBytes } from './staging.js';
 import { typedSubarray, typedBuffer, typedByteOffset, typedLength } from './intrinsics.js';
 
-/** Every HeapArray of every instance of the package. */
+/** Every HeapArray of every instance of this entry (each entry's bundle has its own set). */
 export const anyHeapArray = new WeakSet();
+/** Marks every HeapArray, whichever entry's bundle made it, with its entry's name ('quatkit', 'quatkit/rigid', …). */
+const entryMark = Symbol.for('quatkit.HeapArray.entry');
+/** The entry whose module `value` is a HeapArray of (any entry's copy of the class), else undefined; for messages only. */
+export function heapArrayEntry(value) {
+  try {
+    const d = typeof value === 'object' && value !== null ? Object.getOwnPropertyDescriptor(value, entryMark) : undefined;
+    return typeof d?.value === 'string' ? d.value : undefined;
+  } catch {
+    return undefined; // a Proxy's throwing trap
+  }
+}
 
 /**
  * The lent-view class over `Base` (Float32Array or Float64Array): a view
@@ -59,7 +75,8 @@ const f64Views = lentViewClass(Float64Array, 'HeapFloat64Array');
 /** The HeapArray that lent `view` (a typed array), or undefined. */
 export const lenderOf = (view) => f32Views.ownerOf(view) ?? f64Views.ownerOf(view);
 
-export function createHeapArrays(module) {
+/** The heap arrays of one instantiated module of entry `entry` (named in messages). */
+export function createHeapArrays(module, entry = 'quatkit') {
   /** The live heap arrays' regions, pointer → bytes: what a view of the wasm memory may lie in. */
   const live = new Map();
   const registry = new FinalizationRegistry((ptr) => {
@@ -93,6 +110,7 @@ export function createHeapArrays(module) {
       this.#kind = kind;
       registry.register(this, ptr, this);
       anyHeapArray.add(this);
+      Object.defineProperty(this, entryMark, { value: entry });
     }
 
     /** A HeapFloat32Array / HeapFloat64Array over the heap memory (re-made after growth); it keeps this HeapArray alive. */
@@ -138,6 +156,7 @@ export function createHeapArrays(module) {
   }
 
   return {
+    entry,
     HeapArray,
     inspect,
     owns,

@@ -4,25 +4,32 @@
 // asynchronous form, `await require('quatkit').createQuatkit()`, which
 // resolves to the same default instance as the ES module's exports; reading
 // any other name of the API here throws a TypeError that says so.
+// The same for the area entries: bundle.mjs writes this file as
+// dist/index.cjs, dist/rigid.cjs (`require('quatkit/rigid').createRigid()`)
+// and dist/motion.cjs (`createMotion()`), the marked values replaced.
 'use strict';
 
-/** Loads quatkit and resolves to the API (the same instance as `import 'quatkit'` when called without options). */
-function createQuatkit(options) {
-  return import('./create.js').then((m) => m.createQuatkit(options));
+const entry = /* entry */ 'quatkit';
+const factory = /* factory */ 'createQuatkit';
+
+/** Loads the entry's module and resolves to its API (the same instance as the ES module's when called without options). */
+function load(options) {
+  return import(/* module */ './create.js').then((m) => m[factory](options));
 }
+Object.defineProperty(load, 'name', { value: factory });
 
 // The ES module's other exports; bundle.mjs writes the list when it builds dist/.
 const esmOnlyNames = new Set(/* export names */ []);
 
 module.exports = new Proxy(
-  { createQuatkit, default: createQuatkit },
+  { [factory]: load, default: load },
   {
     get(target, name, receiver) {
       if (typeof name === 'string' && !(name in target) && esmOnlyNames.has(name)) {
         throw new TypeError(
-          `quatkit: require('quatkit').${name} is not available: require() cannot wait for the WebAssembly module to load. ` +
-            `In CommonJS use \`const { ${name} } = await import('quatkit')\`, ` +
-            "or `const qk = await require('quatkit').createQuatkit()` and the functions of `qk`",
+          `${entry}: require('${entry}').${name} is not available: require() cannot wait for the WebAssembly module to load. ` +
+            `In CommonJS use \`const { ${name} } = await import('${entry}')\`, ` +
+            `or \`const qk = await require('${entry}').${factory}()\` and the functions of \`qk\``,
         );
       }
       return Reflect.get(target, name, receiver);

@@ -7,18 +7,12 @@
 // support it (README, "Ready on import", gives the measurements).
 // `quatkit/create` is the same without the await, for loading it yourself.
 import { createQuatkit } from './create.js';
+import { loadOnImport } from './factory.js';
 
 export { createQuatkit, QuatkitError, simdSupported } from './create.js';
 export default createQuatkit;
 
-const quatkit = await createQuatkit().catch((error) => {
-  throw new Error(
-    `quatkit: could not load its WebAssembly module on import (${error?.message ?? error}). ` +
-      "To load it yourself (e.g. from bytes you fetched), import { createQuatkit } from 'quatkit/create' " +
-      'and call createQuatkit({ wasmBinary })',
-    { cause: error },
-  );
-});
+const quatkit = await loadOnImport('quatkit', createQuatkit);
 
 // Every member of the API (tests/wasm/entry.test.js checks that none is missing).
 export const {

@@ -36,30 +36,56 @@ async function readBytes(url) {
 }
 
 /**
- * Loads the Emscripten module.  Bytes the caller handed in that are not a
- * quatkit build (another module, or one whose imports the glue does not
- * provide) reject with a RangeError naming `options.wasmBinary`, not with
- * whatever the glue tripped over.
+ * The files of the package's main module (`import 'quatkit'`).  Each entry
+ * names its own: the glue and the .wasm of its SIMD and scalar builds, as
+ * literal import() / new URL(…, import.meta.url) so that bundlers find them;
+ * `marker`, an export of its glue only that module has, and `moduleId`,
+ * what its qk_module_id() returns (wasm/CMakeLists.txt; bytes of another
+ * module are refused); `entry` and `factory`, the
+ * names the errors give.
+ */
+export const mainFiles = {
+  entry: 'quatkit',
+  factory: 'createQuatkit',
+  marker: '_qk_multiply',
+  moduleId: 20261201,
+  glue: (simd) => (simd ? import('./quatkit_simd.mjs') : import('./quatkit_scalar.mjs')),
+  wasm: (simd) => (simd ? new URL('./quatkit_simd.wasm', import.meta.url) : new URL('./quatkit_scalar.wasm', import.meta.url)),
+  binaries: 'dist/quatkit_simd.wasm or dist/quatkit_scalar.wasm',
+};
+
+/**
+ * Loads the Emscripten module of `files` (mainFiles, or an area entry's).
+ * Bytes the caller handed in that are not that module (another module, or
+ * one whose imports the glue does not provide) reject with a RangeError
+ * naming `options.wasmBinary`, not with whatever the glue tripped over.
  * @param {{ simd?: boolean, wasmBinary?: Uint8Array }} options force a build, or hand the bytes yourself
  */
-export async function loadModule(options = {}) {
+export async function loadModule(files, options = {}) {
   const simd = options.simd ?? simdSupported;
-  const glue = simd ? await import('./quatkit_simd.mjs') : await import('./quatkit_scalar.mjs');
+  const glue = await files.glue(simd);
   let module;
   if (options.wasmBinary === undefined) {
-    const url = simd ? new URL('./quatkit_simd.wasm', import.meta.url) : new URL('./quatkit_scalar.wasm', import.meta.url);
-    module = await glue.default({ wasmBinary: await readBytes(url) });
+    module = await glue.default({ wasmBinary: await readBytes(files.wasm(simd)) });
   } else {
+    const foreign = (why) =>
+      new RangeError(`${files.factory}: \`options.wasmBinary\` is not a ${files.entry} build (${why}); pass ${files.binaries} of this version`);
     try {
       module = await glue.default({ wasmBinary: options.wasmBinary });
     } catch (error) {
       throw foreign(error?.message ?? String(error));
     }
-    if (typeof module?._qk_build_name !== 'function' || typeof module._qk_out !== 'function') throw foreign('it does not export quatkit\'s functions');
+    if (typeof module?.[files.marker] !== 'function' || typeof module._qk_out !== 'function') throw foreign('it does not export its functions');
+    // The glue calls exports by minified names: in another module's bytes this runs whatever export has the
+    // name (on an instance thrown away here), and no other function returns the id.
+    let id;
+    try {
+      id = module._qk_module_id();
+    } catch {
+      /* a trap in the foreign instance */
+    }
+    if (id !== files.moduleId) throw foreign(`it is another module`);
   }
   Object.assign(module, createSurface(module));
   return { module, simd };
 }
-
-const foreign = (why) =>
-  new RangeError(`createQuatkit: \`options.wasmBinary\` is not a quatkit build (${why}); pass dist/quatkit_simd.wasm or dist/quatkit_scalar.wasm of this version`);

@@ -11,8 +11,6 @@ namespace qk = quatkit;
 
 extern "C" {
 
-EMSCRIPTEN_KEEPALIVE double* qk_out() { return out; }
-
 EMSCRIPTEN_KEEPALIVE int qk_add(QUAT(a), QUAT(b)) { return store_finite(Q_(a) + Q_(b), "add: the result overflows"); }
 EMSCRIPTEN_KEEPALIVE int qk_subtract(QUAT(a), QUAT(b)) { return store_finite(Q_(a) - Q_(b), "subtract: the result overflows"); }
 EMSCRIPTEN_KEEPALIVE void qk_negate(QUAT(q)) { store(-Q_(q)); }

@@ -6,7 +6,7 @@
 // through `out`, a static area of doubles that JavaScript reads through one
 // Float64Array.  Each export returns a status: 0 for success, otherwise
 // 1 + the quatkit::errc value, with the core's code, message and position
-// kept for lastError() (surface.cpp).  Arrays (sets, batches) live in
+// kept for lastError() (runtime.cpp).  Arrays (sets, batches) live in
 // heap buffers the JavaScript layer allocates and passes by pointer.
 //
 // Thin by design: no math here or in the .cpp files, only loads, stores, one

@@ -1,7 +1,7 @@
-// Raw exports for what is not a number in, numbers out: text (format /
-// parse), the core's errors by name, the Euler convention names, the enum
-// values the JS layer hands over, the mean of a whole array of quaternions,
-// and the heap statistics.  wasm/js/surface.js gives them to the JS layer
+// Raw exports of the main module for what is not a number in, numbers out:
+// text (format / parse), the Euler convention names and the mean of a whole
+// array of quaternions.  (The core's errors by name, the enum values and the
+// heap statistics, which every module of the package has, are runtime.cpp.)  wasm/js/surface.js gives them to the JS layer
 // under the names it calls (module.formatQuat, module.lastError, …), with the
 // strings converted there.
 //
@@ -13,7 +13,6 @@
 // (a static buffer, valid until the next call).  Structured results use the
 // `out` area and the error state of scratch.hpp, like every raw export.
 #include <emscripten/emscripten.h>
-#include <emscripten/emmalloc.h>
 
 #include <array>
 #include <cstddef>
@@ -21,7 +20,6 @@
 #include <string>
 #include <string_view>
 
-#include <quatkit/axis_angle.hpp>
 #include <quatkit/batch.hpp>
 #include <quatkit/euler.hpp>
 #include <quatkit/mean.hpp>
@@ -29,6 +27,7 @@
 #include <quatkit/text.hpp>
 
 #include "scratch.hpp"
+#include "utf8_text.hpp"
 
 using namespace quatkit_wasm;
 namespace qk = quatkit;
@@ -37,20 +36,6 @@ namespace {
 
 /// The last text an export returned (format, the convention names).
 std::string text_result;
-
-/// The UTF-16 length of the first `bytes` bytes of UTF-8 text (JS strings
-/// count UTF-16 code units; the core counts bytes).  A 4-byte sequence is a
-/// surrogate pair, every other sequence one unit.
-std::size_t utf16_units(std::string_view utf8, std::size_t bytes) noexcept {
-  std::size_t units = 0;
-  for (std::size_t i = 0; i < bytes && i < utf8.size(); ++i) {
-    const auto c = static_cast<unsigned char>(utf8[i]);
-    if ((c & 0xC0) != 0x80) units += c >= 0xF0 ? 2 : 1;
-  }
-  return units;
-}
-
-std::string_view view(const char* text, std::size_t bytes) noexcept { return {text, bytes}; }
 
 }  // namespace
 
@@ -76,12 +61,6 @@ EMSCRIPTEN_KEEPALIVE int qk_parse_quat(const char* text, std::size_t bytes) {
   last_error_position = utf16_units(s, r.error().position);
   return status;
 }
-
-/// The error of the last export that failed (its status was 1 + errc): its
-/// code's name ("parse_error"), its message, its position (out[0]).
-EMSCRIPTEN_KEEPALIVE const char* qk_last_error_code() { return qk::to_string(last_error_code); }
-EMSCRIPTEN_KEEPALIVE const char* qk_last_error_message() { return last_error_message; }
-EMSCRIPTEN_KEEPALIVE double qk_last_error_position() { return static_cast<double>(last_error_position); }
 
 /// The 24 names of quatkit::all_euler_conventions in order, space-separated.
 EMSCRIPTEN_KEEPALIVE const char* qk_euler_convention_names() {
@@ -114,16 +93,6 @@ EMSCRIPTEN_KEEPALIVE int qk_parse_euler_convention(const char* text, std::size_t
   return fail(e);
 }
 
-/// The values of the enums the JS layer passes (out: notation sheet,
-/// hamilton, array_wxyz; component_order wxyz, xyzw).
-EMSCRIPTEN_KEEPALIVE void qk_enum_values() {
-  store(static_cast<double>(qk::notation::sheet), 0);
-  store(static_cast<double>(qk::notation::hamilton), 1);
-  store(static_cast<double>(qk::notation::array_wxyz), 2);
-  store(static_cast<double>(qk::component_order::wxyz), 3);
-  store(static_cast<double>(qk::component_order::xyzw), 4);
-}
-
 /// The weighted mean rotation of n quaternions packed w x y z as doubles at
 /// heap address `quats` (weights: n doubles at `weights`, or 0), where the JS
 /// layer staged them (out: w x y z).
@@ -131,27 +100,5 @@ EMSCRIPTEN_KEEPALIVE int qk_mean_of(std::uintptr_t quats, std::uintptr_t weights
   static_assert(sizeof(Q) == 4 * sizeof(double), "packed doubles");
   return store_result(qk::try_mean(reinterpret_cast<const Q*>(quats), reinterpret_cast<const double*>(weights), n));
 }
-
-/// Bytes allocated by malloc and not yet freed (emmalloc's region headers
-/// included): what a leak would make grow, unlike the memory's size, which
-/// only ever grows.
-EMSCRIPTEN_KEEPALIVE double qk_heap_bytes() {
-  return static_cast<double>(emmalloc_dynamic_heap_size() - emmalloc_free_dynamic_memory());
-}
-
-/// Which build this binary is, "simd" (-msimd128) or "scalar": the JS layer
-/// reports it as qk.build, whichever glue loaded it.
-EMSCRIPTEN_KEEPALIVE const char* qk_build_name() {
-#ifdef __wasm_simd128__
-  return "simd";
-#else
-  return "scalar";
-#endif
-}
-
-/// Degrees <-> radians (quatkit/axis_angle.hpp): the JS layer's radiansFromDegrees,
-/// degreesFromRadians and every `{ degrees: true }`.  The result is returned, not stored.
-EMSCRIPTEN_KEEPALIVE double qk_radians_from_degrees(double degrees) { return qk::radians_from_degrees(degrees); }
-EMSCRIPTEN_KEEPALIVE double qk_degrees_from_radians(double radians) { return qk::degrees_from_radians(radians); }
 
 }  // extern "C"

@@ -27,7 +27,48 @@ export function validArgs(name, rng) {
     rotateVectors: [u(), f64(6)], rotateVectorsEach: [rng.unitQuats(2), f64(6)], multiplyPairs: [rng.unitQuats(2), rng.unitQuats(2)],
     slerpPairs: [rng.unitQuats(2), rng.unitQuats(2), 0.25], normalizeArray: [f64(8)], toMat3Array: [rng.unitQuats(2)],
     toMat4Array: [rng.unitQuats(2), { order: 'xyzw' }], radiansFromDegrees: [rng.range(-720, 720)], degreesFromRadians: [n()], allocF32: [3], allocF64: [4], HeapArray: ['f64', 2], heapBytes: [],
+    ...rigidValidArgs(rng),
+    ...motionValidArgs(rng),
   };
   return table[name];
 }
 
+/** Valid calls of the rigid-motion functions (wasm/js/rigid.js). */
+function rigidValidArgs(rng) {
+  const p = () => ({ rotation: rng.unitQuat(), translation: rng.vec3(2) });
+  const d = () => ({ real: rng.unitQuat(), dual: rng.quat() });
+  const m = () => [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, rng.range(-2, 2), 1, 2, 1];
+  const flatPoses = (n) => Float64Array.from(Array.from({ length: n }, () => {
+    const q = rng.unitQuat(), t = rng.vec3(2);
+    return [q.w, q.x, q.y, q.z, t.x, t.y, t.z];
+  }).flat());
+  return {
+    identityPose: [], makePose: [rng.quat(), rng.vec3(2)], composePoses: [p(), p()], invertPose: [p()], transformPoint: [p(), rng.vec3(2)],
+    transformDirection: [p(), rng.vec3(2)], posesApproxEqual: [p(), p(), 1e-6], formatPose: [p()], parsePose: ['{q: [1, (0, 0, 0)], t: (1, 2, 3)}'],
+    poseToMat4: [p()], poseFromMat4: [m()], fromMat4WithoutTranslation: [[0, 1, 0, 0, -1, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]],
+    composeTrs: [{ translation: rng.vec3(2), rotation: rng.unitQuat(), scale: [1, 2, 3] }], decomposeTrs: [m()],
+    dualQuatFromPose: [p()], dualQuatToPose: [d()], multiplyDualQuats: [d(), d()], dualQuatConjugate: [d(), 'combined'], dualQuatNorm: [d()],
+    normalizeDualQuat: [d()], invertDualQuat: [d()], dualQuatExp: [d()], dualQuatLog: [d()], dualQuatPow: [d(), rng.float()],
+    blendDualQuats: [[d(), d()], [0.25, 0.75]], dualQuatFromXYZW: [[0, 0, 0, 1, 1, 2, 3, 0]], dualQuatFromWXYZ: [[1, 0, 0, 0, 0, 1, 2, 3]],
+    dualQuatToXYZW: [d()], dualQuatToWXYZ: [d()], sclerp: [p(), p(), rng.float()], toExpCoords: [p()], fromExpCoords: [[0.1, 0.2, 0.3, 1, 2, 3]],
+    toScrew: [p()], fromScrew: [{ direction: [0, 0, 1], moment: [0, -1, 0], angle: 1, displacement: 2 }],
+    transformPoints: [p(), rng.f64(6)], transformPointsEach: [flatPoses(2), rng.f64(6)], composePosePairs: [flatPoses(2), flatPoses(2)],
+    skinDualQuat: [rng.f64(6), Uint16Array.of(0, 1, 0, 0, 1, 0, 0, 0), Float64Array.of(0.5, 0.5, 0, 0, 1, 0, 0, 0), flatPoses(2)],
+    skinLinear: [rng.f64(6), Uint8Array.of(0, 0, 0, 0, 0, 0, 0, 0), Float64Array.of(1, 0, 0, 0, 0.5, 0.5, 0, 0), Float64Array.of(1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 1, 2, 3, 1)],
+  };
+}
+
+/** Valid calls of the motion functions (wasm/js/motion.js). */
+function motionValidArgs(rng) {
+  const u = () => rng.unitQuat();
+  const keys = (n) => rng.unitQuats(n);
+  return {
+    sampleTrack: [Float64Array.of(0, 1, 2), keys(3), Float64Array.of(0.5, 1.5, 3)],
+    resampleTrack: [Float64Array.of(0, 1), keys(2), -0.5, 0.5, 4],
+    rotationSpline: [Float64Array.of(0, 0.5, 2), keys(3), 1.25, { extrapolate: true }],
+    angularVelocities: [Float64Array.of(0, 0.1, 0.3), keys(3), { frame: 'world' }],
+    gltfSample: [Float64Array.of(0, 1), Float64Array.of(0, 0, 0, 1, 0.6, 0, 0, 0.8), 'LINEAR', 0.25],
+    rotateTowards: [u(), u(), rng.float()],
+    integrateAngularVelocity: [u(), (t) => [t, 0.5, -0.25], 0, 1, 3, { frame: 'body' }],
+  };
+}
