@@ -437,7 +437,7 @@ export = loading;
   assert.ok(!(result instanceof Error), result.message);
 });
 
-test('Vite: a consumer page built by `vite build` loads the SIMD .wasm in Chromium', async () => {
+test('Vite: a consumer page built by `vite build` loads the SIMD .wasm in Chromium; a page of the area entries loads theirs only', async () => {
   for (const file of await readdir(consumerSources)) await cp(path.join(consumerSources, file), path.join(project, file));
   await timed('vite build', () => run(process.execPath, [viteBin, 'build'], { cwd: project, timeout: 45_000 }));
   const site = path.join(project, 'site');
@@ -476,6 +476,26 @@ test('Vite: a consumer page built by `vite build` loads the SIMD .wasm in Chromi
   assert.equal(wasm.length, 1, `one .wasm fetched: ${wasm.map((x) => x.url).join(', ')}`);
   assert.match(new URL(wasm[0].url).pathname, /^\/assets\/quatkit_simd[^/]*\.wasm$/);
   assert.equal(wasm[0].contentType, 'application/wasm');
+
+  // The area entries' page: their two modules, not the main one.
+  const areasPage = await browser.newPage();
+  const areasSeen = watchPage(areasPage);
+  const areas = await timed('vite areas page in chromium', async () => {
+    await areasPage.goto(`${server.url}/areas.html`);
+    await areasPage.waitForSelector('#out:not([data-status="loading"])', { timeout: 15_000 });
+    return { status: await areasPage.getAttribute('#out', 'data-status'), text: await areasPage.textContent('#out') };
+  });
+  await areasPage.close();
+  assert.equal(areas.status, 'done', areas.text);
+  const a = JSON.parse(areas.text);
+  assert.equal(a.build, 'simd');
+  assert.equal(a.motionBuild, 'simd');
+  assert.equal(a.x, 1);
+  assert.ok(Math.abs(a.q[0] - Math.SQRT1_2) <= 2e-16 && Math.abs(a.q[3] - Math.SQRT1_2) <= 2e-16, `q = ${a.q}`);
+  assert.deepEqual(areasSeen.errors, [], 'no console errors');
+  assert.deepEqual(areasSeen.failed, [], 'no failed requests');
+  const areaWasm = areasSeen.responses.filter((x) => new URL(x.url).pathname.endsWith('.wasm')).map((x) => new URL(x.url).pathname.replace(/-[^/.]*\.wasm$/, '.wasm')).sort();
+  assert.deepEqual(areaWasm, ['/assets/quatkit_motion_simd.wasm', '/assets/quatkit_rigid_simd.wasm'], `the area page fetched ${areaWasm.join(', ')}`);
 });
 
 test('no bundler: dist/ from a static server, `import { fromAxisAngle, createQuatkit } from "./index.js"` in Chromium', async () => {
