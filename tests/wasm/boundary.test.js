@@ -21,6 +21,8 @@ import { fileURLToPath } from 'node:url';
 import { createQuatkit, QuatkitError, simdSupported } from 'quatkit';
 import { createRng } from './support/rng.js';
 import { validArgs } from './support/valid_calls.js';
+import { createRigid } from 'quatkit/rigid';
+import { createMotion } from 'quatkit/motion';
 
 const root = fileURLToPath(new URL('../..', import.meta.url));
 const MiB = 1 << 20;
@@ -225,18 +227,15 @@ function reentrant(value, reenter, counts, path) {
   });
 }
 
-test('every function reads each argument exactly once, and getters that call quatkit do not change any result (seeded sweep)', async () => {
-  const qk = await createQuatkit({});
-  const plainQk = await createQuatkit({});
-  const rng = createRng(1010);
+/**
+ * Calls every function of `qk` 20 times with validArgs wrapped so that each
+ * read of an argument (or of a property of it) runs one of `others` — a call
+ * of the same instance through a path that shares its state — and counts the
+ * reads; each result must be that of `plainQk` on the plain arguments.
+ * Returns the number of calls checked.
+ */
+function reentrancySweep(qk, plainQk, rng, others) {
   const fns = Object.keys(qk).filter((k) => typeof qk[k] === 'function' && !['HeapArray', 'heapBytes', 'allocF32', 'allocF64'].includes(k));
-  // The reentrant calls: every path that shares state (output area, scratch, staging, packing, batch).
-  const others = [
-    () => qk.multiply(rng.quat(), rng.quat()), () => qk.rotate(rng.unitQuat(), [1, 2, 3]), () => qk.fromTwoVectors([1, 0, 0], rng.vec3(1)),
-    () => qk.mean([rng.unitQuat(), rng.unitQuat()], [1, 2]), () => qk.squadKeys([rng.unitQuat(), rng.unitQuat(), rng.unitQuat()], 1, 0.5),
-    () => qk.toEuler(rng.unitQuat(), 'ZYX'), () => qk.fromMat3(qk.toMat3(rng.unitQuat())), () => qk.randomRotation(() => 0.5),
-    () => qk.multiplyPairs(rng.f64(8), rng.f64(8)), () => qk.allocF64(64).dispose(), () => qk.format(rng.quat()),
-  ];
   let checked = 0;
   for (const name of fns) {
     for (let k = 0; k < 20; ++k) {
@@ -263,7 +262,42 @@ test('every function reads each argument exactly once, and getters that call qua
       ++checked;
     }
   }
-  assert.ok(checked >= 20 * 60);
+  return checked;
+}
+
+test('every function reads each argument exactly once, and getters that call quatkit do not change any result (seeded sweep)', async () => {
+  const qk = await createQuatkit({});
+  const plainQk = await createQuatkit({});
+  const rng = createRng(1010);
+  // The reentrant calls: every path that shares state (output area, scratch, staging, packing, batch).
+  const others = [
+    () => qk.multiply(rng.quat(), rng.quat()), () => qk.rotate(rng.unitQuat(), [1, 2, 3]), () => qk.fromTwoVectors([1, 0, 0], rng.vec3(1)),
+    () => qk.mean([rng.unitQuat(), rng.unitQuat()], [1, 2]), () => qk.squadKeys([rng.unitQuat(), rng.unitQuat(), rng.unitQuat()], 1, 0.5),
+    () => qk.toEuler(rng.unitQuat(), 'ZYX'), () => qk.fromMat3(qk.toMat3(rng.unitQuat())), () => qk.randomRotation(() => 0.5),
+    () => qk.multiplyPairs(rng.f64(8), rng.f64(8)), () => qk.allocF64(64).dispose(), () => qk.format(rng.quat()),
+  ];
+  assert.ok(reentrancySweep(qk, plainQk, rng, others) >= 20 * 60);
+});
+
+test('quatkit/rigid and quatkit/motion: every function reads each argument once; getters that call the same instance do not change any result', async () => {
+  const rng = createRng(1011);
+  const rk = await createRigid({});
+  const p = () => ({ rotation: rng.unitQuat(), translation: rng.vec3(2) });
+  const rigidOthers = [
+    () => rk.composePoses(p(), p()), () => rk.poseToMat4(p()), () => rk.parsePose('{q: [1, (0, 0, 0)], t: (1, 2, 3)}'), () => rk.formatPose(p()),
+    () => rk.blendDualQuats([rk.dualQuatFromPose(p()), rk.dualQuatFromPose(p())], [1, 2]), () => rk.transformPoints(p(), rng.f64(9)),
+    () => rk.skinLinear(rng.f64(3), Uint8Array.of(0, 0, 0, 0), Float64Array.of(1, 0, 0, 0), Float64Array.of(1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 1, 2, 3, 1)),
+    () => rk.allocF64(64).dispose(),
+  ];
+  const rigidChecked = reentrancySweep(rk, await createRigid({}), rng, rigidOthers);
+  const mk = await createMotion({});
+  const motionOthers = [
+    () => mk.sampleTrack(Float64Array.of(0, 1), rng.unitQuats(2), Float64Array.of(0.25, 0.75)), () => mk.rotationSpline(Float64Array.of(0, 1, 3), rng.unitQuats(3), 2),
+    () => mk.rotateTowards(rng.unitQuat(), rng.unitQuat(), 0.1), () => mk.angularVelocities(Float64Array.of(0, 1, 2), rng.unitQuats(3)),
+    () => mk.gltfSample(Float32Array.of(0, 1), Float32Array.of(0, 0, 0, 1, 0, 0, 1, 0), 'LINEAR', 0.5), () => mk.allocF64(64).dispose(),
+  ];
+  const motionChecked = reentrancySweep(mk, await createMotion({}), rng, motionOthers);
+  assert.ok(rigidChecked >= 20 * 39 && motionChecked >= 20 * 7, `${rigidChecked} rigid, ${motionChecked} motion calls`);
 });
 
 test('`out` whose setters call quatkit (reactive stores): the result written is the plain one, every component of it', async () => {
