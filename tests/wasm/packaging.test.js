@@ -417,6 +417,18 @@ qk.toArray(q, 'zyxw');
 export { x, build, same, flag, isError, direct, sameLoader, heap };
 const api: Api = qk;
 export { api };
+
+// The area entries, through their own "exports" conditions; their Quat is the main entry's.
+import { sclerp, allocF64, type QuatkitRigid, type Pose } from 'quatkit/rigid';
+import { sampleTrack, createMotion, type QuatkitMotion } from 'quatkit/motion';
+const pose: Pose = sclerp({ rotation: q, translation: [0, 0, 0] }, { rotation: q, translation: [1, 0, 0] }, 0.5);
+const sampled: Quat = sampleTrack(new Float64Array(2), new Float64Array(8), 0.5);
+const motionApi: Promise<QuatkitMotion> = createMotion();
+const heapOfRigid: HeapArray<'f64'> = allocF64(3);
+// @ts-expect-error sclerp takes poses, not quaternions
+sclerp(q, q, 0.5);
+export { pose, sampled, motionApi, heapOfRigid };
+export type { QuatkitRigid };
 `,
   );
   // CommonJS: require('quatkit') resolves to index.d.cts (the "require" condition).
@@ -425,10 +437,16 @@ export { api };
     `import quatkit = require('quatkit');
 import type { Quatkit } from 'quatkit';
 
+import rigid = require('quatkit/rigid');
+import type { QuatkitRigid } from 'quatkit/rigid';
+
 const loading: Promise<Quatkit> = quatkit.createQuatkit({ simd: false });
+const rigidLoading: Promise<QuatkitRigid> = rigid.createRigid();
 // @ts-expect-error the API is not on require('quatkit'): it loads asynchronously
 quatkit.multiply;
-export = loading;
+// @ts-expect-error nor on require('quatkit/rigid')
+rigid.sclerp;
+export = [loading, rigidLoading];
 `,
   );
   const result = await timed('tsc --noEmit', () =>
