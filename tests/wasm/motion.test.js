@@ -203,3 +203,25 @@ test('errors name the function and the argument; the core says what is wrong wit
   // the module still computes
   assert.deepEqual(qk.sampleTrack(times, keys, 0), { w: 1, x: 0, y: 0, z: 0 });
 });
+
+test('float data through the double-only exports: an ordinary Float32Array or a HeapArray as options.out is written and returned, as the result without it', () => {
+  const times = Float32Array.of(0, 0.1, 0.3);
+  const keys = Float32Array.from([qk.identity(), qk.fromAxisAngle([1, 0, 0], 0.2), qk.fromAxisAngle([1, 0, 0], 0.6)].flatMap((q) => qk.toArray(q, 'wxyz')));
+  const at = Float32Array.of(0.05, 0.2);
+  const calls = [
+    ['angularVelocities', (out) => qk.angularVelocities(times, keys, { out }), 9],
+    ['sampleTrack squad', (out) => qk.sampleTrack(times, keys, at, { method: 'squad', out }), 8],
+    ['gltfSample CUBICSPLINE', (out) => qk.gltfSample(Float32Array.of(0, 1), Float32Array.of(0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0), 'CUBICSPLINE', at, { out }), 8],
+  ];
+  for (const [what, call, n] of calls) {
+    const fresh = call(undefined);
+    assert.ok(fresh instanceof Float32Array && fresh.length === n, what);
+    const plain = new Float32Array(n);
+    assert.equal(call(plain), plain, `${what}: returns the given Float32Array`);
+    assert.deepEqual(Array.from(plain), Array.from(fresh), `${what}: into a Float32Array`);
+    const heap = qk.allocF32(n);
+    assert.equal(call(heap), heap, `${what}: returns the given HeapArray`);
+    assert.deepEqual(Array.from(heap.array), Array.from(fresh), `${what}: into a HeapArray`);
+    heap.dispose();
+  }
+});

@@ -112,7 +112,7 @@ export function motion({ bridge: { module, raw, out, coreError, quatResult }, st
           throw new RangeError(`${fn}: \`options.out\` overlaps an input in the wasm heap: use separate memory`);
         }
       }
-      if (work !== kind) return { length: n, pointer: -1, dest: g, inPlace: false };
+      if (work !== kind) return { length: n, pointer: -1, dest: g, inPlace: false, array: o.array };
       return { length: n, pointer: o.pointer, dest: g, inPlace: o.pointer >= 0, array: o.array };
     });
     if (work !== kind) {
