@@ -332,9 +332,9 @@ function motionSpecs(qk, owned) {
   const track = [array('times'), rotations('rotations')];
   return {
     sampleTrack: [...track, at(), options((args) => arrayAt(args[2], 4))],
-    resampleTrack: [...track, num('start'), num('step'), param('count', (n) => Number.isInteger(n) && n >= 0 && n <= 2 ** 24), options((args) => 4 * args[4])],
+    resampleTrack: [...track, num('start'), num('step'), param('count', (n) => Number.isInteger(n) && n >= 0 && n <= 2 ** 24), options((args) => (typeof args[4] === 'number' ? 4 * args[4] : undefined))],
     rotationSpline: [...track, at(), options()],
-    angularVelocities: [...track, options((args) => 3 * args[0]?.length)],
+    angularVelocities: [...track, options((args) => (motionKind(args[0]) !== null || args[0] instanceof qk.HeapArray ? 3 * args[0].length : undefined))],
     gltfSample: [array('input'), sameKind('output'), oneOf('interpolation', ['STEP', 'LINEAR', 'CUBICSPLINE'], false), at(), options((args) => arrayAt(args[3], 4))],
     rotateTowards: [quat('from'), quat('to'), param('maxAngle', (x) => typeof x === 'number' && !Number.isNaN(x)), out],
     integrateAngularVelocity: [quat('q0'), omegaParam, num('t0'), num('t1'), param('steps', (n) => Number.isInteger(n) && n >= 1 && n <= 2 ** 20), options()],
@@ -527,7 +527,8 @@ function check(qk, heap, c, { compare = true } = {}) {
           // An array of 3 holds x, y, z by index; a Float32Array rounds them to float.
           const fields = (r, like) => (typeof r === 'object' && r !== null && c.args.includes(r) ? Object.fromEntries(Object.keys(like).map((k, i) => [k, isList(r) ? r[i] : r[k]])) : r);
           const result = fields(got.value, plain.value);
-          const rounded = got.value instanceof Float32Array ? Object.fromEntries(Object.entries(plain.value).map(([k, x]) => [k, Math.fround(x)])) : plain.value;
+          // (A Float32Array `out` of a vector rounds the plain result's fields; a Float32Array result — float track data — is compared as it is.)
+          const rounded = got.value instanceof Float32Array && !ArrayBuffer.isView(plain.value) ? Object.fromEntries(Object.entries(plain.value).map(([k, x]) => [k, Math.fround(x)])) : plain.value;
           assert.deepStrictEqual(contents(qk, result), contents(qk, rounded), `${where}: differs from the plain call`);
           assert.ok(allFinite(result), `${where}: a non-finite number in ${safe(result)}`);
         }

@@ -61,13 +61,15 @@ function rigidValidArgs(rng) {
 /** Valid calls of the motion functions (wasm/js/motion.js). */
 function motionValidArgs(rng) {
   const u = () => rng.unitQuat();
-  const keys = (n) => rng.unitQuats(n);
+  // Float or double data, one kind per call (float data runs the float kernel, or is widened for the double-only exports).
+  const Kind = rng.float() < 0.5 ? Float32Array : Float64Array;
+  const keys = (n) => Kind.from(rng.unitQuats(n));
   return {
-    sampleTrack: [Float64Array.of(0, 1, 2), keys(3), Float64Array.of(0.5, 1.5, 3)],
-    resampleTrack: [Float64Array.of(0, 1), keys(2), -0.5, 0.5, 4],
-    rotationSpline: [Float64Array.of(0, 0.5, 2), keys(3), 1.25, { extrapolate: true }],
-    angularVelocities: [Float64Array.of(0, 0.1, 0.3), keys(3), { frame: 'world' }],
-    gltfSample: [Float64Array.of(0, 1), Float64Array.of(0, 0, 0, 1, 0.6, 0, 0, 0.8), 'LINEAR', 0.25],
+    sampleTrack: [Kind.of(0, 1, 2), keys(3), Kind.of(0.5, 1.5, 3), rng.float() < 0.5 ? { method: 'squad', out: new Kind(12) } : undefined],
+    resampleTrack: [Kind.of(0, 1), keys(2), -0.5, 0.5, 4],
+    rotationSpline: [Kind.of(0, 0.5, 2), keys(3), 1.25, { extrapolate: true }],
+    angularVelocities: [Kind.of(0, 0.1, 0.3), keys(3), { frame: 'world', out: new Kind(9) }],
+    gltfSample: [Kind.of(0, 1), Kind.of(0, 0, 0, 1, 0.6, 0, 0, 0.8), 'LINEAR', 0.25],
     rotateTowards: [u(), u(), rng.float()],
     integrateAngularVelocity: [u(), (t) => [t, 0.5, -0.25], 0, 1, 3, { frame: 'body' }],
   };
