@@ -99,9 +99,11 @@ function googleBenchmark(program) {
     { encoding: 'utf8', maxBuffer: 1 << 26, stdio: ['ignore', 'pipe', 'inherit'] });
   if (r.status !== 0) process.exit(1);
   const samples = new Map();
-  for (const b of JSON.parse(r.stdout).benchmarks) {
+  // Google Benchmark writes a counter that is not a number (the stddev of a constant max_err) as a bare NaN: not JSON.
+  const json = JSON.parse(r.stdout.replace(/:\s*-?(nan|inf)\b/gi, ': null'));
+  for (const b of json.benchmarks) {
     if (b.run_type !== 'iteration') continue;
-    const e = samples.get(b.run_name) ?? { times: [], maxErr: b.max_err };
+    const e = samples.get(b.run_name) ?? { times: [], maxErr: b.max_err ?? undefined };
     const toMs = { ns: 1e-6, us: 1e-3, ms: 1, s: 1e3 }[b.time_unit];
     e.times.push(b.cpu_time * toMs);
     samples.set(b.run_name, e);
