@@ -128,11 +128,13 @@ test('the tarball holds dist/, package.json, README.md, LICENSE and the files th
   assert.deepEqual(extra, [], `files outside dist/ in the tarball: ${extra.join(', ')}`);
   const sources = packedFiles.filter((f) => /\.(cpp|hpp|h|cmake|o|a)$|(^|\/)(tests?|build|wasm|core|src|scripts)\//.test(f));
   assert.deepEqual(sources, [], 'no sources, tests or build products');
-  for (const f of ['package.json', 'README.md', 'LICENSE', 'dist/index.js', 'dist/create.js', 'dist/index.cjs', 'dist/quatkit.d.ts']) {
+  for (const f of ['package.json', 'README.md', 'LICENSE', 'dist/index.js', 'dist/create.js', 'dist/index.cjs', 'dist/quatkit.d.ts', 'dist/rigid.js', 'dist/rigid.cjs', 'dist/rigid.d.ts', 'dist/motion.js', 'dist/motion.cjs', 'dist/motion.d.ts']) {
     assert.ok(packedFiles.includes(f), `${f} is in the tarball`);
   }
-  for (const flavour of ['simd', 'scalar']) {
-    for (const ext of ['mjs', 'wasm']) assert.ok(packedFiles.includes(`dist/quatkit_${flavour}.${ext}`), `dist/quatkit_${flavour}.${ext}`);
+  for (const module of ['quatkit', 'quatkit_rigid', 'quatkit_motion']) {
+    for (const flavour of ['simd', 'scalar']) {
+      for (const ext of ['mjs', 'wasm']) assert.ok(packedFiles.includes(`dist/${module}_${flavour}.${ext}`), `dist/${module}_${flavour}.${ext}`);
+    }
   }
   // Every file the package points at is in it.
   const installed = path.join(project, 'node_modules', 'quatkit');
@@ -261,6 +263,68 @@ quatkit.createQuatkit().then(async (qk) => {
   assert.equal(r.sameDefault, true);
 });
 
+test('the area entries from the installed tarball: `quatkit/rigid` and `quatkit/motion`, ESM (ready on import) and CommonJS', async () => {
+  const esm = `
+import { sclerp, transformPoints, allocF64, build as rigidBuild, createRigid, QuatkitError } from 'quatkit/rigid';
+import { sampleTrack, rotationSpline, createMotion, build as motionBuild } from 'quatkit/motion';
+import { QuatkitError as MainError } from 'quatkit';
+const half = sclerp({ rotation: { w: 1, x: 0, y: 0, z: 0 }, translation: [0, 0, 0] }, { rotation: { w: Math.SQRT1_2, x: 0, y: 0, z: Math.SQRT1_2 }, translation: [0, 0, 2] }, 0.5);
+const h = allocF64(3);
+h.array.set([1, 0, 0]);
+const moved = Array.from(transformPoints(half, h).array);
+const q = sampleTrack(Float64Array.of(0, 1), Float64Array.of(1, 0, 0, 0, 0, 0, 0, 1), 0.5);
+const spline = rotationSpline(Float64Array.of(0, 1, 2), Float64Array.of(1, 0, 0, 0, Math.SQRT1_2, 0, 0, Math.SQRT1_2, 0, 0, 0, 1), 1);
+let sameError = null;
+try { sampleTrack(Float64Array.of(1, 0), Float64Array.of(1, 0, 0, 0, 1, 0, 0, 0), 0.5); } catch (e) { sameError = e instanceof MainError && e instanceof QuatkitError; }
+console.log(JSON.stringify({
+  rigid: import.meta.resolve('quatkit/rigid'), motion: import.meta.resolve('quatkit/motion'), rigidBuild, motionBuild,
+  half, moved, q, rate: spline.angularVelocity, sameError,
+  scalar: (await createRigid({ simd: false })).build + ' ' + (await createMotion({ simd: false })).build,
+}));
+`;
+  await writeFile(path.join(project, 'areas-check.mjs'), esm);
+  const { stdout } = await timed('node ESM check of the area entries', () =>
+    run(process.execPath, ['areas-check.mjs'], { cwd: project, env: { NODE_PATH: '', NODE_OPTIONS: '' } }),
+  );
+  const r = JSON.parse(stdout);
+  const dist = path.join(project, 'node_modules', 'quatkit', 'dist');
+  assert.equal(fileURLToPath(r.rigid), path.join(dist, 'rigid.js'));
+  assert.equal(fileURLToPath(r.motion), path.join(dist, 'motion.js'));
+  assert.equal(r.rigidBuild, 'simd');
+  assert.equal(r.motionBuild, 'simd');
+  assert.equal(r.scalar, 'scalar scalar');
+  // Half of a quarter turn about z with a slide of 2 along z (a screw along the z axis): 45° about z and a slide of 1.
+  const c = Math.SQRT1_2, c8 = Math.cos(Math.PI / 8), s8 = Math.sin(Math.PI / 8);
+  assert.ok(Math.abs(r.half.rotation.w - c8) < 1e-15 && Math.abs(r.half.rotation.z - s8) < 1e-15, JSON.stringify(r.half));
+  assert.ok(Math.abs(r.half.translation.x) < 1e-15 && Math.abs(r.half.translation.y) < 1e-15 && Math.abs(r.half.translation.z - 1) < 1e-15, JSON.stringify(r.half));
+  assert.ok(Math.abs(r.moved[0] - c) < 1e-15 && Math.abs(r.moved[1] - c) < 1e-15 && Math.abs(r.moved[2] - 1) < 1e-15, `moved ${r.moved}`);
+  assert.ok(Math.abs(r.q.w - c) < 1e-15 && Math.abs(r.q.z - c) < 1e-15, JSON.stringify(r.q));
+  assert.ok(Math.abs(r.rate.z - Math.PI / 2) < 1e-12, `spline rate ${JSON.stringify(r.rate)}`);
+  assert.equal(r.sameError, true, "a motion error is a QuatkitError of 'quatkit' too");
+
+  const cjs = `
+const rigid = require('quatkit/rigid'), motion = require('quatkit/motion');
+let message = null;
+try { rigid.sclerp; } catch (error) { message = error.message; }
+Promise.all([rigid.createRigid(), motion.createMotion()]).then(async ([rk, mk]) => {
+  const esm = await import('quatkit/rigid');
+  console.log(JSON.stringify({
+    resolved: [require.resolve('quatkit/rigid'), require.resolve('quatkit/motion')], keys: [Object.keys(rigid).sort(), Object.keys(motion).sort()],
+    message, same: esm.sclerp === rk.sclerp, motionBuild: mk.build,
+  }));
+});
+`;
+  await writeFile(path.join(project, 'areas-check.cjs'), cjs);
+  const c2 = JSON.parse((await timed('node CJS check of the area entries', () =>
+    run(process.execPath, ['areas-check.cjs'], { cwd: project, env: { NODE_PATH: '', NODE_OPTIONS: '' } }))).stdout);
+  assert.deepEqual(c2.resolved, [path.join(dist, 'rigid.cjs'), path.join(dist, 'motion.cjs')]);
+  assert.deepEqual(c2.keys, [['createRigid', 'default'], ['createMotion', 'default']]);
+  assert.match(c2.message ?? '', /require\('quatkit\/rigid'\)\.sclerp is not available/);
+  assert.match(c2.message, /await require\('quatkit\/rigid'\)\.createRigid\(\)/);
+  assert.equal(c2.same, true, 'the same default instance as the ES module');
+  assert.equal(c2.motionBuild, 'simd');
+});
+
 test('an uncaught error prints a short line of the bundle, and its source with --enable-source-maps', async () => {
   // multiply(1, 2) throws a TypeError from the argument checks, uncaught.
   await writeFile(path.join(project, 'uncaught.mjs'), "import { multiply } from 'quatkit';\nmultiply(1, 2);\n");
@@ -353,6 +417,18 @@ qk.toArray(q, 'zyxw');
 export { x, build, same, flag, isError, direct, sameLoader, heap };
 const api: Api = qk;
 export { api };
+
+// The area entries, through their own "exports" conditions; their Quat is the main entry's.
+import { sclerp, allocF64, type QuatkitRigid, type Pose } from 'quatkit/rigid';
+import { sampleTrack, createMotion, type QuatkitMotion } from 'quatkit/motion';
+const pose: Pose = sclerp({ rotation: q, translation: [0, 0, 0] }, { rotation: q, translation: [1, 0, 0] }, 0.5);
+const sampled: Quat = sampleTrack(new Float64Array(2), new Float64Array(8), 0.5);
+const motionApi: Promise<QuatkitMotion> = createMotion();
+const heapOfRigid: HeapArray<'f64'> = allocF64(3);
+// @ts-expect-error sclerp takes poses, not quaternions
+sclerp(q, q, 0.5);
+export { pose, sampled, motionApi, heapOfRigid };
+export type { QuatkitRigid };
 `,
   );
   // CommonJS: require('quatkit') resolves to index.d.cts (the "require" condition).
@@ -361,10 +437,16 @@ export { api };
     `import quatkit = require('quatkit');
 import type { Quatkit } from 'quatkit';
 
+import rigid = require('quatkit/rigid');
+import type { QuatkitRigid } from 'quatkit/rigid';
+
 const loading: Promise<Quatkit> = quatkit.createQuatkit({ simd: false });
+const rigidLoading: Promise<QuatkitRigid> = rigid.createRigid();
 // @ts-expect-error the API is not on require('quatkit'): it loads asynchronously
 quatkit.multiply;
-export = loading;
+// @ts-expect-error nor on require('quatkit/rigid')
+rigid.sclerp;
+export = [loading, rigidLoading];
 `,
   );
   const result = await timed('tsc --noEmit', () =>
@@ -373,7 +455,7 @@ export = loading;
   assert.ok(!(result instanceof Error), result.message);
 });
 
-test('Vite: a consumer page built by `vite build` loads the SIMD .wasm in Chromium', async () => {
+test('Vite: a consumer page built by `vite build` loads the SIMD .wasm in Chromium; a page of the area entries loads theirs only', async () => {
   for (const file of await readdir(consumerSources)) await cp(path.join(consumerSources, file), path.join(project, file));
   await timed('vite build', () => run(process.execPath, [viteBin, 'build'], { cwd: project, timeout: 45_000 }));
   const site = path.join(project, 'site');
@@ -412,6 +494,26 @@ test('Vite: a consumer page built by `vite build` loads the SIMD .wasm in Chromi
   assert.equal(wasm.length, 1, `one .wasm fetched: ${wasm.map((x) => x.url).join(', ')}`);
   assert.match(new URL(wasm[0].url).pathname, /^\/assets\/quatkit_simd[^/]*\.wasm$/);
   assert.equal(wasm[0].contentType, 'application/wasm');
+
+  // The area entries' page: their two modules, not the main one.
+  const areasPage = await browser.newPage();
+  const areasSeen = watchPage(areasPage);
+  const areas = await timed('vite areas page in chromium', async () => {
+    await areasPage.goto(`${server.url}/areas.html`);
+    await areasPage.waitForSelector('#out:not([data-status="loading"])', { timeout: 15_000 });
+    return { status: await areasPage.getAttribute('#out', 'data-status'), text: await areasPage.textContent('#out') };
+  });
+  await areasPage.close();
+  assert.equal(areas.status, 'done', areas.text);
+  const a = JSON.parse(areas.text);
+  assert.equal(a.build, 'simd');
+  assert.equal(a.motionBuild, 'simd');
+  assert.equal(a.x, 1);
+  assert.ok(Math.abs(a.q[0] - Math.SQRT1_2) <= 2e-16 && Math.abs(a.q[3] - Math.SQRT1_2) <= 2e-16, `q = ${a.q}`);
+  assert.deepEqual(areasSeen.errors, [], 'no console errors');
+  assert.deepEqual(areasSeen.failed, [], 'no failed requests');
+  const areaWasm = areasSeen.responses.filter((x) => new URL(x.url).pathname.endsWith('.wasm')).map((x) => new URL(x.url).pathname.replace(/-[^/.]*\.wasm$/, '.wasm')).sort();
+  assert.deepEqual(areaWasm, ['/assets/quatkit_motion_simd.wasm', '/assets/quatkit_rigid_simd.wasm'], `the area page fetched ${areaWasm.join(', ')}`);
 });
 
 test('no bundler: dist/ from a static server, `import { fromAxisAngle, createQuatkit } from "./index.js"` in Chromium', async () => {
