@@ -15,6 +15,10 @@
 import { R, readQuat, num } from './validate.js';
 import { beyondFloat, notFinite, bytesOf } from './batch_runner.js';
 
+const inFloat = (x) => Number.isFinite(Math.fround(x));
+/** The first of w, x, y, z (0 … 3) that float data cannot hold, else -1. */
+const lostInFloat = (w, x, y, z) => (!inFloat(w) ? 0 : !inFloat(x) ? 1 : !inFloat(y) ? 2 : !inFloat(z) ? 3 : -1);
+
 export function batch({ module, raw, out: bridgeOut }, runner, staging) {
   const { operand, optionsOf, orderValue, pointerOf, lengthOf, kindOf } = runner;
   const kernels = {};
