@@ -25,6 +25,8 @@ import { draw as drawScene } from './render/scene.js';
 import { draw as drawPlot } from './render/plot.js';
 import { defaultCamera } from './render/camera.js';
 import { startLoop } from './render/loop.js';
+import { createModes } from './modes/modes.js';
+import { defaultKeys } from './model/keyframes.js';
 
 const i18n = createI18n(preferredLanguage(navigator.languages));
 i18n.apply();
@@ -63,6 +65,10 @@ const defaults = {
   order: 'wxyz', // component order of text and arrays
   angleUnit: 'deg',
   matrixLayout: 'column', // or 'row': matrices shown (and copied) for row vectors, transposed
+  // The modes (web/modes/): 'single' (this page), 'keys' (keyframes), 'rigid' (rigid motion), and their own state.
+  view: 'single',
+  keys: defaultKeys(qk, (d) => radians(qk, d)),
+  rigid: { p1: [0, 0, 0], p2: [-0.8, 1.8, 0.4], twist: 150, bend: 30 },
 };
 
 /** The one state object.  A quaternion the page cannot show (zero, or too large) is refused like any malformed value. */
@@ -299,6 +305,7 @@ Object.assign(plotOffset, { left: plotCanvas.offsetLeft, top: plotCanvas.offsetT
 const viewCtx = viewCanvas.getContext('2d', { alpha: false }); // opaque: nothing to blend behind it
 const plotCtx = plotCanvas.getContext('2d', { alpha: false });
 bindOrbit(viewCanvas, app);
+const modes = createModes(app, { viewCanvas, plotCanvas, viewCtx, plotCtx, viewSize, plotSize, plotCursor, plotOffset });
 // The skip link focuses the view itself (and leaves the URL alone: it holds the state, not a fragment).
 document.querySelector('.skip-link').addEventListener('click', (e) => {
   e.preventDefault();
@@ -390,6 +397,7 @@ function paint() {
     }
   }
 
+  if (modes.paint({ force, textDue })) return countFrame(started); // the keyframe or rigid-motion mode drew the canvases
   const sampledPaths = paths();
   const shown = methods.filter((m) => state.paths[m]);
   drawScene(viewCtx, {
@@ -420,7 +428,11 @@ function paint() {
   if (plotCanvas.dataset.peaks !== peaks) plotCanvas.dataset.peaks = peaks;
   const plotLabel = `${i18n.t('plotAria')} ${i18n.t('plotScale', { top: scale.top, step: scale.step })}`;
   if (plotCanvas.getAttribute('aria-label') !== plotLabel) plotCanvas.setAttribute('aria-label', plotLabel);
-  // For anyone measuring (the browser tests do): frames painted, last paint's cost.
+  countFrame(started);
+}
+
+/** For anyone measuring (the browser tests do): frames painted, last paint's cost. */
+function countFrame(started) {
   document.body.dataset.frame = String(Number(document.body.dataset.frame ?? 0) + 1);
   document.body.dataset.paintMs = (performance.now() - started).toFixed(2);
 }

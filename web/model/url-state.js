@@ -5,6 +5,8 @@
 // Quaternions are written by quatkit's format (shortest exact text) and read
 // back by quatkit's parse, so a shared link reproduces the same doubles.
 
+import { modeParams, writeModes, readModes } from './mode-url.js';
+
 const flag = (v) => (v ? '1' : '0');
 
 export function toQuery(qk, state) {
@@ -27,6 +29,7 @@ export function toQuery(qk, state) {
   p.set('mat', state.matrixLayout);
   p.set('cam', `${state.camera.yaw},${state.camera.pitch}`);
   p.set('lang', state.lang);
+  if (state.view) writeModes(qk, state, p); // the keyframe and rigid-motion modes (model/mode-url.js)
   return p.toString();
 }
 
@@ -39,7 +42,7 @@ export function toQuery(qk, state) {
 export function fromQuery(qk, search, defaults, choices, ignored = [], usable = () => true) {
   const p = new URLSearchParams(search);
   const s = structuredClone(defaults);
-  const known = new Set(['q1', 'q2', 't', 'speed', 'seq', 'mode', 'show', 'text', 'lang', 'norm', 'm4', 'short', 'paths', 'cam', 'order', 'unit', 'mat']);
+  const known = new Set(['q1', 'q2', 't', 'speed', 'seq', 'mode', 'show', 'text', 'lang', 'norm', 'm4', 'short', 'paths', 'cam', 'order', 'unit', 'mat', ...(defaults.view ? modeParams : [])]);
   for (const name of new Set(p.keys())) if (!known.has(name)) ignored.push(name);
   const quat = (name) => {
     if (!p.has(name)) return;
@@ -94,5 +97,6 @@ export function fromQuery(qk, search, defaults, choices, ignored = [], usable = 
     if (parts.length === 2 && Number.isFinite(yaw) && Number.isFinite(pitch)) s.camera = { yaw, pitch: Math.max(-1.5, Math.min(1.5, pitch)) };
     else ignored.push('cam');
   }
+  if (s.view) readModes(qk, p, s, ignored, usable);
   return s;
 }

@@ -10,7 +10,14 @@ export const palette = {
   z: '#3b82f6',
   pointer: '#facc15',
   ghost: 'rgba(226, 232, 240, 0.55)',
-  methods: { slerp: '#f59e0b', nlerp: '#22d3ee', lerp: '#e879f9' },
+  methods: {
+    slerp: '#f59e0b', nlerp: '#22d3ee', lerp: '#e879f9',
+    // the keyframe mode's (slerp as above) and the rigid-motion mode's
+    squad: '#22d3ee', spline: '#a3e635',
+    sclerp: '#a3e635', separate: '#f59e0b',
+    linear: '#f87171', dualQuat: '#a3e635',
+  },
+  screw: '#f472b6',
   faces: {
     '+x': '#dc2626', '-x': '#7f1d1d',
     '+y': '#16a34a', '-y': '#14532d',

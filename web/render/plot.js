@@ -148,6 +148,11 @@ function paintStatic(ctx, plot, box, scale) {
 
 const cache = { key: null, result: null, ctx: null };
 
+/** The canvas was drawn by something else (another mode of the page): repaint it whole next time. */
+export function forget() {
+  cache.key = null;
+}
+
 /**
  * Draws the plot; returns { top, step, box, normTop, peaks } — the speed at
  * the top of the frame and between grid lines (° per unit t), the frame in

@@ -6,7 +6,7 @@
 //   width, height, dpr, camera: { yaw, pitch }, t,
 //   subject: { m },                       M_q of the solid object (column-major), or null where undefined
 //   ghosts:  [{ m, label }],              wireframes for q₁ and q₂
-//   paths:   [{ method, mats, current }]  M_q at t = i/n (null where undefined), and at the current t
+//   paths:   [{ method, mats, current, label? }]  M_q at t = i/n (null where undefined), and at the current t; the legend's name (default: method)
 // }
 // The object is a box with coloured faces, its body axes x, y, z and a
 // yellow pointer p; every point is moved by M_q (so a non-unit q visibly
@@ -57,7 +57,7 @@ const styles = {
   body: { x: style(palette.x, 3), y: style(palette.y, 3), z: style(palette.z, 3) },
   pointer: style(palette.pointer, 2),
 };
-const methodDash = { slerp: null, nlerp: [10, 4], lerp: [4, 4] };
+const methodDash = { slerp: null, nlerp: [10, 4], lerp: [4, 4], squad: [10, 4], spline: null }; // (squad, spline: the keyframe mode)
 const pathStyles = Object.fromEntries(
   Object.keys(methodDash).map((m) => {
     const width = m === 'slerp' ? 3 : 2;
@@ -353,6 +353,6 @@ export function draw(ctx, view) {
     ctx.lineTo(36, y);
     ctx.stroke();
     ctx.setLineDash([]);
-    ctx.fillText(path.method, 42, y);
+    ctx.fillText(path.label ?? path.method, 42, y);
   });
 }
