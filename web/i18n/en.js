@@ -209,7 +209,7 @@ export default {
   keyAria: 'Key {k}, at {time} s',
   keyTimeOrder: 'A key\'s time must lie strictly between its neighbours\' ({before} and {after}). Nothing was changed.',
   keysAtTitle: 'At {time} s (segment {segment})',
-  keysAtHint: 'Body-frame angular velocity ω and acceleration α, from quatkit: the spline\'s from rotationSpline, slerp\'s and squad\'s from angularVelocities on samples 10⁻³ of the segment apart. At a key: the segment after it.',
+  keysAtHint: 'Body-frame angular velocity ω and acceleration α, from quatkit: the spline\'s from rotationSpline, slerp\'s and squad\'s from angularVelocities on samples 10⁻⁵ of the segment apart. At a key: the segment after it.',
   plotMotionTitle: 'Angular speed and acceleration over time',
   plotMotionHint: 'Slerp\'s speed jumps at each key (an impulse of acceleration); squad\'s speed is continuous but its acceleration jumps; the C² spline\'s acceleration is continuous.',
   plotAngularSpeed: '|ω| (° per second)',

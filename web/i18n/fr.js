@@ -219,7 +219,7 @@ export default {
   keyAria: 'Clé {k}, à {time} s',
   keyTimeOrder: 'L\'instant d\'une clé doit être strictement entre ceux de ses voisines ({before} et {after}). Rien n\'a été modifié.',
   keysAtTitle: 'À {time} s (segment {segment})',
-  keysAtHint: 'Vitesse angulaire ω et accélération α dans le repère du corps, calculées par quatkit : celles de la spline par rotationSpline, celles du slerp et du squad par angularVelocities sur des échantillons espacés de 10⁻³ du segment. Sur une clé : le segment qui la suit.',
+  keysAtHint: 'Vitesse angulaire ω et accélération α dans le repère du corps, calculées par quatkit : celles de la spline par rotationSpline, celles du slerp et du squad par angularVelocities sur des échantillons espacés de 10⁻⁵ du segment. Sur une clé : le segment qui la suit.',
   plotMotionTitle: 'Vitesse et accélération angulaires en fonction du temps',
   plotMotionHint: 'La vitesse du slerp saute à chaque clé (une impulsion d\'accélération) ; celle du squad est continue mais son accélération saute ; l\'accélération de la spline C² est continue.',
   plotAngularSpeed: '|ω| (° par seconde)',

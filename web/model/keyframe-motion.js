@@ -93,7 +93,7 @@ export function sampleMotion(qk, api, keys, { pathSamples = 128, perSegment = 32
 /**
  * Each method at one track time: { q, speed, accel } (rad/s, rad/s²).  The
  * spline's from rotationSpline at that time; slerp's and squad's from five
- * samples δ apart (δ = 10⁻³ of the segment) inside the segment that starts at
+ * samples δ apart (δ = 10⁻⁵ of the segment: the differences' error, O(δ²), stays under 10⁻⁹) inside the segment that starts at
  * or before `time`, so at a key the values are those of the segment after it
  * (of the last segment at the end).
  */
@@ -107,7 +107,7 @@ export function motionAt(qk, api, track, time, segment) {
   };
   const a = track.times[segment];
   const b = track.times[segment + 1];
-  const d = (b - a) * 1e-3;
+  const d = (b - a) * 1e-5;
   // Five samples around `time` that stay inside the segment: centred, or one-sided near an end.
   const first = time - 2 * d < a ? 0 : time + 2 * d > b ? -4 : -2;
   const at = Float64Array.from({ length: 5 }, (_, k) => (k + first === 0 ? time : time + (k + first) * d));

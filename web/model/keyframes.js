@@ -6,15 +6,15 @@
 export const minKeys = 3;
 export const maxKeys = 6;
 
-/** The default track: four keys at uneven times (squad's and the spline's handling of uneven intervals shows). */
+/** The default track: four keys at uneven times (squad's and the spline's handling of uneven intervals shows), slerp's speed 82, 110 and 40 °/s on its segments. */
 export function defaultKeys(qk, radians) {
   return {
     times: [0, 1, 2.5, 4],
     rots: [
       qk.fromAxisAngle([1, 0, 0], radians(20)),
-      qk.fromAxisAngle([0, 0, 1], radians(110)),
-      qk.fromAxisAngle([1, 1, 0], radians(150)),
-      qk.fromAxisAngle([-1, 0, 2], radians(60)),
+      qk.fromAxisAngle([0, 0, 1], radians(80)),
+      qk.fromAxisAngle([1, 1, 0], radians(160)),
+      qk.fromAxisAngle([1, 2, 0], radians(110)),
     ],
     sel: 1,
   };

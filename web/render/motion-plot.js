@@ -14,7 +14,7 @@
 import { palette } from './palette.js';
 import { niceScale } from './plot.js';
 
-const margins = { left: 62, right: 16, top: 22, bottom: 24, gap: 30 };
+const margins = { left: 62, right: 16, top: 26, bottom: 24, gap: 36 };
 const dashes = { slerp: [], squad: [10, 4], spline: [] };
 const widths = { slerp: 3, squad: 2, spline: 2 };
 const trim = (x) => String(Number(x.toPrecision(6)));
@@ -59,7 +59,7 @@ function panel(ctx, plot, box, scale, values, title, unit) {
   ctx.strokeRect(box.left, box.top, box.right - box.left, box.bottom - box.top);
   ctx.textAlign = 'left';
   ctx.textBaseline = 'bottom';
-  ctx.fillText(title, 8, box.top - 5);
+  ctx.fillText(title, box.left, box.top - 7); // right of the tick labels, above the frame
   ctx.save();
   ctx.beginPath();
   ctx.rect(box.left, box.top - 2, box.right - box.left, box.bottom - box.top + 4);
