@@ -11,16 +11,9 @@ export async function typeField(page, selector, text) {
   await frame(page);
 }
 
-/** Types values into fields one after the other (Tab between them, and after the last). */
+/** Types values into fields one after the other, each clicked, filled and left with Tab. */
 export async function typeFields(page, selectors, texts) {
-  await page.click(selectors[0]);
-  for (let i = 0; i < texts.length; ++i) {
-    if (i > 0) await page.keyboard.press('Tab');
-    await page.keyboard.press('Control+A');
-    await page.keyboard.type(texts[i]);
-  }
-  await page.keyboard.press('Tab');
-  await frame(page);
+  for (let i = 0; i < texts.length; ++i) await typeField(page, selectors[i], texts[i]);
 }
 
 /** The page's t typed into its field (then Enter). */
