@@ -164,6 +164,32 @@ export function createKeyframesMode(app, canvases, api) {
     return cache.value;
   }
 
+  /** The panel's keys and texts (also while the mode is off: every control keeps its name). Returns what they were made from. */
+  function renderPanel(force) {
+    const k = keysOf();
+    const keysKey = `${JSON.stringify(k)} ${i18n.lang}`;
+    if (keysKey !== shownKeysKey || force) {
+      shownKeysKey = keysKey;
+      buildButtons();
+      const span = k.times.at(-1) - k.times[0];
+      keyButtons.forEach((b, i) => {
+        b.style.left = `${(100 * (k.times[i] - k.times[0])) / span}%`;
+        b.setAttribute('aria-pressed', String(i === k.sel));
+        b.setAttribute('aria-label', i18n.t('keyAria', { k: i + 1, time: fieldText(k.times[i]) }));
+      });
+      setText(title, i18n.t('keysTitle'));
+      setText(timeLabel, i18n.t('keyTimeLabel', { k: keyName(k.sel) }));
+      setText(add, i18n.t('keyAdd'));
+      setText(remove, i18n.t('keyRemove'));
+      add.disabled = k.times.length >= maxKeys;
+      remove.disabled = k.times.length <= minKeys;
+      setText(hint, i18n.t('keysHint', { min: minKeys, max: maxKeys }));
+      writeTime(force);
+      showTimeError();
+    }
+    return keysKey;
+  }
+
   const editorTitle = document.getElementById('q1-title');
   let plotKey = null;
   let lastTextKey = '';
@@ -176,6 +202,8 @@ export function createKeyframesMode(app, canvases, api) {
       const keys = keysOf();
       return { q1: keys.rots[keys.sel] };
     },
+    /** The texts in the page's language (called while the mode is off too). */
+    translate: () => renderPanel(true),
     /** The plot canvas was drawn by another mode: repaint it next time. */
     forgetPlot() {
       plotKey = null;
@@ -191,26 +219,7 @@ export function createKeyframesMode(app, canvases, api) {
       }
       const k = state.keys;
       const lang = i18n.lang;
-      const keysKey = `${JSON.stringify(k)} ${lang}`;
-      if (keysKey !== shownKeysKey || force) {
-        shownKeysKey = keysKey;
-        buildButtons();
-        const span = k.times.at(-1) - k.times[0];
-        keyButtons.forEach((b, i) => {
-          b.style.left = `${(100 * (k.times[i] - k.times[0])) / span}%`;
-          b.setAttribute('aria-pressed', String(i === k.sel));
-          b.setAttribute('aria-label', i18n.t('keyAria', { k: i + 1, time: fieldText(k.times[i]) }));
-        });
-        setText(title, i18n.t('keysTitle'));
-        setText(timeLabel, i18n.t('keyTimeLabel', { k: keyName(k.sel) }));
-        setText(add, i18n.t('keyAdd'));
-        setText(remove, i18n.t('keyRemove'));
-        add.disabled = k.times.length >= maxKeys;
-        remove.disabled = k.times.length <= minKeys;
-        setText(hint, i18n.t('keysHint', { min: minKeys, max: maxKeys }));
-        writeTime(force);
-        showTimeError();
-      }
+      const keysKey = renderPanel(force);
       // (the editor's own render writes its title back: this one follows it every frame, a no-op when unchanged)
       setText(editorTitle, i18n.t('keyEditorTitle', { k: keyName(k.sel), time: fieldText(k.times[k.sel]) }));
       const s = sampled();

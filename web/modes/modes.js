@@ -60,6 +60,7 @@ export function createModes(app, canvases) {
         lang = i18n.lang;
         setText(caption, i18n.t('viewMode'));
         for (const o of select.options) setText(o, i18n.t(labels[o.value]) + (o.disabled ? ` ${i18n.t('viewUnavailable')}` : ''));
+        for (const mode of Object.values(modes)) mode?.translate();
       }
       if (select.value !== view) select.value = view;
       return view === 'single' ? false : modes[view].paint(frame);

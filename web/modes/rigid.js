@@ -167,33 +167,40 @@ export function createRigidMode(app, canvases, api) {
   let plotKey = null;
   let textKey = '';
   let panelKey = '';
+  /** The panel's texts and fields (also while the mode is off: every control keeps its name). */
+  function renderPanel(force) {
+    const pk = `${JSON.stringify(rigidOf())} ${i18n.lang}`;
+    if (pk !== panelKey || force) {
+      panelKey = pk;
+      setText(title, i18n.t('rigidTitle'));
+      setText(legends.p1, i18n.t('translationLegend', { sub: '₁', n: 1 }));
+      setText(legends.p2, i18n.t('translationLegend', { sub: '₂', n: 2 }));
+      for (const p of ['p1', 'p2']) fields[p].forEach((input, i) => input.setAttribute('aria-label', i18n.t('translationAria', { n: p === 'p1' ? '1' : '2', c: axes[i] })));
+      setText(skinLegend, i18n.t('skinLegend'));
+      for (const [name, s] of Object.entries(sliders)) {
+        setText(s.label, i18n.t(name === 'twist' ? 'skinTwist' : 'skinBend'));
+        s.num.setAttribute('aria-label', i18n.t(name === 'twist' ? 'skinTwist' : 'skinBend'));
+        s.range.setAttribute('aria-label', i18n.t(name === 'twist' ? 'skinTwist' : 'skinBend'));
+      }
+      writeFields(force);
+      showErrors();
+    }
+  }
+
   const poseText = (p) => `${displayMinus(qk.format(p.rotation, 'sheet', 4))}, t = (${asArray(p.translation).map((v) => fixed(v, 3)).join(', ')})`;
 
   return {
     panels: [panel, valuesCard, plotTitle, plotHint],
     enter: () => ({}),
+    /** The texts in the page's language (called while the mode is off too). */
+    translate: () => renderPanel(true),
     forgetPlot() {
       plotKey = null;
     },
     paint({ force, textDue }) {
       const { state } = app;
       const lang = i18n.lang;
-      const pk = `${JSON.stringify(state.rigid)} ${lang}`;
-      if (pk !== panelKey || force) {
-        panelKey = pk;
-        setText(title, i18n.t('rigidTitle'));
-        setText(legends.p1, i18n.t('translationLegend', { sub: '₁', n: 1 }));
-        setText(legends.p2, i18n.t('translationLegend', { sub: '₂', n: 2 }));
-        for (const p of ['p1', 'p2']) fields[p].forEach((input, i) => input.setAttribute('aria-label', i18n.t('translationAria', { n: p === 'p1' ? '1' : '2', c: axes[i] })));
-        setText(skinLegend, i18n.t('skinLegend'));
-        for (const [name, s] of Object.entries(sliders)) {
-          setText(s.label, i18n.t(name === 'twist' ? 'skinTwist' : 'skinBend'));
-          s.num.setAttribute('aria-label', i18n.t(name === 'twist' ? 'skinTwist' : 'skinBend'));
-          s.range.setAttribute('aria-label', i18n.t(name === 'twist' ? 'skinTwist' : 'skinBend'));
-        }
-        writeFields(force);
-        showErrors();
-      }
+      renderPanel(force);
       setText(document.getElementById('q1-title'), i18n.t('poseRotationTitle', { n: '1' }));
       setText(document.getElementById('q2-title'), i18n.t('poseRotationTitle', { n: '2' }));
       const m = motion();
@@ -248,7 +255,7 @@ export function createRigidMode(app, canvases, api) {
           setText(out.separate.dt, i18n.t('methodSeparate'));
           setText(out.gap.dt, i18n.t('rigidGap'));
           setText(out.screw.dt, i18n.t('screwTitle'));
-          setText(out.radii.dt, i18n.t('skinRadii'));
+          setText(out.radii.dt, i18n.t('skinRadii', { rest: fixed(restRadius, 3) }));
           for (const method of ['sclerp', 'separate']) {
             setText(out[method].dd, poseText(at[method]));
             out[method].dd.dataset.pose = JSON.stringify([...qk.toArray(at[method].rotation), ...asArray(at[method].translation)]);

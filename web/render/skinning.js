@@ -17,7 +17,7 @@ export function draw(ctx, demo) {
   ctx.fillRect(0, 0, width, height);
   const half = width / 2;
   demo.panels.forEach((p, n) => {
-    const sk = createSketch(ctx, { left: n * half, top: 10, width: half, height: height - 10 }, camera, { zoom: 1.25, center: [1, 0, 0.3] });
+    const sk = createSketch(ctx, { left: n * half, top: 10, width: half, height: height - 10 }, camera, { zoom: 1.5, center: [1, 0, 0.3] });
     for (let r = 0; r < rings; ++r) {
       const ring = Array.from({ length: around + 1 }, (_, k) => vertex(p.vertices, r * around + (k % around)));
       const joint = r === (rings - 1) / 2;
