@@ -25,7 +25,7 @@ import { draw as drawScene } from './render/scene.js';
 import { draw as drawPlot } from './render/plot.js';
 import { defaultCamera } from './render/camera.js';
 import { startLoop } from './render/loop.js';
-import { createModes } from './modes/modes.js';
+import { createModes, availableViews } from './modes/modes.js';
 import { defaultKeys } from './model/keyframes.js';
 
 const i18n = createI18n(preferredLanguage(navigator.languages));
@@ -73,7 +73,7 @@ const defaults = {
 
 /** The one state object.  A quaternion the page cannot show (zero, or too large) is refused like any malformed value. */
 const ignoredInUrl = [];
-const state = fromQuery(qk, location.search, defaults, { eulerConventions, languages }, ignoredInUrl, (q) => usable(qk, q));
+const state = fromQuery(qk, location.search, defaults, { eulerConventions, languages, views: availableViews(qk) }, ignoredInUrl, (q) => usable(qk, q));
 for (const k of ['q1', 'q2']) if (state.keepNormalized && !qk.isUnit(state[k])) state[k] = qk.normalize(state[k]);
 // The state lives in the query; a fragment is not understood either.
 if (location.hash !== '') ignoredInUrl.push('#');

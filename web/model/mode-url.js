@@ -27,10 +27,14 @@ export function writeModes(qk, state, p) {
   }
 }
 
-/** Reads the modes' parameters of `p` into the state `s` (over its defaults); the names not understood go to `ignored`. */
-export function readModes(qk, p, s, ignored, usable) {
+/**
+ * Reads the modes' parameters of `p` into the state `s` (over its defaults);
+ * the names not understood go to `ignored`, and so does a mode this build of
+ * the package cannot show (not in `available`).
+ */
+export function readModes(qk, p, s, ignored, usable, available = views) {
   if (p.has('view')) {
-    if (views.includes(p.get('view'))) s.view = p.get('view');
+    if (available.includes(p.get('view'))) s.view = p.get('view');
     else ignored.push('view');
   }
   if (p.has('kt') || p.has('kq') || p.has('ks')) {

@@ -97,6 +97,6 @@ export function fromQuery(qk, search, defaults, choices, ignored = [], usable = 
     if (parts.length === 2 && Number.isFinite(yaw) && Number.isFinite(pitch)) s.camera = { yaw, pitch: Math.max(-1.5, Math.min(1.5, pitch)) };
     else ignored.push('cam');
   }
-  if (s.view) readModes(qk, p, s, ignored, usable);
+  if (s.view) readModes(qk, p, s, ignored, usable, choices.views);
   return s;
 }

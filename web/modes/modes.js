@@ -15,6 +15,9 @@ import { forget as forgetPlot } from '../render/plot.js';
 
 const labels = { single: 'viewSingle', keys: 'viewKeys', rigid: 'viewRigid' };
 
+/** The modes this build of the package can show (the single-rotation page always). */
+export const availableViews = (qk) => ['single', ...(motionApi(qk) ? ['keys'] : []), ...(rigidApi(qk) ? ['rigid'] : [])];
+
 export function createModes(app, canvases) {
   const { qk, i18n } = app;
   const apis = { keys: motionApi(qk), rigid: rigidApi(qk) };
