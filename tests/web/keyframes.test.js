@@ -186,11 +186,12 @@ test('a key clicked on the timeline goes into the editor; typed Euler angles edi
   const edited = track(keys.map((k, i) => (i === 2 ? typed : k)));
   await typeT(page, 0.7);
   closeQ((await values(page)).spline.q, qk.rotationSpline(edited.t, edited.q, 2.8).rotation, 1e-14, 'the spline through the edited key');
-  // Undo brings the key back.
-  await page.keyboard.press('Control+Z');
-  await page.keyboard.press('Control+Z');
-  await frame(page);
   await shot(page, 'keys-03-edited.png');
+  // Undo steps back through t and the three fields typed: k₃ is the default again, in the URL and the editor.
+  for (let i = 0; i < 5; ++i) await page.keyboard.press('Control+Z');
+  await frame(page);
+  closeQ(quat(queryNumbers(await search(page), 'kq')[2]), keys[2], 1e-15, 'k₃ after undo');
+  closeQ(await readQ(page), keys[2], 1e-15, 'the editor after undo');
   quiet(seen);
   await page.close();
 });
@@ -251,6 +252,24 @@ test('scrubbing on the timeline moves t; a link with a broken track says so and 
   assert.match(await broken.page.textContent('#url-error'), /kt/);
   assert.deepEqual(queryNumbers(await search(broken.page), 'kt')[0], times);
   await broken.page.close();
+});
+
+test('Play runs over the track\'s time; the table follows', async () => {
+  const { page, seen } = await open();
+  const title = await page.textContent('#keys-at-title');
+  await page.click('#play');
+  await page.waitForSelector('#play[aria-pressed="true"]', { timeout: 2000 });
+  await page.waitForTimeout(600);
+  await page.click('#play');
+  await page.waitForSelector('#play[aria-pressed="false"]', { timeout: 2000 });
+  await frame(page);
+  assert.notEqual(await page.textContent('#keys-at-title'), title, 'the time shown moved');
+  // Paused, the table is exact again: quatkit's spline at the time the page's t stands for.
+  const t = Number(new URLSearchParams(await search(page)).get('t'));
+  const tr = track();
+  closeQ((await values(page)).spline.q, qk.rotationSpline(tr.t, tr.q, 4 * t).rotation, 1e-14, `the spline at t = ${t}`);
+  quiet(seen);
+  await page.close();
 });
 
 test('the keyframe mode in French', async () => {

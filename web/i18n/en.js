@@ -241,4 +241,6 @@ export default {
   skinDualQuat: 'dual-quaternion skinning',
   skinCaption: 'joint radius {r} ({percent} % of rest)',
   skinAria: 'Skinned cylinder: joint radius {linear} with linear blending, {dualQuat} with dual quaternions.',
+  keysViewHint: 'Drag (or focus it and use the arrow keys) to orbit. The pointer p traces the three interpolants through the keys; the object follows the C² spline, the wireframe is the selected key.',
+  rigidViewHint: 'Left ScLERP, right slerp + lerp: the box at t, the path of its corner (solid up to t), the two poses as wireframes and the screw axis (dashed). Drag to orbit.',
 };

@@ -251,4 +251,6 @@ export default {
   skinDualQuat: 'habillage par quaternions duaux',
   skinCaption: 'rayon à l\'articulation {r} ({percent} % du repos)',
   skinAria: 'Cylindre habillé : rayon à l\'articulation {linear} par mélange linéaire, {dualQuat} par quaternions duaux.',
+  keysViewHint: 'Faites glisser (ou donnez-lui le focus et utilisez les flèches) pour tourner autour. Le pointeur p trace les trois interpolations à travers les clés ; l\'objet suit la spline C², le fil de fer est la clé choisie.',
+  rigidViewHint: 'À gauche le ScLERP, à droite slerp + lerp : la boîte à t, le chemin de son coin (plein jusqu\'à t), les deux poses en fil de fer et l\'axe du vissage (en tirets). Faites glisser pour tourner autour.',
 };

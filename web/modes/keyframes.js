@@ -61,6 +61,8 @@ export function createKeyframesMode(app, canvases, api) {
   // ---- the plot card's own heading ----
   const plotTitle = h('h2', { class: 'mode-plot-title' });
   const plotHint = h('p', { class: 'hint mode-plot-hint' });
+  const viewHint = h('p', { class: 'hint mode-view-hint' });
+  canvases.viewCanvas.closest('.card').append(viewHint);
   const plotCard = canvases.plotCanvas.closest('.card');
   plotCard.prepend(plotTitle);
   plotCard.append(plotHint);
@@ -196,7 +198,7 @@ export function createKeyframesMode(app, canvases, api) {
   let shownKeysKey = '';
 
   return {
-    panels: [panel, valuesCard, plotTitle, plotHint],
+    panels: [panel, valuesCard, plotTitle, plotHint, viewHint],
     /** Called when the mode is entered: the editor shows the selected key. */
     enter() {
       const keys = keysOf();
@@ -262,6 +264,7 @@ export function createKeyframesMode(app, canvases, api) {
           lastTextKey = textKey;
           setText(atTitle, i18n.t('keysAtTitle', { time: fixed(time, 3), segment: `${keyName(segment)}–${keyName(segment + 1)}` }));
           setText(plotTitle, i18n.t('plotMotionTitle'));
+          setText(viewHint, i18n.t('keysViewHint'));
           setText(plotHint, i18n.t('plotMotionHint'));
           setText(atHint, i18n.t('keysAtHint'));
           [i18n.t('method'), 'q(t)', '|ω| (°/s)', '|α| (°/s²)'].forEach((t, i) => setText(head.children[i], t));

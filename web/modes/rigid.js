@@ -72,6 +72,8 @@ export function createRigidMode(app, canvases, api) {
 
   const plotTitle = h('h2', { class: 'mode-plot-title' });
   const plotHint = h('p', { class: 'hint mode-plot-hint' });
+  const viewHint = h('p', { class: 'hint mode-view-hint' });
+  canvases.viewCanvas.closest('.card').append(viewHint);
   const plotCard = canvases.plotCanvas.closest('.card');
   plotCard.prepend(plotTitle);
   plotCard.append(plotHint);
@@ -190,7 +192,7 @@ export function createRigidMode(app, canvases, api) {
   const poseText = (p) => `${displayMinus(qk.format(p.rotation, 'sheet', 4))}, t = (${asArray(p.translation).map((v) => fixed(v, 3)).join(', ')})`;
 
   return {
-    panels: [panel, valuesCard, plotTitle, plotHint],
+    panels: [panel, valuesCard, plotTitle, plotHint, viewHint],
     enter: () => ({}),
     /** The texts in the page's language (called while the mode is off too). */
     translate: () => renderPanel(true),
@@ -250,6 +252,7 @@ export function createRigidMode(app, canvases, api) {
           textKey = tk;
           setText(atTitle, i18n.t('rigidAtTitle', { t: fixed(state.t, 3) }));
           setText(plotTitle, i18n.t('skinTitle'));
+          setText(viewHint, i18n.t('rigidViewHint'));
           setText(plotHint, i18n.t('skinHint'));
           setText(out.sclerp.dt, i18n.t('methodSclerp'));
           setText(out.separate.dt, i18n.t('methodSeparate'));
