@@ -25,7 +25,7 @@ import { draw as drawScene } from './render/scene.js';
 import { draw as drawPlot } from './render/plot.js';
 import { defaultCamera } from './render/camera.js';
 import { startLoop } from './render/loop.js';
-import { createModes, availableViews } from './modes/modes.js';
+import { createModes, loadModeApis, availableViews } from './modes/modes.js';
 import { defaultKeys } from './model/keyframes.js';
 
 const i18n = createI18n(preferredLanguage(navigator.languages));
@@ -42,6 +42,7 @@ try {
 }
 
 const eulerConventions = qk.eulerConventions; // the 24, in scipy's notation
+const modeApis = await loadModeApis(qk); // the keyframe and rigid-motion functions (null where this build has none)
 
 /** The defaults: a 30° turn about x and a 150° turn about (−1, 2, 1), far enough apart for slerp and nlerp to differ visibly. */
 const defaults = {
@@ -73,7 +74,7 @@ const defaults = {
 
 /** The one state object.  A quaternion the page cannot show (zero, or too large) is refused like any malformed value. */
 const ignoredInUrl = [];
-const state = fromQuery(qk, location.search, defaults, { eulerConventions, languages, views: availableViews(qk) }, ignoredInUrl, (q) => usable(qk, q));
+const state = fromQuery(qk, location.search, defaults, { eulerConventions, languages, views: availableViews(modeApis) }, ignoredInUrl, (q) => usable(qk, q));
 for (const k of ['q1', 'q2']) if (state.keepNormalized && !qk.isUnit(state[k])) state[k] = qk.normalize(state[k]);
 // The state lives in the query; a fragment is not understood either.
 if (location.hash !== '') ignoredInUrl.push('#');
@@ -305,7 +306,7 @@ Object.assign(plotOffset, { left: plotCanvas.offsetLeft, top: plotCanvas.offsetT
 const viewCtx = viewCanvas.getContext('2d', { alpha: false }); // opaque: nothing to blend behind it
 const plotCtx = plotCanvas.getContext('2d', { alpha: false });
 bindOrbit(viewCanvas, app);
-const modes = createModes(app, { viewCanvas, plotCanvas, viewCtx, plotCtx, viewSize, plotSize, plotCursor, plotOffset });
+const modes = createModes(app, { viewCanvas, plotCanvas, viewCtx, plotCtx, viewSize, plotSize, plotCursor, plotOffset }, modeApis);
 // The skip link focuses the view itself (and leaves the URL alone: it holds the state, not a fragment).
 document.querySelector('.skip-link').addEventListener('click', (e) => {
   e.preventDefault();

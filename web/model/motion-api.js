@@ -4,7 +4,7 @@
 // entry's object.  Switching is this one module.
 const needed = ['sampleTrack', 'rotationSpline', 'angularVelocities'];
 
-/** The motion functions of `qk`, or null when this build of the package has none (the keyframe mode then says so). */
-export function motionApi(qk) {
+/** Resolves to the motion functions, or to null when this build of the package has none (the keyframe mode is then offered disabled). */
+export async function loadMotionApi(qk) {
   return needed.every((name) => typeof qk[name] === 'function') ? qk : null;
 }

@@ -7,20 +7,24 @@
 // (body[data-view]).  A mode whose functions this build of the package lacks
 // is offered disabled.
 import { h, setText } from '../ui/dom.js';
-import { motionApi } from '../model/motion-api.js';
-import { rigidApi } from '../model/rigid-api.js';
+import { loadMotionApi } from '../model/motion-api.js';
+import { loadRigidApi } from '../model/rigid-api.js';
 import { createKeyframesMode } from './keyframes.js';
 import { createRigidMode } from './rigid.js';
 import { forget as forgetPlot } from '../render/plot.js';
 
 const labels = { single: 'viewSingle', keys: 'viewKeys', rigid: 'viewRigid' };
 
-/** The modes this build of the package can show (the single-rotation page always). */
-export const availableViews = (qk) => ['single', ...(motionApi(qk) ? ['keys'] : []), ...(rigidApi(qk) ? ['rigid'] : [])];
+/** The modes' functions from the package: { keys, rigid }, null for those this build lacks. */
+export async function loadModeApis(qk) {
+  const [keys, rigid] = await Promise.all([loadMotionApi(qk), loadRigidApi(qk)]);
+  return { keys, rigid };
+}
+/** The modes the package's functions allow (the single-rotation page always). */
+export const availableViews = (apis) => ['single', ...Object.keys(apis).filter((v) => apis[v] !== null)];
 
-export function createModes(app, canvases) {
-  const { qk, i18n } = app;
-  const apis = { keys: motionApi(qk), rigid: rigidApi(qk) };
+export function createModes(app, canvases, apis) {
+  const { i18n } = app;
   const modes = {
     keys: apis.keys && createKeyframesMode(app, canvases, apis.keys),
     rigid: apis.rigid && createRigidMode(app, canvases, apis.rigid),
