@@ -196,6 +196,20 @@ test('a key clicked on the timeline goes into the editor; typed Euler angles edi
   await page.close();
 });
 
+test('the text and axis–angle editors edit the selected key too', async () => {
+  const { page, seen } = await open();
+  await page.click('.timeline-key[data-key="0"]');
+  await typeField(page, '#q1-text', '[0.5, 0.5, 0.5, 0.5]');
+  closeQ(quat(queryNumbers(await search(page), 'kq')[0]), { w: 0.5, x: 0.5, y: 0.5, z: 0.5 }, 0, 'k₁ from the text field');
+  await page.click('.timeline-key[data-key="3"]');
+  await typeFields(page, ['#q1-axis-x', '#q1-axis-y', '#q1-axis-z', '#q1-angle'], ['0', '1', '0', '45']);
+  const query = await search(page);
+  closeQ(quat(queryNumbers(query, 'kq')[3]), axisAngle([0, 1, 0], deg(45)), 1e-15, 'k₄ from axis and angle');
+  closeQ(quat(queryNumbers(query, 'kq')[0]), { w: 0.5, x: 0.5, y: 0.5, z: 0.5 }, 0, 'k₁ kept');
+  quiet(seen);
+  await page.close();
+});
+
 test('keys are added, timed and removed; a time out of order is refused', async () => {
   const { page, seen } = await open();
   await page.click('.timeline-key[data-key="0"]');
