@@ -32,6 +32,8 @@ const i18n = createI18n(preferredLanguage(navigator.languages));
 i18n.apply();
 const status = document.getElementById('status');
 
+// quatkit/motion and quatkit/rigid (the keyframe and rigid-motion modes), loaded beside the main module (null if one cannot load).
+const modeApisLoading = loadModeApis();
 let qk;
 try {
   qk = await createQuatkit();
@@ -42,7 +44,7 @@ try {
 }
 
 const eulerConventions = qk.eulerConventions; // the 24, in scipy's notation
-const modeApis = await loadModeApis(qk); // the keyframe and rigid-motion functions (null where this build has none)
+const modeApis = await modeApisLoading;
 
 /** The defaults: a 30° turn about x and a 150° turn about (−1, 2, 1), far enough apart for slerp and nlerp to differ visibly. */
 const defaults = {

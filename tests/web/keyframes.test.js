@@ -2,22 +2,18 @@
 // the keyboard, keys clicked on the timeline and edited in the q₁ editor
 // field by field, keys added and removed, times typed, t typed.  What the
 // page prints and draws is checked against quatkit computed here in Node
-// from dist/ (sampleTrack, rotationSpline), against finite differences taken
+// from dist/ (quatkit/motion's sampleTrack and rotationSpline), against finite differences taken
 // here, and against rotations written out from their definitions
 // (support/rotations.js) — never against the page's own numbers.
-import { test, before } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { createQuatkit } from 'quatkit';
+import * as motion from 'quatkit/motion';
 import { servedPlayground } from './support/served-playground.js';
 import { frame, readQ, search, screenshot as shot, assertQuiet as quiet } from './support/page-reading.js';
 import { deg, axisAngle, euler, difference, rotationAngle } from './support/rotations.js';
 import { typeField, typeFields, typeT, chooseMode, queryNumbers } from './support/modes.js';
 
-let qk;
 const playground = servedPlayground();
-before(async () => {
-  qk = await createQuatkit();
-});
 
 // The page's default track, written out here.
 const times = [0, 1, 2.5, 4];
@@ -43,7 +39,7 @@ async function values(page) {
 }
 /** |ω| (°/s) of a track method at `time`, by a central difference taken here on quatkit's sampleTrack (h = 10⁻⁵ s). */
 function speedByDifference(tr, method, time, h = 1e-5) {
-  const [a, b] = [time - h, time + h].map((t) => qk.sampleTrack(tr.t, tr.q, t, { method }));
+  const [a, b] = [time - h, time + h].map((t) => motion.sampleTrack(tr.t, tr.q, t, { method }));
   return toDeg(rotationAngle(a, b) / (2 * h));
 }
 const open = (query = '?view=keys') => playground.open(query);
@@ -83,13 +79,13 @@ test('the values printed at t are quatkit\'s: sampleTrack (slerp, squad) and rot
     await typeT(page, t);
     const time = t * 4; // t₀ = 0, t_N = 4
     const v = await values(page);
-    const spline = qk.rotationSpline(tr.t, tr.q, time);
+    const spline = motion.rotationSpline(tr.t, tr.q, time);
     closeQ(v.spline.q, spline.rotation, 1e-14, `spline at ${time}`);
     const norm = (u) => Math.hypot(u.x, u.y, u.z);
     close(v.spline.speed, toDeg(norm(spline.angularVelocity)), 1e-12, `spline |ω| at ${time}`);
     close(v.spline.accel, toDeg(norm(spline.angularAcceleration)), 1e-12, `spline |α| at ${time}`);
     for (const method of ['slerp', 'squad']) {
-      closeQ(v[method].q, qk.sampleTrack(tr.t, tr.q, time, { method }), 1e-14, `${method} at ${time}`);
+      closeQ(v[method].q, motion.sampleTrack(tr.t, tr.q, time, { method }), 1e-14, `${method} at ${time}`);
       close(v[method].speed, speedByDifference(tr, method, time), 1e-6, `${method} |ω| at ${time}`);
     }
     // Slerp turns at a constant rate on each segment: the angle between its keys over the interval.
@@ -122,7 +118,7 @@ test('at a key: slerp\'s speed jumps, squad\'s acceleration jumps, the C² splin
   // The spline's own change over those 8 ms (quatkit in Node): its α is continuous, so this is all there is.
   const tr = track();
   const a = (time) => {
-    const u = qk.rotationSpline(tr.t, tr.q, time).angularAcceleration;
+    const u = motion.rotationSpline(tr.t, tr.q, time).angularAcceleration;
     return toDeg(Math.hypot(u.x, u.y, u.z));
   };
   close(jump('spline', 'accel'), Math.abs(a(2.496) - a(2.504)), 1e-9, 'the spline\'s change over the key');
@@ -137,7 +133,7 @@ test('the plot draws the spline\'s |ω| where quatkit puts it', async () => {
   const [speedTop, , left, top, right, bottom] = (await page.$eval('#plot', (c) => c.dataset.motionScale)).split(' ').map(Number);
   const tr = track();
   const points = [0.5, 1.75, 3.2].map((time) => {
-    const w = qk.rotationSpline(tr.t, tr.q, time).angularVelocity;
+    const w = motion.rotationSpline(tr.t, tr.q, time).angularVelocity;
     const v = toDeg(Math.hypot(w.x, w.y, w.z));
     return { time, v, x: Math.round(left + ((right - left) * time) / 4), y: bottom - ((bottom - top) * v) / speedTop };
   });
@@ -185,7 +181,7 @@ test('a key clicked on the timeline goes into the editor; typed Euler angles edi
   // And the track the page computes with is the edited one (quatkit in Node on the URL's keys):
   const edited = track(keys.map((k, i) => (i === 2 ? typed : k)));
   await typeT(page, 0.7);
-  closeQ((await values(page)).spline.q, qk.rotationSpline(edited.t, edited.q, 2.8).rotation, 1e-14, 'the spline through the edited key');
+  closeQ((await values(page)).spline.q, motion.rotationSpline(edited.t, edited.q, 2.8).rotation, 1e-14, 'the spline through the edited key');
   await shot(page, 'keys-03-edited.png');
   // Undo steps back through t and the three fields typed: k₃ is the default again, in the URL and the editor.
   for (let i = 0; i < 5; ++i) await page.keyboard.press('Control+Z');
@@ -219,8 +215,8 @@ test('keys are added, timed and removed; a time out of order is refused', async 
   assert.deepEqual(queryNumbers(query, 'kt')[0], [0, 0.5, 1, 2.5, 4]);
   // The new key lies on the slerp track, where it was added (quatkit's sampleTrack in Node).
   const tr = track();
-  closeQ(quat(queryNumbers(query, 'kq')[1]), qk.sampleTrack(tr.t, tr.q, 0.5), 1e-15, 'the new key');
-  closeQ(await readQ(page), qk.sampleTrack(tr.t, tr.q, 0.5), 1e-15, 'the editor shows the new key');
+  closeQ(quat(queryNumbers(query, 'kq')[1]), motion.sampleTrack(tr.t, tr.q, 0.5), 1e-15, 'the new key');
+  closeQ(await readQ(page), motion.sampleTrack(tr.t, tr.q, 0.5), 1e-15, 'the editor shows the new key');
   assert.equal(await page.$$eval('.timeline-key', (b) => b.length), 5);
   // Its time: typed; beyond its neighbour it is refused and nothing changes.
   await typeField(page, '#key-time', '1.5');
@@ -281,7 +277,7 @@ test('Play runs over the track\'s time; the table follows', async () => {
   // Paused, the table is exact again: quatkit's spline at the time the page's t stands for.
   const t = Number(new URLSearchParams(await search(page)).get('t'));
   const tr = track();
-  closeQ((await values(page)).spline.q, qk.rotationSpline(tr.t, tr.q, 4 * t).rotation, 1e-14, `the spline at t = ${t}`);
+  closeQ((await values(page)).spline.q, motion.rotationSpline(tr.t, tr.q, 4 * t).rotation, 1e-14, `the spline at t = ${t}`);
   quiet(seen);
   await page.close();
 });

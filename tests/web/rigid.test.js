@@ -2,12 +2,13 @@
 // by the keyboard, translations typed field by field beside the two rotation
 // editors, t typed, the skinning demo's twist and bend typed and stepped by
 // the keyboard.  What the page prints is checked against quatkit computed
-// here in Node from dist/ (sclerp, toScrew), against lerp, cross products and
+// here in Node from dist/ (quatkit/rigid's sclerp and toScrew, quatkit's slerp), against lerp, cross products and
 // the candy-wrapper radius r |cos(θ/2)| written out here — never against the
 // page's own numbers.
 import { test, before } from 'node:test';
 import assert from 'node:assert/strict';
 import { createQuatkit } from 'quatkit';
+import * as rigid from 'quatkit/rigid';
 import { servedPlayground } from './support/served-playground.js';
 import { search, screenshot as shot, assertQuiet as quiet } from './support/page-reading.js';
 import { deg, axisAngle, difference } from './support/rotations.js';
@@ -70,12 +71,12 @@ test('typed translations and t: ScLERP is quatkit\'s sclerp, the other slerp wit
   await typeFields(page, translationFields('p1'), ['0.2', '0', '-0.3']);
   await typeFields(page, translationFields('p2'), ['1', '−0.5', '0,8']); // a typographic minus and a decimal comma are read too
   assert.deepEqual(queryNumbers(await search(page), 'p2')[0], [1, -0.5, 0.8]);
-  const a = qk.makePose(q1, [0.2, 0, -0.3]);
-  const b = qk.makePose(q2, [1, -0.5, 0.8]);
+  const a = rigid.makePose(q1, [0.2, 0, -0.3]);
+  const b = rigid.makePose(q2, [1, -0.5, 0.8]);
   for (const t of [0.4, 0.85]) {
     await typeT(page, t);
     const v = await printed(page);
-    const s = qk.sclerp(a, b, t);
+    const s = rigid.sclerp(a, b, t);
     closeQ(asPose(v.sclerp).rotation, s.rotation, 1e-14, `ScLERP's rotation at ${t}`);
     closeV(v.sclerp.slice(4), vec(s.translation), 1e-14, `ScLERP's translation at ${t}`);
     closeQ(asPose(v.separate).rotation, qk.slerp(q1, q2, t, 'shortest'), 1e-14, `slerp at ${t}`);
@@ -87,7 +88,7 @@ test('typed translations and t: ScLERP is quatkit\'s sclerp, the other slerp wit
     assert.ok(Math.abs(v.gap - gap) < 1e-12 && gap > 0.05, `the positions differ by ${gap}`);
   }
   // The screw taking pose 1 to pose 2 in world coordinates (b a⁻¹), and its axis point l × m.
-  const screw = qk.toScrew(qk.composePoses(b, qk.invertPose(a)));
+  const screw = rigid.toScrew(rigid.composePoses(b, rigid.invertPose(a)));
   const v = await printed(page);
   assert.ok(Math.abs(v.screw.angle - screw.angle) < 1e-14);
   assert.ok(Math.abs(v.screw.displacement - screw.displacement) < 1e-14);

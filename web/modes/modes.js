@@ -16,8 +16,8 @@ import { forget as forgetPlot } from '../render/plot.js';
 const labels = { single: 'viewSingle', keys: 'viewKeys', rigid: 'viewRigid' };
 
 /** The modes' functions from the package: { keys, rigid }, null for those this build lacks. */
-export async function loadModeApis(qk) {
-  const [keys, rigid] = await Promise.all([loadMotionApi(qk), loadRigidApi(qk)]);
+export async function loadModeApis() {
+  const [keys, rigid] = await Promise.all([loadMotionApi(), loadRigidApi()]);
   return { keys, rigid };
 }
 /** The modes the package's functions allow (the single-rotation page always). */
