@@ -32,8 +32,8 @@ const i18n = createI18n(preferredLanguage(navigator.languages));
 i18n.apply();
 const status = document.getElementById('status');
 
-// quatkit/motion and quatkit/rigid (the keyframe and rigid-motion modes), loaded beside the main module (null if one cannot load).
-const modeApisLoading = loadModeApis();
+// The functions of the mode the link asks for (quatkit/motion or quatkit/rigid, web/modes/), loaded beside the main module.
+const modeApisLoading = loadModeApis(new URLSearchParams(location.search).get('view'));
 let qk;
 try {
   qk = await createQuatkit();

@@ -48,7 +48,10 @@ test('the mode switch, driven by the keyboard, opens the keyframe mode; its URL 
   const { page, seen } = await playground.open('');
   assert.equal(await page.$eval('body', (b) => b.dataset.view), 'single');
   assert.ok(!(await search(page)).includes('view='), 'the single-rotation page writes no mode parameter');
+  const wasm = () => seen.responses.filter((r) => r.url.endsWith('.wasm')).map((r) => r.url.replace(/^.*\/(quatkit\w*?)_(simd|scalar).*$/, '$1'));
+  assert.deepEqual(wasm(), ['quatkit'], 'the single-rotation page loads the main module only');
   await chooseMode(page, 'keys');
+  assert.deepEqual(wasm(), ['quatkit', 'quatkit_motion'], 'the keyframe mode loads quatkit/motion\'s module, not quatkit/rigid\'s');
   const query = await search(page);
   const p = new URLSearchParams(query);
   assert.equal(p.get('view'), 'keys');

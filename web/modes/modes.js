@@ -4,8 +4,10 @@
 // A mode owns the 3-D view and the plot canvas while it is on: its paint()
 // draws them (main.js then skips its own), and its panels are shown; the
 // page's single-rotation panels it does not use are hidden by style.css
-// (body[data-view]).  A mode whose functions this build of the package lacks
-// is offered disabled.
+// (body[data-view]).  A mode's functions (quatkit/motion, quatkit/rigid, each
+// its own WebAssembly module) are loaded when it is first needed — by the
+// link, or by the switch — so the single-rotation page downloads no module
+// but its own; a mode whose entry cannot load is offered disabled.
 import { h, setText } from '../ui/dom.js';
 import { loadMotionApi } from '../model/motion-api.js';
 import { loadRigidApi } from '../model/rigid-api.js';
@@ -14,33 +16,54 @@ import { createRigidMode } from './rigid.js';
 import { forget as forgetPlot } from '../render/plot.js';
 
 const labels = { single: 'viewSingle', keys: 'viewKeys', rigid: 'viewRigid' };
+const loaders = { keys: loadMotionApi, rigid: loadRigidApi };
+const factories = { keys: createKeyframesMode, rigid: createRigidMode };
 
-/** The modes' functions from the package: { keys, rigid }, null for those this build lacks. */
-export async function loadModeApis() {
-  const [keys, rigid] = await Promise.all([loadMotionApi(), loadRigidApi()]);
-  return { keys, rigid };
+/** The functions of the mode `view` (only that one), as { [view]: api or null }; {} for the single-rotation page. */
+export async function loadModeApis(view) {
+  return view in loaders ? { [view]: await loaders[view]() } : {};
 }
-/** The modes the package's functions allow (the single-rotation page always). */
-export const availableViews = (apis) => ['single', ...Object.keys(apis).filter((v) => apis[v] !== null)];
+/** The modes a link may open: all but those whose entry failed to load (null in `apis`). */
+export const availableViews = (apis) => ['single', ...Object.keys(loaders).filter((v) => apis[v] !== null)];
 
 export function createModes(app, canvases, apis) {
   const { i18n } = app;
-  const modes = {
-    keys: apis.keys && createKeyframesMode(app, canvases, apis.keys),
-    rigid: apis.rigid && createRigidMode(app, canvases, apis.rigid),
+  const modes = {};
+  const make = (view) => {
+    modes[view] = factories[view](app, canvases, apis[view]);
+    modes[view].translate();
+    return modes[view];
   };
-  if (!modes[app.state.view] && app.state.view !== 'single') app.state.view = 'single';
+  if (apis[app.state.view]) make(app.state.view);
+  else app.state.view = 'single';
 
   const caption = h('span');
-  const select = h('select', { id: 'view-mode' }, ...Object.keys(labels).map((v) => h('option', { value: v, disabled: v !== 'single' && !modes[v] })));
+  const select = h('select', { id: 'view-mode' }, ...Object.keys(labels).map((v) => h('option', { value: v, disabled: apis[v] === null })));
   document.querySelector('.top-controls').prepend(h('label', { class: 'field-inline view-mode' }, caption, select));
+  /** The mode `view`, loading its functions the first time; null if they cannot load (its option is then disabled). */
+  async function ensure(view) {
+    if (view === 'single' || modes[view]) return modes[view] ?? null;
+    if (!(view in apis)) apis[view] = await loaders[view]();
+    if (apis[view] === null) {
+      select.querySelector(`option[value="${view}"]`).disabled = true;
+      lang = null; // relabel the options
+      app.repaint();
+      return null;
+    }
+    return modes[view] ?? make(view);
+  }
 
   // The q₁ of the single-rotation mode, kept while the keyframe mode uses the editor for its keys.
   let singleQ1 = null;
-  select.addEventListener('change', () => {
+  select.addEventListener('change', async () => {
     const from = app.state.view;
     const to = select.value;
-    const patch = { view: to, ...(modes[to]?.enter() ?? {}) };
+    const mode = await ensure(to);
+    if (to !== 'single' && mode === null) {
+      select.value = from;
+      return;
+    }
+    const patch = { view: to, ...(mode?.enter() ?? {}) };
     if (to === 'keys') singleQ1 = from === 'keys' ? singleQ1 : app.state.q1;
     else if (from === 'keys' && singleQ1) patch.q1 = singleQ1;
     app.update(patch);
@@ -70,7 +93,13 @@ export function createModes(app, canvases, apis) {
         for (const mode of Object.values(modes)) mode?.translate();
       }
       if (select.value !== view) select.value = view;
-      return view === 'single' ? false : modes[view].paint(frame);
+      if (view === 'single') return false;
+      if (!modes[view]) {
+        // (undo or redo back into a mode not loaded yet: the single-rotation page until it is)
+        ensure(view).then((mode) => (mode ? app.repaint() : app.update({ view: 'single' })));
+        return false;
+      }
+      return modes[view].paint(frame);
     },
   };
 }

@@ -32,7 +32,7 @@ export async function chooseMode(page, view) {
   const to = views.indexOf(view);
   await page.focus('#view-mode');
   for (let i = from; i !== to; i += Math.sign(to - from)) await page.keyboard.press(to > from ? 'ArrowDown' : 'ArrowUp');
-  await page.waitForSelector(`body[data-view="${view}"]`, { timeout: 2000 });
+  await page.waitForSelector(`body[data-view="${view}"]`, { timeout: 10_000 }); // (the first time, after its module loads)
   await frame(page);
 }
 
