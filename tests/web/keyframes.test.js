@@ -238,9 +238,12 @@ test('keys are added, timed and removed; a time out of order is refused', async 
   query = await search(page);
   assert.deepEqual(queryNumbers(query, 'kt')[0], [0, 0.25, 1, 2.5, 4]);
   await page.click('#key-add');
+  await frame(page); // (the buttons are enabled or disabled as the page paints)
   assert.equal(await page.isDisabled('#key-add'), true, 'six keys at most');
-  for (let n = 6; n > 3; --n) await page.click('#key-remove');
-  await frame(page);
+  for (let n = 6; n > 3; --n) {
+    await page.click('#key-remove');
+    await frame(page);
+  }
   assert.equal(await page.$$eval('.timeline-key', (b) => b.length), 3);
   assert.equal(await page.isDisabled('#key-remove'), true, 'three keys at least');
   assert.equal(queryNumbers(await search(page), 'kt')[0].length, 3);

@@ -55,10 +55,14 @@ export function createModes(app, canvases, apis) {
 
   // The q₁ of the single-rotation mode, kept while the keyframe mode uses the editor for its keys.
   let singleQ1 = null;
+  let choosing = null; // the option chosen whose module is loading (the paint leaves the switch alone meanwhile)
   select.addEventListener('change', async () => {
-    const from = app.state.view;
     const to = select.value;
+    choosing = to;
     const mode = await ensure(to);
+    if (choosing !== to) return; // passed over while its module loaded (arrowing through the options): the later choice wins
+    choosing = null;
+    const from = app.state.view;
     if (to !== 'single' && mode === null) {
       select.value = from;
       return;
@@ -92,7 +96,7 @@ export function createModes(app, canvases, apis) {
         for (const o of select.options) setText(o, i18n.t(labels[o.value]) + (o.disabled ? ` ${i18n.t('viewUnavailable')}` : ''));
         for (const mode of Object.values(modes)) mode?.translate();
       }
-      if (select.value !== view) select.value = view;
+      if (choosing === null && select.value !== view) select.value = view;
       if (view === 'single') return false;
       if (!modes[view]) {
         // (undo or redo back into a mode not loaded yet: the single-rotation page until it is)
