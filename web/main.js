@@ -29,11 +29,15 @@ import { draw as drawScene } from './render/scene.js';
 import { draw as drawPlot } from './render/plot.js';
 import { defaultCamera } from './render/camera.js';
 import { startLoop } from './render/loop.js';
+import { createModes, loadModeApis, availableViews } from './modes/modes.js';
+import { defaultKeys } from './model/keyframes.js';
 
 const i18n = createI18n(preferredLanguage(navigator.languages));
 i18n.apply();
 const status = document.getElementById('status');
 
+// The functions of the mode the link asks for (quatkit/motion or quatkit/rigid, web/modes/), loaded beside the main module.
+const modeApisLoading = loadModeApis(new URLSearchParams(location.search).get('view'));
 let qk;
 try {
   qk = await createQuatkit();
@@ -44,6 +48,7 @@ try {
 }
 
 const eulerConventions = qk.eulerConventions; // the 24, in scipy's notation
+const modeApis = await modeApisLoading;
 
 /** The defaults: a 30° turn about x and a 150° turn about (−1, 2, 1), far enough apart for slerp and nlerp to differ visibly. */
 const defaults = {
@@ -67,11 +72,15 @@ const defaults = {
   order: 'wxyz', // component order of text and arrays
   angleUnit: 'deg',
   matrixLayout: 'column', // or 'row': matrices shown (and copied) for row vectors, transposed
+  // The modes (web/modes/): 'single' (this page), 'keys' (keyframes), 'rigid' (rigid motion), and their own state.
+  view: 'single',
+  keys: defaultKeys(qk, (d) => radians(qk, d)),
+  rigid: { p1: [0, 0, 0], p2: [-0.8, 1.8, 0.4], twist: 150, bend: 30 },
 };
 
 /** The one state object.  A quaternion the page cannot show (zero, or too large) is refused like any malformed value. */
 const ignoredInUrl = [];
-const state = fromQuery(qk, location.search, defaults, { eulerConventions, languages }, ignoredInUrl, (q) => usable(qk, q));
+const state = fromQuery(qk, location.search, defaults, { eulerConventions, languages, views: availableViews(modeApis) }, ignoredInUrl, (q) => usable(qk, q));
 for (const k of ['q1', 'q2']) if (state.keepNormalized && !qk.isUnit(state[k])) state[k] = qk.normalize(state[k]);
 // The state lives in the query; a fragment is not understood either.
 if (location.hash !== '') ignoredInUrl.push('#');
@@ -308,6 +317,7 @@ const plotCtx = plotCanvas.getContext('2d', { alpha: false });
 // The pictures' pointers first: a drag on v's handle or in arcball mode is theirs, the rest orbits.
 const pictures = createPictures(app, { view: viewCanvas, space: document.getElementById('qspace'), currentOf, paths });
 bindOrbit(viewCanvas, app);
+const modes = createModes(app, { viewCanvas, plotCanvas, viewCtx, plotCtx, viewSize, plotSize, plotCursor, plotOffset }, modeApis);
 // The skip link focuses the view itself (and leaves the URL alone: it holds the state, not a fragment).
 document.querySelector('.skip-link').addEventListener('click', (e) => {
   e.preventDefault();
@@ -404,6 +414,7 @@ function paint() {
     }
   }
 
+  if (modes.paint({ force, textDue })) return countFrame(started); // the keyframe or rigid-motion mode drew the canvases
   const sampledPaths = paths();
   const shown = methods.filter((m) => state.paths[m]);
   const overlay = pictures.prepare(subjectQ, viewSize);
@@ -437,7 +448,11 @@ function paint() {
   if (plotCanvas.dataset.peaks !== peaks) plotCanvas.dataset.peaks = peaks;
   const plotLabel = `${i18n.t('plotAria')} ${i18n.t('plotScale', { top: scale.top, step: scale.step })}`;
   if (plotCanvas.getAttribute('aria-label') !== plotLabel) plotCanvas.setAttribute('aria-label', plotLabel);
-  // For anyone measuring (the browser tests do): frames painted, last paint's cost.
+  countFrame(started);
+}
+
+/** For anyone measuring (the browser tests do): frames painted, last paint's cost. */
+function countFrame(started) {
   document.body.dataset.frame = String(Number(document.body.dataset.frame ?? 0) + 1);
   document.body.dataset.paintMs = (performance.now() - started).toFixed(2);
 }
