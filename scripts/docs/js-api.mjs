@@ -219,13 +219,15 @@ export function apiOwners(api) {
 
 /**
  * The functions and values of the runtime API, once by name (index.d.cts repeats createQuatkit; the
- * first file's declaration wins): the members of the API interfaces and the top-level functions,
+ * ES file's declaration wins): the members of the API interfaces and the top-level functions,
  * constants and classes.
  */
 export function apiFunctions(api) {
   const owners = apiOwners(api);
   const byName = new Map();
-  for (const f of api.files) {
+  // The ES declarations first: motion.d.cts sorts before motion.d.ts, and the require() face repeats only the loader.
+  const files = [...api.files.filter((f) => !f.file.endsWith('.d.cts')), ...api.files.filter((f) => f.file.endsWith('.d.cts'))];
+  for (const f of files) {
     for (const d of f.declarations) {
       const isApi = d.owner ? owners.has(d.owner) : ['function', 'const', 'class'].includes(d.kind);
       if (isApi && !byName.has(d.name)) byName.set(d.name, d);

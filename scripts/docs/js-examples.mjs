@@ -11,15 +11,28 @@ import { execFileSync } from 'node:child_process';
 import { mkdirSync, rmSync, writeFileSync } from 'node:fs';
 import path from 'node:path';
 import { pathToFileURL, fileURLToPath } from 'node:url';
-import { readJsApi, valueNames } from './js-api.mjs';
+import { readDeclarationFile, readJsApi, valueNames } from './js-api.mjs';
 
 const root = fileURLToPath(new URL('../..', import.meta.url));
 
-/** The import line an example needs: the names of its entry that it uses. */
-export function importLine(code, names, specifier) {
+/** The value names of the main entry (quatkit.d.ts), read once: what an area entry's example may also use. */
+let mainNames = null;
+const mainEntryNames = () => (mainNames ??= valueNames(readDeclarationFile(path.join(root, 'wasm', 'quatkit.d.ts'))));
+
+/**
+ * The import lines an example needs: the names of its entry that it uses, and
+ * — for an area entry ('quatkit/motion', 'quatkit/rigid') — the names of the
+ * main entry it uses besides (fromAxisAngle, …), from 'quatkit', as a user
+ * writes them.  A main-entry name used as an object key (`scale: […]`) is not an import.
+ */
+export function importLine(code, names, specifier, main = specifier === 'quatkit' ? [] : mainEntryNames()) {
   if (/^\s*import\b/m.test(code)) return '';
-  const used = names.filter((n) => n !== 'default' && new RegExp(`(?<![\\w.$])${n}\\b`).test(code.replace(/\/\/.*$/gm, '').replaceAll('...', ' ')));
-  return used.length ? `import { ${used.join(', ')} } from '${specifier}';\n` : '';
+  const text = code.replace(/\/\/.*$/gm, '').replaceAll('...', ' ');
+  const uses = (n, key = '') => n !== 'default' && new RegExp(`(?<![\\w.$])${n}\\b${key}`).test(text);
+  const used = names.filter((n) => uses(n));
+  const own = new Set(names);
+  const alsoMain = main.filter((n) => !own.has(n) && uses(n, '(?!\\s*:)'));
+  return [[used, specifier], [alsoMain, 'quatkit']].map(([list, from]) => (list.length ? `import { ${list.join(', ')} } from '${from}';\n` : '')).join('');
 }
 
 /** Every example of the JS API: { id, title, file, line, specifier, source (what runs), expected }. */
