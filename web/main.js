@@ -11,7 +11,7 @@ import { createAlgebra } from './ui/algebra.js';
 import { createCopy } from './ui/copy.js';
 import { bindOrbit } from './ui/orbit.js';
 import { fitCanvas } from './ui/canvas.js';
-import { setText, show } from './ui/dom.js';
+import { setText, setValue, setChecked, setAttr, setData, show } from './ui/dom.js';
 import { fixed } from './ui/numbers.js';
 import { degrees, radians } from './ui/angles.js';
 import { measure, usable } from './model/measure.js';
@@ -339,14 +339,13 @@ function paint() {
   forceInputs = false;
 
   if (!urlNote.hidden) setText(urlNote, i18n.t('urlIgnored', { names: ignoredNames }));
-  keep.checked = state.keepNormalized;
-  mat4.checked = state.show4x4;
-  lang.value = state.lang;
-  const benchHref = state.lang === 'en' ? './bench.html' : `./bench.html?lang=${state.lang}`;
-  if (benchLink.getAttribute('href') !== benchHref) benchLink.setAttribute('href', benchHref);
-  euler.value = state.eulerSeq;
-  if (angleUnit.value !== state.angleUnit) angleUnit.value = state.angleUnit;
-  if (matrixLayout.value !== state.matrixLayout) matrixLayout.value = state.matrixLayout;
+  setChecked(keep, state.keepNormalized);
+  setChecked(mat4, state.show4x4);
+  setValue(lang, state.lang, true);
+  setAttr(benchLink, 'href', state.lang === 'en' ? './bench.html' : `./bench.html?lang=${state.lang}`);
+  setValue(euler, state.eulerSeq, true);
+  setValue(angleUnit, state.angleUnit, true);
+  setValue(matrixLayout, state.matrixLayout, true);
   if (undoButton.disabled === undoHistory.canUndo) undoButton.disabled = !undoHistory.canUndo;
   if (redoButton.disabled === undoHistory.canRedo) redoButton.disabled = !undoHistory.canRedo;
   renderEulerNames();
@@ -415,11 +414,9 @@ function paint() {
   // The scale drawn, for the tests and anyone inspecting the page (° per unit t; CSS pixels).
   const box = scale.box;
   const plotData = `${scale.top} ${scale.step} ${box.left} ${box.top} ${box.right} ${box.bottom}`;
-  if (plotCanvas.dataset.scale !== plotData) plotCanvas.dataset.scale = plotData;
-  const peaks = scale.peaks.map((p) => `${p.method}:${p.v}`).join(' '); // curves clipped at the top, and their peak
-  if (plotCanvas.dataset.peaks !== peaks) plotCanvas.dataset.peaks = peaks;
-  const plotLabel = `${i18n.t('plotAria')} ${i18n.t('plotScale', { top: scale.top, step: scale.step })}`;
-  if (plotCanvas.getAttribute('aria-label') !== plotLabel) plotCanvas.setAttribute('aria-label', plotLabel);
+  setData(plotCanvas, 'scale', plotData);
+  setData(plotCanvas, 'peaks', scale.peaks.map((p) => `${p.method}:${p.v}`).join(' ')); // curves clipped at the top, and their peak
+  setAttr(plotCanvas, 'aria-label', `${i18n.t('plotAria')} ${i18n.t('plotScale', { top: scale.top, step: scale.step })}`);
   // For anyone measuring (the browser tests do): frames painted, last paint's cost.
   document.body.dataset.frame = String(Number(document.body.dataset.frame ?? 0) + 1);
   document.body.dataset.paintMs = (performance.now() - started).toFixed(2);

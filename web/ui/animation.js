@@ -1,7 +1,7 @@
 // The interpolation controls: play/pause, the t scrubber (slider + number),
 // speed, loop or ping-pong, the shortest-path toggle, which paths are drawn
 // and which quaternion the object shows.
-import { setText, setValue } from './dom.js';
+import { setText, setValue, setChecked, setAttr } from './dom.js';
 import { showError } from './errors.js';
 import { fixed, parseNumber } from './numbers.js';
 
@@ -51,15 +51,15 @@ export function createAnimationControls(app) {
       const { state, i18n, qk } = app;
       setText(play, i18n.t(state.playing ? 'pause' : 'play'));
       if (tInvalid) showError(tError, i18n.t('notANumber'), [tNumber]);
-      play.setAttribute('aria-pressed', String(state.playing));
+      setAttr(play, 'aria-pressed', String(state.playing));
       setValue(tRange, String(state.t), true);
       setValue(tNumber, fixed(state.t, 3), force);
       setValue(speed, String(state.speed), force);
       setText(speedOut, i18n.t('speedOut', { speed: state.speed.toFixed(1) }));
       setValue(mode, state.mode, true);
-      shortest.checked = state.shortest;
+      setChecked(shortest, state.shortest);
       setValue(subject, state.subject, true);
-      for (const [k, box] of Object.entries(paths)) box.checked = state.paths[k];
+      for (const [k, box] of Object.entries(paths)) setChecked(box, state.paths[k]);
       const d = qk.dot(state.q1, state.q2);
       const key = state.shortest ? 'arcShortest' : d < 0 ? 'arcAsGiven' : 'arcAsGivenOk';
       setText(arcHint, i18n.t(key, { dot: fixed(d, 4) }));

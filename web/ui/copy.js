@@ -4,7 +4,7 @@
 // chosen layout), as Euler angles or axis–angle (in the chosen sequence and
 // unit), or the page's link (model/snippets.js).  The text is shown, then put on the
 // clipboard when the browser allows it.
-import { h, setText } from './dom.js';
+import { h, setText, setValue, setAttr } from './dom.js';
 import { copyFormats, snippet } from '../model/snippets.js';
 import { toUnit } from './angles.js';
 
@@ -69,8 +69,8 @@ export function createCopy(container, app) {
       setText(title, i18n.t('copyTitle'));
       setText(sourceLabel, i18n.t('copySource'));
       setText(source.options[0], i18n.t('copyCurrent'));
-      source.value = state.copySource;
-      out.setAttribute('aria-label', i18n.t('copyOutput'));
+      setValue(source, state.copySource, true);
+      setAttr(out, 'aria-label', i18n.t('copyOutput'));
       for (const f of copyFormats) setText(buttons[f], i18n.t(labels[f]));
       if (last !== null) setText(out, text(last));
       if (statusKey !== null) setText(status, i18n.t(statusKey));

@@ -19,10 +19,31 @@ export function setText(el, text) {
   if (el.textContent !== text) el.textContent = text;
 }
 
-/** Sets an input's value unless the user is editing it (or `force`). */
+/** Sets an input's (or a select's) value unless the user is editing it (or `force`); only when it differs. */
 export function setValue(input, value, force = false) {
   if (!force && document.activeElement === input) return;
   if (input.value !== value) input.value = value;
+}
+
+// Write a form control, an attribute or a data-* value only when it
+// differs.  Assigning a control its own value is not free: Chromium treats
+// it as a form-control change (its autofill agent then re-scans the form,
+// forcing style and layout: 0.5–0.8 ms of the main thread a frame, measured
+// with bench/web/trace.mjs), and an attribute write is a DOM mutation.
+
+/** Sets a checkbox's state only when it differs. */
+export function setChecked(box, checked) {
+  if (box.checked !== checked) box.checked = checked;
+}
+
+/** Sets an attribute only when it differs. */
+export function setAttr(el, name, value) {
+  if (el.getAttribute(name) !== value) el.setAttribute(name, value);
+}
+
+/** Sets el.dataset[key] only when it differs. */
+export function setData(el, key, value) {
+  if (el.dataset[key] !== value) el.dataset[key] = value;
 }
 
 export function show(el, visible) {

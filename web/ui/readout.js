@@ -3,7 +3,7 @@
 // orthogonality error, and — when q is not unit — the sheet's note 8 made
 // explicit (unit within the stated tolerance of model/measure.js).  Exact values are kept in data-value / data-q for tests and
 // for anyone inspecting the page.
-import { h, setText, show } from './dom.js';
+import { h, setText, setData, show } from './dom.js';
 import { fixed, small, displayMinus } from './numbers.js';
 
 function matrixTable(size) {
@@ -92,17 +92,17 @@ export function createReadout(container, { id, onNormalize } = {}) {
       setText(el.stretchTitle, i18n.t('stretchTitle'));
       if (el.normalize) setText(el.normalize, i18n.t('normalize'));
       setText(el.qtext, displayMinus(text));
-      root.dataset.q = JSON.stringify([m.q.w, m.q.x, m.q.y, m.q.z]);
+      setData(root, 'q', JSON.stringify([m.q.w, m.q.x, m.q.y, m.q.z]));
       setText(el.norm, fixed(m.norm, 6));
-      el.norm.dataset.value = String(m.norm);
+      setData(el.norm, 'value', String(m.norm));
       setText(el.unit, i18n.t(m.unit ? 'unit' : 'notUnit'));
       setText(el.unitRule, i18n.t('unitRule'));
       el.unit.classList.toggle('bad', !m.unit);
-      root.dataset.unit = String(m.unit);
+      setData(root, 'unit', String(m.unit));
       setText(el.det, fixed(m.det, 6));
-      el.det.dataset.value = String(m.det);
+      setData(el.det, 'value', String(m.det));
       setText(el.ortho, small(m.orthoError));
-      el.ortho.dataset.value = String(m.orthoError);
+      setData(el.ortho, 'value', String(m.orthoError));
       fill(m3.cells, m.m3);
       show(el.m4Figure, show4x4);
       if (show4x4) fill(m4.cells, m.m4);
