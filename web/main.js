@@ -23,6 +23,7 @@ import { libraryCalls } from './model/euler-names.js';
 import { transpose } from './model/matrix-layout.js';
 import { draw as drawScene } from './render/scene.js';
 import { draw as drawPlot } from './render/plot.js';
+import { createPlotCursor } from './render/plot-cursor.js';
 import { defaultCamera } from './render/camera.js';
 import { startLoop } from './render/loop.js';
 
@@ -287,9 +288,9 @@ const viewCanvas = document.getElementById('view');
 const plotCanvas = document.getElementById('plot');
 const viewSize = fitCanvas(viewCanvas, () => (dirty = true));
 // The plot's t cursor: an element over the canvas, placed from the canvas's offset in its card.
-const plotCursor = Object.assign(document.createElement('div'), { className: 'plot-cursor' });
-plotCursor.setAttribute('aria-hidden', 'true');
-plotCanvas.after(plotCursor);
+const plotCursor = createPlotCursor(Object.assign(document.createElement('div'), { className: 'plot-cursor' }));
+plotCursor.element.setAttribute('aria-hidden', 'true');
+plotCanvas.after(plotCursor.element);
 const plotOffset = { left: 0, top: 0 };
 const plotSize = fitCanvas(plotCanvas, () => {
   Object.assign(plotOffset, { left: plotCanvas.offsetLeft, top: plotCanvas.offsetTop });
@@ -410,6 +411,7 @@ function paint() {
     reference: sampledPaths.speeds.slerp.reduce((m, v) => Math.max(m, v ?? 0), 0),
     lerpNorms: state.paths.lerp ? sampledPaths.lerp.norms : null,
     labels: { speed: i18n.t('plotSpeed'), norm: i18n.t('plotNorm'), peak: i18n.t('plotPeak') },
+    motion: state,
   }, plotCursor, plotOffset);
   // The scale drawn, for the tests and anyone inspecting the page (° per unit t; CSS pixels).
   const box = scale.box;

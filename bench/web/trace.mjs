@@ -22,6 +22,7 @@ const top = Number(arg('top', 25));
 const categories = [
   '*', // every default category (toplevel, cc, viz, blink, v8, …)
   'disabled-by-default-v8.gc',
+  'disabled-by-default-devtools.timeline.invalidationTracking',
   'disabled-by-default-devtools.timeline',
   'disabled-by-default-devtools.timeline.frame',
 ].join(',');
@@ -86,7 +87,10 @@ if (import.meta.url === `file://${process.argv[1]}`) {
     await cdp.send('Tracing.end');
     await done;
     if (arg('save', null)) writeFileSync(arg('save'), JSON.stringify(events));
-    console.log(`${frames} frames painted in ${seconds} s at ${rate}× (${(frames / seconds).toFixed(1)} fps); self CPU ms per frame:`);
+    const frameCpu = events.filter((e) => e.ph === 'X' && e.name === 'ProxyMain::BeginMainFrame' && e.tdur !== undefined).map((e) => e.tdur / 1000).sort((a, b) => a - b);
+    const q = (p) => frameCpu[Math.floor(p * (frameCpu.length - 1))]?.toFixed(2);
+    console.log(`${frames} frames painted in ${seconds} s at ${rate}× (${(frames / seconds).toFixed(1)} fps); the main thread's BeginMainFrame CPU ms: median ${q(0.5)}, 90th percentile ${q(0.9)}, max ${q(1)}`);
+    console.log('self CPU ms per frame:');
     for (const [thread, list] of Object.entries(selfTimes(events))) {
       const total = list.reduce((s, x) => s + x.ms, 0) / frames;
       if (total < 0.05) continue;

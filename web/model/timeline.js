@@ -19,3 +19,14 @@ export function advance({ t, direction }, dt, speed, mode) {
   }
   return { t: Math.min(1, Math.max(0, next)), direction: dir };
 }
+
+/**
+ * Where { t, direction } stands in the clock's period, in passes: t in a
+ * loop or going up, 2 − t coming back in ping-pong.  A Web Animation of one
+ * pass (alternating in ping-pong) at currentTime phase × pass duration shows
+ * the same t as advance() does (web/render/plot-cursor.js runs the plot's
+ * cursor that way).
+ */
+export function phase({ t, direction }, mode) {
+  return mode === 'loop' || direction > 0 ? t : 2 - t;
+}

@@ -153,9 +153,10 @@ const cache = { key: null, result: null, ctx: null };
  * the top of the frame and between grid lines (° per unit t), the frame in
  * CSS pixels, the top of the norm axis, the clipped peaks.  The canvas is
  * repainted only when what it shows changed; the current t is not on it but
- * on `cursor`, an element laid over the canvas (at `offset` from the
- * canvas's corner) that only moves — so playing changes no pixel of the
- * plot and the browser has nothing to repaint or upload for it.
+ * on `cursor` (render/plot-cursor.js), an element laid over the canvas (at
+ * `offset` from the canvas's corner) that only moves — so playing changes no
+ * pixel of the plot and the browser has nothing to repaint or upload for it;
+ * plot.motion = { playing, speed, mode, direction } lets the compositor move it.
  */
 export function draw(ctx, plot, cursor, offset = { left: 0, top: 0 }) {
   const { width, height, dpr } = plot;
@@ -165,10 +166,13 @@ export function draw(ctx, plot, cursor, offset = { left: 0, top: 0 }) {
   if (cache.ctx !== ctx || !cache.key || key.some((k, i) => k !== cache.key[i])) {
     Object.assign(cache, { key, ctx, result: paintStatic(ctx, plot, box, scale) });
   }
-  const x = offset.left + box.left + (box.right - box.left) * plot.t;
-  const transform = `translate(${x.toFixed(1)}px, ${offset.top + box.top}px)`;
-  if (cursor.style.transform !== transform) cursor.style.transform = transform;
-  const h = `${box.bottom - box.top}px`;
-  if (cursor.style.height !== h) cursor.style.height = h;
+  cursor.place({
+    x0: offset.left + box.left,
+    x1: offset.left + box.right,
+    top: offset.top + box.top,
+    height: box.bottom - box.top,
+    t: plot.t,
+    motion: plot.motion,
+  });
   return { ...scale, box, ...cache.result };
 }

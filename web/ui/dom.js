@@ -14,9 +14,17 @@ export function h(tag, attrs = {}, ...children) {
   return el;
 }
 
-/** Sets text only when it changed (cheap during animation). */
+/**
+ * Sets text only when it changed, in place: an element holding one text node
+ * keeps it and only its data changes (textContent = … would remove the node
+ * and insert a new one, which costs a style recalc of it as well as the
+ * layout).  The way to write any text that follows t.
+ */
 export function setText(el, text) {
-  if (el.textContent !== text) el.textContent = text;
+  const node = el.firstChild;
+  if (node !== null && node === el.lastChild && node.nodeType === Node.TEXT_NODE) {
+    if (node.data !== text) node.data = text;
+  } else if (el.textContent !== text) el.textContent = text;
 }
 
 /** Sets an input's (or a select's) value unless the user is editing it (or `force`); only when it differs. */

@@ -72,7 +72,7 @@ export function createReadout(container, { id, onNormalize } = {}) {
       const exact = String(v);
       if (cell.dataset.value !== exact) {
         cell.dataset.value = exact;
-        cell.textContent = fixed(v, 4);
+        setText(cell, fixed(v, 4));
       }
     });
   };
