@@ -5,7 +5,10 @@
 // taken out), largest first.  Thread time (tdur) is used, so time the
 // process was descheduled on a loaded machine is not counted.
 //
-//   node bench/web/trace.mjs [--rate=1] [--seconds=2] [--top=25] [--width=1440 --height=900] [--save=trace.json]
+//   node bench/web/trace.mjs [--rate=1] [--seconds=2] [--top=25] [--width=1440 --height=900] [--save=trace.json] [--web=folder]
+//
+// --web serves a page built elsewhere (e.g. from another commit, to compare
+// two builds turn about on a loaded machine) instead of building web/.
 //
 // A measuring tool for bench/notes.md, not a test.
 import { writeFileSync } from 'node:fs';
@@ -64,9 +67,12 @@ export function selfTimes(events) {
 }
 
 if (import.meta.url === `file://${process.argv[1]}`) {
-  if (distIsMissing()) await ensureDist({ force: true });
-  await buildWeb({ quiet: true });
-  const server = await serveWeb({ port: 0 });
+  const folder = arg('web', null);
+  if (folder === null) {
+    if (distIsMissing()) await ensureDist({ force: true });
+    await buildWeb({ quiet: true });
+  }
+  const server = await serveWeb({ port: 0, ...(folder === null ? {} : { folder }) });
   const browser = await launchChromium();
   try {
     const page = await browser.newPage();

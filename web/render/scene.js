@@ -160,75 +160,110 @@ function objectItems(out, cam, m) {
 }
 
 /**
- * Canvas state is set only when it changes (a font or colour string is
- * parsed each time it is assigned), and runs of line segments sharing one
- * style become one path.
+ * Paints display items far to near, batched: the line segments and the
+ * plain dots met between two "solid" items (a face, a label, an outlined
+ * dot) are gathered per style into one Path2D each and stroked (filled)
+ * together when the next solid item comes, so that a frame makes a few
+ * dozen strokes instead of one per segment (about 370 before, the main
+ * cost of rasterizing the view).  Depth order is kept exactly between
+ * solid items and everything else — a face hides the lines behind it and is
+ * crossed by the ones in front; only where two thin lines of different
+ * styles cross between the same two solid items may the other be on top.
+ * Each segment stays its own subpath (moveTo + lineTo), so dashes restart
+ * per segment as before.  Canvas state is set only when it changes (a font
+ * or colour string is parsed each time it is assigned).
  */
 function createPainter(ctx) {
   let font = null;
   let fill = null;
-  let run = null; // the style of the open path of lines
-  let dashed = true; // whether a dash pattern may be set
+  let stroke = null;
+  let width = null;
+  let alpha = null;
+  let dash = null;
+  const lines = new Map(); // style → Path2D of its segments, in the order styles were first met
+  const dots = new Map(); // fill colour → Path2D of plain dots
   const setFont = (f) => {
     if (f !== font) ctx.font = font = f;
   };
   const setFill = (c) => {
     if (c !== fill) ctx.fillStyle = fill = c;
   };
+  const setStroke = (c, w) => {
+    if (c !== stroke) ctx.strokeStyle = stroke = c;
+    if (w !== width) ctx.lineWidth = width = w;
+  };
+  const setAlpha = (a) => {
+    if (a !== alpha) ctx.globalAlpha = alpha = a;
+  };
+  const setDash = (d) => {
+    if (d !== dash) ctx.setLineDash((dash = d));
+  };
   const flush = () => {
-    if (run) ctx.stroke();
-    run = null;
+    for (const [s, path] of lines) {
+      setAlpha(s.alpha);
+      setStroke(s.color, s.width);
+      setDash(s.dash);
+      ctx.stroke(path);
+    }
+    lines.clear();
+    if (dots.size > 0) {
+      setAlpha(1);
+      for (const [color, path] of dots) {
+        setFill(color);
+        ctx.fill(path);
+      }
+      dots.clear();
+    }
   };
   return {
     item(item) {
       if (item.kind === 'line') {
-        if (item.style !== run) {
-          flush();
-          run = item.style;
-          ctx.globalAlpha = run.alpha;
-          ctx.strokeStyle = run.color;
-          ctx.lineWidth = run.width;
-          ctx.setLineDash(run.dash);
-          dashed = run.dash.length > 0;
-          ctx.beginPath();
-        }
-        ctx.moveTo(item.a.x, item.a.y);
-        ctx.lineTo(item.b.x, item.b.y);
+        let path = lines.get(item.style);
+        if (!path) lines.set(item.style, (path = new Path2D()));
+        path.moveTo(item.a.x, item.a.y);
+        path.lineTo(item.b.x, item.b.y);
+        return;
+      }
+      if (item.kind === 'dot' && !item.stroke) {
+        let path = dots.get(item.fill);
+        if (!path) dots.set(item.fill, (path = new Path2D()));
+        path.moveTo(item.p.x + item.r, item.p.y);
+        path.arc(item.p.x, item.p.y, item.r, 0, 2 * Math.PI);
         return;
       }
       flush();
-      ctx.globalAlpha = 1;
-      if (dashed) ctx.setLineDash(noDash);
-      dashed = false;
+      setAlpha(1);
+      setDash(noDash);
       if (item.kind === 'poly') {
         setFill(item.fill);
-        ctx.strokeStyle = item.stroke;
-        ctx.lineWidth = 1;
+        setStroke(item.stroke, 1);
         ctx.beginPath();
         ctx.moveTo(item.pts[0].x, item.pts[0].y);
         for (let i = 1; i < item.pts.length; ++i) ctx.lineTo(item.pts[i].x, item.pts[i].y);
         ctx.closePath();
-        ctx.globalAlpha = 0.92;
+        setAlpha(0.92);
         ctx.fill();
-        ctx.globalAlpha = 1;
+        setAlpha(1);
         ctx.stroke();
       } else if (item.kind === 'dot') {
         ctx.beginPath();
         ctx.arc(item.p.x, item.p.y, item.r, 0, 2 * Math.PI);
         setFill(item.fill);
         ctx.fill();
-        if (item.stroke) {
-          ctx.strokeStyle = item.stroke;
-          ctx.lineWidth = 1.5;
-          ctx.stroke();
-        }
+        setStroke(item.stroke, 1.5);
+        ctx.stroke();
       } else if (item.kind === 'text') {
         setFont(item.font);
         setFill(item.color);
         ctx.fillText(item.text, item.p.x, item.p.y);
       }
     },
-    flush,
+    /** Paints what is gathered and leaves the context opaque and undashed. */
+    flush() {
+      flush();
+      setAlpha(1);
+      setDash(noDash);
+    },
     setFont,
     setFill,
   };
