@@ -79,6 +79,9 @@ let dirty = true; // repaint needed
 // while only those move (playing, scrubbing, orbiting) they are not refilled.
 const motionOnly = new Set(['t', 'direction', 'camera', 'playing', 'speed']);
 let panelsDirty = true;
+// A control set by the user (play, speed, mode, …) shows its new state at the next frame, even while playing.
+const followsMotion = new Set(['t', 'direction', 'camera']);
+let controlsNow = false;
 let forceInputs = true; // rewrite every field, the focused one included (undo, redo, keep-normalized)
 let urlTimer = null;
 
@@ -123,6 +126,7 @@ const app = {
     }
     dirty = true;
     if (Object.keys(patch).some((k) => !motionOnly.has(k))) panelsDirty = true;
+    if (Object.keys(patch).some((k) => !followsMotion.has(k))) controlsNow = true;
     if (!state.playing || Object.keys(patch).some((k) => k !== 't')) scheduleUrl();
   },
   /** q₁ or q₂ edited (by `how`: an editor group, 'negate', …); the same bits change nothing. */
@@ -329,8 +333,26 @@ const subjectKeys = { slerp: 'subjectSlerp', nlerp: 'subjectNlerp', lerp: 'subje
 // When the t-dependent text and the t controls were last refreshed, and how often they are while playing (ms).
 let lastText = -Infinity;
 let lastControls = -Infinity;
+let copyPending = false; // the copy panel follows the readout a frame later
 const textInterval = 250;
 const controlsInterval = 100;
+
+/** The card of the quaternion in the view: its title, t, and its readout (or why it is undefined). */
+function renderCurrent(subjectQ) {
+  setText(currentTitle, i18n.t('currentTitle', { subject: i18n.t(subjectKeys[state.subject]) }));
+  setText(currentAt, methods.includes(state.subject) ? i18n.t('atT', { t: fixed(state.t, 3) }) : '');
+  show(currentUndefined, subjectQ === null);
+  show(currentReadout.root, subjectQ !== null);
+  if (subjectQ === null) setText(currentUndefined, i18n.t(state.subject === 'lerp' ? 'lerpUndefined' : 'undefinedHere', { method: state.subject }));
+  else {
+    currentReadout.render(app.measure(subjectQ), {
+      i18n,
+      text: qk.format(subjectQ, 'sheet', 6),
+      show4x4: state.show4x4,
+      kind: state.subject === 'lerp' ? 'lerp' : 'quat',
+    });
+  }
+}
 
 function paint() {
   if (!dirty) return;
@@ -358,38 +380,12 @@ function paint() {
     // (text above the plot may have changed height: the t cursor follows the canvas)
     Object.assign(plotOffset, { left: plotCanvas.offsetLeft, top: plotCanvas.offsetTop });
   }
-  // While playing, what follows t in the page's text is not refreshed every
-  // frame: the t slider and field ten times a second, the readout of the
-  // quaternion in the view and the copy panel four times — numbers changing
-  // at 60 Hz cannot be read, and each refresh costs a layout and a paint of
-  // the page (measured: about 10 ms of the main thread for the readouts; the
-  // view, and the plot's cursor, move every frame).  Paused, every frame is exact.
-  const now = performance.now();
-  const exact = !state.playing || force;
-  const textDue = exact || now - lastText >= textInterval;
-  if (exact || now - lastControls >= controlsInterval) {
-    lastControls = now;
-    animation.render(force);
-  }
   const subjectQ = subjectQuat();
-  if (textDue) {
-    lastText = now;
-    copy.render();
-    setText(currentTitle, i18n.t('currentTitle', { subject: i18n.t(subjectKeys[state.subject]) }));
-    setText(currentAt, methods.includes(state.subject) ? i18n.t('atT', { t: fixed(state.t, 3) }) : '');
-    show(currentUndefined, subjectQ === null);
-    show(currentReadout.root, subjectQ !== null);
-    if (subjectQ === null) setText(currentUndefined, i18n.t(state.subject === 'lerp' ? 'lerpUndefined' : 'undefinedHere', { method: state.subject }));
-    else {
-      currentReadout.render(app.measure(subjectQ), {
-        i18n,
-        text: qk.format(subjectQ, 'sheet', 6),
-        show4x4: state.show4x4,
-        kind: state.subject === 'lerp' ? 'lerp' : 'quat',
-      });
-    }
-  }
 
+  // The canvases first, then the text (below): the canvas resolves its
+  // labels' font against the page's style, which the text's writes would
+  // leave dirty (a forced style recalc in the middle of the frame, measured
+  // at 10 Hz with bench/web/trace.mjs).
   const sampledPaths = paths();
   const shown = methods.filter((m) => state.paths[m]);
   drawScene(viewCtx, {
@@ -419,6 +415,42 @@ function paint() {
   setData(plotCanvas, 'scale', plotData);
   setData(plotCanvas, 'peaks', scale.peaks.map((p) => `${p.method}:${p.v}`).join(' ')); // curves clipped at the top, and their peak
   setAttr(plotCanvas, 'aria-label', `${i18n.t('plotAria')} ${i18n.t('plotScale', { top: scale.top, step: scale.step })}`);
+
+  // While playing, what follows t in the page's text is not refreshed every
+  // frame: the t slider and field ten times a second, the readout of the
+  // quaternion in the view and the copy panel four times — numbers changing
+  // at 60 Hz cannot be read, and each refresh costs a layout and a paint of
+  // the page (measured: about 10 ms of the main thread for the readouts; the
+  // view, and the plot's cursor, move every frame).  Paused, every frame is exact.
+  // DOM writes only through ui/dom.js's setText / setValue / setChecked /
+  // setAttr / setData, which write only what differs.
+  // While playing, at most one of the three refreshes runs in a frame (each
+  // costs a layout and a paint of its card): a control the user just set,
+  // else the current readout when due, the copy panel the frame after it,
+  // the t controls in the other frames.
+  const now = performance.now();
+  if (!state.playing || force) {
+    lastControls = lastText = now;
+    copyPending = false;
+    animation.render(force);
+    renderCurrent(subjectQ);
+    copy.render();
+  } else if (controlsNow) {
+    lastControls = now; // a control the user set: first
+    animation.render(force);
+  } else if (now - lastText >= textInterval) {
+    lastText = now;
+    renderCurrent(subjectQ);
+    copyPending = true;
+  } else if (copyPending) {
+    copyPending = false;
+    copy.render();
+  } else if (now - lastControls >= controlsInterval) {
+    lastControls = now;
+    animation.render(force);
+  }
+  controlsNow = false;
+
   // For anyone measuring (the browser tests do): frames painted, last paint's cost.
   document.body.dataset.frame = String(Number(document.body.dataset.frame ?? 0) + 1);
   document.body.dataset.paintMs = (performance.now() - started).toFixed(2);

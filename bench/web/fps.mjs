@@ -6,7 +6,11 @@
 // seconds at each rate and reports painted frames per second and the mean
 // and worst paint.  Used by bench/run.mjs; alone:
 //
-//   node bench/web/fps.mjs [--seconds=3] [--width=1440 --height=900]
+//   node bench/web/fps.mjs [--seconds=3] [--windows=3] [--width=1440 --height=900]
+//
+// Each rate is sampled over `windows` consecutive windows of `seconds`; the
+// table shows the median window and the spread (min–max) of frames/s.
+// bench/web/trace.mjs shows where a frame's time goes.
 //
 // It also reads, from a Chromium trace, the CPU time the renderer's main
 // thread spends per frame (trace events' thread time, so time the process
@@ -72,7 +76,7 @@ async function mainThreadCpuPerFrame(page, cdp, seconds) {
  * (cpuPerFrame: the renderer main thread's CPU time per frame, throttled
  * time included, in ms).
  */
-export async function measureFps({ rates = [1, 4], seconds = 3, width = 1440, height = 900 } = {}) {
+export async function measureFps({ rates = [1, 4], seconds = 3, windows = 3, width = 1440, height = 900 } = {}) {
   if (distIsMissing()) await ensureDist({ force: true });
   await buildWeb({ quiet: true });
   const server = await serveWeb({ port: 0 });
@@ -89,8 +93,12 @@ export async function measureFps({ rates = [1, 4], seconds = 3, width = 1440, he
       await page.click('#play');
       await page.waitForSelector('#play[aria-pressed="true"]');
       await page.waitForTimeout(500 * rate); // past the first frames (code optimized, caches warm, layout settled)
-      const measured = await sample(page, seconds);
-      results.push({ rate, ...measured, cpuPerFrame: await mainThreadCpuPerFrame(page, cdp, Math.min(seconds, 2)) });
+      const measured = [];
+      for (let w = 0; w < windows; ++w) measured.push(await sample(page, seconds));
+      measured.sort((a, b) => a.fps - b.fps);
+      const median = measured[measured.length >> 1];
+      const spread = { fpsMin: measured[0].fps, fpsMax: measured[measured.length - 1].fps };
+      results.push({ rate, ...median, ...spread, cpuPerFrame: await mainThreadCpuPerFrame(page, cdp, Math.min(seconds, 2)) });
       await cdp.send('Emulation.setCPUThrottlingRate', { rate: 1 });
       await page.close();
     }
@@ -104,13 +112,15 @@ export async function measureFps({ rates = [1, 4], seconds = 3, width = 1440, he
 /** Markdown lines for bench/results.md. */
 export function fpsTable(results) {
   return [
-    '| CPU throttle | frames/s painted | paint() mean (ms) | paint() max (ms) | main-thread CPU per frame (ms) |',
+    '| CPU throttle | frames/s painted (min–max) | paint() mean (ms) | paint() max (ms) | main-thread CPU per frame (ms) |',
     '|---|---:|---:|---:|---:|',
-    ...results.map((r) => `| ${r.rate}× | ${r.fps.toFixed(1)} | ${r.paintMean.toFixed(2)} | ${r.paintMax.toFixed(2)} | ${r.cpuPerFrame.toFixed(2)} |`),
+    ...results.map(
+      (r) => `| ${r.rate}× | ${r.fps.toFixed(1)} (${(r.fpsMin ?? r.fps).toFixed(1)}–${(r.fpsMax ?? r.fps).toFixed(1)}) | ${r.paintMean.toFixed(2)} | ${r.paintMax.toFixed(2)} | ${r.cpuPerFrame.toFixed(2)} |`,
+    ),
   ];
 }
 
 if (import.meta.url === `file://${process.argv[1]}`) {
-  const results = await measureFps({ seconds: arg('seconds', 3), width: arg('width', 1440), height: arg('height', 900) });
+  const results = await measureFps({ seconds: arg('seconds', 3), windows: arg('windows', 3), width: arg('width', 1440), height: arg('height', 900) });
   console.log(fpsTable(results).join('\n'));
 }

@@ -26,6 +26,7 @@ const categories = [
   '*', // every default category (toplevel, cc, viz, blink, v8, …)
   'disabled-by-default-v8.gc',
   'disabled-by-default-devtools.timeline.invalidationTracking',
+  'disabled-by-default-devtools.timeline.stack',
   'disabled-by-default-devtools.timeline',
   'disabled-by-default-devtools.timeline.frame',
 ].join(',');

@@ -51,9 +51,12 @@ export function createPlotCursor(element) {
         return;
       }
       if (animation.pending) return; // not started yet: its time does not run
-      const shown = animation.effect.getComputedTiming().progress;
+      // The t it shows, from its time (cheaper than getComputedTiming, which builds a dictionary).
+      const passes = (Number(animation.currentTime) / duration) % 2;
+      const shown = motion.mode === 'loop' ? passes % 1 : passes <= 1 ? passes : 2 - passes;
+      const apart = Math.abs(shown - t);
       const tolerance = (3 * 1000) / 60 / duration;
-      if (shown === null || Math.abs(shown - t) > tolerance) animation.currentTime = phase(motion, motion.mode) * duration;
+      if (!(Math.min(apart, motion.mode === 'loop' ? 1 - apart : apart) <= tolerance)) animation.currentTime = phase(motion, motion.mode) * duration;
     },
   };
 }

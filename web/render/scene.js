@@ -162,7 +162,7 @@ function objectItems(out, cam, m) {
 /**
  * Paints display items far to near, batched: the line segments and the
  * plain dots met between two "solid" items (a face, a label, an outlined
- * dot) are gathered per style into one Path2D each and stroked (filled)
+ * dot) are gathered per style and stroked (filled) as one path each,
  * together when the next solid item comes, so that a frame makes a few
  * dozen strokes instead of one per segment (about 370 before, the main
  * cost of rasterizing the view).  Depth order is kept exactly between
@@ -180,8 +180,16 @@ function createPainter(ctx) {
   let width = null;
   let alpha = null;
   let dash = null;
-  const lines = new Map(); // style → Path2D of its segments, in the order styles were first met
-  const dots = new Map(); // fill colour → Path2D of plain dots
+  // What is gathered, as flat coordinate lists (no Path2D to allocate):
+  // style → [ax, ay, bx, by, …] in the order styles were first met, and
+  // fill colour → [x, y, r, …] of plain dots.  The lists are reused.
+  const lines = new Map();
+  const dots = new Map();
+  const gather = (map, key) => {
+    let list = map.get(key);
+    if (!list) map.set(key, (list = []));
+    return list;
+  };
   const setFont = (f) => {
     if (f !== font) ctx.font = font = f;
   };
@@ -199,36 +207,40 @@ function createPainter(ctx) {
     if (d !== dash) ctx.setLineDash((dash = d));
   };
   const flush = () => {
-    for (const [s, path] of lines) {
+    for (const [s, xy] of lines) {
+      if (xy.length === 0) continue;
       setAlpha(s.alpha);
       setStroke(s.color, s.width);
       setDash(s.dash);
-      ctx.stroke(path);
-    }
-    lines.clear();
-    if (dots.size > 0) {
-      setAlpha(1);
-      for (const [color, path] of dots) {
-        setFill(color);
-        ctx.fill(path);
+      ctx.beginPath();
+      for (let i = 0; i < xy.length; i += 4) {
+        ctx.moveTo(xy[i], xy[i + 1]);
+        ctx.lineTo(xy[i + 2], xy[i + 3]);
       }
-      dots.clear();
+      ctx.stroke();
+      xy.length = 0;
+    }
+    for (const [color, xyr] of dots) {
+      if (xyr.length === 0) continue;
+      setAlpha(1);
+      setFill(color);
+      ctx.beginPath();
+      for (let i = 0; i < xyr.length; i += 3) {
+        ctx.moveTo(xyr[i] + xyr[i + 2], xyr[i + 1]);
+        ctx.arc(xyr[i], xyr[i + 1], xyr[i + 2], 0, 2 * Math.PI);
+      }
+      ctx.fill();
+      xyr.length = 0;
     }
   };
   return {
     item(item) {
       if (item.kind === 'line') {
-        let path = lines.get(item.style);
-        if (!path) lines.set(item.style, (path = new Path2D()));
-        path.moveTo(item.a.x, item.a.y);
-        path.lineTo(item.b.x, item.b.y);
+        gather(lines, item.style).push(item.a.x, item.a.y, item.b.x, item.b.y);
         return;
       }
       if (item.kind === 'dot' && !item.stroke) {
-        let path = dots.get(item.fill);
-        if (!path) dots.set(item.fill, (path = new Path2D()));
-        path.moveTo(item.p.x + item.r, item.p.y);
-        path.arc(item.p.x, item.p.y, item.r, 0, 2 * Math.PI);
+        gather(dots, item.fill).push(item.p.x, item.p.y, item.r);
         return;
       }
       flush();
