@@ -6,7 +6,10 @@
 // seconds at each rate and reports painted frames per second and the mean
 // and worst paint.  Used by bench/run.mjs; alone:
 //
-//   node bench/web/fps.mjs [--seconds=3] [--windows=3] [--width=1440 --height=900]
+//   node bench/web/fps.mjs [--seconds=3] [--windows=3] [--width=1440 --height=900] [--web=folder]
+//
+// --web serves a page built elsewhere (another commit's build/web), so that
+// two builds can be measured turn about under the same load.
 //
 // Each rate is sampled over `windows` consecutive windows of `seconds`; the
 // table shows the median window and the spread (min–max) of frames/s.
@@ -76,10 +79,12 @@ async function mainThreadCpuPerFrame(page, cdp, seconds) {
  * (cpuPerFrame: the renderer main thread's CPU time per frame, throttled
  * time included, in ms).
  */
-export async function measureFps({ rates = [1, 4], seconds = 3, windows = 3, width = 1440, height = 900 } = {}) {
-  if (distIsMissing()) await ensureDist({ force: true });
-  await buildWeb({ quiet: true });
-  const server = await serveWeb({ port: 0 });
+export async function measureFps({ rates = [1, 4], seconds = 3, windows = 3, width = 1440, height = 900, folder = null } = {}) {
+  if (folder === null) {
+    if (distIsMissing()) await ensureDist({ force: true });
+    await buildWeb({ quiet: true });
+  }
+  const server = await serveWeb({ port: 0, ...(folder === null ? {} : { folder }) });
   const browser = await launchChromium();
   const results = [];
   try {
@@ -121,6 +126,13 @@ export function fpsTable(results) {
 }
 
 if (import.meta.url === `file://${process.argv[1]}`) {
-  const results = await measureFps({ seconds: arg('seconds', 3), windows: arg('windows', 3), width: arg('width', 1440), height: arg('height', 900) });
+  const web = process.argv.find((x) => x.startsWith('--web='));
+  const results = await measureFps({
+    seconds: arg('seconds', 3),
+    windows: arg('windows', 3),
+    width: arg('width', 1440),
+    height: arg('height', 900),
+    folder: web ? web.slice('--web='.length) : null,
+  });
   console.log(fpsTable(results).join('\n'));
 }

@@ -159,6 +159,55 @@ function objectItems(out, cam, m) {
   labelItem(out, cam, transform(m, scaled(pointer, 1.13)), 'p', palette.pointer, 'italic 700 14px system-ui, sans-serif');
 }
 
+// What does not change from frame to frame is drawn once into a bitmap and
+// copied each frame (drawImage): the backdrop, each label, the legend.  New
+// static drawing belongs there too, through paintBitmap / labelSprite, not
+// in the per-frame list.
+
+/**
+ * A bitmap of width × height device pixels painted once by paint(ctx): an
+ * ImageBitmap where the browser has OffscreenCanvas (copying it takes no
+ * snapshot of a canvas each frame), else a canvas.
+ */
+function paintBitmap(width, height, opaque, paint) {
+  const canvas = typeof OffscreenCanvas === 'function' ? new OffscreenCanvas(width, height) : Object.assign(document.createElement('canvas'), { width, height });
+  paint(canvas.getContext('2d', { alpha: !opaque }));
+  return canvas.transferToImageBitmap ? canvas.transferToImageBitmap() : canvas;
+}
+
+const sprites = new Map(); // `${dpr} ${font} ${color} ${text}` → { bitmap, x, y, width, height }
+/**
+ * A label (centred on its point, as fillText with textAlign centre and
+ * textBaseline middle draws it) rendered once: its bitmap, and the point's
+ * place in it (device pixels).  Shaping and rasterizing text each frame
+ * cost more than copying its pixels.
+ */
+function labelSprite(text, font, color, dpr) {
+  const key = `${dpr} ${font} ${color} ${text}`;
+  let sprite = sprites.get(key);
+  if (sprite) return sprite;
+  const pad = 2;
+  const measure = (typeof OffscreenCanvas === 'function' ? new OffscreenCanvas(1, 1) : document.createElement('canvas')).getContext('2d');
+  measure.font = font;
+  measure.textAlign = 'center';
+  measure.textBaseline = 'middle';
+  const m = measure.measureText(text);
+  const x = Math.ceil(m.actualBoundingBoxLeft * dpr) + pad;
+  const y = Math.ceil(m.actualBoundingBoxAscent * dpr) + pad;
+  const width = x + Math.ceil(m.actualBoundingBoxRight * dpr) + pad;
+  const height = y + Math.ceil(m.actualBoundingBoxDescent * dpr) + pad;
+  const bitmap = paintBitmap(width, height, false, (c) => {
+    c.setTransform(dpr, 0, 0, dpr, 0, 0);
+    c.font = font;
+    c.fillStyle = color;
+    c.textAlign = 'center';
+    c.textBaseline = 'middle';
+    c.fillText(text, x / dpr, y / dpr);
+  });
+  sprites.set(key, (sprite = { bitmap, x, y, width, height }));
+  return sprite;
+}
+
 /**
  * Paints display items far to near, batched: the line segments and the
  * plain dots met between two "solid" items (a face, a label, an outlined
@@ -173,7 +222,7 @@ function objectItems(out, cam, m) {
  * per segment as before.  Canvas state is set only when it changes (a font
  * or colour string is parsed each time it is assigned).
  */
-function createPainter(ctx) {
+function createPainter(ctx, dpr = 1) {
   let font = null;
   let fill = null;
   let stroke = null;
@@ -265,9 +314,9 @@ function createPainter(ctx) {
         setStroke(item.stroke, 1.5);
         ctx.stroke();
       } else if (item.kind === 'text') {
-        setFont(item.font);
-        setFill(item.color);
-        ctx.fillText(item.text, item.p.x, item.p.y);
+        const s = labelSprite(item.text, item.font, item.color, dpr);
+        // At whole device pixels: the sprite is copied, not resampled.
+        ctx.drawImage(s.bitmap, Math.round(item.p.x * dpr - s.x) / dpr, Math.round(item.p.y * dpr - s.y) / dpr, s.width / dpr, s.height / dpr);
       }
     },
     /** Paints what is gathered and leaves the context opaque and undashed. */
@@ -320,30 +369,28 @@ const moving = []; // the object's items and the current points, reused from fra
  */
 function paintBackdrop(view, cam) {
   const { width, height, dpr } = view;
-  const bitmap = document.createElement('canvas');
-  bitmap.width = Math.round(width * dpr);
-  bitmap.height = Math.round(height * dpr);
-  const b = bitmap.getContext('2d', { alpha: false });
-  b.setTransform(dpr, 0, 0, dpr, 0, 0);
-  b.fillStyle = palette.background;
-  b.fillRect(0, 0, width, height);
-  const [cx, cy] = cam.center;
-  const r = cam.sphereRadius;
-  const gradient = b.createRadialGradient(cx - r * 0.35, cy - r * 0.4, r * 0.1, cx, cy, r);
-  gradient.addColorStop(0, 'rgba(148, 163, 184, 0.20)');
-  gradient.addColorStop(1, 'rgba(148, 163, 184, 0.04)');
-  b.fillStyle = gradient;
-  b.beginPath();
-  b.arc(cx, cy, r, 0, 2 * Math.PI);
-  b.fill();
-  b.strokeStyle = palette.grid;
-  b.lineWidth = 1;
-  b.stroke();
   const all = staticItems(cam);
   const far = (item) => item.kind === 'line' && (item.style === styles.sphereBack || item.style === styles.axisBack);
-  const painter = createPainter(b);
-  for (const item of all.filter(far).sort((x, y) => x.depth - y.depth)) painter.item(item);
-  painter.flush();
+  const bitmap = paintBitmap(Math.round(width * dpr), Math.round(height * dpr), true, (b) => {
+    b.setTransform(dpr, 0, 0, dpr, 0, 0);
+    b.fillStyle = palette.background;
+    b.fillRect(0, 0, width, height);
+    const [cx, cy] = cam.center;
+    const r = cam.sphereRadius;
+    const gradient = b.createRadialGradient(cx - r * 0.35, cy - r * 0.4, r * 0.1, cx, cy, r);
+    gradient.addColorStop(0, 'rgba(148, 163, 184, 0.20)');
+    gradient.addColorStop(1, 'rgba(148, 163, 184, 0.04)');
+    b.fillStyle = gradient;
+    b.beginPath();
+    b.arc(cx, cy, r, 0, 2 * Math.PI);
+    b.fill();
+    b.strokeStyle = palette.grid;
+    b.lineWidth = 1;
+    b.stroke();
+    const painter = createPainter(b, dpr);
+    for (const item of all.filter(far).sort((x, y) => x.depth - y.depth)) painter.item(item);
+    painter.flush();
+  });
   return { bitmap, near: all.filter((item) => !far(item)) };
 }
 
@@ -353,6 +400,7 @@ export function draw(ctx, view) {
   if (key !== projected.key || projected.ctx !== ctx) {
     const cam = makeCamera(view.camera, view.width, view.height);
     const { bitmap, near } = paintBackdrop(view, cam);
+    projected.bitmap?.close?.(); // (an ImageBitmap's memory is freed now, not at the next collection)
     projected = { key, cam, items: near, bitmap, ctx };
     perArray = new WeakMap();
     background = { sources: [], items: [] };
@@ -372,7 +420,7 @@ export function draw(ctx, view) {
 
   ctx.textAlign = 'center';
   ctx.textBaseline = 'middle';
-  const painter = createPainter(ctx);
+  const painter = createPainter(ctx, dpr);
   // Merge the two depth-sorted lists, far to near.
   let j = 0;
   for (const item of items) {
@@ -385,21 +433,48 @@ export function draw(ctx, view) {
   ctx.setLineDash([]);
 
   // Legend and t, in screen space.
-  painter.setFont('600 13px system-ui, sans-serif');
+  painter.setFont(legendFont);
   ctx.textAlign = 'left';
   painter.setFill(palette.text);
   ctx.fillText(`t = ${view.t.toFixed(3)}`, 12, 18);
-  view.paths.forEach((path, i) => {
-    const y = 40 + i * 18;
-    const s = pathStyles[path.method].done;
-    ctx.strokeStyle = s.color;
-    ctx.lineWidth = 3;
-    ctx.setLineDash(s.dash);
-    ctx.beginPath();
-    ctx.moveTo(12, y);
-    ctx.lineTo(36, y);
-    ctx.stroke();
-    ctx.setLineDash([]);
-    ctx.fillText(path.method, 42, y);
-  });
+  const legend = legendOf(view.paths.map((p) => p.method), dpr);
+  if (legend) ctx.drawImage(legend.bitmap, 0, legend.top, legend.bitmap.width / dpr, legend.bitmap.height / dpr);
+}
+
+const legendFont = '600 13px system-ui, sans-serif';
+let legendCache = { key: '', legend: null };
+/** The paths' legend (a line in each path's style, its name), painted once per set of paths shown and dpr. */
+function legendOf(methods, dpr) {
+  const key = `${dpr} ${methods.join()}`;
+  if (key === legendCache.key) return legendCache.legend;
+  legendCache.legend?.bitmap.close?.();
+  const top = 28; // CSS pixels: the rows are centred at y = 40 + 18 i
+  const legend =
+    methods.length === 0
+      ? null
+      : {
+          top,
+          bitmap: paintBitmap(Math.ceil(160 * dpr), Math.ceil((methods.length * 18 + 6) * dpr), false, (c) => {
+            c.setTransform(dpr, 0, 0, dpr, 0, -top * dpr);
+            c.font = legendFont;
+            c.fillStyle = palette.text;
+            c.textAlign = 'left';
+            c.textBaseline = 'middle';
+            methods.forEach((method, i) => {
+              const y = 40 + i * 18;
+              const s = pathStyles[method].done;
+              c.strokeStyle = s.color;
+              c.lineWidth = 3;
+              c.setLineDash(s.dash);
+              c.beginPath();
+              c.moveTo(12, y);
+              c.lineTo(36, y);
+              c.stroke();
+              c.setLineDash([]);
+              c.fillText(method, 42, y);
+            });
+          }),
+        };
+  legendCache = { key, legend };
+  return legend;
 }
