@@ -257,6 +257,58 @@ test('animation: pixels change while playing and stop when paused', async () => 
   await page.close();
 });
 
+/** Where the plot's t cursor stands, as a t (from its computed transform and the frame the page drew). */
+const cursorT = () => {
+  const plot = document.getElementById('plot');
+  const [, , left, , right] = plot.dataset.scale.split(' ').map(Number);
+  const x = new DOMMatrix(getComputedStyle(document.querySelector('.plot-cursor')).transform).e;
+  return (x - plot.offsetLeft - left) / (right - left);
+};
+
+test('the plot\'s t cursor follows t: moved by a compositor animation while playing (ping-pong and loop), placed when paused', async () => {
+  const { page, seen } = await open();
+  for (const mode of ['pingpong', 'loop']) {
+    await page.selectOption('#mode', mode);
+    if ((await page.getAttribute('#play', 'aria-pressed')) !== 'true') await page.click('#play');
+    await page.waitForSelector('#play[aria-pressed="true"]', { timeout: 2000 });
+    await page.waitForTimeout(300);
+    // Each frame in which the t slider was refreshed (it holds t exactly), after the page's own
+    // frame callback: the animation may trail t by at most the three frames' motion it tolerates.
+    const apart = await page.evaluate(
+      ({ source, loop }) =>
+        new Promise((resolve) => {
+          const at = new Function(`return (${source})()`);
+          const range = document.getElementById('t-range');
+          let last = range.value;
+          let frames = 0;
+          const seen = [];
+          const tick = () => {
+            if (range.value !== last) {
+              last = range.value;
+              const d = Math.abs(at() - Number(range.value));
+              // (in a loop, 0.999 and 0.001 are neighbours)
+              seen.push(document.querySelector('.plot-cursor').getAnimations().length === 1 ? (loop ? Math.min(d, 1 - d) : d) : Infinity);
+            }
+            if (++frames < 90) requestAnimationFrame(tick);
+            else resolve(seen);
+          };
+          requestAnimationFrame(tick);
+        }),
+      { source: cursorT.toString(), loop: mode === 'loop' },
+    );
+    assert.ok(apart.length >= 2, `${mode}: the t slider was refreshed while playing`);
+    for (const d of apart) assert.ok(d <= 0.03, `${mode}: cursor and t apart by ${d}`);
+  }
+  await page.click('#play');
+  await page.waitForSelector('#play[aria-pressed="false"]', { timeout: 2000 });
+  await frame(page);
+  assert.equal(await page.$eval('.plot-cursor', (el) => el.getAnimations().length), 0, 'paused: no animation');
+  const t = Number(await value(page, '#t-range'));
+  close(await page.evaluate(`(${cursorT.toString()})()`), t, 0.002, 'paused: the cursor at t');
+  assertQuiet(seen);
+  await page.close();
+});
+
 test('the t scrubber at 0.5 shows quatkit\'s slerp at 0.5 (shortest arc, then as given)', async () => {
   const { page, seen } = await open('?q1=0.5,0.5,0.5,0.5&q2=-0.9,0.2,0.1,0.3742&norm=0');
   const q1 = await readQ(page, 'q1-readout');
