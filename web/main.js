@@ -15,7 +15,7 @@ import { createPresetsMenu } from './ui/presets-menu.js';
 import { createTour } from './ui/tour.js';
 import { bindOrbit } from './ui/orbit.js';
 import { fitCanvas } from './ui/canvas.js';
-import { setText, show } from './ui/dom.js';
+import { setText, setValue, setChecked, setAttr, setData, show } from './ui/dom.js';
 import { fixed } from './ui/numbers.js';
 import { degrees, radians } from './ui/angles.js';
 import { measure, usable } from './model/measure.js';
@@ -27,6 +27,7 @@ import { libraryCalls } from './model/euler-names.js';
 import { transpose } from './model/matrix-layout.js';
 import { draw as drawScene } from './render/scene.js';
 import { draw as drawPlot } from './render/plot.js';
+import { createPlotCursor } from './render/plot-cursor.js';
 import { defaultCamera } from './render/camera.js';
 import { startLoop } from './render/loop.js';
 import { createModes, loadModeApis, availableViews } from './modes/modes.js';
@@ -91,6 +92,9 @@ let dirty = true; // repaint needed
 // while only those move (playing, scrubbing, orbiting) they are not refilled.
 const motionOnly = new Set(['t', 'direction', 'camera', 'playing', 'speed', 'zoom', 'vector']);
 let panelsDirty = true;
+// A control set by the user (play, speed, mode, …) shows its new state at the next frame, even while playing.
+const followsMotion = new Set(['t', 'direction', 'camera']);
+let controlsNow = false;
 let forceInputs = true; // rewrite every field, the focused one included (undo, redo, keep-normalized)
 let urlTimer = null;
 
@@ -135,6 +139,7 @@ const app = {
     }
     dirty = true;
     if (Object.keys(patch).some((k) => !motionOnly.has(k))) panelsDirty = true;
+    if (Object.keys(patch).some((k) => !followsMotion.has(k))) controlsNow = true;
     if (!state.playing || Object.keys(patch).some((k) => k !== 't')) scheduleUrl();
   },
   /** q₁ or q₂ edited (by `how`: an editor group, 'negate', …); the same bits change nothing. */
@@ -303,9 +308,9 @@ const viewCanvas = document.getElementById('view');
 const plotCanvas = document.getElementById('plot');
 const viewSize = fitCanvas(viewCanvas, () => (dirty = true));
 // The plot's t cursor: an element over the canvas, placed from the canvas's offset in its card.
-const plotCursor = Object.assign(document.createElement('div'), { className: 'plot-cursor' });
-plotCursor.setAttribute('aria-hidden', 'true');
-plotCanvas.after(plotCursor);
+const plotCursor = createPlotCursor(Object.assign(document.createElement('div'), { className: 'plot-cursor' }));
+plotCursor.element.setAttribute('aria-hidden', 'true');
+plotCanvas.after(plotCursor.element);
 const plotOffset = { left: 0, top: 0 };
 const plotSize = fitCanvas(plotCanvas, () => {
   Object.assign(plotOffset, { left: plotCanvas.offsetLeft, top: plotCanvas.offsetTop });
@@ -317,7 +322,7 @@ const plotCtx = plotCanvas.getContext('2d', { alpha: false });
 // The pictures' pointers first: a drag on v's handle or in arcball mode is theirs, the rest orbits.
 const pictures = createPictures(app, { view: viewCanvas, space: document.getElementById('qspace'), currentOf, paths });
 bindOrbit(viewCanvas, app);
-const modes = createModes(app, { viewCanvas, plotCanvas, viewCtx, plotCtx, viewSize, plotSize, plotCursor, plotOffset }, modeApis);
+const modes = createModes(app, { viewCanvas, plotCanvas, viewCtx, plotCtx, viewSize, plotSize, plotCursor: plotCursor.element, plotOffset }, modeApis);
 // The skip link focuses the view itself (and leaves the URL alone: it holds the state, not a fragment).
 document.querySelector('.skip-link').addEventListener('click', (e) => {
   e.preventDefault();
@@ -347,8 +352,26 @@ const subjectKeys = { slerp: 'subjectSlerp', nlerp: 'subjectNlerp', lerp: 'subje
 // When the t-dependent text and the t controls were last refreshed, and how often they are while playing (ms).
 let lastText = -Infinity;
 let lastControls = -Infinity;
+let copyPending = false; // the copy panel follows the readout a frame later
 const textInterval = 250;
 const controlsInterval = 100;
+
+/** The card of the quaternion in the view: its title, t, and its readout (or why it is undefined). */
+function renderCurrent(subjectQ) {
+  setText(currentTitle, i18n.t('currentTitle', { subject: i18n.t(subjectKeys[state.subject]) }));
+  setText(currentAt, methods.includes(state.subject) ? i18n.t('atT', { t: fixed(state.t, 3) }) : '');
+  show(currentUndefined, subjectQ === null);
+  show(currentReadout.root, subjectQ !== null);
+  if (subjectQ === null) setText(currentUndefined, i18n.t(state.subject === 'lerp' ? 'lerpUndefined' : 'undefinedHere', { method: state.subject }));
+  else {
+    currentReadout.render(app.measure(subjectQ), {
+      i18n,
+      text: qk.format(subjectQ, 'sheet', 6),
+      show4x4: state.show4x4,
+      kind: state.subject === 'lerp' ? 'lerp' : 'quat',
+    });
+  }
+}
 
 function paint() {
   if (!dirty) return;
@@ -358,14 +381,13 @@ function paint() {
   forceInputs = false;
 
   if (!urlNote.hidden) setText(urlNote, i18n.t('urlIgnored', { names: ignoredNames }));
-  keep.checked = state.keepNormalized;
-  mat4.checked = state.show4x4;
-  lang.value = state.lang;
-  const benchHref = state.lang === 'en' ? './bench.html' : `./bench.html?lang=${state.lang}`;
-  if (benchLink.getAttribute('href') !== benchHref) benchLink.setAttribute('href', benchHref);
-  euler.value = state.eulerSeq;
-  if (angleUnit.value !== state.angleUnit) angleUnit.value = state.angleUnit;
-  if (matrixLayout.value !== state.matrixLayout) matrixLayout.value = state.matrixLayout;
+  setChecked(keep, state.keepNormalized);
+  setChecked(mat4, state.show4x4);
+  setValue(lang, state.lang, true);
+  setAttr(benchLink, 'href', state.lang === 'en' ? './bench.html' : `./bench.html?lang=${state.lang}`);
+  setValue(euler, state.eulerSeq, true);
+  setValue(angleUnit, state.angleUnit, true);
+  setValue(matrixLayout, state.matrixLayout, true);
   if (undoButton.disabled === undoHistory.canUndo) undoButton.disabled = !undoHistory.canUndo;
   if (redoButton.disabled === undoHistory.canRedo) redoButton.disabled = !undoHistory.canRedo;
   renderEulerNames();
@@ -380,41 +402,63 @@ function paint() {
     // (text above the plot may have changed height: the t cursor follows the canvas)
     Object.assign(plotOffset, { left: plotCanvas.offsetLeft, top: plotCanvas.offsetTop });
   }
+  const subjectQ = subjectQuat();
+  const now = performance.now();
+  const textDue = !state.playing || force || now - lastText >= textInterval;
+
+  // The canvases first, then the text (below): the canvas resolves its
+  // labels' font against the page's style, which the text's writes would
+  // leave dirty (a forced style recalc in the middle of the frame, measured
+  // at 10 Hz with bench/web/trace.mjs).
+  if (state.view !== 'single') plotCursor.stop(); // a mode places the plot's cursor itself
+  if (!modes.paint({ force, textDue })) paintCanvases(subjectQ); // (else the keyframe or rigid-motion mode drew them)
+
   // While playing, what follows t in the page's text is not refreshed every
   // frame: the t slider and field ten times a second, the readout of the
-  // quaternion in the view and the copy panel four times — numbers changing
-  // at 60 Hz cannot be read, and each refresh costs a layout and a paint of
-  // the page (measured: about 10 ms of the main thread for the readouts; the
-  // view, and the plot's cursor, move every frame).  Paused, every frame is exact.
-  const now = performance.now();
-  const exact = !state.playing || force;
-  const textDue = exact || now - lastText >= textInterval;
-  if (exact || now - lastControls >= controlsInterval) {
+  // quaternion in the view (with the sheet's t-dependent numbers and the
+  // tour's state) and the copy panel four times — numbers changing at 60 Hz
+  // cannot be read, and each refresh costs a layout and a paint of the page
+  // (measured: about 10 ms of the main thread for the readouts; the view, and
+  // the plot's cursor, move every frame).  Paused, every frame is exact.
+  // DOM writes only through ui/dom.js's setText / setValue / setChecked /
+  // setAttr / setData, which write only what differs.
+  // While playing, at most one of the three refreshes runs in a frame (each
+  // costs a layout and a paint of its card): a control the user just set,
+  // else the current readout when due, the copy panel the frame after it,
+  // the t controls in the other frames.
+  if (!state.playing || force) {
+    lastControls = lastText = now;
+    copyPending = false;
+    animation.render(force);
+    renderText(subjectQ);
+    copy.render();
+  } else if (controlsNow) {
+    lastControls = now; // a control the user set: first
+    animation.render(force);
+  } else if (textDue) {
+    lastText = now;
+    renderText(subjectQ);
+    copyPending = true;
+  } else if (copyPending) {
+    copyPending = false;
+    copy.render();
+  } else if (now - lastControls >= controlsInterval) {
     lastControls = now;
     animation.render(force);
   }
-  const subjectQ = subjectQuat();
-  if (textDue) {
-    lastText = now;
-    copy.render();
-    sheet.renderT(); // (slerp's coefficients follow t)
-    tour.render();
-    setText(currentTitle, i18n.t('currentTitle', { subject: i18n.t(subjectKeys[state.subject]) }));
-    setText(currentAt, methods.includes(state.subject) ? i18n.t('atT', { t: fixed(state.t, 3) }) : '');
-    show(currentUndefined, subjectQ === null);
-    show(currentReadout.root, subjectQ !== null);
-    if (subjectQ === null) setText(currentUndefined, i18n.t(state.subject === 'lerp' ? 'lerpUndefined' : 'undefinedHere', { method: state.subject }));
-    else {
-      currentReadout.render(app.measure(subjectQ), {
-        i18n,
-        text: qk.format(subjectQ, 'sheet', 6),
-        show4x4: state.show4x4,
-        kind: state.subject === 'lerp' ? 'lerp' : 'quat',
-      });
-    }
-  }
+  controlsNow = false;
+  countFrame(started);
+}
 
-  if (modes.paint({ force, textDue })) return countFrame(started); // the keyframe or rigid-motion mode drew the canvases
+/** The text that follows t: the current readout, the sheet's t-dependent numbers (slerp's coefficients), the tour's state. */
+function renderText(subjectQ) {
+  renderCurrent(subjectQ);
+  sheet.renderT();
+  tour.render();
+}
+
+/** The single-rotation page's canvases: the 3-D view with its pictures, and the speed plot. */
+function paintCanvases(subjectQ) {
   const sampledPaths = paths();
   const shown = methods.filter((m) => state.paths[m]);
   const overlay = pictures.prepare(subjectQ, viewSize);
@@ -439,16 +483,14 @@ function paint() {
     reference: sampledPaths.speeds.slerp.reduce((m, v) => Math.max(m, v ?? 0), 0),
     lerpNorms: state.paths.lerp ? sampledPaths.lerp.norms : null,
     labels: { speed: i18n.t('plotSpeed'), norm: i18n.t('plotNorm'), peak: i18n.t('plotPeak') },
+    motion: state,
   }, plotCursor, plotOffset);
   // The scale drawn, for the tests and anyone inspecting the page (° per unit t; CSS pixels).
   const box = scale.box;
   const plotData = `${scale.top} ${scale.step} ${box.left} ${box.top} ${box.right} ${box.bottom}`;
-  if (plotCanvas.dataset.scale !== plotData) plotCanvas.dataset.scale = plotData;
-  const peaks = scale.peaks.map((p) => `${p.method}:${p.v}`).join(' '); // curves clipped at the top, and their peak
-  if (plotCanvas.dataset.peaks !== peaks) plotCanvas.dataset.peaks = peaks;
-  const plotLabel = `${i18n.t('plotAria')} ${i18n.t('plotScale', { top: scale.top, step: scale.step })}`;
-  if (plotCanvas.getAttribute('aria-label') !== plotLabel) plotCanvas.setAttribute('aria-label', plotLabel);
-  countFrame(started);
+  setData(plotCanvas, 'scale', plotData);
+  setData(plotCanvas, 'peaks', scale.peaks.map((p) => `${p.method}:${p.v}`).join(' ')); // curves clipped at the top, and their peak
+  setAttr(plotCanvas, 'aria-label', `${i18n.t('plotAria')} ${i18n.t('plotScale', { top: scale.top, step: scale.step })}`);
 }
 
 /** For anyone measuring (the browser tests do): frames painted, last paint's cost. */

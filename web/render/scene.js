@@ -160,78 +160,174 @@ function objectItems(out, cam, m) {
   labelItem(out, cam, transform(m, scaled(pointer, 1.13)), 'p', palette.pointer, 'italic 700 14px system-ui, sans-serif');
 }
 
+// What does not change from frame to frame is drawn once into a bitmap and
+// copied each frame (drawImage): the backdrop, each label, the legend.  New
+// static drawing belongs there too, through paintBitmap / labelSprite, not
+// in the per-frame list.
+
 /**
- * Canvas state is set only when it changes (a font or colour string is
- * parsed each time it is assigned), and runs of line segments sharing one
- * style become one path.
+ * A bitmap of width × height device pixels painted once by paint(ctx): an
+ * ImageBitmap where the browser has OffscreenCanvas (copying it takes no
+ * snapshot of a canvas each frame), else a canvas.
  */
-function createPainter(ctx, labelSink = null) {
+function paintBitmap(width, height, opaque, paint) {
+  const canvas = typeof OffscreenCanvas === 'function' ? new OffscreenCanvas(width, height) : Object.assign(document.createElement('canvas'), { width, height });
+  paint(canvas.getContext('2d', { alpha: !opaque }));
+  return canvas.transferToImageBitmap ? canvas.transferToImageBitmap() : canvas;
+}
+
+const sprites = new Map(); // `${dpr} ${font} ${color} ${text}` → { bitmap, x, y, width, height }
+/**
+ * A label (centred on its point, as fillText with textAlign centre and
+ * textBaseline middle draws it) rendered once: its bitmap, and the point's
+ * place in it (device pixels).  Shaping and rasterizing text each frame
+ * cost more than copying its pixels.
+ */
+function labelSprite(text, font, color, dpr) {
+  const key = `${dpr} ${font} ${color} ${text}`;
+  let sprite = sprites.get(key);
+  if (sprite) return sprite;
+  const pad = 2;
+  const measure = (typeof OffscreenCanvas === 'function' ? new OffscreenCanvas(1, 1) : document.createElement('canvas')).getContext('2d');
+  measure.font = font;
+  measure.textAlign = 'center';
+  measure.textBaseline = 'middle';
+  const m = measure.measureText(text);
+  const x = Math.ceil(m.actualBoundingBoxLeft * dpr) + pad;
+  const y = Math.ceil(m.actualBoundingBoxAscent * dpr) + pad;
+  const width = x + Math.ceil(m.actualBoundingBoxRight * dpr) + pad;
+  const height = y + Math.ceil(m.actualBoundingBoxDescent * dpr) + pad;
+  const bitmap = paintBitmap(width, height, false, (c) => {
+    c.setTransform(dpr, 0, 0, dpr, 0, 0);
+    c.font = font;
+    c.fillStyle = color;
+    c.textAlign = 'center';
+    c.textBaseline = 'middle';
+    c.fillText(text, x / dpr, y / dpr);
+  });
+  sprites.set(key, (sprite = { bitmap, x, y, width, height }));
+  return sprite;
+}
+
+/**
+ * Paints display items far to near, batched: the line segments and the
+ * plain dots met between two "solid" items (a face, a label, an outlined
+ * dot) are gathered per style and stroked (filled) as one path each,
+ * together when the next solid item comes, so that a frame makes a few
+ * dozen strokes instead of one per segment (about 370 before, the main
+ * cost of rasterizing the view).  Depth order is kept exactly between
+ * solid items and everything else — a face hides the lines behind it and is
+ * crossed by the ones in front; only where two thin lines of different
+ * styles cross between the same two solid items may the other be on top.
+ * Each segment stays its own subpath (moveTo + lineTo), so dashes restart
+ * per segment as before.  Canvas state is set only when it changes (a font
+ * or colour string is parsed each time it is assigned).
+ */
+function createPainter(ctx, dpr = 1, labelSink = null) {
   let font = null;
   let fill = null;
-  let run = null; // the style of the open path of lines
-  let dashed = true; // whether a dash pattern may be set
+  let stroke = null;
+  let width = null;
+  let alpha = null;
+  let dash = null;
+  // What is gathered, as flat coordinate lists (no Path2D to allocate):
+  // style → [ax, ay, bx, by, …] in the order styles were first met, and
+  // fill colour → [x, y, r, …] of plain dots.  The lists are reused.
+  const lines = new Map();
+  const dots = new Map();
+  const gather = (map, key) => {
+    let list = map.get(key);
+    if (!list) map.set(key, (list = []));
+    return list;
+  };
   const setFont = (f) => {
     if (f !== font) ctx.font = font = f;
   };
   const setFill = (c) => {
     if (c !== fill) ctx.fillStyle = fill = c;
   };
+  const setStroke = (c, w) => {
+    if (c !== stroke) ctx.strokeStyle = stroke = c;
+    if (w !== width) ctx.lineWidth = width = w;
+  };
+  const setAlpha = (a) => {
+    if (a !== alpha) ctx.globalAlpha = alpha = a;
+  };
+  const setDash = (d) => {
+    if (d !== dash) ctx.setLineDash((dash = d));
+  };
   const flush = () => {
-    if (run) ctx.stroke();
-    run = null;
+    for (const [s, xy] of lines) {
+      if (xy.length === 0) continue;
+      setAlpha(s.alpha);
+      setStroke(s.color, s.width);
+      setDash(s.dash);
+      ctx.beginPath();
+      for (let i = 0; i < xy.length; i += 4) {
+        ctx.moveTo(xy[i], xy[i + 1]);
+        ctx.lineTo(xy[i + 2], xy[i + 3]);
+      }
+      ctx.stroke();
+      xy.length = 0;
+    }
+    for (const [color, xyr] of dots) {
+      if (xyr.length === 0) continue;
+      setAlpha(1);
+      setFill(color);
+      ctx.beginPath();
+      for (let i = 0; i < xyr.length; i += 3) {
+        ctx.moveTo(xyr[i] + xyr[i + 2], xyr[i + 1]);
+        ctx.arc(xyr[i], xyr[i + 1], xyr[i + 2], 0, 2 * Math.PI);
+      }
+      ctx.fill();
+      xyr.length = 0;
+    }
   };
   return {
     item(item) {
       if (item.kind === 'line') {
-        if (item.style !== run) {
-          flush();
-          run = item.style;
-          ctx.globalAlpha = run.alpha;
-          ctx.strokeStyle = run.color;
-          ctx.lineWidth = run.width;
-          ctx.setLineDash(run.dash);
-          dashed = run.dash.length > 0;
-          ctx.beginPath();
-        }
-        ctx.moveTo(item.a.x, item.a.y);
-        ctx.lineTo(item.b.x, item.b.y);
+        gather(lines, item.style).push(item.a.x, item.a.y, item.b.x, item.b.y);
+        return;
+      }
+      if (item.kind === 'dot' && !item.stroke) {
+        gather(dots, item.fill).push(item.p.x, item.p.y, item.r);
         return;
       }
       flush();
-      ctx.globalAlpha = 1;
-      if (dashed) ctx.setLineDash(noDash);
-      dashed = false;
+      setAlpha(1);
+      setDash(noDash);
       if (item.kind === 'poly') {
         setFill(item.fill);
-        ctx.strokeStyle = item.stroke;
-        ctx.lineWidth = 1;
+        setStroke(item.stroke, 1);
         ctx.beginPath();
         ctx.moveTo(item.pts[0].x, item.pts[0].y);
         for (let i = 1; i < item.pts.length; ++i) ctx.lineTo(item.pts[i].x, item.pts[i].y);
         ctx.closePath();
-        ctx.globalAlpha = 0.92;
+        setAlpha(0.92);
         ctx.fill();
-        ctx.globalAlpha = 1;
+        setAlpha(1);
         ctx.stroke();
       } else if (item.kind === 'dot') {
         ctx.beginPath();
         ctx.arc(item.p.x, item.p.y, item.r, 0, 2 * Math.PI);
         setFill(item.fill);
         ctx.fill();
-        if (item.stroke) {
-          ctx.strokeStyle = item.stroke;
-          ctx.lineWidth = 1.5;
-          ctx.stroke();
-        }
+        setStroke(item.stroke, 1.5);
+        ctx.stroke();
       } else if (item.kind === 'text' && labelSink) {
         labelSink.push(item); // placed with the others' labels, so that none collide (render/labels.js)
       } else if (item.kind === 'text') {
-        setFont(item.font);
-        setFill(item.color);
-        ctx.fillText(item.text, item.p.x, item.p.y);
+        const s = labelSprite(item.text, item.font, item.color, dpr);
+        // At whole device pixels: the sprite is copied, not resampled.
+        ctx.drawImage(s.bitmap, Math.round(item.p.x * dpr - s.x) / dpr, Math.round(item.p.y * dpr - s.y) / dpr, s.width / dpr, s.height / dpr);
       }
     },
-    flush,
+    /** Paints what is gathered and leaves the context opaque and undashed. */
+    flush() {
+      flush();
+      setAlpha(1);
+      setDash(noDash);
+    },
     setFont,
     setFill,
   };
@@ -276,30 +372,28 @@ const moving = []; // the object's items and the current points, reused from fra
  */
 function paintBackdrop(view, cam) {
   const { width, height, dpr } = view;
-  const bitmap = document.createElement('canvas');
-  bitmap.width = Math.round(width * dpr);
-  bitmap.height = Math.round(height * dpr);
-  const b = bitmap.getContext('2d', { alpha: false });
-  b.setTransform(dpr, 0, 0, dpr, 0, 0);
-  b.fillStyle = palette.background;
-  b.fillRect(0, 0, width, height);
-  const [cx, cy] = cam.center;
-  const r = cam.sphereRadius;
-  const gradient = b.createRadialGradient(cx - r * 0.35, cy - r * 0.4, r * 0.1, cx, cy, r);
-  gradient.addColorStop(0, 'rgba(148, 163, 184, 0.20)');
-  gradient.addColorStop(1, 'rgba(148, 163, 184, 0.04)');
-  b.fillStyle = gradient;
-  b.beginPath();
-  b.arc(cx, cy, r, 0, 2 * Math.PI);
-  b.fill();
-  b.strokeStyle = palette.grid;
-  b.lineWidth = 1;
-  b.stroke();
   const all = staticItems(cam);
   const far = (item) => item.kind === 'line' && (item.style === styles.sphereBack || item.style === styles.axisBack);
-  const painter = createPainter(b);
-  for (const item of all.filter(far).sort((x, y) => x.depth - y.depth)) painter.item(item);
-  painter.flush();
+  const bitmap = paintBitmap(Math.round(width * dpr), Math.round(height * dpr), true, (b) => {
+    b.setTransform(dpr, 0, 0, dpr, 0, 0);
+    b.fillStyle = palette.background;
+    b.fillRect(0, 0, width, height);
+    const [cx, cy] = cam.center;
+    const r = cam.sphereRadius;
+    const gradient = b.createRadialGradient(cx - r * 0.35, cy - r * 0.4, r * 0.1, cx, cy, r);
+    gradient.addColorStop(0, 'rgba(148, 163, 184, 0.20)');
+    gradient.addColorStop(1, 'rgba(148, 163, 184, 0.04)');
+    b.fillStyle = gradient;
+    b.beginPath();
+    b.arc(cx, cy, r, 0, 2 * Math.PI);
+    b.fill();
+    b.strokeStyle = palette.grid;
+    b.lineWidth = 1;
+    b.stroke();
+    const painter = createPainter(b, dpr);
+    for (const item of all.filter(far).sort((x, y) => x.depth - y.depth)) painter.item(item);
+    painter.flush();
+  });
   return { bitmap, near: all.filter((item) => !far(item)) };
 }
 
@@ -309,6 +403,7 @@ export function draw(ctx, view) {
   if (key !== projected.key || projected.ctx !== ctx) {
     const cam = makeCamera(view.camera, view.width, view.height);
     const { bitmap, near } = paintBackdrop(view, cam);
+    projected.bitmap?.close?.(); // (an ImageBitmap's memory is freed now, not at the next collection)
     projected = { key, cam, items: near, bitmap, ctx };
     perArray = new WeakMap();
     background = { sources: [], items: [] };
@@ -328,7 +423,7 @@ export function draw(ctx, view) {
 
   ctx.textAlign = 'center';
   ctx.textBaseline = 'middle';
-  const painter = createPainter(ctx, view.labels ?? null);
+  const painter = createPainter(ctx, dpr, view.labels ?? null);
   // Merge the two depth-sorted lists, far to near.
   let j = 0;
   for (const item of items) {
@@ -341,21 +436,48 @@ export function draw(ctx, view) {
   ctx.setLineDash([]);
 
   // Legend and t, in screen space.
-  painter.setFont('600 13px system-ui, sans-serif');
+  painter.setFont(legendFont);
   ctx.textAlign = 'left';
   painter.setFill(palette.text);
   ctx.fillText(`t = ${view.t.toFixed(3)}`, 12, 18);
-  view.paths.forEach((path, i) => {
-    const y = 40 + i * 18;
-    const s = pathStyles[path.method].done;
-    ctx.strokeStyle = s.color;
-    ctx.lineWidth = 3;
-    ctx.setLineDash(s.dash);
-    ctx.beginPath();
-    ctx.moveTo(12, y);
-    ctx.lineTo(36, y);
-    ctx.stroke();
-    ctx.setLineDash([]);
-    ctx.fillText(path.label ?? path.method, 42, y);
-  });
+  const legend = legendOf(view.paths.map((p) => [p.method, p.label ?? p.method]), dpr);
+  if (legend) ctx.drawImage(legend.bitmap, 0, legend.top, legend.bitmap.width / dpr, legend.bitmap.height / dpr);
+}
+
+const legendFont = '600 13px system-ui, sans-serif';
+let legendCache = { key: '', legend: null };
+/** The paths' legend (a line in each path's style, its name), painted once per set of paths shown and dpr. */
+function legendOf(entries, dpr) {
+  const key = `${dpr} ${entries.map(([method, label]) => `${method}=${label}`).join()}`;
+  if (key === legendCache.key) return legendCache.legend;
+  legendCache.legend?.bitmap.close?.();
+  const top = 28; // CSS pixels: the rows are centred at y = 40 + 18 i
+  const legend =
+    entries.length === 0
+      ? null
+      : {
+          top,
+          bitmap: paintBitmap(Math.ceil(160 * dpr), Math.ceil((entries.length * 18 + 6) * dpr), false, (c) => {
+            c.setTransform(dpr, 0, 0, dpr, 0, -top * dpr);
+            c.font = legendFont;
+            c.fillStyle = palette.text;
+            c.textAlign = 'left';
+            c.textBaseline = 'middle';
+            entries.forEach(([method, label], i) => {
+              const y = 40 + i * 18;
+              const s = pathStyles[method].done;
+              c.strokeStyle = s.color;
+              c.lineWidth = 3;
+              c.setLineDash(s.dash);
+              c.beginPath();
+              c.moveTo(12, y);
+              c.lineTo(36, y);
+              c.stroke();
+              c.setLineDash([]);
+              c.fillText(label, 42, y);
+            });
+          }),
+        };
+  legendCache = { key, legend };
+  return legend;
 }
