@@ -313,6 +313,43 @@ TEMPLATE_TEST_CASE("the fallback back end round-trips and agrees with std::to_ch
               QUATKIT_HAS_FLOAT_FROM_CHARS);
 }
 
+TEMPLATE_TEST_CASE("the exact conversions of the fallback agree with the C library's strtod and printf", "[text]", float, double) {
+  // detail/exact_decimal.hpp against glibc (correctly rounded both ways, ties
+  // to even): every T drawn from the whole range, rounded to 1…max_digits10
+  // digits (printf's "%.*e"), and read back (strtod) from 17, 40 and 200
+  // digits of it or of a number between two T.
+  using T = TestType;
+  quatkit_test::rng r(2026);
+  int failures = 0;
+  for (int i = 0; i < 5 * quatkit_test::property_cases; ++i) {
+    const T v = std::fabs(random_scalar<T>(r));
+    if (!std::isfinite(v) || v == 0) continue;
+    const int sig = 1 + i % std::numeric_limits<T>::max_digits10;
+    char buf[1200];
+    std::snprintf(buf, sizeof buf, "%.*e", sig - 1, static_cast<double>(v));
+    decimal expected = decompose(buf);
+    const detail::decimal_digits got = detail::exact_rounded_decimal(static_cast<double>(v), sig);
+    if ((std::string(got.digits, static_cast<std::size_t>(got.count)) != expected.digits || got.exponent != expected.exponent) &&
+        ++failures < 10)
+      FAIL_CHECK(buf << " but exact_rounded_decimal gives " << std::string(got.digits, static_cast<std::size_t>(got.count)) << "e"
+                     << got.exponent);
+    for (int digits : {17, 40, 200}) {
+      const double nudged = static_cast<double>(v) * (1.0 + 1e-12);  // not a T: digits past T's precision
+      std::snprintf(buf, sizeof buf, "%.*e", digits - 1, i % 2 == 0 || !std::isfinite(nudged) ? static_cast<double>(v) : nudged);
+      const decimal d = decompose(buf);
+      T back = 0;
+      const detail::number_status status = detail::exact_decimal_to_binary(
+          d.digits.c_str(), static_cast<int>(d.digits.size()), d.exponent - static_cast<long>(d.digits.size()) + 1, back);
+      const T want = c_strto<T>(buf);
+      const bool in_range = want != 0 && std::isfinite(want);
+      if ((in_range ? status != detail::number_status::ok || !same(back, want) : status != detail::number_status::out_of_range) &&
+          ++failures < 10)
+        FAIL_CHECK(buf << " reads as " << back << ", strtod " << want);
+    }
+  }
+  CHECK(failures == 0);
+}
+
 TEMPLATE_TEST_CASE("shortest: a short decimal comes back as exactly that decimal", "[text]", float, double) {
   // A decimal of at most digits10 significant digits in the normal range is
   // recovered from the nearest T (that is what digits10 means), so the

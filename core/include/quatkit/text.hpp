@@ -16,24 +16,18 @@
 // Numbers go through std::to_chars / std::from_chars where the standard
 // library has them for floating point (libstdc++ ≥ 11, MSVC; libc++ ≥ 14 has
 // to_chars but not from_chars; Emscripten 3.1.6's libc++ 13 has neither), and
-// otherwise through the C library: std::strtod / std::strtof read a
-// "DDDDe-SS" integer-mantissa form (no decimal point, so no locale can
-// misread it), std::snprintf("%.*e") writes digits that are read back
-// whatever the locale's decimal point is.  Both are correctly rounded in
-// glibc, musl (Emscripten) and the other mainstream C libraries, and pull in
-// no iostreams or <locale> (tens of KB in a WebAssembly build).  Both back
-// ends give the same output; define QUATKIT_HAS_FLOAT_TO_CHARS /
-// QUATKIT_HAS_FLOAT_FROM_CHARS to 0 or 1 before including to override the
-// detection.
+// otherwise through detail/exact_decimal.hpp: the conversions in exact
+// big-integer arithmetic, correctly rounded both ways (what strtod and
+// printf("%.*e") give, without the C library's locale or, in WebAssembly,
+// its 22 KB of printf and scanf).  Both back ends give the same output;
+// define QUATKIT_HAS_FLOAT_TO_CHARS / QUATKIT_HAS_FLOAT_FROM_CHARS to 0 or 1
+// before including to override the detection.
 #pragma once
 
-#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <initializer_list>
 #include <limits>
@@ -43,6 +37,7 @@
 #include <system_error>
 #include <type_traits>
 
+#include "detail/exact_decimal.hpp"
 #include "quaternion.hpp"
 #include "result.hpp"
 
@@ -79,8 +74,8 @@ namespace detail {
 
 /// Which number conversion to use.  `standard` means std::to_chars /
 /// std::from_chars, silently replaced by `fallback` where the library lacks
-/// them; `fallback` forces the C library path (strtod / snprintf; exposed so
-/// the tests can check that both paths agree on every platform).
+/// them; `fallback` forces detail/exact_decimal.hpp (exposed so the tests can
+/// check that both paths agree on every platform).
 enum class text_backend { standard, fallback };
 
 template <class T> struct text_traits {
@@ -103,13 +98,6 @@ template <class T> struct text_traits {
 
 /// Bit-for-bit equality (tells −0.0 from +0.0).
 template <class T> bool same_bits(T a, T b) noexcept { return std::memcmp(&a, &b, sizeof(T)) == 0; }
-
-/// A positive decimal d₀.d₁d₂…dₙ₋₁ × 10^exponent with d₀ ≠ 0 (n ≤ 24).
-struct decimal_digits {
-  char digits[24];
-  int count = 0;
-  int exponent = 0;
-};
 
 inline bool is_space(char c) noexcept { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
 inline bool is_digit(char c) noexcept { return c >= '0' && c <= '9'; }
@@ -158,8 +146,6 @@ inline char* write_unsigned(char* out, unsigned long long n) noexcept {
   return out;
 }
 
-enum class number_status { ok, out_of_range, invalid };
-
 /// The correctly rounded T nearest to digits × 10^scale, where `digits` are
 /// `count` ≥ 1 decimal digits, the first non-zero, and the value's decimal
 /// exponent scale + count − 1 lies within text_traits<T>'s range (so the
@@ -167,22 +153,20 @@ enum class number_status { ok, out_of_range, invalid };
 /// are `out_of_range`; subnormal results are fine.
 template <class T>
 number_status decimal_to_binary(const char* digits, int count, long long scale, text_backend backend, T& out) {
-  // "DDDDe-SS": no decimal point, so no locale could misread it.
-  char buf[text_traits<T>::parse_digits + 32];
   if (count <= 0 || count > text_traits<T>::parse_digits + 1) return number_status::invalid;
-  std::memcpy(buf, digits, static_cast<std::size_t>(count));
-  char* p = buf + count;
-  *p++ = 'e';
-  if (scale < 0) *p++ = '-';
-  p = write_unsigned(p, static_cast<unsigned long long>(scale < 0 ? -scale : scale));
-  const std::size_t n = static_cast<std::size_t>(p - buf);
-
-  T v = 0;
 #if QUATKIT_HAS_FLOAT_FROM_CHARS
   if (backend == text_backend::standard) {
-    const std::from_chars_result r = std::from_chars(buf, buf + n, v, std::chars_format::general);
+    // "DDDDe-SS": no decimal point, so no locale could misread it.
+    char buf[text_traits<T>::parse_digits + 32];
+    std::memcpy(buf, digits, static_cast<std::size_t>(count));
+    char* p = buf + count;
+    *p++ = 'e';
+    if (scale < 0) *p++ = '-';
+    p = write_unsigned(p, static_cast<unsigned long long>(scale < 0 ? -scale : scale));
+    T v = 0;
+    const std::from_chars_result r = std::from_chars(buf, p, v, std::chars_format::general);
     if (r.ec == std::errc::result_out_of_range) return number_status::out_of_range;
-    if (r.ec != std::errc() || r.ptr != buf + n) return number_status::invalid;
+    if (r.ec != std::errc() || r.ptr != p) return number_status::invalid;
     if (v == 0 || std::isinf(v)) return number_status::out_of_range;  // libraries differ on flagging these
     out = v;
     return number_status::ok;
@@ -190,23 +174,7 @@ number_status decimal_to_binary(const char* digits, int count, long long scale, 
 #else
   (void)backend;
 #endif
-  // strtod/strtof: correctly rounded, and the text has nothing a locale
-  // could read differently.  ERANGE is not consulted (C libraries differ:
-  // musl raises it for inexact subnormals, which are in range for us); the
-  // value itself says overflow (±inf) or underflow to zero.  errno is left
-  // as the caller had it.
-  buf[n] = '\0';
-  const int saved_errno = errno;
-  char* stop = nullptr;
-  if (std::is_same<T, float>::value)
-    v = static_cast<T>(std::strtof(buf, &stop));
-  else
-    v = static_cast<T>(std::strtod(buf, &stop));
-  errno = saved_errno;
-  if (stop != buf + n) return number_status::invalid;
-  if (v == 0 || std::isinf(v)) return number_status::out_of_range;
-  out = v;
-  return number_status::ok;
+  return exact_decimal_to_binary(digits, count, scale, out);
 }
 
 /// The shortest correctly rounded decimal of a positive finite non-zero v:
@@ -224,33 +192,9 @@ template <class T> bool shortest_decimal_to_chars(T v, decimal_digits& out) noex
 }
 
 /// v (positive, finite, non-zero) correctly rounded to `sig` significant
-/// digits: printf's "%.*e", correctly rounded in glibc, musl and MSVC's CRT.
-/// Its digits are read by count, skipping whatever the C locale's decimal
-/// point is ("1,5e+00" under de_DE; multibyte in some locales).  Trailing
-/// zeros are dropped; count 0 if the output is not what C specifies.
+/// digits, ties to even (printf's "%.*e"); trailing zeros dropped.
 template <class T> decimal_digits rounded_decimal(T v, int sig) noexcept {
-  char buf[96];  // "d" + point (≤ 8 bytes, MB_LEN_MAX-ish) + 16 digits + "e-308"
-  const int n = std::snprintf(buf, sizeof buf, "%.*e", sig - 1, static_cast<double>(v));  // a float widens exactly
-  decimal_digits d;
-  if (n <= 0 || n >= static_cast<int>(sizeof buf)) return d;
-  const char* s = buf;
-  const char* const end = buf + n;
-  while (s < end && d.count < sig) {
-    if (is_digit(*s))
-      d.digits[d.count++] = *s;
-    else if (d.count != 1) break;  // only the decimal point, after the first digit, is skipped
-    ++s;
-  }
-  if (d.count != sig || d.digits[0] == '0' || s == end || (*s != 'e' && *s != 'E')) {
-    d.count = 0;
-    return d;
-  }
-  if (!read_exponent(s + 1, end, d.exponent)) {
-    d.count = 0;
-    return d;
-  }
-  while (d.count > 1 && d.digits[d.count - 1] == '0') --d.count;
-  return d;
+  return exact_rounded_decimal(static_cast<double>(v), sig);  // a float widens exactly
 }
 
 /// The next / previous decimal with the same number of significant digits
@@ -420,7 +364,7 @@ template <class T> char* write_significant(char* out, T v, int sig, text_backend
   // printf's %g from the correctly rounded digits: exponent form when the
   // exponent (after rounding) is < −4 or ≥ sig, trailing zeros dropped.
   const decimal_digits d = rounded_decimal(std::fabs(v), sig);
-  if (d.count == 0) return out;  // not reached with a conforming snprintf
+  if (d.count == 0) return out;  // not reached: v is finite and non-zero here
   if (std::signbit(v)) *out++ = '-';
   return d.exponent < -4 || d.exponent >= sig ? write_exponent_form(out, d) : write_fixed(out, d);
 }
