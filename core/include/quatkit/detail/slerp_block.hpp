@@ -110,89 +110,110 @@ template <class T> T slerp_block_rsqrt(T x) noexcept {
 /// arrays) stays in L1, and the loop over it is long enough to vectorize.
 constexpr std::size_t slerp_block_size = 256;
 
+/// One block in structure-of-arrays form: the inputs, the results and which
+/// elements the scalar slerp must redo.  Members of one object, so the
+/// compiler sees that the arrays do not overlap and vectorizes the loop over them.
+template <class T> struct slerp_block_data {
+  // The flags are integers of T's width: an OR reduction needs no reassociation
+  // of floating-point adds (which Clang, unlike GCC, will not vectorize).
+  using flag = std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>;
+  T aw[slerp_block_size], ax[slerp_block_size], ay[slerp_block_size], az[slerp_block_size];
+  T bw[slerp_block_size], bx[slerp_block_size], by[slerp_block_size], bz[slerp_block_size];
+  T tt[slerp_block_size];
+  T ow[slerp_block_size], ox[slerp_block_size], oy[slerp_block_size], oz[slerp_block_size];
+  flag bad[slerp_block_size];
+};
+
+/// The polynomial slerp of the first m ≤ slerp_block_size elements of a
+/// block; returns non-zero if some element is flagged for the scalar slerp.
+/// Independent of the component order, so one copy serves both orders and
+/// both forms of t (the gathers and scatters around it are the small part).
+template <class T> typename slerp_block_data<T>::flag slerp_block_compute(slerp_block_data<T>& s, std::size_t m) noexcept {
+  using flag = typename slerp_block_data<T>::flag;
+  constexpr T tiny = std::numeric_limits<T>::min(), huge = std::numeric_limits<T>::max();
+  // tan(π/16), tan(3π/16): where the atan reduction switches centre; tan(π/8) = √2 − 1.
+  constexpr T switch1 = T(0.19891236737965800691), switch2 = T(0.66817863791929891999);
+  constexpr T tan_pi8 = T(0.41421356237309504880), pi8 = T(0.39269908169872415481), pi4 = T(0.78539816339744830962);
+  flag any_bad = 0;
+  for (std::size_t i = 0; i < m; ++i) {
+    const T t = s.tt[i];
+    const T aw = s.aw[i], ax = s.ax[i], ay = s.ay[i], az = s.az[i];
+    const T bw = s.bw[i], bx = s.bx[i], by = s.by[i], bz = s.bz[i];
+    const T sa = aw * aw + ax * ax + ay * ay + az * az;
+    const T sb = bw * bw + bx * bx + by * by + bz * bz;
+    const T ka = slerp_block_rsqrt(sa), kb0 = slerp_block_rsqrt(sb);
+    const T a0 = aw * ka, a1 = ax * ka, a2 = ay * ka, a3 = az * ka;
+    const T kb = a0 * bw + a1 * bx + a2 * by + a3 * bz < 0 ? -kb0 : kb0;  // the shortest arc
+    const T b0 = bw * kb, b1 = bx * kb, b2 = by * kb, b3 = bz * kb;
+    const T s0 = a0 + b0, s1 = a1 + b1, s2 = a2 + b2, s3 = a3 + b3;
+    const T d0 = b0 - a0, d1 = b1 - a1, d2 = b2 - a2, d3 = b3 - a3;
+    const T ss = s0 * s0 + s1 * s1 + s2 * s2 + s3 * s3;  // ‖a+b‖² ∈ [2, 4] on the shortest arc
+    const T dd = d0 * d0 + d1 * d1 + d2 * d2 + d3 * d3;  // ‖b−a‖² ∈ [0, 2]
+    const T inv_ns = slerp_block_rsqrt(ss);
+    const T r = dd * slerp_block_rsqrt(dd) * inv_ns;  // tan(θ/2) ∈ [0, 1]; dd = 0 gives 0
+    const T tc = r > switch2 ? T(1) : r > switch1 ? tan_pi8 : T(0);
+    const T c = r > switch2 ? pi4 : r > switch1 ? pi8 : T(0);
+    const T u = (r - tc) / (T(1) + r * tc);
+    const T pu = slerp_block_atanc(u * u);
+    const T h = c + u * pu;                       // θ/2
+    const T h_over_r = r > switch1 ? h / r : pu;  // atan(r)/r (below switch1, u = r): no 0/0 at r = 0
+    const T tau = 2 * t - 1;
+    const T phi = tau * h;  // (t − ½)θ, |φ| ≤ π/4
+    const T phi2 = phi * phi;
+    const T km = slerp_block_cos(phi2) * inv_ns;
+    const T kd = tau * h_over_r * slerp_block_sinc(phi2) * inv_ns;  // sin φ/‖b−a‖
+    const T q0 = km * s0 + kd * d0, q1 = km * s1 + kd * d1, q2 = km * s2 + kd * d2, q3 = km * s3 + kd * d3;
+    // ‖q‖² = 1 + ε with |ε| a few ulp: one Newton step from 1, (3 − ‖q‖²)/2, is
+    // 1/‖q‖ to O(ε²), so the result is unit to ~1 ulp.
+    const T kq = (T(3) - (q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3)) * T(0.5);
+    s.ow[i] = q0 * kq;
+    s.ox[i] = q1 * kq;
+    s.oy[i] = q2 * kq;
+    s.oz[i] = q3 * kq;
+    // Strictly inside (0, 1): the endpoints go to the scalar path, which returns them bitwise.
+    const bool fast = (sa >= tiny) & (sa <= huge) & (sb >= tiny) & (sb <= huge) & (t > 0) & (t < 1);
+    s.bad[i] = fast ? flag(0) : flag(1);
+    any_bad |= s.bad[i];
+  }
+  return any_bad;
+}
+
 /// out[i] = slerp(a[i], b[i], t(i), arc::shortest) for i < n, in blocks.
 /// t_of(i) gives the parameter of element i.  Layout L as in batch.hpp.
 template <class L, class T, class TOf>
 void slerp_blocks(const T* a, const T* b, TOf t_of, T* out, std::size_t n) noexcept {
   constexpr std::size_t B = slerp_block_size;
-  constexpr T tiny = std::numeric_limits<T>::min(), huge = std::numeric_limits<T>::max();
-  // tan(π/16), tan(3π/16): where the atan reduction switches centre; tan(π/8) = √2 − 1.
-  constexpr T switch1 = T(0.19891236737965800691), switch2 = T(0.66817863791929891999);
-  constexpr T tan_pi8 = T(0.41421356237309504880), pi8 = T(0.39269908169872415481), pi4 = T(0.78539816339744830962);
-  T aw[B], ax[B], ay[B], az[B], bw[B], bx[B], by[B], bz[B], tt[B];
-  // The flags are integers of T's width: an OR reduction needs no reassociation
-  // of floating-point adds (which Clang, unlike GCC, will not vectorize).
-  using flag = std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>;
-  T ow[B], ox[B], oy[B], oz[B];
-  flag bad[B];
+  slerp_block_data<T> s;
   for (std::size_t base = 0; base < n; base += B) {
     const std::size_t m = n - base < B ? n - base : B;
     const T* pa = a + 4 * base;
     const T* pb = b + 4 * base;
     for (std::size_t i = 0; i < m; ++i) {
-      aw[i] = pa[4 * i + L::iw];
-      ax[i] = pa[4 * i + L::ix];
-      ay[i] = pa[4 * i + L::iy];
-      az[i] = pa[4 * i + L::iz];
-      bw[i] = pb[4 * i + L::iw];
-      bx[i] = pb[4 * i + L::ix];
-      by[i] = pb[4 * i + L::iy];
-      bz[i] = pb[4 * i + L::iz];
-      tt[i] = t_of(base + i);
+      s.aw[i] = pa[4 * i + L::iw];
+      s.ax[i] = pa[4 * i + L::ix];
+      s.ay[i] = pa[4 * i + L::iy];
+      s.az[i] = pa[4 * i + L::iz];
+      s.bw[i] = pb[4 * i + L::iw];
+      s.bx[i] = pb[4 * i + L::ix];
+      s.by[i] = pb[4 * i + L::iy];
+      s.bz[i] = pb[4 * i + L::iz];
+      s.tt[i] = t_of(base + i);
     }
-    flag any_bad = 0;
-    for (std::size_t i = 0; i < m; ++i) {
-      const T t = tt[i];
-      const T sa = aw[i] * aw[i] + ax[i] * ax[i] + ay[i] * ay[i] + az[i] * az[i];
-      const T sb = bw[i] * bw[i] + bx[i] * bx[i] + by[i] * by[i] + bz[i] * bz[i];
-      const T ka = slerp_block_rsqrt(sa), kb0 = slerp_block_rsqrt(sb);
-      const T a0 = aw[i] * ka, a1 = ax[i] * ka, a2 = ay[i] * ka, a3 = az[i] * ka;
-      const T kb = a0 * bw[i] + a1 * bx[i] + a2 * by[i] + a3 * bz[i] < 0 ? -kb0 : kb0;  // the shortest arc
-      const T b0 = bw[i] * kb, b1 = bx[i] * kb, b2 = by[i] * kb, b3 = bz[i] * kb;
-      const T s0 = a0 + b0, s1 = a1 + b1, s2 = a2 + b2, s3 = a3 + b3;
-      const T d0 = b0 - a0, d1 = b1 - a1, d2 = b2 - a2, d3 = b3 - a3;
-      const T ss = s0 * s0 + s1 * s1 + s2 * s2 + s3 * s3;  // ‖a+b‖² ∈ [2, 4] on the shortest arc
-      const T dd = d0 * d0 + d1 * d1 + d2 * d2 + d3 * d3;  // ‖b−a‖² ∈ [0, 2]
-      const T inv_ns = slerp_block_rsqrt(ss);
-      const T r = dd * slerp_block_rsqrt(dd) * inv_ns;  // tan(θ/2) ∈ [0, 1]; dd = 0 gives 0
-      const T tc = r > switch2 ? T(1) : r > switch1 ? tan_pi8 : T(0);
-      const T c = r > switch2 ? pi4 : r > switch1 ? pi8 : T(0);
-      const T u = (r - tc) / (T(1) + r * tc);
-      const T pu = slerp_block_atanc(u * u);
-      const T h = c + u * pu;                       // θ/2
-      const T h_over_r = r > switch1 ? h / r : pu;  // atan(r)/r (below switch1, u = r): no 0/0 at r = 0
-      const T tau = 2 * t - 1;
-      const T phi = tau * h;  // (t − ½)θ, |φ| ≤ π/4
-      const T phi2 = phi * phi;
-      const T km = slerp_block_cos(phi2) * inv_ns;
-      const T kd = tau * h_over_r * slerp_block_sinc(phi2) * inv_ns;  // sin φ/‖b−a‖
-      const T q0 = km * s0 + kd * d0, q1 = km * s1 + kd * d1, q2 = km * s2 + kd * d2, q3 = km * s3 + kd * d3;
-      // ‖q‖² = 1 + ε with |ε| a few ulp: one Newton step from 1, (3 − ‖q‖²)/2, is
-      // 1/‖q‖ to O(ε²), so the result is unit to ~1 ulp.
-      const T kq = (T(3) - (q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3)) * T(0.5);
-      ow[i] = q0 * kq;
-      ox[i] = q1 * kq;
-      oy[i] = q2 * kq;
-      oz[i] = q3 * kq;
-      // Strictly inside (0, 1): the endpoints go to the scalar path, which returns them bitwise.
-      const bool fast = (sa >= tiny) & (sa <= huge) & (sb >= tiny) & (sb <= huge) & (t > 0) & (t < 1);
-      bad[i] = fast ? flag(0) : flag(1);
-      any_bad |= bad[i];
-    }
+    const bool any_bad = slerp_block_compute(s, m) != 0;
     T* po = out + 4 * base;
     for (std::size_t i = 0; i < m; ++i) {
-      po[4 * i + L::iw] = ow[i];
-      po[4 * i + L::ix] = ox[i];
-      po[4 * i + L::iy] = oy[i];
-      po[4 * i + L::iz] = oz[i];
+      po[4 * i + L::iw] = s.ow[i];
+      po[4 * i + L::ix] = s.ox[i];
+      po[4 * i + L::iy] = s.oy[i];
+      po[4 * i + L::iz] = s.oz[i];
     }
-    if (any_bad == 0) continue;
+    if (!any_bad) continue;
     // From the block's copies of the inputs: out may be a or b, already overwritten.
     for (std::size_t i = 0; i < m; ++i) {
-      if (bad[i] == 0) continue;
-      const quaternion<T> qa = quaternion<T>::from_wxyz(aw[i], ax[i], ay[i], az[i]);
-      const quaternion<T> qb = quaternion<T>::from_wxyz(bw[i], bx[i], by[i], bz[i]);
-      L::store(po + 4 * i, quatkit::slerp(qa, qb, tt[i], arc::shortest));
+      if (s.bad[i] == 0) continue;
+      const quaternion<T> qa = quaternion<T>::from_wxyz(s.aw[i], s.ax[i], s.ay[i], s.az[i]);
+      const quaternion<T> qb = quaternion<T>::from_wxyz(s.bw[i], s.bx[i], s.by[i], s.bz[i]);
+      L::store(po + 4 * i, quatkit::slerp(qa, qb, s.tt[i], arc::shortest));
     }
   }
 }
