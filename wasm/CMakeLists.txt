@@ -46,6 +46,21 @@ foreach(declarations quatkit.d.ts create.d.ts index.d.cts)
   configure_file(${declarations} "${QUATKIT_WASM_DIST}/${declarations}" COPYONLY)
 endforeach()
 
+# libm's argument reduction for huge angles with the table double needs
+# (src/rem_pio2_large.c: 2.7 KB less), from Emscripten's musl sources where
+# they are (Debian's package and emsdk both ship them).
+set(quatkit_wasm_musl_math "${EMSCRIPTEN_ROOT_PATH}/system/lib/libc/musl/src/math")
+if(EXISTS "${quatkit_wasm_musl_math}/__rem_pio2_large.c")
+  enable_language(C)
+  list(APPEND quatkit_wasm_sources src/rem_pio2_large.c)
+  # musl's code as the libc builds it: its own warnings are not ours.
+  set_source_files_properties(src/rem_pio2_large.c PROPERTIES
+    COMPILE_OPTIONS "-Oz;-w;-Wno-error"
+    INCLUDE_DIRECTORIES "${quatkit_wasm_musl_math};${quatkit_wasm_musl_math}/../internal")
+else()
+  message(STATUS "quatkit wasm: Emscripten's musl sources not found; libm's __rem_pio2_large keeps its long-double table")
+endif()
+
 # Per source, after the build type's -O3.  (Not a target-wide -Oz: emcc keeps
 # the size level of any -Oz it sees, so a later -O3 would not undo it.)
 set_source_files_properties(${quatkit_wasm_hot_sources} PROPERTIES COMPILE_OPTIONS -O3)

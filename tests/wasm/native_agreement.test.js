@@ -540,6 +540,21 @@ test('batch kernels (Float64Array and Float32Array, wxyz and xyzw): wasm = nativ
   check(t, batchOperations, (op) => sizes.slice(0, BATCH_CASES).map((n) => op.inputs(n)));
 });
 
+// Angles of 2^21 and beyond: sin and cos reduce them with musl's
+// __rem_pio2_large, which the wasm build compiles with the table double
+// needs (wasm/src/rem_pio2_large.c) instead of the libc's long-double one.
+// (Last, so that the inputs of the tests above stay as they were.)
+test('huge angles (|angle| from 2^21 to 2^1023): fromAxisAngle and exp agree', { skip }, (t) => {
+  const huge = () => (rng.float() < 0.5 ? -1 : 1) * 2 ** rng.range(21, 1023);
+  const from = operations.find((o) => o.name === 'fromAxisAngle'), exp = operations.find((o) => o.name === 'exp');
+  const ops = [
+    { ...from, name: 'fromAxisAngle huge', inputs: () => [rng.unitVec3(), huge()] },
+    { ...exp, name: 'exp huge', inputs: () => [{ w: 0, x: huge(), y: 0, z: 0 }] },
+  ];
+  for (const op of ops) bounds[op.name] ??= bounds[op.name.split(' ')[0]];
+  check(t, ops, (op) => Array.from({ length: 300 }, () => op.inputs()));
+});
+
 test('the worst differences found, for the record', { skip }, (t) => {
   for (const [name, s] of stats) {
     if (s.worstAt) t.diagnostic(`${name}: worst ${s.worst.toPrecision(3)} ulp (${s.worstAt.build}) at ${s.worstAt.request.slice(0, 200)}`);
