@@ -138,18 +138,18 @@ try {
 
 // Which origin a function has: its export name (our raw exports start with qk_)
 // and the names of the C library and the core.
-const libc = /^(v?f?s?n?printf|.*printf_core|pop_arg|fmt_[a-z]+|pad|out|getint|__?strtod|strto[a-z]*|__floatscan|decfloat|hexfloat|scanexp|__shgetc|__shlim|__intscan|__uflow|__toread|__lockfile|__unlockfile|__towrite|__fwritex|memchr|strnlen|strlen|memcpy|memset|memmove|memcmp|wcrtomb|wctomb|frexp|copysignl?|scalbnl?|fmodl?|__(ashl|ashr|lshr|mul|div|add|sub|fix|float|trunc|extend|eq|ne|lt|le|gt|ge|unord|cmp)[a-z0-9]+|sn_write|__stdio_[a-z]+|__errno_location|__lctrans.*|__signbitl|__fpclassifyl|fmt_fp|__emscripten_stdout_.*|dummy|isdigit|emscripten_.*|sbrk|.*malloc.*|free|.*emmalloc.*|__wasm_.*|stack.*|_emscripten_.*|__lock|__unlock|__ofl.*|fflush|__stdio_exit|__original_main|main|std::__2::.*|operator new.*|operator delete.*|abort|__cxa.*|__cxx.*)$/;
+const libc = /^(fma|claim_more_memory|attempt_allocate|v?f?s?n?printf|.*printf_core|pop_arg|fmt_[a-z]+|pad|out|getint|__?strtod|strto[a-z]*|__floatscan|decfloat|hexfloat|scanexp|__shgetc|__shlim|__intscan|__uflow|__toread|__lockfile|__unlockfile|__towrite|__fwritex|memchr|strnlen|strlen|memcpy|memset|memmove|memcmp|wcrtomb|wctomb|frexp|copysignl?|scalbnl?|fmodl?|__(ashl|ashr|lshr|mul|div|add|sub|fix|float|trunc|extend|eq|ne|lt|le|gt|ge|unord|cmp)[a-z0-9]+|sn_write|__stdio_[a-z]+|__errno_location|__lctrans.*|__signbitl|__fpclassifyl|fmt_fp|__emscripten_stdout_.*|dummy|isdigit|emscripten_.*|sbrk|.*malloc.*|free|.*emmalloc.*|__wasm_.*|stack.*|_emscripten_.*|__lock|__unlock|__ofl.*|fflush|__stdio_exit|__original_main|main|std::__2::.*|operator new.*|operator delete.*|abort|__cxa.*|__cxx.*)$/;
 const libm = /^(sin|cos|tan|asin|acos|atan|atan2|sqrt|exp|expm1|log|log1p|log2|log10|pow|hypot|cbrt|sinh|cosh|tanh|asinh|acosh|atanh|__sin|__cos|__tan|__rem_pio2.*|__expo2|__math_.*|nextafter|ldexp|fabs|floor|ceil|round|trunc|fmin|fmax|modf|remainder|rint|lrint)f?$/;
 const group = (i) => {
   const symbol = demangled[i];
-  const exported = exportNames.get(i + importedFunctions) ?? '';
-  if (exported.startsWith('qk_batch_') || /^qk_batch_/.test(mangled[i])) return 'ours: batch exports';
-  if (exported.startsWith('qk_') || /^qk_/.test(mangled[i])) return 'ours: other exports';
-  if (libm.test(symbol)) return 'libm';
-  if (libc.test(symbol)) return 'libc, malloc, runtime';
-  if (/quatkit::.*batch|batch_/.test(symbol)) return 'core: batch kernels';
-  if (/quatkit::.*(format|parse|text|to_chars|from_chars|shortest|decimal)/i.test(symbol)) return 'core: text';
+  const exported = mangled[i];  // the name section: the export names are minified
+  if (/^qk_\w+_(f32|f64)$/.test(exported) || /with_layout|slerp_block|first_non_finite|any_above|scanned/.test(symbol)) return 'batch kernels (-O3)';
+  if (exported.startsWith('qk_')) return 'our other exports';
+  if (/quatkit::.*(format|parse|text|to_chars|from_chars|shortest|decimal|big_natural|write_|read_|candidate|reads_back)/i.test(symbol)) return 'core: text';
   if (/quatkit::/.test(symbol)) return 'core: other';
+  if (libm.test(symbol)) return 'libm';
+  if (/^std::__2::/.test(symbol)) return 'libc++ (std::string)';
+  if (libc.test(symbol)) return 'libc, malloc, runtime';
   return 'other';
 };
 

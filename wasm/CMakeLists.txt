@@ -14,12 +14,12 @@ set(QUATKIT_WASM_DIST "${PROJECT_BINARY_DIR}/dist" CACHE PATH "Where the npm pac
 set(quatkit_wasm_sources
   src/algebra.cpp src/rotation.cpp src/matrices.cpp src/slerp.cpp src/squad.cpp src/exp_log.cpp
   src/euler.cpp src/geometry.cpp src/sets.cpp src/random.cpp src/integration.cpp src/batch.cpp
-  src/surface.cpp)
+  src/batch_slerp.cpp src/surface.cpp)
 # The hot paths: single operations a frame calls thousands of times, and the
 # batch kernels.  -O3 there (at -Oz a multiply takes 29 ns instead of 6, a
 # batch multiply 31 ns per element instead of 3); everything else is built
 # for size (-Oz, below), which the download is judged by.
-set(quatkit_wasm_hot_sources src/algebra.cpp src/rotation.cpp src/slerp.cpp src/batch.cpp)
+set(quatkit_wasm_hot_sources src/algebra.cpp src/rotation.cpp src/slerp.cpp src/batch.cpp src/batch_slerp.cpp)
 set(quatkit_wasm_cold_sources ${quatkit_wasm_sources})
 list(REMOVE_ITEM quatkit_wasm_cold_sources ${quatkit_wasm_hot_sources})
 
@@ -64,6 +64,11 @@ endif()
 # Per source, after the build type's -O3.  (Not a target-wide -Oz: emcc keeps
 # the size level of any -Oz it sees, so a later -O3 would not undo it.)
 set_source_files_properties(${quatkit_wasm_hot_sources} PROPERTIES COMPILE_OPTIONS -O3)
+# The batch kernels but slerp_pairs: vectorized as well without unrolling
+# (same speed, measured), 1 KB gzipped smaller.  slerp_pairs's polynomial
+# body (src/batch_slerp.cpp) is vectorized only once its short loops are
+# unrolled: 2-4x slower without.
+set_source_files_properties(src/batch.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-unroll-loops")
 set_source_files_properties(${quatkit_wasm_cold_sources} PROPERTIES COMPILE_OPTIONS -Oz)
 
 foreach(flavour simd scalar)
@@ -91,7 +96,9 @@ foreach(flavour simd scalar)
   set_target_properties(${target} PROPERTIES
     SUFFIX ".mjs"
     RUNTIME_OUTPUT_DIRECTORY "${QUATKIT_WASM_DIST}")
-  # Emscripten's loader minified further (see minify_glue.mjs), after each link.
+  # Emscripten's loader minified further (see minify_glue.mjs), after each
+  # link (and a relink when that script changes).
+  set_property(TARGET ${target} APPEND PROPERTY LINK_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/minify_glue.mjs")
   add_custom_command(TARGET ${target} POST_BUILD
     COMMAND "${QUATKIT_NODE}" "${CMAKE_CURRENT_SOURCE_DIR}/minify_glue.mjs" "${QUATKIT_WASM_DIST}/${target}.mjs"
     VERBATIM)

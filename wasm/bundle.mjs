@@ -4,8 +4,9 @@
 // create.js (`quatkit/create`, nothing loaded on import), which index.js
 // imports — with the modules they import into dist/index.js and
 // dist/create.js: two requests instead of twenty in a browser without a
-// bundler.  Minified (compressed, names kept) but not onto one line: an
-// uncaught error prints its line of the bundle, which stays short; and each
+// bundler.  Minified (compressed, local names shortened, class names kept)
+// but not onto one line: an uncaught error prints its line of the bundle,
+// which stays short; and each
 // file has a source map (with the sources inside) that points the stack at
 // wasm/js/*.js under `node --enable-source-maps` and in browser devtools.
 // The Emscripten glue (quatkit_*.mjs) stays a separate file, loaded on
@@ -41,7 +42,7 @@ if (rolldown === null) {
   // index.js is the list of the API's names: mangled, each would be written
   // three times (destructured, renamed, exported) instead of twice.
   for (const [entry, external, mangle] of [
-    ['create.js', [], { keepNames: true }],
+    ['create.js', [], { keepNames: { function: false, class: true } }],
     ['index.js', [/^\.\/create\.js$/], false],
   ]) {
     const bundle = await rolldown({
@@ -53,9 +54,11 @@ if (rolldown === null) {
     const { output } = await bundle.generate({
       format: 'esm',
       entryFileNames: entry,
-      // keepNames: class names appear in messages ("got HeapArray") and stacks.
+      // keepNames: class names appear in messages ("got HeapArray"); the
+      // other local names are shortened (0.5 KB gzipped; the source map
+      // gives a stack its original names).
       minify: {
-        compress: { keepNames: { function: true, class: true } },
+        compress: { keepNames: { function: false, class: true } },
         mangle,
         codegen: { removeWhitespace: false },
       },

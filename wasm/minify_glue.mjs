@@ -16,8 +16,36 @@ try {
 } catch {
   console.warn(`[quatkit] rolldown not found (npm install): ${path.basename(file)} left as Emscripten wrote it`);
 }
-if (minifySync !== null) {
-  const source = await readFile(file, 'utf8');
+/**
+ * Emscripten 3.1.x writes one lazy wrapper per export (`var _qk_add =
+ * Module["_qk_add"] = function() { return (_qk_add = Module["_qk_add"] =
+ * Module["asm"]["f"]).apply(null, arguments); };`, whitespace stripped).  For
+ * our exports (`_qk_…`, which the glue itself never calls) one loop over a
+ * table of [name, wasm export] does the same: 0.6 KB gzipped.  Other
+ * Emscripten versions write other wrappers, which are left as they are; so
+ * is everything if one of the names is still used elsewhere in the glue.
+ */
+function compactExportWrappers(source) {
+  const wrapper =
+    /(?:\/\*\*[^*]*\*\/\s*)?var (_qk_\w+)\s*=\s*Module\["\1"\]\s*=\s*function\s*\(\)\s*\{\s*return\s*\(\1\s*=\s*Module\["\1"\]\s*=\s*Module\["asm"\]\["(\w+)"\]\)\.apply\(null,\s*arguments\)\s*;?\s*\}\s*;\s*/g;
+  const table = [];
+  const rest = source.replace(wrapper, (_, name, exported) => {
+    table.push([name, exported]);
+    return '';
+  });
+  if (table.length === 0 || table.some(([name]) => new RegExp(`\\b${name}\\b`).test(rest))) return source;
+  const at = rest.search(/var _malloc\s*=/);
+  if (at < 0) return source;
+  const loop = `for(const[name,exported]of ${JSON.stringify(table)})Module[name]=function(){return(Module[name]=Module["asm"][exported]).apply(null,arguments)};`;
+  return rest.slice(0, at) + loop + rest.slice(at);
+}
+
+const original = await readFile(file, 'utf8');
+const compacted = compactExportWrappers(original);
+if (minifySync === null) {
+  if (compacted !== original) await writeFile(file, compacted);
+} else {
+  const source = compacted;
   const { code, errors } = minifySync(path.basename(file), source, {
     module: true,
     compress: true,

@@ -4,12 +4,14 @@
 // maps, which only devtools fetch, nor the CommonJS entry). The SIMD set is
 // what current engines load; the scalar set is the fallback. Both must stay
 // under 85 KB (85,000 bytes): a guard against growth. The issue's target is
-// 60 KB, which this build misses (82 KB): the .wasm alone is 63 KB — a quarter
-// of it the -O3 batch kernels (at -Os they are 10-50x slower) and their output
-// scans (no silent NaN), the C library's printf and strtod that the text
-// functions use, and the power-of-two rescaling paths that keep every
-// "any non-zero q" function right at any magnitude — and our JS 15 KB (every
-// argument read once, brand-checked heap arrays, messages naming each argument).
+// 60 KB, which this build misses (64.6 KB; 82.0 before the text conversions
+// left the C library): the .wasm is 47 KB — a third of its code the -O3 batch
+// kernels (at -Os they are 3-18x slower) and the single operations (1.4-2.4x
+// slower at -Oz), the rest the core's other functions, libm (sin, cos, exp,
+// atan2 with their tables) and the error messages (9 KB, 2 KB gzipped) — the glue 2.7 KB and
+// our JS 14.8 KB (every argument read once, brand-checked heap arrays,
+// messages naming each argument). `node scripts/wasm-size-report.mjs` lists
+// the .wasm's bytes per function and origin.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { existsSync, readdirSync, readFileSync } from 'node:fs';
