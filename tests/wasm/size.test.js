@@ -4,7 +4,7 @@
 // maps, which only devtools fetch, nor the CommonJS entry). The SIMD set is
 // what current engines load; the scalar set is the fallback. Both must stay
 // under 85 KB (85,000 bytes): a guard against growth. The target is
-// 60 KB, which this build misses (64.6 KB; 82.0 before the text conversions
+// 60 KB, which this build misses (64.4 KB; 82.0 before the text conversions
 // left the C library): the .wasm is 47 KB — a third of its code the -O3 batch
 // kernels (at -Os they are 3-18x slower) and the single operations (1.4-2.4x
 // slower at -Oz), the rest the core's other functions, libm (sin, cos, exp,

@@ -199,7 +199,7 @@ void slerp_pairs(const T* a, const T* b, typename quaternion<T>::value_type t, T
   detail::with_layout(order, [=](auto lay) noexcept {
     using L = decltype(lay);
     if constexpr (detail::slerp_block_supported<T>) {
-      detail::slerp_blocks<L>(a, b, [t](std::size_t) noexcept { return t; }, out, n);
+      detail::slerp_blocks<L>(a, b, &t, 0, out, n);
     } else {
       for (std::size_t i = 0; i < n; ++i)
         L::store(out + 4 * i, quatkit::slerp(L::load(a + 4 * i), L::load(b + 4 * i), t, arc::shortest));
@@ -215,7 +215,7 @@ void slerp_pairs(const T* a, const T* b, const T* t, T* out, std::size_t n, comp
   detail::with_layout(order, [=](auto lay) noexcept {
     using L = decltype(lay);
     if constexpr (detail::slerp_block_supported<T>) {
-      detail::slerp_blocks<L>(a, b, [t](std::size_t i) noexcept { return t[i]; }, out, n);
+      detail::slerp_blocks<L>(a, b, t, 1, out, n);
     } else {
       for (std::size_t i = 0; i < n; ++i)
         L::store(out + 4 * i, quatkit::slerp(L::load(a + 4 * i), L::load(b + 4 * i), t[i], arc::shortest));

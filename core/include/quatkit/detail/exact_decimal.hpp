@@ -183,12 +183,23 @@ template <class T> number_status exact_decimal_to_binary(const char* digits, int
   return number_status::ok;
 }
 
-/// v (positive, finite, non-zero) correctly rounded to `sig` significant
-/// digits (1 ≤ sig ≤ 24), ties to even, as printf's "%.*e" rounds; trailing
-/// zeros dropped.  A float is converted through double, exactly.
-inline decimal_digits exact_rounded_decimal(double v, int sig) noexcept {
+/// The exact decimal digits of a positive finite double: v = n · 10^shift,
+/// n's digits least significant first (at most 767 of them).
+struct exact_expansion {
+  std::uint64_t bits = ~std::uint64_t(0);  // of v; a NaN pattern: nothing yet
+  char reversed[780];
+  int length = 0;
+  int shift = 0;
+};
+
+/// exact_expansion of v, computed once for consecutive calls with the same v:
+/// the shortest-digits search (text.hpp) rounds one value to several lengths,
+/// and the expansion of a tiny or huge double is the costly part (hundreds of digits).
+inline const exact_expansion& exact_expansion_of(double v) noexcept {
+  static thread_local exact_expansion cached;
   std::uint64_t bits;
   std::memcpy(&bits, &v, sizeof bits);
+  if (cached.bits == bits) return cached;
   const int biased = static_cast<int>((bits >> 52) & 0x7FF);
   std::uint64_t m = bits & ((std::uint64_t(1) << 52) - 1);
   int e = biased == 0 ? -1074 : biased - 1075;
@@ -199,21 +210,30 @@ inline decimal_digits exact_rounded_decimal(double v, int sig) noexcept {
   }
   // v = n · 10^shift with n an integer: m·2^e, or m·5^−e · 10^e.
   big_natural n(m);
-  const int shift = e >= 0 ? 0 : e;
   if (e >= 0)
     n.shift_left(e);
   else
     n.multiply_power(5, -e);
-  // n's digits, least significant first, nine at a time (at most 767 of them).
-  char reversed[780];
-  int length = 0;
-  while (n.size != 0) {
+  cached.bits = bits;
+  cached.shift = e >= 0 ? 0 : e;
+  cached.length = 0;
+  while (n.size != 0) {  // nine digits at a time
     std::uint32_t chunk = n.divide(1000000000u);
-    for (int k = 0; k < 9; ++k, chunk /= 10) reversed[length++] = static_cast<char>('0' + chunk % 10);
+    for (int k = 0; k < 9; ++k, chunk /= 10) cached.reversed[cached.length++] = static_cast<char>('0' + chunk % 10);
   }
-  while (length > 1 && reversed[length - 1] == '0') --length;
+  while (cached.length > 1 && cached.reversed[cached.length - 1] == '0') --cached.length;
+  return cached;
+}
+
+/// v (positive, finite, non-zero) correctly rounded to `sig` significant
+/// digits (1 ≤ sig ≤ 24), ties to even, as printf's "%.*e" rounds; trailing
+/// zeros dropped.  A float is converted through double, exactly.
+inline decimal_digits exact_rounded_decimal(double v, int sig) noexcept {
+  const exact_expansion& x = exact_expansion_of(v);
+  const char* const reversed = x.reversed;
+  const int length = x.length;
   decimal_digits d;
-  d.exponent = length - 1 + shift;
+  d.exponent = length - 1 + x.shift;
   const int kept = length < sig ? length : sig;
   for (int i = 0; i < kept; ++i) d.digits[i] = reversed[length - 1 - i];
   d.count = kept;

@@ -178,10 +178,11 @@ template <class T> typename slerp_block_data<T>::flag slerp_block_compute(slerp_
   return any_bad;
 }
 
-/// out[i] = slerp(a[i], b[i], t(i), arc::shortest) for i < n, in blocks.
-/// t_of(i) gives the parameter of element i.  Layout L as in batch.hpp.
-template <class L, class T, class TOf>
-void slerp_blocks(const T* a, const T* b, TOf t_of, T* out, std::size_t n) noexcept {
+/// out[i] = slerp(a[i], b[i], t[i · t_stride], arc::shortest) for i < n, in
+/// blocks: t_stride 1 for one parameter per pair, 0 for one for all (one
+/// copy of the code for both).  Layout L as in batch.hpp.
+template <class L, class T>
+void slerp_blocks(const T* a, const T* b, const T* t, std::size_t t_stride, T* out, std::size_t n) noexcept {
   constexpr std::size_t B = slerp_block_size;
   slerp_block_data<T> s;
   for (std::size_t base = 0; base < n; base += B) {
@@ -197,7 +198,7 @@ void slerp_blocks(const T* a, const T* b, TOf t_of, T* out, std::size_t n) noexc
       s.bx[i] = pb[4 * i + L::ix];
       s.by[i] = pb[4 * i + L::iy];
       s.bz[i] = pb[4 * i + L::iz];
-      s.tt[i] = t_of(base + i);
+      s.tt[i] = t[(base + i) * t_stride];
     }
     const bool any_bad = slerp_block_compute(s, m) != 0;
     T* po = out + 4 * base;
