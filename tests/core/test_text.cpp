@@ -316,7 +316,7 @@ TEMPLATE_TEST_CASE("the fallback back end round-trips and agrees with std::to_ch
 TEMPLATE_TEST_CASE("the exact conversions of the fallback agree with the C library's strtod and printf", "[text]", float, double) {
   // detail/exact_decimal.hpp against glibc (correctly rounded both ways, ties
   // to even): every T drawn from the whole range, rounded to 1…max_digits10
-  // digits (printf's "%.*e"), and read back (strtod) from 17, 40 and 200
+  // digits (printf's "%.*e"), and read back (strtod) from those digits, 17, 40 and 200
   // digits of it or of a number between two T.
   using T = TestType;
   quatkit_test::rng r(2026);
@@ -333,7 +333,7 @@ TEMPLATE_TEST_CASE("the exact conversions of the fallback agree with the C libra
         ++failures < 10)
       FAIL_CHECK(buf << " but exact_rounded_decimal gives " << std::string(got.digits, static_cast<std::size_t>(got.count)) << "e"
                      << got.exponent);
-    for (int digits : {17, 40, 200}) {
+    for (int digits : {sig, 17, 40, 200}) {
       const double nudged = static_cast<double>(v) * (1.0 + 1e-12);  // not a T: digits past T's precision
       std::snprintf(buf, sizeof buf, "%.*e", digits - 1, i % 2 == 0 || !std::isfinite(nudged) ? static_cast<double>(v) : nudged);
       const decimal d = decompose(buf);

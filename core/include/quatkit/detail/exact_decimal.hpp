@@ -145,6 +145,19 @@ inline int compare(const big_natural& a, const big_natural& b) noexcept {
 /// inside it).
 template <class T> number_status exact_decimal_to_binary(const char* digits, int count, long long scale, T& out) noexcept {
   static_assert(std::numeric_limits<T>::radix == 2 && std::numeric_limits<T>::digits <= 62, "float or double");
+  // Clinger's fast path: the digits and the power of ten both exact in T
+  // (10^15 < 2^53 and 10^22 = 2^22·5^22 with 5^22 < 2^53; float: 10^7, 10^10),
+  // so one correctly rounded multiplication or division is the answer.
+  constexpr int exact_digits = std::numeric_limits<T>::digits == 53 ? 15 : 7;
+  constexpr int exact_power = std::numeric_limits<T>::digits == 53 ? 22 : 10;
+  if (count <= exact_digits && scale >= -exact_power && scale <= exact_power) {
+    T d = 0, p = 1;
+    for (int i = 0; i < count; ++i) d = d * 10 + static_cast<T>(digits[i] - '0');
+    for (long long k = scale < 0 ? -scale : scale; k > 0; --k) p *= 10;
+    if (d == 0) return number_status::out_of_range;
+    out = scale < 0 ? d / p : d * p;
+    return number_status::ok;
+  }
   big_natural num, den(1);
   for (int i = 0; i < count; ++i)
     if (!num.multiply_add(10, static_cast<std::uint32_t>(digits[i] - '0'))) return number_status::invalid;
