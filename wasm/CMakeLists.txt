@@ -20,7 +20,7 @@ set(quatkit_wasm_sources
   src/runtime.cpp
   src/algebra.cpp src/rotation.cpp src/matrices.cpp src/slerp.cpp src/squad.cpp src/exp_log.cpp
   src/euler.cpp src/geometry.cpp src/sets.cpp src/random.cpp src/integration.cpp src/batch.cpp
-  src/surface.cpp)
+  src/batch_slerp.cpp src/surface.cpp)
 set(quatkit_rigid_wasm_sources src/runtime.cpp src/rigid.cpp src/rigid_kernels.cpp src/rigid_text.cpp)
 set(quatkit_motion_wasm_sources src/runtime.cpp src/motion.cpp src/motion_sample.cpp)
 # The hot paths: single operations a frame calls thousands of times, and the
@@ -28,7 +28,7 @@ set(quatkit_motion_wasm_sources src/runtime.cpp src/motion.cpp src/motion_sample
 # batch multiply 31 ns per element instead of 3); everything else is built
 # for size (-Oz, below), which the download is judged by.  Sampling tracks is
 # a batch kernel too (the block slerp of keyframes_at, motion_sample.cpp).
-set(quatkit_wasm_hot_sources src/algebra.cpp src/rotation.cpp src/slerp.cpp src/batch.cpp src/motion_sample.cpp)
+set(quatkit_wasm_hot_sources src/algebra.cpp src/rotation.cpp src/slerp.cpp src/batch.cpp src/batch_slerp.cpp src/motion_sample.cpp)
 set(quatkit_wasm_cold_sources ${quatkit_wasm_sources} src/rigid.cpp src/rigid_text.cpp src/motion.cpp)
 list(REMOVE_ITEM quatkit_wasm_cold_sources ${quatkit_wasm_hot_sources})
 
@@ -59,9 +59,31 @@ foreach(declarations quatkit.d.ts create.d.ts index.d.cts rigid.d.ts rigid.d.cts
   configure_file(${declarations} "${QUATKIT_WASM_DIST}/${declarations}" COPYONLY)
 endforeach()
 
+# libm's argument reduction for huge angles with the table double needs
+# (src/rem_pio2_large.c: 2.7 KB less), from Emscripten's musl sources where
+# they are (Debian's package and emsdk both ship them).
+set(quatkit_wasm_musl_math "${EMSCRIPTEN_ROOT_PATH}/system/lib/libc/musl/src/math")
+if(EXISTS "${quatkit_wasm_musl_math}/__rem_pio2_large.c")
+  enable_language(C)
+  list(APPEND quatkit_wasm_sources src/rem_pio2_large.c)
+  list(APPEND quatkit_rigid_wasm_sources src/rem_pio2_large.c)
+  list(APPEND quatkit_motion_wasm_sources src/rem_pio2_large.c)
+  # musl's code as the libc builds it: its own warnings are not ours.
+  set_source_files_properties(src/rem_pio2_large.c PROPERTIES
+    COMPILE_OPTIONS "-Oz;-w;-Wno-error"
+    INCLUDE_DIRECTORIES "${quatkit_wasm_musl_math};${quatkit_wasm_musl_math}/../internal")
+else()
+  message(STATUS "quatkit wasm: Emscripten's musl sources not found; libm's __rem_pio2_large keeps its long-double table")
+endif()
+
 # Per source, after the build type's -O3.  (Not a target-wide -Oz: emcc keeps
 # the size level of any -Oz it sees, so a later -O3 would not undo it.)
 set_source_files_properties(${quatkit_wasm_hot_sources} PROPERTIES COMPILE_OPTIONS -O3)
+# The batch kernels but slerp_pairs: vectorized as well without unrolling
+# (same speed, measured), 1 KB gzipped smaller.  slerp_pairs's polynomial
+# body (src/batch_slerp.cpp) is vectorized only once its short loops are
+# unrolled: 2-4x slower without.
+set_source_files_properties(src/batch.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-unroll-loops")
 set_source_files_properties(${quatkit_wasm_cold_sources} PROPERTIES COMPILE_OPTIONS -Oz)
 
 # The rigid-motion kernels: optimized for speed but not auto-vectorized — the
@@ -102,7 +124,9 @@ function(quatkit_wasm_module name id)
     set_target_properties(${target} PROPERTIES
       SUFFIX ".mjs"
       RUNTIME_OUTPUT_DIRECTORY "${QUATKIT_WASM_DIST}")
-    # Emscripten's loader minified further (see minify_glue.mjs), after each link.
+    # Emscripten's loader minified further (see minify_glue.mjs), after each
+    # link (and a relink when that script changes).
+    set_property(TARGET ${target} APPEND PROPERTY LINK_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/minify_glue.mjs")
     add_custom_command(TARGET ${target} POST_BUILD
       COMMAND "${QUATKIT_NODE}" "${CMAKE_CURRENT_SOURCE_DIR}/minify_glue.mjs" "${QUATKIT_WASM_DIST}/${target}.mjs"
       VERBATIM)

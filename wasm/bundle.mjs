@@ -8,7 +8,7 @@
 // and its own copy of the boundary modules (validate.js, heap_arrays.js,
 // errors.js, …: an area entry loads nothing of the main one).  One request per
 // entry instead of twenty in a browser without a bundler.  Minified
-// (compressed, names kept) but not onto one line: an uncaught error prints
+// (compressed, local names shortened, class names kept) but not onto one line: an uncaught error prints
 // its line of the bundle, which stays short; and each file has a source map
 // (with the sources inside) that points the stack at wasm/js/*.js under
 // `node --enable-source-maps` and in browser devtools.  The Emscripten glue
@@ -32,17 +32,17 @@ const [jsDir, distDir] = process.argv.slice(2).map((p) => path.resolve(p));
  * instead of twice — and nothing else.  `commonJs`: the CommonJS form.
  */
 const entries = [
-  { source: 'create.js', file: 'create.js', external: [], mangle: { keepNames: true } },
+  { source: 'create.js', file: 'create.js', external: [], mangle: { keepNames: { function: false, class: true } } },
   {
     source: 'index.js', file: 'index.js', external: [/^\.\/create\.js$/], mangle: false,
     commonJs: { file: 'index.cjs', entry: 'quatkit', factory: 'createQuatkit', module: './create.js' },
   },
   {
-    source: 'rigid_entry.js', file: 'rigid.js', external: [], mangle: { keepNames: true },
+    source: 'rigid_entry.js', file: 'rigid.js', external: [], mangle: { keepNames: { function: false, class: true } },
     commonJs: { file: 'rigid.cjs', entry: 'quatkit/rigid', factory: 'createRigid', module: './rigid.js' },
   },
   {
-    source: 'motion_entry.js', file: 'motion.js', external: [], mangle: { keepNames: true },
+    source: 'motion_entry.js', file: 'motion.js', external: [], mangle: { keepNames: { function: false, class: true } },
     commonJs: { file: 'motion.cjs', entry: 'quatkit/motion', factory: 'createMotion', module: './motion.js' },
   },
 ];
@@ -84,9 +84,11 @@ if (rolldown === null) {
     const { output } = await bundle.generate({
       format: 'esm',
       entryFileNames: file,
-      // keepNames: class names appear in messages ("got HeapArray") and stacks.
+      // keepNames: class names appear in messages ("got HeapArray"); the
+      // other local names are shortened (0.5 KB gzipped; the source map
+      // gives a stack its original names).
       minify: {
-        compress: { keepNames: { function: true, class: true } },
+        compress: { keepNames: { function: false, class: true } },
         mangle,
         codegen: { removeWhitespace: false },
       },
