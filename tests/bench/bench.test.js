@@ -33,9 +33,10 @@ test('native: the benchmark builds (-O3 -march=native) and every kernel matches 
 
 test('JavaScript: every batch and single-op row matches the reference at N = 7', async () => {
   const { rows } = await runJsBench({ sizes: [7], check: true });
-  // batch: 5 operations × 2 types × 4 (quatkit heap, quatkit typed, gl-matrix, three); single: 4 operations × 3 libraries.
+  // batch: 5 operations × 2 types × 4 (quatkit heap, quatkit typed, gl-matrix, three); single: 8 operations
+  // (multiply, rotate, normalize, slerp, conjugate, inverse, dot, fromAxisAngle) × 3 libraries.
   assert.equal(rows.filter((r) => r.group === 'batch').length, 40);
-  assert.equal(rows.filter((r) => r.group === 'single').length, 12);
+  assert.equal(rows.filter((r) => r.group === 'single').length, 24);
   for (const r of rows) {
     assert.ok(r.error <= r.bound, `${r.group} ${r.op} ${r.kind} ${r.lib}: max error ${r.error} > ${r.bound}`);
   }
