@@ -57,6 +57,8 @@ test('[0, 0, 0.7071068, 0.7071068] pasted as x, y, z, w is the 90° turn about z
   // The order is part of the state (the URL), and shown in both editors.
   await page.selectOption('#q2-order', 'xyzw');
   await page.waitForFunction(() => location.search.includes('order=xyzw'));
+  // (the URL is written 150 ms after a change, the editors at the next frame: on a loaded machine the URL can come first)
+  await page.waitForFunction(() => document.querySelector('#q1-order').value === 'xyzw', null, { timeout: 5000 }).catch(() => {});
   assert.equal(await value(page, '#q1-order'), 'xyzw');
   quiet(seen);
   await page.close();
