@@ -147,6 +147,7 @@ if (wrongInBrowser.length > 0) {
 }
 console.log('[bench] the playground\'s animation in Chromium: frames per second at 1× and 4× CPU throttle');
 const fps = await measureFps({ rates: [1, 4], seconds: quick ? 2 : 4 });
+const fpsAllViews = await measureFps({ rates: [1, 4], seconds: quick ? 2 : 4, allViews: true });
 machine.loadAfter = os.loadavg().map((x) => x.toFixed(2)).join(', ');
 
 // ---- tables ----
@@ -245,6 +246,10 @@ out();
 out('The default state playing at 1440 × 900, with Chromium\'s CPU throttle (CDP Emulation.setCPUThrottlingRate) at 1× and 4×: frames painted per second, and the cost of one paint() (JavaScript only; style, layout, raster and compositing come on top). Headless Chromium with --disable-gpu (software raster) on this shared machine: the load average above limits what these show. Target: ≥ 50 frames/s at 4×.');
 out();
 fpsTable(fps).forEach((l) => out(l));
+out();
+out('Every view on (issue 14: the rotation axis and arc, v and q v q⁻¹, the q₁q₂ / q₂q₁ ghosts, quaternion space, the sheet panel open; `node bench/web/fps.mjs --all-views`). Target: 60 frames/s at 1×.');
+out();
+fpsTable(fpsAllViews).forEach((l) => out(l));
 out();
 const notes = path.join(root, 'bench', 'notes.md');
 if (existsSync(notes)) {

@@ -6,7 +6,11 @@
 // seconds at each rate and reports painted frames per second and the mean
 // and worst paint.  Used by bench/run.mjs; alone:
 //
-//   node bench/web/fps.mjs [--seconds=3] [--windows=3] [--width=1440 --height=900] [--web=folder]
+//   node bench/web/fps.mjs [--seconds=3] [--windows=3] [--width=1440 --height=900] [--web=folder] [--all-views]
+//
+// --all-views turns every picture on first (the rotation axis and arc, the
+// vector v and its image, the q₁q₂ / q₂q₁ ghosts; quaternion space is always
+// drawn) and opens the sheet panel, whose §7 follows t.
 //
 // --web serves a page built elsewhere (another commit's build/web), so that
 // two builds can be measured turn about under the same load.
@@ -79,7 +83,7 @@ async function mainThreadCpuPerFrame(page, cdp, seconds) {
  * (cpuPerFrame: the renderer main thread's CPU time per frame, throttled
  * time included, in ms).
  */
-export async function measureFps({ rates = [1, 4], seconds = 3, windows = 3, width = 1440, height = 900, folder = null } = {}) {
+export async function measureFps({ rates = [1, 4], seconds = 3, windows = 3, width = 1440, height = 900, folder = null, allViews = false } = {}) {
   if (folder === null) {
     if (distIsMissing()) await ensureDist({ force: true });
     await buildWeb({ quiet: true });
@@ -93,6 +97,7 @@ export async function measureFps({ rates = [1, 4], seconds = 3, windows = 3, wid
       await page.setViewportSize({ width, height });
       await page.goto(server.url);
       await page.waitForSelector('body[data-ready="true"]', { timeout: 30_000 });
+      if (allViews) await showEveryView(page);
       const cdp = await page.context().newCDPSession(page);
       await cdp.send('Emulation.setCPUThrottlingRate', { rate });
       await page.click('#play');
@@ -114,6 +119,15 @@ export async function measureFps({ rates = [1, 4], seconds = 3, windows = 3, wid
   return results;
 }
 
+/** Every picture of the 3-D view on, and the sheet panel open (built on first opening). */
+async function showEveryView(page) {
+  for (const id of ['show-axis', 'show-vector', 'show-compose']) await page.check(`#${id}`);
+  await page.$eval('#sheet-panel', (d) => {
+    d.open = true;
+  });
+  await page.waitForSelector('#sheet-panel[open] .sheet-section');
+}
+
 /** Markdown lines for bench/results.md. */
 export function fpsTable(results) {
   return [
@@ -133,6 +147,7 @@ if (import.meta.url === `file://${process.argv[1]}`) {
     width: arg('width', 1440),
     height: arg('height', 900),
     folder: web ? web.slice('--web='.length) : null,
+    allViews: process.argv.includes('--all-views'),
   });
   console.log(fpsTable(results).join('\n'));
 }
