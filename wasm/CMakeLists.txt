@@ -89,7 +89,8 @@ set_source_files_properties(${quatkit_wasm_cold_sources} PROPERTIES COMPILE_OPTI
 # The rigid-motion kernels: optimized for speed but not auto-vectorized — the
 # simd build's vectorized loops cost 4 KB gzipped, for a gain the loads and
 # stores of interleaved data mostly eat.  (At -Os they save 1 KB gzipped and
-# skinning takes 2-3x as long.)
+# skinning takes 2-3x as long.)  transform_points's float kernel is written
+# with wasm SIMD instead (rigid_kernels.cpp: 2.3x faster, bit-identical).
 set_source_files_properties(src/rigid_kernels.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-vectorize;-fno-slp-vectorize")
 
 # One module `name` of `sources`: targets ${name}_simd and ${name}_scalar,

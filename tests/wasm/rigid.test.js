@@ -273,6 +273,32 @@ test('batches: transformPoints, transformPointsEach, composePosePairs (f32 and f
   assert.throws(() => qk.composePosePairs(new Float64Array(7), new Float32Array(7)), (e) => e instanceof TypeError && /^composePosePairs: `b`/.test(e.message));
 });
 
+test('transformPoints: the SIMD build (wasm SIMD for float) equals the scalar build (the core loop) bit for bit, NaN and in place included', async () => {
+  const builds = [await createRigid({ simd: true }), await createRigid({ simd: false })];
+  const rng = createRng(1802);
+  for (const Kind of [Float32Array, Float64Array]) {
+    for (const n of [1, 2, 7, 1000]) {
+      const p = randomPose(rng);
+      const points = Kind.from({ length: 3 * n }, () => rng.range(-1e3, 1e3));
+      if (n === 7) points.set([NaN, Infinity, -0], 9);  // point 3: propagated, and no other point touched
+      const [simd, scalar] = builds.map((b) => b.transformPoints(p, points));
+      assert.deepEqual(Array.from(simd), Array.from(scalar), `${Kind.name} n = ${n}`);
+      if (n === 7) {
+        assert.ok(Number.isNaN(simd[9]), 'NaN propagates');
+        for (const k of [6, 7, 8, 12, 13, 14]) assert.ok(Number.isFinite(simd[k]), `the neighbours stay finite (${k})`);
+      }
+      // In place in each build: the same numbers.
+      for (const [b, expected] of [[builds[0], simd], [builds[1], scalar]]) {
+        const heap = Kind === Float32Array ? b.allocF32(3 * n) : b.allocF64(3 * n);
+        heap.array.set(points);
+        b.transformPoints(p, heap, { out: heap });
+        assert.deepEqual(Array.from(heap.array), Array.from(expected), `${Kind.name} n = ${n} in place (${b.build})`);
+        heap.dispose();
+      }
+    }
+  }
+});
+
 test('skinning: DQ keeps a half-twisted joint round where LBS collapses it; glTF JOINTS_0 / WEIGHTS_0 layout', () => {
   for (const Kind of [Float32Array, Float64Array]) {
     const tol = Kind === Float32Array ? 1e-6 : 1e-14;

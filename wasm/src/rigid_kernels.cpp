@@ -14,6 +14,10 @@
 #include <quatkit/rigid_batch.hpp>
 #include <quatkit/skinning.hpp>
 
+#ifdef __wasm_simd128__
+#include <wasm_simd128.h>
+#endif
+
 #include "scratch.hpp"
 
 using namespace quatkit_wasm;
@@ -24,12 +28,40 @@ namespace qk = quatkit;
 // ---- batches over the heap: one pose and N points, N poses and N points, N pairs ----
 namespace {
 qk::component_order rigid_order(int order) noexcept { return order == 1 ? qk::component_order::xyzw : qk::component_order::wxyz; }
+
+/// qk::transform_points (rigid_batch.hpp), the kernel the wasm export runs.
+/// In the simd build, for float, one f32x4 per point holds its three results:
+/// the matrix's columns times splats of x, y and z, plus t — the core loop's
+/// multiplies and adds, in its order and without fusing, so the results are
+/// the core's bit for bit (tests/wasm/rigid.test.js).  Clang's auto-vectorizer
+/// did not gain on the interleaved x y z layout (bench/notes.md); this is
+/// 11 instructions per point for the scalar loop's 24.  Point i is read before
+/// it is written and no store touches another point, so in place is allowed.
+template <class T> void transform_points_kernel(const qk::pose<T>& pose, const T* in, T* out, std::size_t n) noexcept {
+#ifdef __wasm_simd128__
+  if constexpr (sizeof(T) == 4) {
+    const qk::mat3<T> r = qk::to_mat3(pose.rotation);
+    const v128_t c0 = wasm_f32x4_make(r.m[0], r.m[1], r.m[2], 0), c1 = wasm_f32x4_make(r.m[3], r.m[4], r.m[5], 0);
+    const v128_t c2 = wasm_f32x4_make(r.m[6], r.m[7], r.m[8], 0);
+    const v128_t t = wasm_f32x4_make(pose.translation.x, pose.translation.y, pose.translation.z, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      const T* p = in + 3 * i;
+      const v128_t x = wasm_v128_load32_splat(p), y = wasm_v128_load32_splat(p + 1), z = wasm_v128_load32_splat(p + 2);
+      const v128_t v = wasm_f32x4_add(wasm_f32x4_add(wasm_f32x4_add(wasm_f32x4_mul(c0, x), wasm_f32x4_mul(c1, y)), wasm_f32x4_mul(c2, z)), t);
+      wasm_v128_store64_lane(out + 3 * i, v, 0);
+      wasm_v128_store32_lane(out + 3 * i + 2, v, 2);
+    }
+    return;
+  }
+#endif
+  qk::transform_points(pose, in, out, n);
+}
 }  // namespace
 
 #define QUATKIT_RIGID_BATCH(T, suffix)                                                                                  \
   EMSCRIPTEN_KEEPALIVE void qk_transform_points_##suffix(POSE(p), const T* in, T* out_points, std::size_t n) {        \
     const qk::pose<T> pose{qk::quaternion<T>::from_wxyz(T(pw), T(px), T(py), T(pz)), {T(ptx), T(pty), T(ptz)}};      \
-    qk::transform_points(pose, in, out_points, n);                                                                     \
+    transform_points_kernel(pose, in, out_points, n);                                                                  \
   }                                                                                                                    \
   EMSCRIPTEN_KEEPALIVE void qk_transform_points_each_##suffix(const T* poses, const T* in, T* out_points, std::size_t n, \
                                                               int order) {                                             \
