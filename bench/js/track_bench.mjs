@@ -1,6 +1,6 @@
 // Sampling a 1,000-key rotation track at 1,000,000 sorted times in Node:
-// quatkit/motion's sampleTrack (wasm: the block-polynomial slerp of
-// keyframes_at) against three.js's QuaternionKeyframeTrack interpolant
+// quatkit/motion's sampleTrack (wasm: keyframes_at's per-segment slerp
+// constants and polynomial samples) against three.js's QuaternionKeyframeTrack interpolant
 // (slerpFlat per sample, its cached segment search), the same x y z w data,
 // checked against each other before timing (three's track converts to
 // Float32Array whatever it is given: its f64 row is float math).  CPU time

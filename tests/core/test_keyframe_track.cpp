@@ -176,7 +176,7 @@ TEMPLATE_TEST_CASE("keyframe track: batch and resampling equal the single form (
           const bool at_key = std::find(r.times.begin(), r.times.end(), t) != r.times.end();
           const bool outside_range = t < r.times.front() || t > r.times.back();
           if (at_key || outside_range) REQUIRE(out[j] == single);  // the scalar path, bit for bit
-          else REQUIRE(quatkit_test::max_abs_diff(out[j], single) <= eps<T>(8));  // slerp_pairs' polynomial slerp
+          else REQUIRE(quatkit_test::max_abs_diff(out[j], single) <= eps<T>(8));  // the per-segment polynomial slerp
         }
         // other arcs take the scalar slerp: bit for bit
         REQUIRE(try_keyframes_at(track, ts->data(), ts->size(), out.data(), outside, arc::longest).has_value());
@@ -191,6 +191,46 @@ TEMPLATE_TEST_CASE("keyframe track: batch and resampling equal the single form (
     keyframes_at(track, grid.data(), grid.size(), sampled.data());
     for (std::size_t k = 0; k < resampled.size(); ++k) REQUIRE(resampled[k] == sampled[k]);
   }
+}
+
+TEMPLATE_TEST_CASE("keyframe track: the batch's per-segment slerp at the named angles (0, 1e-12 … 1e-1, 90°, just under 180°, −q, non-unit within tolerance)",
+                   "[keyframe_track]", float, double) {
+  using T = TestType;
+  using Q = quaternion<T>;
+  // Keys q, then q·exp(angle about a fixed axis), alternating sign; each
+  // segment sampled at 64 interior times and at its ends.
+  const Q q0 = normalized(Q::from_wxyz(T(0.3), T(-0.5), T(0.7), T(0.4)));
+  const vec3<T> axis = normalized(vec3<T>{T(0.2), T(0.9), T(-0.4)});
+  const double angles[] = {0, 1e-12, 1e-8, 1e-5, 1e-3, 1e-1, 1.0, 3.14159265358979323846 / 2, 3.0, 3.14159265358979323846 - 1e-3,
+                           3.14159265358979323846 - 1e-6};
+  std::vector<T> times{0};
+  std::vector<Q> keys{q0};
+  for (const double a : angles) {
+    const Q next = normalized(keys.back() * from_rotation_vector(static_cast<T>(a) * axis));
+    keys.push_back(times.size() % 2 == 0 ? next : -next);
+    times.push_back(times.back() + T(1));
+  }
+  keys[3] = keys[3] * (T(1) + T(8) * std::numeric_limits<T>::epsilon());  // not unit by a few ulp: normalized first, as slerp does
+  const keyframe_track<T> track{times.data(), keys.data(), times.size()};
+  std::vector<T> at;
+  for (std::size_t i = 0; i + 1 < times.size(); ++i)
+    for (int k = 0; k <= 64; ++k) at.push_back(times[i] + static_cast<T>(k) / T(64));
+  std::vector<Q> out(at.size());
+  keyframes_at(track, at.data(), at.size(), out.data());
+  LD worst = 0;
+  for (std::size_t j = 0; j < at.size(); ++j) {
+    const std::size_t i = std::min(static_cast<std::size_t>(at[j]), times.size() - 2);
+    INFO(type_name<T>() << " segment " << i << " (angle " << angles[i] << ") t = " << at[j]);
+    const Q single = keyframe_at(track, at[j]);
+    if (at[j] == times[i] || at[j] == times[i + 1]) REQUIRE(out[j] == single);
+    else REQUIRE(quatkit_test::max_abs_diff(out[j], single) <= eps<T>(8));
+    const LD u = static_cast<LD>(at[j]) - static_cast<LD>(times[i]);
+    const LD d = sign_free_distance(out[j], slerp_ld(keys[i], keys[i + 1], u));
+    CHECK(d <= eps<T>(4));
+    CHECK(std::fabs(quatkit_test::norm_ld(ld(out[j])) - 1) <= eps<T>(2));
+    quatkit_test::keep_worst(worst, d);
+  }
+  std::printf("accuracy keyframes_at at the named angles vs long double %s: %.3g\n", type_name<T>(), static_cast<double>(worst));
 }
 
 TEMPLATE_TEST_CASE("keyframe track: shortest arcs per segment, and a continuous quaternion after make_sign_consistent",

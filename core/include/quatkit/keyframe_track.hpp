@@ -11,9 +11,11 @@
 // Sampling is O(log N) per time (binary search for the segment) and
 // O(N + M) for M sorted times (`keyframes_at`, which walks forward from the
 // last segment by galloping search; unsorted times cost O(M log N)).  The
-// batch forms run the slerps of a block of times through the vectorized
-// polynomial slerp of `slerp_pairs` (batch.hpp): several times faster than a
-// loop of `slerp`, within a few ulp of it.
+// batch forms compute each segment's slerp constants (normalized keys, the
+// arc's half angle: libm's atan2 and square roots) once, when the walk enters
+// the segment, and each sample from them with two short polynomials, over
+// blocks of samples the compiler vectorizes: several times faster than a loop
+// of `slerp`, within a few ulp of it.
 #pragma once
 
 #include <algorithm>
@@ -22,7 +24,7 @@
 #include <limits>
 
 #include "algebra.hpp"
-#include "batch.hpp"
+#include "detail/slerp_block.hpp"
 #include "quaternion.hpp"
 #include "result.hpp"
 #include "slerp.hpp"
@@ -222,45 +224,124 @@ result<quaternion<T>> try_keyframe_at(const keyframe_track<T>& track, T t, out_o
 
 namespace detail {
 
+/// What every sample strictly inside one segment shares, on the shortest arc:
+/// the slerp of slerp.hpp written about the segment's midpoint,
+///   q(u) = cos φ · m + (2u − 1)·(h/‖d‖)·(sin φ/φ) · d,   φ = (2u − 1)·h,
+/// with â, b̂ the normalized keys (b̂ the shortest arc's sign), m = (â+b̂)/‖â+b̂‖,
+/// d = b̂ − â and h = atan2(‖d‖, ‖â+b̂‖) ∈ [0, π/4] (half the 4-D angle):
+/// the square roots and the atan2 are computed once per segment (libm, as
+/// slerp does), so a sample costs two short polynomials (detail/slerp_block.hpp's
+/// cos and sinc for |φ| ≤ π/4) and one Newton renormalization.  `fast` is
+/// false where slerp_blocks would also leave the pair to the scalar slerp
+/// (a key whose squared norm is zero, subnormal, huge or not finite).
+template <class T> struct keyframe_segment_slerp {
+  T m[4], d[4];  // w x y z
+  T h, h_over_nd;
+  bool fast;
+};
+
+template <class T> keyframe_segment_slerp<T> make_keyframe_segment_slerp(const quaternion<T>& ka, const quaternion<T>& kb) noexcept {
+  keyframe_segment_slerp<T> c{};
+  constexpr T tiny = std::numeric_limits<T>::min(), huge = std::numeric_limits<T>::max();
+  const T sa = squared_norm(ka), sb = squared_norm(kb);
+  c.fast = sa >= tiny && sa <= huge && sb >= tiny && sb <= huge;
+  if (!c.fast) return c;
+  const quaternion<T> a = normalized(ka);
+  const quaternion<T> b = slerp_choose_arc(a, normalized(kb), arc::shortest);
+  const quaternion<T> sum = a + b, diff = b - a;
+  const T ns = norm(sum), nd = norm(diff);  // ns ≥ √2 on the shortest arc
+  c.h = std::atan2(nd, ns);
+  // atan(r)/r → 1 as r = ‖d‖/‖s‖ → 0: below √ε it is 1 to rounding, so no 0/0
+  c.h_over_nd = c.h < std::sqrt(std::numeric_limits<T>::epsilon()) ? T(1) / ns : c.h / nd;
+  const T k = T(1) / ns;
+  const T mw = sum.w * k, mx = sum.x * k, my = sum.y * k, mz = sum.z * k;
+  c.m[0] = mw, c.m[1] = mx, c.m[2] = my, c.m[3] = mz;
+  c.d[0] = diff.w, c.d[1] = diff.x, c.d[2] = diff.y, c.d[3] = diff.z;
+  return c;
+}
+
+/// A block of samples in structure-of-arrays form (members of one object, so
+/// the compiler sees that they do not overlap and vectorizes the loop).
+template <class T> struct keyframe_slerp_block {
+  static constexpr std::size_t size = 128;
+  T mw[size], mx[size], my[size], mz[size], dw[size], dx[size], dy[size], dz[size];
+  T h[size], hd[size], tau[size];
+  T ow[size], ox[size], oy[size], oz[size];
+  std::size_t index[size];
+};
+
+/// The samples of a block from their segments' constants: polynomials only.
+template <class T> void keyframe_slerp_block_compute(keyframe_slerp_block<T>& s, std::size_t n) noexcept {
+  for (std::size_t k = 0; k < n; ++k) {
+    const T tau = s.tau[k];
+    const T phi = tau * s.h[k];
+    const T phi2 = phi * phi;
+    const T km = slerp_block_cos(phi2);
+    const T kd = tau * s.hd[k] * slerp_block_sinc(phi2);  // sin φ/‖d‖
+    const T q0 = km * s.mw[k] + kd * s.dw[k], q1 = km * s.mx[k] + kd * s.dx[k];
+    const T q2 = km * s.my[k] + kd * s.dy[k], q3 = km * s.mz[k] + kd * s.dz[k];
+    // ‖q‖² = 1 + ε, |ε| a few ulp: (3 − ‖q‖²)/2 is 1/‖q‖ to O(ε²)
+    const T kq = (T(3) - (q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3)) * T(0.5);
+    s.ow[k] = q0 * kq;
+    s.ox[k] = q1 * kq;
+    s.oy[k] = q2 * kq;
+    s.oz[k] = q3 * kq;
+  }
+}
+
 /// store(j, the track at time_of(j)), j < m: segments by galloping search from
-/// the previous one; the slerps strictly inside a segment on the shortest arc
-/// in blocks through slerp_pairs (batch.hpp); everything else (keys, clamped or
-/// extrapolated times, NaN, other arcs) by keyframe_on_segment.  count ≥ 2.
+/// the previous one; the samples strictly inside a segment on the shortest arc
+/// in blocks from the segment's constants (keyframe_segment_slerp, computed
+/// once each time the walk enters a segment); everything else (keys, clamped
+/// or extrapolated times, NaN, other arcs, unusable keys) by keyframe_on_segment.
+/// count ≥ 2.
 template <class T, class TimeOf, class Store>
 void keyframes_blocked(const keyframe_track<T>& track, TimeOf time_of, std::size_t m, Store store, out_of_range outside,
                        arc which) noexcept {
-  constexpr std::size_t B = 128;  // slerp_pairs keeps its own 256-element scratch on the stack too (wasm has 64 KiB)
-  T a[4 * B], b[4 * B], u[B], r[4 * B];
-  std::size_t index[B];
-  std::size_t segment = 0;
-  for (std::size_t base = 0; base < m; base += B) {
-    const std::size_t n = m - base < B ? m - base : B;
-    std::size_t fast = 0;
-    for (std::size_t j = 0; j < n; ++j) {
-      const T t = time_of(base + j);
-      if (std::isnan(t)) {  // propagates, and leaves the search position alone
-        store(base + j, keyframe_at(track, t, outside, which));
+  if constexpr (!slerp_block_supported<T>) {
+    std::size_t segment = 0;
+    for (std::size_t j = 0; j < m; ++j) {
+      const T t = time_of(j);
+      if (std::isnan(t)) {
+        store(j, keyframe_at(track, t, outside, which));
         continue;
       }
       segment = keyframe_segment_from(track.times, track.count, t, segment);
-      const T ui = (t - track.times[segment]) / (track.times[segment + 1] - track.times[segment]);
-      if (!(which == arc::shortest && ui > 0 && ui < 1 && slerp_block_supported<T>)) {
-        store(base + j, keyframe_on_segment(track, segment, t, outside, which));
-        continue;
-      }
-      const quaternion<T>& ka = track.keys[segment];
-      const quaternion<T>& kb = track.keys[segment + 1];
-      T* pa = a + 4 * fast;
-      T* pb = b + 4 * fast;
-      pa[0] = ka.w, pa[1] = ka.x, pa[2] = ka.y, pa[3] = ka.z;
-      pb[0] = kb.w, pb[1] = kb.x, pb[2] = kb.y, pb[3] = kb.z;
-      u[fast] = ui;
-      index[fast++] = base + j;
+      store(j, keyframe_on_segment(track, segment, t, outside, which));
     }
-    if (fast == 0) continue;
-    if constexpr (slerp_block_supported<T>) {
-      slerp_pairs(a, b, u, r, fast, component_order::wxyz);  // the batch kernel itself (one copy of its code)
-      for (std::size_t k = 0; k < fast; ++k) store(index[k], quaternion<T>::from_wxyz(r[4 * k], r[4 * k + 1], r[4 * k + 2], r[4 * k + 3]));
+  } else {
+    constexpr std::size_t B = keyframe_slerp_block<T>::size;
+    keyframe_slerp_block<T> s;
+    std::size_t segment = 0, cached = track.count;  // no segment's constants yet
+    keyframe_segment_slerp<T> c{};
+    for (std::size_t base = 0; base < m; base += B) {
+      const std::size_t n = m - base < B ? m - base : B;
+      std::size_t fast = 0;
+      for (std::size_t j = 0; j < n; ++j) {
+        const T t = time_of(base + j);
+        if (std::isnan(t)) {  // propagates, and leaves the search position alone
+          store(base + j, keyframe_at(track, t, outside, which));
+          continue;
+        }
+        segment = keyframe_segment_from(track.times, track.count, t, segment);
+        const T ui = (t - track.times[segment]) / (track.times[segment + 1] - track.times[segment]);
+        if (which == arc::shortest && ui > 0 && ui < 1 && segment != cached) {
+          c = make_keyframe_segment_slerp(track.keys[segment], track.keys[segment + 1]);
+          cached = segment;
+        }
+        if (!(which == arc::shortest && ui > 0 && ui < 1 && c.fast)) {
+          store(base + j, keyframe_on_segment(track, segment, t, outside, which));
+          continue;
+        }
+        s.mw[fast] = c.m[0], s.mx[fast] = c.m[1], s.my[fast] = c.m[2], s.mz[fast] = c.m[3];
+        s.dw[fast] = c.d[0], s.dx[fast] = c.d[1], s.dy[fast] = c.d[2], s.dz[fast] = c.d[3];
+        s.h[fast] = c.h;
+        s.hd[fast] = c.h_over_nd;
+        s.tau[fast] = 2 * ui - 1;
+        s.index[fast++] = base + j;
+      }
+      keyframe_slerp_block_compute(s, fast);
+      for (std::size_t k = 0; k < fast; ++k) store(s.index[k], quaternion<T>::from_wxyz(s.ow[k], s.ox[k], s.oy[k], s.oz[k]));
     }
   }
 }
@@ -269,8 +350,9 @@ void keyframes_blocked(const keyframe_track<T>& track, TimeOf time_of, std::size
 
 /// out[j] ≈ keyframe_at(track, times[j], outside, which) for j < m.  Bit for
 /// bit at the keys, outside [t₀, t_{N−1}] and for arcs other than shortest;
-/// strictly inside a segment on the shortest arc the slerp is `slerp_pairs`'s
-/// polynomial one (batch.hpp): within 8 ulp of keyframe_at, unit to ~1 ulp.
+/// strictly inside a segment on the shortest arc, slerp's formula from the
+/// segment's constants with polynomial cos and sinc (detail::
+/// keyframe_segment_slerp): within 8 ulp of keyframe_at, unit to ~1 ulp.
 /// O(N + M) when `times` is sorted (non-decreasing), O(M log N) in general.
 /// `out` may not alias the track's arrays.  Same fallbacks as keyframe_at.
 /// @code
