@@ -11,7 +11,7 @@ export type { Quat, Vec3, Vec3Like, Arc, ComponentOrder, VelocityFrame, HeapKind
 export type HeapArray<K extends HeapKind = HeapKind> = MainHeapArray<K>;
 export { QuatkitError, simdSupported } from './quatkit.js';
 
-/** Arrays of the motion functions: Float32Array, Float64Array or a HeapArray of quatkit/motion's module (read in place; one of another entry is refused: pass its `.array`); one kind per call. sampleTrack and resampleTrack run float kernels on float data; the other motion functions compute in double and round their array results to float. */
+/** Arrays of the motion functions: Float32Array, Float64Array or a HeapArray of quatkit/motion's module (read in place; one of another entry is refused: pass its `.array`); one kind per call. sampleTrack (slerp), resampleTrack, gltfSample and angularVelocities run float kernels on float data (a float HeapArray — a glTF accessor in the heap — is read in place); squad sampling (`method: 'squad'`) and rotationSpline compute in double (float data widened) and round their array results to float. */
 export type MotionArray = Float32Array | Float64Array | HeapArray;
 /** The array kind a motion function returns for inputs of kind A (a HeapArray gives its kind's typed array). */
 export type MotionResult<A extends MotionArray> = A extends HeapArray<'f32'> | Float32Array ? Float32Array : Float64Array;

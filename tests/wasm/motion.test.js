@@ -11,6 +11,7 @@ import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { createQuatkit } from 'quatkit';
 import { createMotion, QuatkitError } from 'quatkit/motion';
+import { createRng } from './support/rng.js';
 
 // The motion functions and heap arrays of quatkit/motion, beside the main
 // entry's single-rotation functions the checks use (multiply, slerp, …).
@@ -204,7 +205,65 @@ test('errors name the function and the argument; the core says what is wrong wit
   assert.deepEqual(qk.sampleTrack(times, keys, 0), { w: 1, x: 0, y: 0, z: 0 });
 });
 
-test('float data through the double-only exports: an ordinary Float32Array or a HeapArray as options.out is written and returned, as the result without it', () => {
+test('float data: gltfSample and angularVelocities run float kernels (float HeapArrays read in place); squad and rotationSpline give the double results of the widened data, rounded to float; both orders', () => {
+  const rng = createRng(1217);
+  const n = 12;
+  // Keys whose float rounding stays unit to double's tolerance (1.5e-8), so that the
+  // double call on the widened data takes them too: a random walk, steps kept when they pass.
+  const keys = [];
+  let q = qk.identity();
+  while (keys.length < 4 * n) {
+    const next = qk.normalize(qk.multiply(q, qk.fromRotationVector([rng.range(-0.7, 0.7), rng.range(-0.7, 0.7), rng.range(-0.7, 0.7)])));
+    const f = Float32Array.of(next.w, next.x, next.y, next.z);
+    if (Math.abs(Math.hypot(...f) - 1) > 1e-8) continue;
+    keys.push(...f);
+    q = next;
+  }
+  const times = Float32Array.from({ length: n }, (_, i) => i * 0.25 + (i % 3) * 0.05);
+  const at = Float32Array.from({ length: 40 }, (_, j) => -0.1 + (j * (times[n - 1] + 0.2)) / 39);
+  const wide = (a) => Float64Array.from(a);
+  const rounded = (a) => Array.from(Float32Array.from(a));
+  const heapOf = (a) => {
+    const h = qk.allocF32(a.length);
+    h.array.set(a);
+    return h;
+  };
+  for (const order of ['wxyz', 'xyzw']) {
+    const k32 = Float32Array.from(order === 'wxyz' ? keys : xyzwOf(keys));
+    const squad = qk.sampleTrack(times, k32, at, { method: 'squad', order });
+    assert.ok(squad instanceof Float32Array);
+    assert.deepEqual(Array.from(squad), rounded(qk.sampleTrack(wide(times), wide(k32), wide(at), { method: 'squad', order })), `squad ${order}`);
+    const spline = qk.rotationSpline(times, k32, at, { order }), spline64 = qk.rotationSpline(wide(times), wide(k32), wide(at), { order });
+    for (const part of ['rotations', 'angularVelocities', 'angularAccelerations']) {
+      assert.ok(spline[part] instanceof Float32Array);
+      assert.deepEqual(Array.from(spline[part]), rounded(spline64[part]), `rotationSpline ${part} ${order}`);
+    }
+    for (const frame of ['body', 'world']) {
+      const w32 = qk.angularVelocities(times, k32, { order, frame }), w64 = qk.angularVelocities(wide(times), wide(k32), { order, frame });
+      assert.ok(w32 instanceof Float32Array && w32.length === 3 * n);
+      assert.ok(maxDiff(w32, w64) <= 2e-6 * maxAbs(w64), `angularVelocities ${order} ${frame}: float kernel within float rounding (${maxDiff(w32, w64)})`);
+      const [ht, hk, hw] = [heapOf(times), heapOf(k32), qk.allocF32(3 * n)];
+      assert.equal(qk.angularVelocities(ht, hk, { order, frame, out: hw }), hw);
+      assert.deepEqual(Array.from(hw.array), Array.from(w32), `angularVelocities ${order} ${frame} on HeapArrays`);
+      for (const h of [ht, hk, hw]) h.dispose();
+    }
+  }
+  // glTF accessors (x y z w; CUBICSPLINE: in-tangent, value, out-tangent), sampled in float
+  const linear = Float32Array.from(xyzwOf(keys));
+  const cubic = Float32Array.from({ length: 12 * n }, (_, i) => (i % 12 >= 4 && i % 12 < 8 ? linear[4 * Math.floor(i / 12) + (i % 4)] : rng.range(-0.3, 0.3)));
+  for (const [mode, output] of [['STEP', linear], ['LINEAR', linear], ['CUBICSPLINE', cubic]]) {
+    const f32 = qk.gltfSample(times, output, mode, at, { order: 'xyzw' }), f64 = qk.gltfSample(wide(times), wide(output), mode, wide(at), { order: 'xyzw' });
+    assert.ok(f32 instanceof Float32Array);
+    assert.ok(signFree(f32, f64) <= 1e-6, `gltfSample ${mode}: ${signFree(f32, f64)}`);
+    if (mode === 'LINEAR') assert.notDeepEqual(Array.from(f32), rounded(f64), 'LINEAR is computed in float, not rounded from double');
+    const [hi, ho, ha, hr] = [heapOf(times), heapOf(output), heapOf(at), qk.allocF32(4 * at.length)];
+    assert.equal(qk.gltfSample(hi, ho, mode, ha, { order: 'xyzw', out: hr }), hr);
+    assert.deepEqual(Array.from(hr.array), Array.from(f32), `gltfSample ${mode} on HeapArrays`);
+    for (const h of [hi, ho, ha, hr]) h.dispose();
+  }
+});
+
+test('float data: an ordinary Float32Array or a HeapArray as options.out is written and returned, as the result without it', () => {
   const times = Float32Array.of(0, 0.1, 0.3);
   const keys = Float32Array.from([qk.identity(), qk.fromAxisAngle([1, 0, 0], 0.2), qk.fromAxisAngle([1, 0, 0], 0.6)].flatMap((q) => qk.toArray(q, 'wxyz')));
   const at = Float32Array.of(0.05, 0.2);

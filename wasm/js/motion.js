@@ -4,8 +4,11 @@
 //
 // Arrays are Float32Array or Float64Array, or HeapArrays (read in place in
 // the wasm heap); all the arrays of one call are of one kind.  Sampling by
-// slerp (sampleTrack, resampleTrack) runs float kernels for float data; the
-// other functions compute in double and round their results to float.  Rotations are interleaved in `options.order` ('wxyz'
+// slerp (sampleTrack, resampleTrack), gltfSample and angularVelocities run
+// float kernels for float data (a float HeapArray, a glTF accessor in the
+// heap, is read in place); squad sampling and rotationSpline have double
+// kernels only: float data is widened to double, computed there and the
+// results rounded to float.  Rotations are interleaved in `options.order` ('wxyz'
 // default, or 'xyzw'); glTF accessors are always x y z w, as glTF stores
 // them.  `at` is a number (the result is a {w, x, y, z} object) or an array
 // of times (the result is an array of the same kind, 4 numbers per time in
@@ -31,9 +34,9 @@ const typeName = { f32: 'Float32Array', f64: 'Float64Array' };
 
 /** The motion functions over one instance (instance.js) of quatkit/motion's module. */
 export function motion({ bridge: { module, raw, out, coreError, quatResult }, staging, runner: { operand } }) {
-  // Slerp sampling has float and double kernels; the rest are double only (float data is widened: see run).
+  // Squad and the spline are double only (float data is widened: see run).
   const kernels = {
-    f32: { slerp: raw('track_slerp_f32') },
+    f32: { slerp: raw('track_slerp_f32'), angularVelocities: raw('track_angular_velocities_f32'), gltf: raw('gltf_sample_f32') },
     f64: {
       slerp: raw('track_slerp_f64'),
       squad: raw('track_squad_f64'),
@@ -92,11 +95,12 @@ export function motion({ bridge: { module, raw, out, coreError, quatResult }, st
    * array, calls `call(pointers of inputs, pointers of outputs, kernels)` and
    * returns the outputs as new typed arrays (or writes them into `given`, an
    * array of typed arrays / HeapArrays or undefined per output).
-   * `doubleOnly`: the export exists for double only (the module stays small):
-   * float data is widened, computed in double, and the results rounded to float.
+   * `kernel`: the export's name in `kernels`; where it exists for double only
+   * (the module stays small), float data is widened, computed in double, and
+   * the results rounded to float.
    */
-  function run(fn, kind, inputs, outputs, given, call, doubleOnly = false) {
-    const work = doubleOnly && kind === 'f32' ? 'f64' : kind;
+  function run(fn, kind, inputs, outputs, given, kernel, call) {
+    const work = kernel in kernels[kind] ? kind : 'f64';
     const bytes = work === 'f32' ? 4 : 8, shift = work === 'f32' ? 2 : 3;
     const size = (n) => Math.ceil((n * bytes) / 8) * 8;
     const outs = outputs.map((n, i) => {
@@ -131,7 +135,7 @@ export function motion({ bridge: { module, raw, out, coreError, quatResult }, st
       }
       let heap = work === 'f32' ? module.HEAPF32 : module.HEAPF64; // after reserve: it may have grown the memory
       for (const op of inputs) if (op.array !== null) typedSet(heap, op.array, op.pointer >> shift);
-      if (call(inputs.map((op) => op.pointer), outs.map((o) => o.pointer), kernels[work]) !== 0) throw coreError(fn);
+      if (call(kernels[work][kernel], inputs.map((op) => op.pointer), outs.map((o) => o.pointer)) !== 0) throw coreError(fn);
       heap = work === 'f32' ? module.HEAPF32 : module.HEAPF64; // the call may have grown the memory
       return outs.map((o) => {
         if (o.inPlace) return o.dest;
@@ -162,10 +166,10 @@ export function motion({ bridge: { module, raw, out, coreError, quatResult }, st
       const [t, r] = trackOperands(fn, times, rotations);
       const q = timesOperand(fn, at, t.kind);
       const squad = o.method === 1;
-      const [result] = run(fn, t.kind, [t, r, q.op], [4 * q.op.length], q.single ? undefined : [o.out], ([pt, pr, pa], [po], k) =>
+      const [result] = run(fn, t.kind, [t, r, q.op], [4 * q.op.length], q.single ? undefined : [o.out], squad ? 'squad' : 'slerp', (k, [pt, pr, pa], [po]) =>
         squad
-          ? k.squad(pt, pr, t.length, o.order, pa, q.op.length, po, o.outside, t.kind === 'f32' ? 1 : 0)
-          : k.slerp(pt, pr, t.length, o.order, pa, q.op.length, 0, 0, 0, po, o.outside, o.path), squad);
+          ? k(pt, pr, t.length, o.order, pa, q.op.length, po, o.outside, t.kind === 'f32' ? 1 : 0)
+          : k(pt, pr, t.length, o.order, pa, q.op.length, 0, 0, 0, po, o.outside, o.path));
       return sampled(q.single, result, o.order);
     },
     resampleTrack(times, rotations, start, step, count, options) {
@@ -175,8 +179,8 @@ export function motion({ bridge: { module, raw, out, coreError, quatResult }, st
       num(fn, 'start', start);
       num(fn, 'step', step);
       integer(fn, 'count', count, 0, 2 ** 24);
-      const [result] = run(fn, t.kind, [t, r], [4 * count], [o.out], ([pt, pr], [po], k) =>
-        k.slerp(pt, pr, t.length, o.order, 0, count, start, step, 1, po, o.outside, o.path));
+      const [result] = run(fn, t.kind, [t, r], [4 * count], [o.out], 'slerp', (k, [pt, pr], [po]) =>
+        k(pt, pr, t.length, o.order, 0, count, start, step, 1, po, o.outside, o.path));
       return result;
     },
     rotationSpline(times, rotations, at, options) {
@@ -185,8 +189,8 @@ export function motion({ bridge: { module, raw, out, coreError, quatResult }, st
       const [t, r] = trackOperands(fn, times, rotations);
       const q = timesOperand(fn, at, t.kind);
       const m = q.op.length;
-      const [rot, vel, acc] = run(fn, t.kind, [t, r, q.op], [4 * m, 3 * m, 3 * m], undefined, ([pt, pr, pa], [pq, pv, pc], k) =>
-        k.spline(pt, pr, t.length, o.order, pa, m, pq, pv, pc, o.outside, t.kind === 'f32' ? 1 : 0), true);
+      const [rot, vel, acc] = run(fn, t.kind, [t, r, q.op], [4 * m, 3 * m, 3 * m], undefined, 'spline', (k, [pt, pr, pa], [pq, pv, pc]) =>
+        k(pt, pr, t.length, o.order, pa, m, pq, pv, pc, o.outside, t.kind === 'f32' ? 1 : 0));
       if (q.single) return { rotation: quatOf(rot, o.order), angularVelocity: vecOf(vel), angularAcceleration: vecOf(acc) };
       return { rotations: rot, angularVelocities: vel, angularAccelerations: acc };
     },
@@ -194,8 +198,8 @@ export function motion({ bridge: { module, raw, out, coreError, quatResult }, st
       const fn = 'angularVelocities';
       const o = optionsOf(fn, options);
       const [t, r] = trackOperands(fn, times, rotations);
-      const [result] = run(fn, t.kind, [t, r], [3 * t.length], [o.out], ([pt, pr], [po], k) =>
-        k.angularVelocities(pt, pr, t.length, o.order, o.frame, po, t.kind === 'f32' ? 1 : 0), true);
+      const [result] = run(fn, t.kind, [t, r], [3 * t.length], [o.out], 'angularVelocities', (k, [pt, pr], [po]) =>
+        k(pt, pr, t.length, o.order, o.frame, po, 0));
       return result;
     },
     gltfSample(input, output, interpolation, at, options) {
@@ -205,8 +209,8 @@ export function motion({ bridge: { module, raw, out, coreError, quatResult }, st
       const i = operand(fn, 'input', input), v = operand(fn, 'output', output);
       if (v.kind !== i.kind) throw new TypeError(`${fn}: \`output\` is a ${typeName[v.kind]} but \`input\` is a ${typeName[i.kind]}: use one kind`);
       const q = timesOperand(fn, at, i.kind);
-      const [result] = run(fn, i.kind, [i, v, q.op], [4 * q.op.length], q.single ? undefined : [o.out], ([pi, pv, pa], [po], k) =>
-        k.gltf(pi, i.length, pv, v.length, mode, pa, q.op.length, po, o.order, i.kind === 'f32' ? 1 : 0), true);
+      const [result] = run(fn, i.kind, [i, v, q.op], [4 * q.op.length], q.single ? undefined : [o.out], 'gltf', (k, [pi, pv, pa], [po]) =>
+        k(pi, i.length, pv, v.length, mode, pa, q.op.length, po, o.order, 0));
       return sampled(q.single, result, o.order);
     },
     rotateTowards(from, to, maxAngle, o) {

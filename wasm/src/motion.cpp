@@ -2,9 +2,10 @@
 // (rotation_spline.hpp), glTF rotation samplers (gltf_sampler.hpp), angular
 // velocity along samples and Magnus steps (trajectory.hpp), rotate_towards.
 //
-// Arrays arrive as heap pointers (double: the _f64 exports; the JavaScript layer
-// widens float data for these, whose speed is not a batch kernel's, and says so
-// with `float_data` = 1: keys are then unit to float's tolerance),
+// Arrays arrive as heap pointers (_f32 and _f64 exports of the glTF sampler
+// and the angular velocities; squad and the spline are double only: the
+// JavaScript layer widens float data for them and says so with
+// `float_data` = 1, so that keys are then unit to float's tolerance),
 // quaternions in `order` (0 = w x y z, 1 = x y z w).  The core's tracks read
 // w x y z quaternions, so the keys are copied into that layout here (no math:
 // a permutation); glTF accessors are read in place, as glTF stores them.
@@ -93,6 +94,20 @@ int gltf_sample(const T* input, std::size_t n, const T* output, std::size_t outp
 
 }  // namespace
 
+// Float and double: the glTF sampler (accessors are float: read in place,
+// no copy in JavaScript) and the angular velocities along samples (IMU data).
+#define QUATKIT_MOTION_FLOAT_OPS(T, suffix)                                                                                    \
+  EMSCRIPTEN_KEEPALIVE int qk_track_angular_velocities_##suffix(const T* times, const T* keys, std::size_t n, int order,        \
+                                                                int frame, T* out, int float_data) {                           \
+    return track_angular_velocities(times, keys, n, order, frame, out, float_data);                                            \
+  }                                                                                                                            \
+  EMSCRIPTEN_KEEPALIVE int qk_gltf_sample_##suffix(const T* input, std::size_t n, const T* output, std::size_t output_count,    \
+                                                   int mode, const T* at, std::size_t m, T* out, int order, int float_data) {  \
+    return gltf_sample(input, n, output, output_count, mode, at, m, out, order, float_data);                                   \
+  }
+// Double only: squad and the C² spline (their float instantiations cost
+// 2.4 KB gzipped each; JavaScript widens float data for them and rounds the
+// results: computed in double, they are the double results of the widened data).
 #define QUATKIT_MOTION_OPS(T, suffix)                                                                                          \
   EMSCRIPTEN_KEEPALIVE int qk_track_squad_##suffix(const T* times, const T* keys, std::size_t n, int order, const T* at,        \
                                                    std::size_t m, T* out, int outside, int float_data) {                       \
@@ -102,18 +117,12 @@ int gltf_sample(const T* input, std::size_t n, const T* output, std::size_t outp
                                                     std::size_t m, T* rotations, T* velocities, T* accelerations,              \
                                                     int outside, int float_data) {                                             \
     return track_spline(times, keys, n, order, at, m, rotations, velocities, accelerations, outside, float_data);              \
-  }                                                                                                                            \
-  EMSCRIPTEN_KEEPALIVE int qk_track_angular_velocities_##suffix(const T* times, const T* keys, std::size_t n, int order,        \
-                                                                int frame, T* out, int float_data) {                           \
-    return track_angular_velocities(times, keys, n, order, frame, out, float_data);                                            \
-  }                                                                                                                            \
-  EMSCRIPTEN_KEEPALIVE int qk_gltf_sample_##suffix(const T* input, std::size_t n, const T* output, std::size_t output_count,    \
-                                                   int mode, const T* at, std::size_t m, T* out, int order, int float_data) {  \
-    return gltf_sample(input, n, output, output_count, mode, at, m, out, order, float_data);                                   \
   }
 
 extern "C" {
 
+QUATKIT_MOTION_FLOAT_OPS(float, f32)
+QUATKIT_MOTION_FLOAT_OPS(double, f64)
 QUATKIT_MOTION_OPS(double, f64)
 
 EMSCRIPTEN_KEEPALIVE int qk_rotate_towards(QUAT(from), QUAT(to), double max_angle) {
