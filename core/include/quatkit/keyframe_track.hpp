@@ -261,25 +261,30 @@ template <class T> keyframe_segment_slerp<T> make_keyframe_segment_slerp(const q
 }
 
 /// A block of samples in structure-of-arrays form (members of one object, so
-/// the compiler sees that they do not overlap and vectorizes the loop).
+/// the compiler sees that they do not overlap and vectorizes the loops), in
+/// runs of consecutive samples on one segment: run r is samples
+/// [start[r], start[r + 1]) on the segment whose constants are segment[r].
 template <class T> struct keyframe_slerp_block {
   static constexpr std::size_t size = 128;
-  T mw[size], mx[size], my[size], mz[size], dw[size], dx[size], dy[size], dz[size];
-  T h[size], hd[size], tau[size];
+  T tau[size];
   T ow[size], ox[size], oy[size], oz[size];
   std::size_t index[size];
+  std::size_t start[size + 1];
+  keyframe_segment_slerp<T> segment[size];
 };
 
-/// The samples of a block from their segments' constants: polynomials only.
-template <class T> void keyframe_slerp_block_compute(keyframe_slerp_block<T>& s, std::size_t n) noexcept {
-  for (std::size_t k = 0; k < n; ++k) {
+/// The samples of one run from its segment's constants: polynomials only.
+template <class T>
+void keyframe_slerp_run(keyframe_slerp_block<T>& s, const keyframe_segment_slerp<T>& c, std::size_t begin, std::size_t end) noexcept {
+  const T mw = c.m[0], mx = c.m[1], my = c.m[2], mz = c.m[3], dw = c.d[0], dx = c.d[1], dy = c.d[2], dz = c.d[3];
+  const T h = c.h, hd = c.h_over_nd;
+  for (std::size_t k = begin; k < end; ++k) {
     const T tau = s.tau[k];
-    const T phi = tau * s.h[k];
+    const T phi = tau * h;
     const T phi2 = phi * phi;
     const T km = slerp_block_cos(phi2);
-    const T kd = tau * s.hd[k] * slerp_block_sinc(phi2);  // sin φ/‖d‖
-    const T q0 = km * s.mw[k] + kd * s.dw[k], q1 = km * s.mx[k] + kd * s.dx[k];
-    const T q2 = km * s.my[k] + kd * s.dy[k], q3 = km * s.mz[k] + kd * s.dz[k];
+    const T kd = tau * hd * slerp_block_sinc(phi2);  // sin φ/‖d‖
+    const T q0 = km * mw + kd * dw, q1 = km * mx + kd * dx, q2 = km * my + kd * dy, q3 = km * mz + kd * dz;
     // ‖q‖² = 1 + ε, |ε| a few ulp: (3 − ‖q‖²)/2 is 1/‖q‖ to O(ε²)
     const T kq = (T(3) - (q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3)) * T(0.5);
     s.ow[k] = q0 * kq;
@@ -316,7 +321,7 @@ void keyframes_blocked(const keyframe_track<T>& track, TimeOf time_of, std::size
     keyframe_segment_slerp<T> c{};
     for (std::size_t base = 0; base < m; base += B) {
       const std::size_t n = m - base < B ? m - base : B;
-      std::size_t fast = 0;
+      std::size_t fast = 0, runs = 0, run_segment = track.count;
       for (std::size_t j = 0; j < n; ++j) {
         const T t = time_of(base + j);
         if (std::isnan(t)) {  // propagates, and leaves the search position alone
@@ -333,14 +338,16 @@ void keyframes_blocked(const keyframe_track<T>& track, TimeOf time_of, std::size
           store(base + j, keyframe_on_segment(track, segment, t, outside, which));
           continue;
         }
-        s.mw[fast] = c.m[0], s.mx[fast] = c.m[1], s.my[fast] = c.m[2], s.mz[fast] = c.m[3];
-        s.dw[fast] = c.d[0], s.dx[fast] = c.d[1], s.dy[fast] = c.d[2], s.dz[fast] = c.d[3];
-        s.h[fast] = c.h;
-        s.hd[fast] = c.h_over_nd;
+        if (segment != run_segment) {  // a new run
+          s.start[runs] = fast;
+          s.segment[runs++] = c;
+          run_segment = segment;
+        }
         s.tau[fast] = 2 * ui - 1;
         s.index[fast++] = base + j;
       }
-      keyframe_slerp_block_compute(s, fast);
+      s.start[runs] = fast;
+      for (std::size_t r = 0; r < runs; ++r) keyframe_slerp_run(s, s.segment[r], s.start[r], s.start[r + 1]);
       for (std::size_t k = 0; k < fast; ++k) store(s.index[k], quaternion<T>::from_wxyz(s.ow[k], s.ox[k], s.oy[k], s.oz[k]));
     }
   }
