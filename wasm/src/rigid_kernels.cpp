@@ -30,7 +30,8 @@ namespace {
 qk::component_order rigid_order(int order) noexcept { return order == 1 ? qk::component_order::xyzw : qk::component_order::wxyz; }
 
 /// qk::transform_points (rigid_batch.hpp), the kernel the wasm export runs.
-/// In the simd build, for float, one f32x4 per point holds its three results:
+/// In the simd build, for float, one f32x4 per point holds its three results
+/// (for double, one f64x2 holds x and y):
 /// the matrix's columns times splats of x, y and z, plus t — the core loop's
 /// multiplies and adds, in its order and without fusing, so the results are
 /// the core's bit for bit (tests/wasm/rigid.test.js).  Clang's auto-vectorizer
@@ -50,6 +51,24 @@ template <class T> void transform_points_kernel(const qk::pose<T>& pose, const T
       const v128_t v = wasm_f32x4_add(wasm_f32x4_add(wasm_f32x4_add(wasm_f32x4_mul(c0, x), wasm_f32x4_mul(c1, y)), wasm_f32x4_mul(c2, z)), t);
       wasm_v128_store64_lane(out + 3 * i, v, 0);
       wasm_v128_store32_lane(out + 3 * i + 2, v, 2);
+    }
+    return;
+  } else {  // double: x and y of the result in one f64x2, z as in the core loop
+    const qk::mat3<T> r = qk::to_mat3(pose.rotation);
+    const v128_t c0 = wasm_f64x2_make(r.m[0], r.m[1]), c1 = wasm_f64x2_make(r.m[3], r.m[4]), c2 = wasm_f64x2_make(r.m[6], r.m[7]);
+    const v128_t t = wasm_f64x2_make(pose.translation.x, pose.translation.y);
+    const T m2 = r.m[2], m5 = r.m[5], m8 = r.m[8], tz = pose.translation.z;
+    for (std::size_t i = 0; i < n; ++i) {
+      // Loaded by the splat intrinsics, the scalars taken from their lanes: with
+      // plain loads, Emscripten 3.1.6's clang folded them into splat loads placed
+      // after the store of z, which read back the result when in place.
+      const T* p = in + 3 * i;
+      const v128_t xs = wasm_v128_load64_splat(p), ys = wasm_v128_load64_splat(p + 1), zs = wasm_v128_load64_splat(p + 2);
+      const T x = wasm_f64x2_extract_lane(xs, 0), y = wasm_f64x2_extract_lane(ys, 0), z = wasm_f64x2_extract_lane(zs, 0);
+      const v128_t v = wasm_f64x2_add(wasm_f64x2_add(wasm_f64x2_add(wasm_f64x2_mul(c0, xs), wasm_f64x2_mul(c1, ys)), wasm_f64x2_mul(c2, zs)), t);
+      const T rz = m2 * x + m5 * y + m8 * z + tz;
+      wasm_v128_store(out + 3 * i, v);
+      out[3 * i + 2] = rz;
     }
     return;
   }
