@@ -140,10 +140,10 @@ export function motion({ bridge: { module, raw, out, coreError, quatResult }, st
       return outs.map((o) => {
         if (o.inPlace) return o.dest;
         const view = heap.subarray(o.pointer >> shift, (o.pointer >> shift) + o.length);
-        const result = work !== kind ? Float32Array.from(view) : view.slice();
-        if (o.dest === null) return result;
-        // An ordinary typed array, or a HeapArray of float data (computed in double).
-        typedSet(o.array ?? heapArrayView(o.dest), result);
+        if (o.dest === null) return work !== kind ? Float32Array.from(view) : view.slice();
+        // An ordinary typed array (copied into straight from the heap), or a
+        // HeapArray of float data (computed in double, rounded on the way).
+        typedSet(o.array ?? heapArrayView(o.dest), work !== kind ? Float32Array.from(view) : view);
         return o.dest;
       });
     } finally {
