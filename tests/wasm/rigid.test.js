@@ -273,7 +273,7 @@ test('batches: transformPoints, transformPointsEach, composePosePairs (f32 and f
   assert.throws(() => qk.composePosePairs(new Float64Array(7), new Float32Array(7)), (e) => e instanceof TypeError && /^composePosePairs: `b`/.test(e.message));
 });
 
-test('transformPoints: the SIMD build (wasm SIMD for float) equals the scalar build (the core loop) bit for bit, NaN and in place included', async () => {
+test('transformPoints: the SIMD build (wasm SIMD kernels, float and double) equals the scalar build (the core loop) bit for bit, NaN and in place included', async () => {
   const builds = [await createRigid({ simd: true }), await createRigid({ simd: false })];
   const rng = createRng(1802);
   for (const Kind of [Float32Array, Float64Array]) {
