@@ -3,7 +3,7 @@
 set(quatkit_public_headers
   result vec3 quaternion algebra matrix to_matrix rotate axis_angle
   from_matrix mean align rotation_vector exp_log slerp squad integrate euler
-  angular_distance from_two_vectors look_rotation swing_twist random text batch
+  angular_distance from_two_vectors look_rotation swing_twist random text batch batch_algebra batch_conversions
   pose dual_quaternion screw trs skinning rigid_batch
   keyframe_track gltf_sampler rotation_spline rotate_towards squad_track trajectory
   quatkit)

@@ -254,7 +254,20 @@ template <class T> void use_text_and_batch() {
   slerp_pairs(quats, other, t, out, n, component_order::wxyz);
   to_mat3(quats, mats3, n, component_order::wxyz);
   to_mat4(quats, mats4, n, component_order::xyzw);
-  flag = out[0] + vectors_out[0] + mats3[0] + mats4[0] > 0;
+  // batch_algebra.hpp, batch_conversions.hpp
+  T angles[3 * n] = {}, distances[n] = {};
+  conjugate(quats, out, n, component_order::wxyz);
+  inverse(quats, out, n, component_order::xyzw);
+  canonical(quats, out, n, component_order::wxyz);
+  rotate_vectors_inverse(q, vectors, vectors_out, n);
+  rotate_vectors_inverse(quats, vectors, vectors_out, n, component_order::xyzw);
+  angular_distance_pairs(quats, other, distances, n, component_order::wxyz);
+  from_mat3(mats3, out, n, component_order::xyzw);
+  from_euler(vectors, euler_convention::parse("ZYX"), out, n, component_order::wxyz);
+  to_euler(quats, euler_convention::parse("xyz"), angles, n, component_order::xyzw);
+  from_rotation_vector(vectors, out, n, component_order::wxyz);
+  to_rotation_vector(quats, vectors_out, n, component_order::xyzw);
+  flag = out[0] + vectors_out[0] + mats3[0] + mats4[0] + angles[0] + distances[0] > 0;
   (void)flag;
 }
 

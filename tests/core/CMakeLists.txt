@@ -41,6 +41,7 @@ set(quatkit_core_test_areas
   random
   text
   batch
+  batch_kernels      # batch_algebra.hpp, batch_conversions.hpp: each element = the scalar function
   call_forms         # string conventions, braced lists and mixed scalar types = the typed forms
   magnitudes         # "any non-zero q" over the whole finite range; the raw arithmetic's domain
   pose               # rigid motion: x ↦ R x + t, composition, inverse, text

@@ -19,6 +19,16 @@ namespace quatkit_test {
 /// "float" or "double", for the `accuracy <area> <what> <type>` lines.
 template <class T> const char* type_name() { return std::is_same<T, float>::value ? "float" : "double"; }
 
+/// Whether batch kernels can be held to the scalar functions' bits: the
+/// suites are built with -ffp-contract=off, but GCC's vectorizer forms fused
+/// multiply-adds anyway on FMA targets (GCC 12, -O2 -mfma; see
+/// test_batch.cpp), and such a build is held to a few ulp instead.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__OPTIMIZE__) && (defined(__FP_FAST_FMA) || defined(__FP_FAST_FMAF))
+inline constexpr bool batch_bit_exact = false;
+#else
+inline constexpr bool batch_bit_exact = true;
+#endif
+
 /// worst = max(worst, d), keeping a NaN once seen.
 template <class T> void keep_worst(T& worst, T d) {
   if (d > worst || d != d) worst = d;

@@ -36,6 +36,8 @@
 #include "random.hpp"
 #include "text.hpp"
 #include "batch.hpp"
+#include "batch_algebra.hpp"
+#include "batch_conversions.hpp"
 #include "pose.hpp"
 #include "dual_quaternion.hpp"
 #include "screw.hpp"
