@@ -20,7 +20,7 @@ set(quatkit_wasm_sources
   src/runtime.cpp
   src/algebra.cpp src/rotation.cpp src/matrices.cpp src/slerp.cpp src/squad.cpp src/exp_log.cpp
   src/euler.cpp src/geometry.cpp src/sets.cpp src/random.cpp src/integration.cpp src/batch.cpp
-  src/batch_slerp.cpp src/surface.cpp)
+  src/batch_slerp.cpp src/batch_kernels.cpp src/surface.cpp)
 set(quatkit_rigid_wasm_sources src/runtime.cpp src/rigid.cpp src/rigid_kernels.cpp src/rigid_text.cpp)
 set(quatkit_motion_wasm_sources src/runtime.cpp src/motion.cpp src/motion_sample.cpp)
 # The hot paths: single operations a frame calls thousands of times, and the
@@ -28,7 +28,8 @@ set(quatkit_motion_wasm_sources src/runtime.cpp src/motion.cpp src/motion_sample
 # batch multiply 31 ns per element instead of 3); everything else is built
 # for size (-Oz, below), which the download is judged by.  Sampling tracks is
 # a batch kernel too (the block slerp of keyframes_at, motion_sample.cpp).
-set(quatkit_wasm_hot_sources src/algebra.cpp src/rotation.cpp src/slerp.cpp src/batch.cpp src/batch_slerp.cpp src/motion_sample.cpp)
+set(quatkit_wasm_hot_sources src/algebra.cpp src/rotation.cpp src/slerp.cpp src/batch.cpp src/batch_slerp.cpp src/batch_kernels.cpp
+  src/motion_sample.cpp)
 set(quatkit_wasm_cold_sources ${quatkit_wasm_sources} src/rigid.cpp src/rigid_text.cpp src/motion.cpp)
 list(REMOVE_ITEM quatkit_wasm_cold_sources ${quatkit_wasm_hot_sources})
 
@@ -84,6 +85,9 @@ set_source_files_properties(${quatkit_wasm_hot_sources} PROPERTIES COMPILE_OPTIO
 # body (src/batch_slerp.cpp) is vectorized only once its short loops are
 # unrolled: 2-4x slower without.
 set_source_files_properties(src/batch.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-unroll-loops")
+# The kernels of batch_algebra.hpp and batch_conversions.hpp, one loop through double scratch (see the
+# file): built for size, their time is mostly in libm and divisions.
+set_source_files_properties(src/batch_kernels.cpp PROPERTIES COMPILE_OPTIONS "-Oz")
 set_source_files_properties(${quatkit_wasm_cold_sources} PROPERTIES COMPILE_OPTIONS -Oz)
 
 # The rigid-motion kernels: optimized for speed but not auto-vectorized — the

@@ -959,6 +959,135 @@ export interface Quatkit {
    * ```
    */
   toMat4Array<A extends BatchArray, O extends BatchArray = BatchResult<A>>(quats: A, options?: BatchOptions<O> & LayoutOptions): O;
+  // The batch functions below (core: batch_algebra.hpp, batch_conversions.hpp) give element i bit for bit
+  // the scalar function's result on element i — for Float64Array data the function of the same name
+  // (conjugate, inverse, …), for Float32Array data that double result rounded to float once (they
+  // compute in double; rotateVectorsInverse, like rotateVectors, in float).  Where the scalar function
+  // throws on an input that has a documented fallback, they take the fallback: the inverse of zero is
+  // zero, a zero quaternion counts as the identity in angularDistancePairs and toEulerArray and gives
+  // r = 0 in toRotationVectorArray.  A NaN or ±Infinity input, or an inverse that overflows, is
+  // QuatkitError 'non_finite' as above.
+  /**
+   * Rotates every vector (x y z …) by the inverse of one unit quaternion: q⁻¹ v q, rotateInverse for each.
+   * @example
+   * ```js
+   * const q = fromAxisAngle([0, 0, 1], Math.PI / 2);
+   * const out = rotateVectorsInverse(q, new Float64Array([0, 1, 0, 2, 0, 0]));
+   * console.log(Array.from(out, (v) => Math.round(v)));
+   * // → [ 1, 0, 0, 0, -2, 0 ]
+   * ```
+   */
+  rotateVectorsInverse<A extends BatchArray, O extends BatchArray = BatchResult<A>>(q: Quat, vectors: A, options?: BatchOptions<O>): O;
+  /**
+   * Rotates vector i by the inverse of quaternion i (quats in `options.order`): rotateInverse(quats[i], vectors[i]).
+   * @example
+   * ```js
+   * const quats = new Float64Array([...toArray(identity()), ...toArray(fromAxisAngle([0, 0, 1], Math.PI / 2))]);
+   * console.log(Array.from(rotateVectorsInverseEach(quats, new Float64Array([1, 0, 0, 0, 1, 0])), (v) => Math.round(v)));
+   * // → [ 1, 0, 0, 1, 0, 0 ]
+   * ```
+   */
+  rotateVectorsInverseEach<A extends BatchArray, O extends BatchArray = BatchResult<A>>(quats: A, vectors: BatchArray, options?: BatchOptions<O>): O;
+  /**
+   * out[i] = conjugate(quats[i]) = [s, −v] (the inverse of a unit quaternion).
+   * @example
+   * ```js
+   * console.log(conjugateArray(new Float64Array([0.5, 0.5, 0.5, 0.5, 1, 2, 3, 4])));
+   * // → Float64Array(8) [
+   * // →    0.5, -0.5, -0.5,
+   * // →   -0.5,    1,   -2,
+   * // →     -3,   -4
+   * // → ]
+   * ```
+   */
+  conjugateArray<A extends BatchArray, O extends BatchArray = BatchResult<A>>(quats: A, options?: BatchOptions<O>): O;
+  /**
+   * out[i] = inverse(quats[i]) = conjugate / ‖q‖², any non-zero norm; the inverse of zero is zero.
+   * @example
+   * ```js
+   * console.log(inverseArray(new Float64Array([2, 0, 0, 0, 0, 0, 0, 0])));
+   * // → Float64Array(8) [
+   * // →   0.5, -0, -0, -0,
+   * // →     0,  0,  0,  0
+   * // → ]
+   * ```
+   */
+  inverseArray<A extends BatchArray, O extends BatchArray = BatchResult<A>>(quats: A, options?: BatchOptions<O>): O;
+  /**
+   * out[i] = canonical(quats[i]): the one of q, −q with w > 0 (at w = 0 the first non-zero of x, y, z positive; −0 cleared).
+   * @example
+   * ```js
+   * console.log(canonicalArray(new Float64Array([-0.6, 0, -0.8, 0, 0, 0, 0, -1])));
+   * // → Float64Array(8) [
+   * // →   0.6, 0, 0.8, 0,
+   * // →     0, 0,   0, 1
+   * // → ]
+   * ```
+   */
+  canonicalArray<A extends BatchArray, O extends BatchArray = BatchResult<A>>(quats: A, options?: BatchOptions<O>): O;
+  /**
+   * out[i] = angularDistance(a[i], b[i]), radians in [0, π]: one number per pair (q and −q are the same rotation).
+   * @example
+   * ```js
+   * const a = new Float64Array([...toArray(identity()), ...toArray(identity())]);
+   * const q = fromAxisAngle([0, 0, 1], Math.PI / 2);
+   * const b = new Float64Array([...toArray(q), ...toArray(q).map((c) => -c)]);
+   * console.log(Array.from(angularDistancePairs(a, b), (r) => (r * 180) / Math.PI));
+   * // → [ 90, 90 ]
+   * ```
+   */
+  angularDistancePairs<A extends BatchArray, O extends BatchArray = BatchResult<A>>(a: A, b: BatchArray, options?: BatchOptions<O>): O;
+  /**
+   * The quaternion (in `options.order`, w ≥ 0) of each 3×3 rotation matrix, 9 numbers each, column-major as toMat3Array writes them: fromMat3 without its tolerance check (a scaled rotation gives its rotation, another matrix a unit quaternion that means little, the zero matrix the identity).
+   * @example
+   * ```js
+   * const mats = new Float64Array([0, 1, 0, -1, 0, 0, 0, 0, 1]); // a quarter turn about z
+   * console.log(Array.from(fromMat3Array(mats, { order: 'xyzw' }), (v) => +v.toFixed(6)));
+   * // → [ 0, 0, 0.707107, 0.707107 ]
+   * ```
+   */
+  fromMat3Array<A extends BatchArray, O extends BatchArray = BatchResult<A>>(mats: A, options?: BatchOptions<O>): O;
+  /**
+   * The quaternion of each triple of Euler angles (3 numbers each, radians, angle n about axis letter n): fromEuler for each.
+   * @example
+   * ```js
+   * const quats = fromEulerArray(new Float64Array([0.3, 0.2, 0.1, Math.PI / 2, 0, 0]), 'ZYX');
+   * console.log(Array.from(quats.subarray(0, 4), (v) => +v.toFixed(6)), Array.from(quats.subarray(4), (v) => +v.toFixed(6)));
+   * // → [ 0.983347, 0.034271, 0.106021, 0.143572 ] [ 0.707107, 0, 0, 0.707107 ]
+   * ```
+   */
+  fromEulerArray<A extends BatchArray, O extends BatchArray = BatchResult<A>>(angles: A, seq: EulerSequence, options?: BatchOptions<O>): O;
+  /**
+   * The Euler angles of each quaternion (3 numbers each, radians): toEuler(q, seq).angles for each — at gimbal lock the third angle is 0 (the flag itself is toEuler's).
+   * @example
+   * ```js
+   * const quats = new Float64Array([...toArray(fromEuler([0.3, 0.2, 0.1], 'ZYX')), ...toArray(fromEuler([0.5, Math.PI / 2, 0.25], 'ZYX'))]);
+   * console.log(Array.from(toEulerArray(quats, 'ZYX'), (v) => +v.toFixed(6)));
+   * // → [ 0.3, 0.2, 0.1, 0.25, 1.570796, 0 ]
+   * ```
+   */
+  toEulerArray<A extends BatchArray, O extends BatchArray = BatchResult<A>>(quats: A, seq: EulerSequence, options?: BatchOptions<O>): O;
+  /**
+   * The quaternion of each rotation vector (x y z, radians: the angle ‖r‖ about r/‖r‖): fromRotationVector for each.
+   * @example
+   * ```js
+   * const q = fromRotationVectorArray(new Float64Array([0, Math.PI / 2, 0]), { order: 'xyzw' });
+   * console.log(Array.from(q, (v) => +v.toFixed(6)));
+   * // → [ 0, 0.707107, 0, 0.707107 ]
+   * ```
+   */
+  fromRotationVectorArray<A extends BatchArray, O extends BatchArray = BatchResult<A>>(vectors: A, options?: BatchOptions<O>): O;
+  /**
+   * The rotation vector of each quaternion (x y z, radians, ‖r‖ ∈ [0, π]; q and −q give the same): toRotationVector for each.
+   * @example
+   * ```js
+   * const q = fromAxisAngle([0, 1, 0], 0.5);
+   * const r = toRotationVectorArray(new Float64Array([...toArray(q), ...toArray(q).map((c) => -c)]));
+   * console.log(Array.from(r, (v) => +v.toFixed(12)));
+   * // → [ 0, 0.5, 0, 0, 0.5, 0 ]
+   * ```
+   */
+  toRotationVectorArray<A extends BatchArray, O extends BatchArray = BatchResult<A>>(quats: A, options?: BatchOptions<O>): O;
 
   // ---- heap arrays ----
   /**
@@ -1100,5 +1229,7 @@ export declare const {
   format, parse,
   // batches and heap arrays
   rotateVectors, rotateVectorsEach, multiplyPairs, slerpPairs, normalizeArray, toMat3Array, toMat4Array,
+  rotateVectorsInverse, rotateVectorsInverseEach, conjugateArray, inverseArray, canonicalArray, angularDistancePairs,
+  fromMat3Array, fromEulerArray, toEulerArray, fromRotationVectorArray, toRotationVectorArray,
   heapBytes, allocF32, allocF64, HeapArray,
 }: Quatkit;

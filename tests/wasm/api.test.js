@@ -743,6 +743,22 @@ test("{ layout: 'row-major' }: numpy / scipy matrices in and out, single and bat
   rejects(() => qk.fromMat3(numpy, undefined, 'row-major'), TypeError, /^fromMat3: `options` must be an object/);
 });
 
+test('batch conjugate, inverse, canonical, inverse rotation, angular distance and conversions: closed forms', () => {
+  // (tests/wasm/batch_kernels.test.js checks each element against the scalar functions, bit for bit.)
+  const q = rz(PI / 2), flat = new Float64Array([...api.toArray(q), 2, 0, 0, 0]);
+  assert.deepEqual([...qk.conjugateArray(flat)], [q.w, -0, -0, -q.z, 2, -0, -0, -0]);
+  assert.deepEqual([...qk.inverseArray(flat.subarray(4))], [0.5, -0, -0, -0]);
+  assert.deepEqual([...qk.canonicalArray(new Float64Array([-1, 0, 0, 0, 0, -0.6, 0, 0.8]))], [1, 0, 0, 0, 0, 0.6, 0, -0.8]);
+  closeArray(qk.rotateVectorsInverse(q, new Float64Array([0, 1, 0])), [1, 0, 0], 1e-15);
+  closeArray(qk.rotateVectorsInverseEach(flat.subarray(0, 4), new Float64Array([0, 1, 0])), [1, 0, 0], 1e-15);
+  closeArray(qk.angularDistancePairs(new Float64Array([1, 0, 0, 0]), flat.subarray(0, 4)), [PI / 2], 1e-15);
+  closeArray(qk.fromMat3Array(new Float64Array([0, 1, 0, -1, 0, 0, 0, 0, 1])), api.toArray(q), 1e-15);
+  closeArray(qk.fromEulerArray(new Float64Array([0, 0, PI / 2]), 'xyz'), api.toArray(q), 1e-15);
+  closeArray(qk.toEulerArray(flat.subarray(0, 4), 'ZYX'), [PI / 2, 0, 0], 1e-15);
+  closeArray(qk.fromRotationVectorArray(new Float64Array([0, 0, PI / 2]), { order: 'xyzw' }), [0, 0, q.z, q.w], 1e-15);
+  closeArray(qk.toRotationVectorArray(flat.subarray(0, 4)), [0, 0, PI / 2], 1e-15);
+});
+
 test('every export was used by this file', () => {
   const unused = Object.keys(api).filter((k) => !used.has(k));
   assert.deepEqual(unused, [], `exports not exercised: ${unused.join(', ')}`);

@@ -24,7 +24,8 @@ function data(Kind, nan = false) {
   const quats = Kind.from(rng.unitQuats(n), (x, i) => (i % 9 === 0 ? 1.5 * x : x));
   const others = Kind.from(rng.unitQuats(n));
   if (nan) quats[4 * 11 + 2] = NaN;
-  return { quats, others, vectors: Kind.from(rng.f64(3 * n, 2)), ts: Kind.from(rng.f64(n, 1)) };
+  const mats = Kind.from(rng.f64(9 * n, 1)); // any matrices: fromMat3Array does not check them
+  return { quats, others, vectors: Kind.from(rng.f64(3 * n, 2)), ts: Kind.from(rng.f64(n, 1)), mats };
 }
 const heapOf = (array) => {
   const h = (array instanceof Float32Array ? qk.allocF32 : qk.allocF64)(array.length);
@@ -42,6 +43,17 @@ const calls = [
   ['normalizeArray', 4, (d, o) => qk.normalizeArray(d.quats, o)],
   ['toMat3Array', 9, (d, o) => qk.toMat3Array(d.quats, o)],
   ['toMat4Array', 16, (d, o) => qk.toMat4Array(d.quats, o)],
+  ['rotateVectorsInverse', 3, (d, o) => qk.rotateVectorsInverse(q, d.vectors, o)],
+  ['rotateVectorsInverseEach', 3, (d, o) => qk.rotateVectorsInverseEach(d.quats, d.vectors, o)],
+  ['conjugateArray', 4, (d, o) => qk.conjugateArray(d.quats, o)],
+  ['inverseArray', 4, (d, o) => qk.inverseArray(d.quats, o)],
+  ['canonicalArray', 4, (d, o) => qk.canonicalArray(d.quats, o)],
+  ['angularDistancePairs', 1, (d, o) => qk.angularDistancePairs(d.quats, d.others, o)],
+  ['fromMat3Array', 4, (d, o) => qk.fromMat3Array(d.mats, o)],
+  ['fromEulerArray', 4, (d, o) => qk.fromEulerArray(d.vectors, 'ZXZ', o)],
+  ['toEulerArray', 3, (d, o) => qk.toEulerArray(d.quats, 'yxz', o)],
+  ['fromRotationVectorArray', 4, (d, o) => qk.fromRotationVectorArray(d.vectors, o)],
+  ['toRotationVectorArray', 3, (d, o) => qk.toRotationVectorArray(d.quats, o)],
 ];
 const outcome = (f) => {
   try {
@@ -68,7 +80,7 @@ for (const Kind of [Float32Array, Float64Array]) {
           });
           if (general.value) assert.deepEqual(bits(fast.value ?? []), bits(general.value), `${name} (${nan ? 'a NaN element' : 'finite'}): the results differ`);
           else assert.equal(fast.error, general.error, `${name}: the errors differ`);
-          if (width === 4 && name !== 'slerpPairs (t per element)') {
+          if (width === 4 && !['slerpPairs (t per element)', 'fromMat3Array', 'fromEulerArray', 'fromRotationVectorArray'].includes(name)) {
             // In place: `out` is the first input itself.
             const inPlace = heapOf(d.quats);
             const r = outcome(() => (call({ ...heaps, quats: inPlace }, { order, out: inPlace }), inPlace.array));

@@ -253,6 +253,13 @@ function specs(qk) {
     normalizeArray: batch([[0, 4]], 4, ['quats']),
     toMat3Array: batch([[0, 4]], 9, ['quats']),
     toMat4Array: batch([[0, 4]], 16, ['quats']),
+    rotateVectorsInverse: { ...batch([[1, 3]], 3, ['q', 'vectors']), quat: 0 },
+    rotateVectorsInverseEach: batch([[0, 4], [1, 3]], 3, ['quats', 'vectors']),
+    conjugateArray: batch([[0, 4]], 4, ['quats']), inverseArray: batch([[0, 4]], 4, ['quats']), canonicalArray: batch([[0, 4]], 4, ['quats']),
+    angularDistancePairs: batch([[0, 4], [1, 4]], 1, ['a', 'b']),
+    fromMat3Array: batch([[0, 9]], 4, ['mats']),
+    fromEulerArray: { ...batch([[0, 3]], 4, ['angles', 'seq']), seq: 1 }, toEulerArray: { ...batch([[0, 4]], 3, ['quats', 'seq']), seq: 1 },
+    fromRotationVectorArray: batch([[0, 3]], 4, ['vectors']), toRotationVectorArray: batch([[0, 4]], 3, ['quats']),
     ...heapSpecs,
     radiansFromDegrees: [num('degrees')], degreesFromRadians: [param('radians', (r) => finite(r) && Number.isFinite(r * (180 / Math.PI)))],
   };
@@ -360,17 +367,21 @@ function skinAcceptable(boneStride) {
 }
 
 /** The batch functions' arguments as wasm/js/batch.js must accept them (`owned`: a view inside a live HeapArray). */
+/** The arguments of a batch function: its arrays, `q`, `t` or `seq` where it has one, then `options`. */
+const batchArity = (spec) => (spec.t !== undefined ? 4 : spec.arrays.length + (spec.quat !== undefined || spec.seq !== undefined ? 1 : 0) + 1);
+
 function batchAcceptable(qk, spec, args, owned) {
   const kindOf = (x) => (x instanceof qk.HeapArray ? (x.disposed ? null : x.kind) : x instanceof Float32Array ? 'f32' : x instanceof Float64Array ? 'f64' : null);
   const usable = (x) => kindOf(x) !== null && (x instanceof qk.HeapArray || owned(x));
   if (spec.quat !== undefined && !isQuatValue(args[spec.quat])) return false;
+  if (spec.seq !== undefined && !qk.eulerConventions.includes(args[spec.seq])) return false;
   const inputs = spec.arrays.map(([i, stride]) => [args[i], stride]);
   if (spec.t !== undefined) {
     if (typeof args[spec.t] === 'number') {
       if (!finite(args[spec.t])) return false;
     } else inputs.push([args[spec.t], 1]);
   }
-  const options = args[spec.t !== undefined ? 3 : spec.arrays.length + (spec.quat !== undefined ? 1 : 0)];
+  const options = args[batchArity(spec) - 1];
   if (!inputs.every(([x]) => usable(x))) return false;
   const kind = kindOf(inputs[0][0]);
   if (inputs.some(([x, s]) => kindOf(x) !== kind || x.length % s !== 0)) return false;
@@ -428,7 +439,7 @@ const safe = (x) => {
 
 /** One hostile case: the call, and what it must do. */
 function makeCase(qk, rng, pool, heap, name, spec, replace = true) {
-  const arity = spec.batch ? (spec.t !== undefined ? 4 : spec.arrays.length + (spec.quat !== undefined ? 1 : 0) + 1) : spec.length;
+  const arity = spec.batch ? batchArity(spec) : spec.length;
   const custom = spec.custom !== undefined; // rigid.js's transformPoints and skinning: their own acceptance model, batch outcomes
   const arityOf = custom ? spec.names.length + 1 : arity;
   const args = validArgs(name, rng).slice();

@@ -14,12 +14,21 @@
 // and releases whatever it allocated if it fails after that.
 import { R, readQuat, num } from './validate.js';
 import { beyondFloat, notFinite, bytesOf } from './batch_runner.js';
+import { eulerConventions } from './euler.js';
 
 const inFloat = (x) => Number.isFinite(Math.fround(x));
 /** The first of w, x, y, z (0 … 3) that float data cannot hold, else -1. */
 const lostInFloat = (w, x, y, z) => (!inFloat(w) ? 0 : !inFloat(x) ? 1 : !inFloat(y) ? 2 : !inFloat(z) ? 3 : -1);
 
-export function batch({ module, raw, out: bridgeOut }, runner, staging) {
+// The kernel numbers of wasm/src/batch_kernels.cpp (qk_batch_kernel_*).
+const kernelOf = {
+  conjugateArray: 0, inverseArray: 1, canonicalArray: 2, rotateVectorsInverseEach: 3, angularDistancePairs: 4,
+  fromMat3Array: 5, fromEulerArray: 6, toEulerArray: 7, fromRotationVectorArray: 8, toRotationVectorArray: 9,
+};
+
+export function batch(bridge, runner, staging) {
+  const { module, raw, out: bridgeOut } = bridge;
+  const { convention } = eulerConventions(bridge);
   const { operand, optionsOf, orderValue, pointerOf, lengthOf, kindOf } = runner;
   const kernels = {};
   for (const kind of ['f32', 'f64']) {
@@ -33,6 +42,7 @@ export function batch({ module, raw, out: bridgeOut }, runner, staging) {
       normalize: k('normalize'),
       toMat3: k('to_mat3'),
       toMat4: k('to_mat4'),
+      kernel: k('batch_kernel'),
     };
   }
   /** The runner's run(), its call given this file's kernels of the operands' kind. */
@@ -72,35 +82,67 @@ export function batch({ module, raw, out: bridgeOut }, runner, staging) {
   }
 
 
+  /**
+   * rotateVectors (s = 1), or rotateVectorsInverse (s = -1): the vectors
+   * rotated by q, or by its conjugate, which is rotate_inverse bit for bit
+   * (rotate_inverse(q, v) is rotate(conjugate(q), v); negation is exact).
+   */
+  function byOne(fn, s, q, vectors, options) {
+    readQuat(fn, 'q', q);
+    const w = R[0], x = R[1], y = R[2], z = R[3];
+    const o = optionsOf(fn, options), out = o.out;
+    const n = heapCount(vectors, 3, null, 0, out, 3);
+    if (n >= 0) {
+      // q staged w x y z in the staging region (no user code runs until the kernel returns).
+      const f32 = fastKind === 'f32';
+      const lost = f32 ? lostInFloat(w, x, y, z) : -1;
+      if (lost >= 0) throw beyondFloat(fn, `q.${'wxyz'[lost]}`, [w, x, y, z][lost]);
+      const p = staging.reserve(fn, 32), heap = f32 ? module.HEAPF32 : module.HEAPF64, at = f32 ? p >> 2 : p >> 3;
+      heap[at] = w;
+      heap[at + 1] = s * x;
+      heap[at + 2] = s * y;
+      heap[at + 3] = s * z;
+      const status = kernels[fastKind].rotateVectors(p, pointerOf(vectors), pointerOf(out), n, orderValue[0]);
+      staging.done();
+      return fastStatus(fn, status, out, vectors, 'vectors', 3, null);
+    }
+    const v = operand(fn, 'vectors', vectors);
+    const Kind = v.kind === 'f32' ? Float32Array : Float64Array;
+    const one = { kind: v.kind, length: 4, pointer: -1, array: Kind.of(w, s * x, s * y, s * z), heap: null };
+    const lost = [w, x, y, z].findIndex((c, k) => !Number.isFinite(one.array[k]));
+    if (lost !== -1) throw beyondFloat(fn, `q.${'wxyz'[lost]}`, [w, x, y, z][lost]);
+    // q is an object, staged w x y z: its kernel order is wxyz whatever `options.order` says.
+    return run(fn, [['vectors', v, 3]], 3, out, (k, [pq, pv], pout, n) => k.rotateVectors(pq, pv, pout, n, orderValue[0]), [one]);
+  }
+  /**
+   * A call of qk_batch_kernel_* for function `fn` on input a (`nameA`, sa
+   * scalars per element) and, when sb > 0, b (`nameB`, sb), with so scalars
+   * per result and Euler convention c: the allocation-free path when it
+   * applies, else run's.
+   */
+  function kernelCall(fn, nameA, a, sa, nameB, b, sb, so, options, c = 0) {
+    const { order, out } = optionsOf(fn, options);
+    const two = sb > 0, k = kernelOf[fn];
+    const n = heapCount(a, sa, two ? b : null, sb, out, so);
+    if (n >= 0) {
+      const status = kernels[fastKind].kernel(k, pointerOf(a), two ? pointerOf(b) : 0, pointerOf(out), n, order, c);
+      return fastStatus(fn, status, out, a, nameA, sa, two ? b : null, nameB, sb);
+    }
+    const inputs = [[nameA, operand(fn, nameA, a), sa]];
+    if (two) inputs.push([nameB, operand(fn, nameB, b), sb]);
+    return run(fn, inputs, so, out, (ks, [pa, pb = 0], pout, n) => ks.kernel(k, pa, pb, pout, n, order, c));
+  }
+  /** A function of one array `name` (sa scalars per element) to so scalars per element. */
+  const oneArray = (fn, name, sa, so) => (input, options) => kernelCall(fn, name, input, sa, '', null, 0, so, options);
+  /** The same with an Euler convention `seq`, read first (`caller`: 1 from_euler, 2 to_euler, for the core's messages). */
+  const eulerArray = (fn, name, sa, so, caller) => (input, seq, options) => {
+    const c = convention(fn, caller, seq);
+    return kernelCall(fn, name, input, sa, '', null, 0, so, options, c);
+  };
+
   return {
-    rotateVectors(q, vectors, options) {
-      const fn = 'rotateVectors';
-      readQuat(fn, 'q', q);
-      const w = R[0], x = R[1], y = R[2], z = R[3];
-      const o = optionsOf(fn, options), out = o.out;
-      const n = heapCount(vectors, 3, null, 0, out, 3);
-      if (n >= 0) {
-        // q staged w x y z in the staging region (no user code runs until the kernel returns).
-        const f32 = fastKind === 'f32';
-        const lost = f32 ? lostInFloat(w, x, y, z) : -1;
-        if (lost >= 0) throw beyondFloat(fn, `q.${'wxyz'[lost]}`, [w, x, y, z][lost]);
-        const p = staging.reserve(fn, 32), heap = f32 ? module.HEAPF32 : module.HEAPF64, at = f32 ? p >> 2 : p >> 3;
-        heap[at] = w;
-        heap[at + 1] = x;
-        heap[at + 2] = y;
-        heap[at + 3] = z;
-        const status = kernels[fastKind].rotateVectors(p, pointerOf(vectors), pointerOf(out), n, orderValue[0]);
-        staging.done();
-        return fastStatus(fn, status, out, vectors, 'vectors', 3, null);
-      }
-      const v = operand(fn, 'vectors', vectors);
-      const Kind = v.kind === 'f32' ? Float32Array : Float64Array;
-      const one = { kind: v.kind, length: 4, pointer: -1, array: Kind.of(w, x, y, z), heap: null };
-      const lost = [w, x, y, z].findIndex((c, k) => !Number.isFinite(one.array[k]));
-      if (lost !== -1) throw beyondFloat(fn, `q.${'wxyz'[lost]}`, [w, x, y, z][lost]);
-      // q is an object, staged w x y z: its kernel order is wxyz whatever `options.order` says.
-      return run(fn, [['vectors', v, 3]], 3, out, (k, [pq, pv], pout, n) => k.rotateVectors(pq, pv, pout, n, orderValue[0]), [one]);
-    },
+    rotateVectors: (q, vectors, options) => byOne('rotateVectors', 1, q, vectors, options),
+    rotateVectorsInverse: (q, vectors, options) => byOne('rotateVectorsInverse', -1, q, vectors, options),
     rotateVectorsEach(quats, vectors, options) {
       const fn = 'rotateVectorsEach';
       const { order, out } = optionsOf(fn, options);
@@ -159,5 +201,15 @@ export function batch({ module, raw, out: bridgeOut }, runner, staging) {
       if (n >= 0) return fastStatus(fn, kernels[fastKind].toMat4(pointerOf(quats), pointerOf(out), n, order), out, quats, 'quats', 4, null);
       return run(fn, [['quats', operand(fn, 'quats', quats), 4]], 16, out, (k, [pq], pout, n) => k.toMat4(pq, pout, n, order), [], rowMajor);
     },
+    rotateVectorsInverseEach: (quats, vectors, options) => kernelCall('rotateVectorsInverseEach', 'quats', quats, 4, 'vectors', vectors, 3, 3, options),
+    conjugateArray: oneArray('conjugateArray', 'quats', 4, 4),
+    inverseArray: oneArray('inverseArray', 'quats', 4, 4),
+    canonicalArray: oneArray('canonicalArray', 'quats', 4, 4),
+    angularDistancePairs: (a, b, options) => kernelCall('angularDistancePairs', 'a', a, 4, 'b', b, 4, 1, options),
+    fromMat3Array: oneArray('fromMat3Array', 'mats', 9, 4),
+    fromEulerArray: eulerArray('fromEulerArray', 'angles', 3, 4, 1),
+    toEulerArray: eulerArray('toEulerArray', 'quats', 4, 3, 2),
+    fromRotationVectorArray: oneArray('fromRotationVectorArray', 'vectors', 3, 4),
+    toRotationVectorArray: oneArray('toRotationVectorArray', 'quats', 4, 3),
   };
 }

@@ -7,12 +7,15 @@
 // are raw exports taking the convention's index.
 import { R, readQuat, readNumbers, describe, degreesOption } from './validate.js';
 
-export function euler({ module, raw, out, coreError, fromCore, quatResult, toRadians, toDegrees }) {
-  const fromEuler = raw('from_euler'), toEuler = raw('to_euler');
+/**
+ * The conventions' names, and `convention(fn, caller, seq)`: the index of
+ * convention `seq`, or the TypeError / RangeError (the core's words, for
+ * `caller` 1 from_euler or 2 to_euler) naming `fn` — for euler.js and the
+ * Euler batch functions of batch.js.
+ */
+export function eulerConventions({ module, fromCore }) {
   const conventions = Object.freeze(module.eulerConventionNames().split(' '));
   const index = new Map(conventions.map((c, i) => [c, i]));
-
-  /** The index of convention `seq`; TypeError / RangeError (the core's words) otherwise. */
   function convention(fn, caller, seq) {
     const i = index.get(seq);
     if (i !== undefined) return i;
@@ -23,6 +26,13 @@ export function euler({ module, raw, out, coreError, fromCore, quatResult, toRad
     if (r.ok) return r.index;
     throw new RangeError(`${fromCore(fn, r.error).message}, got ${describe(seq)}`);
   }
+  return { conventions, convention };
+}
+
+export function euler(bridge) {
+  const { raw, out, coreError, quatResult, toRadians, toDegrees } = bridge;
+  const fromEuler = raw('from_euler'), toEuler = raw('to_euler');
+  const { conventions, convention } = eulerConventions(bridge);
 
   return {
     eulerConventions: conventions,

@@ -40,5 +40,7 @@ export const {
   format, parse,
   // batches and heap arrays
   rotateVectors, rotateVectorsEach, multiplyPairs, slerpPairs, normalizeArray, toMat3Array, toMat4Array,
+  rotateVectorsInverse, rotateVectorsInverseEach, conjugateArray, inverseArray, canonicalArray, angularDistancePairs,
+  fromMat3Array, fromEulerArray, toEulerArray, fromRotationVectorArray, toRotationVectorArray,
   heapBytes, allocF32, allocF64, HeapArray,
 } = quatkit;

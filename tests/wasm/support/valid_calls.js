@@ -26,7 +26,11 @@ export function validArgs(name, rng) {
     angularVelocity: [u(), u(), 0.5, 'world'], format: [g(), 'hamilton'], parse: ['[0.5, -0.5, 0.5, 0.5]', { order: 'xyzw' }],
     rotateVectors: [u(), f64(6)], rotateVectorsEach: [rng.unitQuats(2), f64(6)], multiplyPairs: [rng.unitQuats(2), rng.unitQuats(2)],
     slerpPairs: [rng.unitQuats(2), rng.unitQuats(2), 0.25], normalizeArray: [f64(8)], toMat3Array: [rng.unitQuats(2)],
-    toMat4Array: [rng.unitQuats(2), { order: 'xyzw' }], radiansFromDegrees: [rng.range(-720, 720)], degreesFromRadians: [n()], allocF32: [3], allocF64: [4], HeapArray: ['f64', 2], heapBytes: [],
+    toMat4Array: [rng.unitQuats(2), { order: 'xyzw' }],
+    rotateVectorsInverse: [u(), f64(6)], rotateVectorsInverseEach: [rng.unitQuats(2), f64(6)], conjugateArray: [f64(8)], inverseArray: [rng.unitQuats(2)],
+    canonicalArray: [f64(8), { order: 'xyzw' }], angularDistancePairs: [rng.unitQuats(2), rng.unitQuats(2)], fromMat3Array: [Float64Array.from([...rz(n()), ...rz(n())])],
+    fromEulerArray: [f64(6), 'ZYX'], toEulerArray: [rng.unitQuats(2), 'xzx'], fromRotationVectorArray: [f64(6)], toRotationVectorArray: [rng.unitQuats(2)],
+    radiansFromDegrees: [rng.range(-720, 720)], degreesFromRadians: [n()], allocF32: [3], allocF64: [4], HeapArray: ['f64', 2], heapBytes: [],
     ...rigidValidArgs(rng),
     ...motionValidArgs(rng),
   };
