@@ -106,7 +106,7 @@ void rotate_vectors_inverse(const quaternion<T>& q, const T* vectors_in, T* vect
 /// `order`; vectors: 3n scalars each.  vectors_out == vectors_in is allowed;
 /// vectors_out must not overlap quats.
 /// @code
-/// const double quats[4] = {0, 0, 0, 1};  // xyzw: 180° about z
+/// const double quats[4] = {0, 0, 1, 0};  // xyzw: 180° about z
 /// const double in[3] = {1, 2, 3};
 /// double out[3];
 /// rotate_vectors_inverse(quats, in, out, 1, component_order::xyzw);
