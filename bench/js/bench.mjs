@@ -44,7 +44,15 @@ function gaussian(u) {
   return () => Math.sqrt(-2 * Math.log(1 - u())) * Math.cos(2 * Math.PI * u());
 }
 
-const shapes = { rotate: [3, 0, 3], multiply: [4, 4, 4], slerp: [4, 4, 4], normalize: [4, 0, 4], toMat3: [4, 0, 9] };
+const shapes = {
+  rotate: [3, 0, 3], multiply: [4, 4, 4], slerp: [4, 4, 4], normalize: [4, 0, 4], toMat3: [4, 0, 9],
+  conjugate: [4, 0, 4], inverse: [4, 0, 4], angularDistance: [4, 4, 1], fromMat3: [9, 0, 4], fromEuler: [3, 0, 4], toEuler: [4, 0, 3],
+};
+/** The operations whose quaternion results are compared up to sign (q and −q are one rotation; the libraries pick differently). */
+const signFree = new Set(['fromMat3', 'fromEuler']);
+/** The operations gl-matrix lacks (it has no quaternion → Euler angles). */
+const noGlMatrix = new Set(['toEuler']);
+const EULER = 'XYZ'; // intrinsic x, then y, then z: three.js's Euler order 'XYZ', gl-matrix's fromEuler order 'xyz'
 const T = 0.3;
 
 function randomQuat(g, target, at, k = 1) {
@@ -83,6 +91,32 @@ const ref = {
     const kb = theta < 1e-9 ? t : Math.sin(t * theta) / Math.sin(theta);
     for (let m = 0; m < 4; ++m) o[k + m] = ka * a[m] + kb * b[m];
   },
+  /** The rotation angle from a to b (unit), 4·atan2(‖a − b‖, ‖a + b‖) on one hemisphere. */
+  angle(a, i, b, j) {
+    const s = a[i] * b[j] + a[i + 1] * b[j + 1] + a[i + 2] * b[j + 2] + a[i + 3] * b[j + 3] < 0 ? -1 : 1;
+    let d = 0, p = 0;
+    for (let m = 0; m < 4; ++m) {
+      d += (a[i + m] - s * b[j + m]) ** 2;
+      p += (a[i + m] + s * b[j + m]) ** 2;
+    }
+    return 4 * Math.atan2(Math.sqrt(d), Math.sqrt(p));
+  },
+  /** Intrinsic XYZ: q = qx(a) · qy(b) · qz(c), x y z w. */
+  fromEuler(e, i, o, k) {
+    const h = (t) => [Math.cos(t / 2), Math.sin(t / 2)];
+    const [ca, sa] = h(e[i]), [cb, sb] = h(e[i + 1]), [cc, sc] = h(e[i + 2]);
+    const t = [0, 0, 0, 0];
+    ref.mul([sa, 0, 0, ca], 0, [0, sb, 0, cb], 0, t, 0);
+    ref.mul(t, 0, [0, 0, sc, cc], 0, o, k);
+  },
+  /** Intrinsic XYZ angles of a unit q from its matrix R = Rx(a) Ry(b) Rz(c): b = asin(R₀₂), a = atan2(−R₁₂, R₂₂), c = atan2(−R₀₁, R₀₀). */
+  toEuler(q, i, o, k) {
+    const m = new Float64Array(9);
+    ref.toMat3(q, i, m, 0);
+    o[k] = Math.atan2(-m[7], m[8]);
+    o[k + 1] = Math.asin(Math.max(-1, Math.min(1, m[6])));
+    o[k + 2] = Math.atan2(-m[3], m[0]);
+  },
   toMat3(q0, i, m, k) {
     const [x, y, z, w] = ref.unit(q0, i);
     m.set([1 - 2 * (y * y + z * z), 2 * (x * y + w * z), 2 * (x * z - w * y),
@@ -98,9 +132,14 @@ export function dataset(op, Kind, n) {
   const q = new Kind(4);
   randomQuat(g, q, 0);
   const a = new Kind(sa * n), b = new Kind(sb * n);
+  const source = new Float64Array(4); // fromMat3: the matrices of random unit quaternions
   for (let i = 0; i < n; ++i) {
-    if (sa === 3) for (let c = 0; c < 3; ++c) a[3 * i + c] = 2 * u() - 1;
-    else randomQuat(g, a, 4 * i, op === 'normalize' ? 0.5 + 1.5 * u() : 1);
+    if (op === 'fromEuler') for (let c = 0; c < 3; ++c) a[3 * i + c] = Math.PI * (2 * u() - 1);
+    else if (sa === 3) for (let c = 0; c < 3; ++c) a[3 * i + c] = 2 * u() - 1;
+    else if (sa === 9) {
+      randomQuat(g, source, 0);
+      ref.toMat3(source, 0, a, 9 * i);
+    } else randomQuat(g, a, 4 * i, op === 'normalize' ? 0.5 + 1.5 * u() : 1);
     if (sb === 4) randomQuat(g, b, 4 * i);
   }
   const expected = new Float64Array(so * n);
@@ -111,14 +150,39 @@ export function dataset(op, Kind, n) {
     if (op === 'slerp') ref.slerp(a, 4 * i, b, 4 * i, t, expected, 4 * i);
     if (op === 'normalize') expected.set(ref.unit(a, 4 * i), 4 * i);
     if (op === 'toMat3') ref.toMat3(a, 4 * i, expected, 9 * i);
+    if (op === 'conjugate' || op === 'inverse') {
+      const s2 = op === 'inverse' ? a[4 * i] ** 2 + a[4 * i + 1] ** 2 + a[4 * i + 2] ** 2 + a[4 * i + 3] ** 2 : 1;
+      expected.set([-a[4 * i] / s2, -a[4 * i + 1] / s2, -a[4 * i + 2] / s2, a[4 * i + 3] / s2], 4 * i);
+    }
+    if (op === 'angularDistance') expected[i] = ref.angle(a, 4 * i, b, 4 * i);
+    if (op === 'fromMat3') {
+      const m = Array.from(a.subarray(9 * i, 9 * i + 9)); // the quaternion of the (rounded) matrix: Shepperd, trace branch or not
+      const tr = m[0] + m[4] + m[8], r = [0, 0, 0, 0];
+      if (tr > 0) {
+        const w = Math.sqrt(1 + tr) / 2;
+        r.splice(0, 4, (m[5] - m[7]) / (4 * w), (m[6] - m[2]) / (4 * w), (m[1] - m[3]) / (4 * w), w);
+      } else {
+        const j = m[0] >= m[4] && m[0] >= m[8] ? 0 : m[4] >= m[8] ? 1 : 2, j1 = (j + 1) % 3, j2 = (j + 2) % 3, at = (r0, c0) => m[3 * c0 + r0];
+        const v = Math.sqrt(1 + at(j, j) - at(j1, j1) - at(j2, j2)) / 2;
+        r[j] = v;
+        r[j1] = (at(j1, j) + at(j, j1)) / (4 * v);
+        r[j2] = (at(j2, j) + at(j, j2)) / (4 * v);
+        r[3] = (at(j2, j1) - at(j1, j2)) / (4 * v);
+      }
+      expected.set(r, 4 * i);
+    }
+    if (op === 'fromEuler') ref.fromEuler(a, 3 * i, expected, 4 * i);
+    if (op === 'toEuler') ref.toEuler(a, 4 * i, expected, 3 * i);
   }
   return { op, Kind, n, q, a, b, expected, out: new Kind(so * n) };
 }
 
-function maxError(out, expected) {
+function maxError(out, expected, anySign = false) {
   let e = 0;
   for (let k = 0; k < expected.length; ++k) {
-    const d = Math.abs(out[k] - expected[k]);
+    // Up to sign: each quaternion's result against ±expected, whichever its w is nearer.
+    const s = anySign && Math.abs(out[k - (k % 4) + 3] + expected[k - (k % 4) + 3]) < Math.abs(out[k - (k % 4) + 3] - expected[k - (k % 4) + 3]) ? -1 : 1;
+    const d = Math.abs(out[k] - s * expected[k]);
     if (!(d <= e)) e = Number.isNaN(d) ? Infinity : d;
   }
   return e;
@@ -143,6 +207,12 @@ function quatkitHeap(qk, d) {
     slerp: () => qk.slerpPairs(a, b, T, o),
     normalize: () => qk.normalizeArray(a, o),
     toMat3: () => qk.toMat3Array(a, o),
+    conjugate: () => qk.conjugateArray(a, o),
+    inverse: () => qk.inverseArray(a, o),
+    angularDistance: () => qk.angularDistancePairs(a, b, o),
+    fromMat3: () => qk.fromMat3Array(a, o),
+    fromEuler: () => qk.fromEulerArray(a, EULER, o),
+    toEuler: () => qk.toEulerArray(a, EULER, o),
   }[d.op];
   return {
     run,
@@ -161,6 +231,12 @@ function quatkitTyped(qk, d) {
     slerp: () => qk.slerpPairs(d.a, d.b, T, o),
     normalize: () => qk.normalizeArray(d.a, o),
     toMat3: () => qk.toMat3Array(d.a, o),
+    conjugate: () => qk.conjugateArray(d.a, o),
+    inverse: () => qk.inverseArray(d.a, o),
+    angularDistance: () => qk.angularDistancePairs(d.a, d.b, o),
+    fromMat3: () => qk.fromMat3Array(d.a, o),
+    fromEuler: () => qk.fromEulerArray(d.a, EULER, o),
+    toEuler: () => qk.toEulerArray(d.a, EULER, o),
   }[d.op];
   return { run, result: () => d.out };
 }
@@ -208,6 +284,41 @@ function glmatrix(d) {
         out.set(m, 9 * i);
       }
     },
+    conjugate() {
+      for (let i = 0, k = 0; i < n; ++i, k += 4) {
+        p[0] = a[k]; p[1] = a[k + 1]; p[2] = a[k + 2]; p[3] = a[k + 3];
+        quat.conjugate(p, p);
+        out[k] = p[0]; out[k + 1] = p[1]; out[k + 2] = p[2]; out[k + 3] = p[3];
+      }
+    },
+    inverse() {
+      for (let i = 0, k = 0; i < n; ++i, k += 4) {
+        p[0] = a[k]; p[1] = a[k + 1]; p[2] = a[k + 2]; p[3] = a[k + 3];
+        quat.invert(p, p);
+        out[k] = p[0]; out[k + 1] = p[1]; out[k + 2] = p[2]; out[k + 3] = p[3];
+      }
+    },
+    angularDistance() {
+      for (let i = 0, k = 0; i < n; ++i, k += 4) {
+        p[0] = a[k]; p[1] = a[k + 1]; p[2] = a[k + 2]; p[3] = a[k + 3];
+        r[0] = b[k]; r[1] = b[k + 1]; r[2] = b[k + 2]; r[3] = b[k + 3];
+        out[i] = quat.getAngle(p, r);
+      }
+    },
+    fromMat3() {
+      for (let i = 0, k = 0; i < n; ++i, k += 9) {
+        for (let c = 0; c < 9; ++c) m[c] = a[k + c];
+        quat.fromMat3(p, m);
+        out[4 * i] = p[0]; out[4 * i + 1] = p[1]; out[4 * i + 2] = p[2]; out[4 * i + 3] = p[3];
+      }
+    },
+    fromEuler() {
+      const D = 180 / Math.PI; // gl-matrix takes degrees
+      for (let i = 0, k = 0; i < n; ++i, k += 3) {
+        quat.fromEuler(p, a[k] * D, a[k + 1] * D, a[k + 2] * D, 'xyz');
+        out[4 * i] = p[0]; out[4 * i + 1] = p[1]; out[4 * i + 2] = p[2]; out[4 * i + 3] = p[3];
+      }
+    },
   }[d.op];
   return { run, result: () => out };
 }
@@ -215,7 +326,7 @@ function glmatrix(d) {
 function three(d) {
   const { a, b, out, n } = d;
   const q = new THREE.Quaternion().fromArray(d.q), v = new THREE.Vector3(), p = new THREE.Quaternion();
-  const m4 = new THREE.Matrix4(), m3 = new THREE.Matrix3();
+  const m4 = new THREE.Matrix4(), m3 = new THREE.Matrix3(), p2 = new THREE.Quaternion(), e = new THREE.Euler();
   const run = {
     rotate() {
       for (let i = 0, k = 0; i < n; ++i, k += 3) v.fromArray(a, k).applyQuaternion(q).toArray(out, k);
@@ -231,6 +342,27 @@ function three(d) {
     },
     toMat3() {
       for (let i = 0; i < n; ++i) m3.setFromMatrix4(m4.makeRotationFromQuaternion(p.fromArray(a, 4 * i))).toArray(out, 9 * i);
+    },
+    conjugate() {
+      for (let k = 0; k < 4 * n; k += 4) p.fromArray(a, k).conjugate().toArray(out, k);
+    },
+    inverse() {
+      for (let k = 0; k < 4 * n; k += 4) p.fromArray(a, k).invert().toArray(out, k); // three.js's invert is the conjugate: unit quaternions
+    },
+    angularDistance() {
+      for (let i = 0; i < n; ++i) out[i] = p.fromArray(a, 4 * i).angleTo(p2.fromArray(b, 4 * i));
+    },
+    fromMat3() {
+      for (let i = 0; i < n; ++i) p.setFromRotationMatrix(m4.setFromMatrix3(m3.fromArray(a, 9 * i))).toArray(out, 4 * i);
+    },
+    fromEuler() {
+      for (let i = 0, k = 0; i < n; ++i, k += 3) p.setFromEuler(e.set(a[k], a[k + 1], a[k + 2], EULER)).toArray(out, 4 * i);
+    },
+    toEuler() {
+      for (let i = 0; i < n; ++i) {
+        e.setFromQuaternion(p.fromArray(a, 4 * i), EULER);
+        out[3 * i] = e.x; out[3 * i + 1] = e.y; out[3 * i + 2] = e.z;
+      }
     },
   }[d.op];
   return { run, result: () => out };
@@ -391,7 +523,7 @@ export function bound(lib, kind) {
 
 /**
  * Runs the JS benchmarks.  `check`: no timing, only the error of every row
- * (tiny N).  `clock`: ns now (defaultClock); `yieldEvery`: awaited after each
+ * (tiny N).  `ops`: the batch operations to run (default all).  `clock`: ns now (defaultClock); `yieldEvery`: awaited after each
  * row (a page uses it to repaint).  Returns rows {group, op, kind, n, lib,
  * median, min, max, reps, error, bound}.
  */
@@ -400,6 +532,7 @@ export async function runJsBench({
   reps = 7,
   check = false,
   groups = ['f32', 'f64', 'single'],
+  ops = Object.keys(shapes),
   log = () => {},
   clock = defaultClock,
   yieldEvery = async () => {},
@@ -408,7 +541,7 @@ export async function runJsBench({
   const rows = [];
   const record = async (row, run, result, expected, elements) => {
     run();
-    const error = maxError(result(), expected);
+    const error = maxError(result(), expected, row.group === 'batch' && signFree.has(row.op));
     const timing = check ? {} : measure(run, elements, reps, clock);
     const r = { ...row, ...timing, error, bound: bound(row.lib, row.kind) };
     rows.push(r);
@@ -418,10 +551,11 @@ export async function runJsBench({
   for (const [kind, Kind] of [['f32', Float32Array], ['f64', Float64Array]]) {
     if (!groups.includes(kind)) continue;
     glMatrix.setMatrixArrayType(Kind);
-    for (const op of Object.keys(shapes)) {
+    for (const op of Object.keys(shapes).filter((o) => ops.includes(o))) {
       for (const n of sizes) {
         const d = dataset(op, Kind, n);
-        const libs = [['quatkit heap', () => quatkitHeap(qk, d)], ['quatkit typed', () => quatkitTyped(qk, d)], ['gl-matrix', () => glmatrix(d)], ['three', () => three(d)]];
+        const libs = [['quatkit heap', () => quatkitHeap(qk, d)], ['quatkit typed', () => quatkitTyped(qk, d)], ['gl-matrix', () => glmatrix(d)], ['three', () => three(d)]]
+          .filter(([lib]) => lib !== 'gl-matrix' || !noGlMatrix.has(op));
         for (const [lib, make] of libs) {
           const c = make();
           d.out.fill(NaN);
@@ -455,7 +589,7 @@ export async function runJsBench({
   return { rows, build: qk.build };
 }
 
-// CLI: `node bench/js/bench.mjs [--check] [--only=f32,f64,single] [--reps=N]`;
+// CLI: `node bench/js/bench.mjs [--check] [--only=f32,f64,single] [--ops=rotate,…] [--reps=N]`;
 // prints JSON rows (or, with --check, one line per row and exit status 1 on
 // an error above its bound).  bench/run.mjs runs each group in its own
 // process, so one library's types do not make another's code polymorphic.
@@ -465,6 +599,7 @@ if (typeof process !== 'undefined' && import.meta.url === `file://${process.argv
   const options = { check, sizes: check ? [7] : [100, 1000, 1000000] };
   if (arg('only')) options.groups = arg('only').split(',');
   if (arg('reps')) options.reps = Number(arg('reps'));
+  if (arg('ops')) options.ops = arg('ops').split(',');
   const { rows, build } = await runJsBench(options);
   if (check) {
     let failed = 0;

@@ -14,7 +14,7 @@ export const best = (...ms) => {
   return timed.length === 0 ? undefined : timed.reduce((x, y) => (y.median < x.median ? y : x));
 };
 
-export const batchOps = ['rotate', 'multiply', 'slerp', 'normalize', 'toMat3'];
+export const batchOps = ['rotate', 'multiply', 'slerp', 'normalize', 'toMat3', 'conjugate', 'inverse', 'angularDistance', 'fromMat3', 'fromEuler', 'toEuler'];
 export const singleOps = ['multiply', 'rotate', 'normalize', 'conjugate', 'inverse', 'dot', 'fromAxisAngle', 'slerp'];
 
 /** { headers, rows: string[][] } of the batch table (sizes: the N present in the rows). */

@@ -33,9 +33,15 @@ test('native: the benchmark builds (-O3 -march=native) and every kernel matches 
 
 test('JavaScript: every batch and single-op row matches the reference at N = 7', async () => {
   const { rows } = await runJsBench({ sizes: [7], check: true });
-  // batch: 5 operations × 2 types × 4 (quatkit heap, quatkit typed, gl-matrix, three); single: 8 operations
+  // batch: 11 operations × 2 types × 4 (quatkit heap, quatkit typed, gl-matrix, three), but toEuler, which
+  // gl-matrix lacks (rotate, multiply, slerp, normalize, toMat3, conjugate, inverse, angularDistance, fromMat3,
+  // fromEuler, toEuler): 2 × (11 × 4 − 1); single: 8 operations
   // (multiply, rotate, normalize, slerp, conjugate, inverse, dot, fromAxisAngle) × 3 libraries.
-  assert.equal(rows.filter((r) => r.group === 'batch').length, 40);
+  const batch = rows.filter((r) => r.group === 'batch');
+  assert.equal(batch.length, 86);
+  for (const op of ['conjugate', 'inverse', 'angularDistance', 'fromMat3', 'fromEuler', 'toEuler']) {
+    assert.equal(batch.filter((r) => r.op === op).length, op === 'toEuler' ? 6 : 8, op);
+  }
   assert.equal(rows.filter((r) => r.group === 'single').length, 24);
   for (const r of rows) {
     assert.ok(r.error <= r.bound, `${r.group} ${r.op} ${r.kind} ${r.lib}: max error ${r.error} > ${r.bound}`);
