@@ -20,11 +20,15 @@ const inFloat = (x) => Number.isFinite(Math.fround(x));
 /** The first of w, x, y, z (0 … 3) that float data cannot hold, else -1. */
 const lostInFloat = (w, x, y, z) => (!inFloat(w) ? 0 : !inFloat(x) ? 1 : !inFloat(y) ? 2 : !inFloat(z) ? 3 : -1);
 
-// The kernel numbers of wasm/src/batch_kernels.cpp (qk_batch_kernel_*).
-const kernelOf = {
-  conjugateArray: 0, inverseArray: 1, canonicalArray: 2, rotateVectorsInverseEach: 3, angularDistancePairs: 4,
-  fromMat3Array: 5, fromEulerArray: 6, toEulerArray: 7, fromRotationVectorArray: 8, toRotationVectorArray: 9,
-};
+// The functions of wasm/src/batch_kernels.cpp's qk_batch_kernel_*, in the order of its kernel numbers:
+// [name, first array, its scalars per element, the second array (or none) and its, result scalars per
+// element, and for the Euler ones the core's caller (1 from_euler, 2 to_euler: its messages for `seq`)].
+const kernelTable = [
+  ['conjugateArray', 'quats', 4, '', 0, 4], ['inverseArray', 'quats', 4, '', 0, 4], ['canonicalArray', 'quats', 4, '', 0, 4],
+  ['rotateVectorsInverseEach', 'quats', 4, 'vectors', 3, 3], ['angularDistancePairs', 'a', 4, 'b', 4, 1],
+  ['fromMat3Array', 'mats', 9, '', 0, 4], ['fromEulerArray', 'angles', 3, '', 0, 4, 1], ['toEulerArray', 'quats', 4, '', 0, 3, 2],
+  ['fromRotationVectorArray', 'vectors', 3, '', 0, 4], ['toRotationVectorArray', 'quats', 4, '', 0, 3],
+];
 
 export function batch(bridge, runner, staging) {
   const { module, raw, out: bridgeOut } = bridge;
@@ -115,30 +119,25 @@ export function batch(bridge, runner, staging) {
     return run(fn, [['vectors', v, 3]], 3, out, (k, [pq, pv], pout, n) => k.rotateVectors(pq, pv, pout, n, orderValue[0]), [one]);
   }
   /**
-   * A call of qk_batch_kernel_* for function `fn` on input a (`nameA`, sa
-   * scalars per element) and, when sb > 0, b (`nameB`, sb), with so scalars
-   * per result and Euler convention c: the allocation-free path when it
-   * applies, else run's.
+   * Kernel k of qk_batch_kernel_* (kernelTable's row k) as a function: (a, options), (a, b, options)
+   * or (a, seq, options).  The fast path when it applies, else run's.
    */
-  function kernelCall(fn, nameA, a, sa, nameB, b, sb, so, options, c = 0) {
-    const { order, out } = optionsOf(fn, options);
-    const two = sb > 0, k = kernelOf[fn];
-    const n = heapCount(a, sa, two ? b : null, sb, out, so);
-    if (n >= 0) {
-      const status = kernels[fastKind].kernel(k, pointerOf(a), two ? pointerOf(b) : 0, pointerOf(out), n, order, c);
-      return fastStatus(fn, status, out, a, nameA, sa, two ? b : null, nameB, sb);
-    }
-    const inputs = [[nameA, operand(fn, nameA, a), sa]];
-    if (two) inputs.push([nameB, operand(fn, nameB, b), sb]);
-    return run(fn, inputs, so, out, (ks, [pa, pb = 0], pout, n) => ks.kernel(k, pa, pb, pout, n, order, c));
+  function tableFunction([fn, nameA, sa, nameB, sb, so, caller], k) {
+    return (a, b, options) => {
+      let c = 0;
+      if (caller) c = convention(fn, caller, b);
+      else if (!sb) options = b;
+      const { order, out } = optionsOf(fn, options);
+      const n = heapCount(a, sa, sb ? b : null, sb, out, so);
+      if (n >= 0) {
+        const status = kernels[fastKind].kernel(k, pointerOf(a), sb ? pointerOf(b) : 0, pointerOf(out), n, order, c);
+        return fastStatus(fn, status, out, a, nameA, sa, sb ? b : null, nameB, sb);
+      }
+      const inputs = [[nameA, operand(fn, nameA, a), sa]];
+      if (sb) inputs.push([nameB, operand(fn, nameB, b), sb]);
+      return run(fn, inputs, so, out, (ks, [pa, pb = 0], pout, n) => ks.kernel(k, pa, pb, pout, n, order, c));
+    };
   }
-  /** A function of one array `name` (sa scalars per element) to so scalars per element. */
-  const oneArray = (fn, name, sa, so) => (input, options) => kernelCall(fn, name, input, sa, '', null, 0, so, options);
-  /** The same with an Euler convention `seq`, read first (`caller`: 1 from_euler, 2 to_euler, for the core's messages). */
-  const eulerArray = (fn, name, sa, so, caller) => (input, seq, options) => {
-    const c = convention(fn, caller, seq);
-    return kernelCall(fn, name, input, sa, '', null, 0, so, options, c);
-  };
 
   return {
     rotateVectors: (q, vectors, options) => byOne('rotateVectors', 1, q, vectors, options),
@@ -201,15 +200,6 @@ export function batch(bridge, runner, staging) {
       if (n >= 0) return fastStatus(fn, kernels[fastKind].toMat4(pointerOf(quats), pointerOf(out), n, order), out, quats, 'quats', 4, null);
       return run(fn, [['quats', operand(fn, 'quats', quats), 4]], 16, out, (k, [pq], pout, n) => k.toMat4(pq, pout, n, order), [], rowMajor);
     },
-    rotateVectorsInverseEach: (quats, vectors, options) => kernelCall('rotateVectorsInverseEach', 'quats', quats, 4, 'vectors', vectors, 3, 3, options),
-    conjugateArray: oneArray('conjugateArray', 'quats', 4, 4),
-    inverseArray: oneArray('inverseArray', 'quats', 4, 4),
-    canonicalArray: oneArray('canonicalArray', 'quats', 4, 4),
-    angularDistancePairs: (a, b, options) => kernelCall('angularDistancePairs', 'a', a, 4, 'b', b, 4, 1, options),
-    fromMat3Array: oneArray('fromMat3Array', 'mats', 9, 4),
-    fromEulerArray: eulerArray('fromEulerArray', 'angles', 3, 4, 1),
-    toEulerArray: eulerArray('toEulerArray', 'quats', 4, 3, 2),
-    fromRotationVectorArray: oneArray('fromRotationVectorArray', 'vectors', 3, 4),
-    toRotationVectorArray: oneArray('toRotationVectorArray', 'quats', 4, 3),
+    ...Object.fromEntries(kernelTable.map((row, k) => [row[0], tableFunction(row, k)])),
   };
 }

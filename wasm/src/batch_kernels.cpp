@@ -6,7 +6,7 @@
 // one export per scalar type that takes the kernel's number.
 //
 // Built for the download (these kernels added 7 KB gzipped as batch.cpp's
-// are built, 3.4 KB as -Oz exports of their own; now 2 KB): one loop, which
+// are built, 3.4 KB as -Oz exports of their own; now 1.6 KB): one loop, which
 // copies each chunk of the inputs into double scratch in w x y z order,
 // runs the core's double kernel, copies the results back and scans them
 // (batch_scan.hpp).  So only the wxyz, double instantiations exist, and
@@ -20,10 +20,11 @@
 #include <emscripten/emscripten.h>
 
 #include <cstddef>
+#include <type_traits>
 
 #include <quatkit/batch_algebra.hpp>
-#include <quatkit/batch_conversions.hpp>
 
+#include "batch_conversions.hpp"
 #include "batch_scan.hpp"
 
 using namespace quatkit_wasm;
@@ -39,38 +40,46 @@ enum kernel : int {
 constexpr std::size_t strides[kernel_count][3] = {{4, 0, 4}, {4, 0, 4}, {4, 0, 4}, {4, 3, 3}, {4, 4, 1},
                                                   {9, 0, 4}, {3, 0, 4}, {4, 0, 3}, {3, 0, 4}, {4, 0, 3}};
 
-/// One double kernel on m elements, quaternions w x y z; c: the Euler convention's index in
-/// quatkit::all_euler_conventions.
+/// One double kernel on m elements, quaternions w x y z; c: the Euler convention's index.  The
+/// arithmetic-only kernels are here, inlined (built -O3: 5 ns per element where -Oz took 40); those
+/// whose time is libm's are batch_conversions.cpp's (-Oz), kernels from angular_distance on.
 void run(int k, const double* a, const double* b, double* out, std::size_t m, int c) noexcept {
   constexpr component_order wxyz = component_order::wxyz;
-  const quatkit::euler_convention conv = quatkit::all_euler_conventions[static_cast<std::size_t>(c) % 24];
   switch (k) {
     case conjugate: quatkit::conjugate(a, out, m, wxyz); return;
     case inverse: quatkit::inverse(a, out, m, wxyz); return;
     case canonical: quatkit::canonical(a, out, m, wxyz); return;
     case rotate_vectors_inverse: quatkit::rotate_vectors_inverse(a, b, out, m, wxyz); return;
-    case angular_distance: quatkit::angular_distance_pairs(a, b, out, m, wxyz); return;
-    case from_mat3: quatkit::from_mat3(a, out, m, wxyz); return;
-    case from_euler: quatkit::from_euler(a, conv, out, m, wxyz); return;
-    case to_euler: quatkit::to_euler(a, conv, out, m, wxyz); return;
-    case from_rotation_vector: quatkit::from_rotation_vector(a, out, m, wxyz); return;
-    default: quatkit::to_rotation_vector(a, out, m, wxyz); return;
+    default: run_conversion(k - angular_distance, a, b, out, m, c); return;
   }
 }
 
 /// Copies `count` elements of `stride` scalars from `from` to `to`, converting the type; quaternions
 /// (stride 4) of xyzw data are turned around: into the scratch (`in`) from xyzw to wxyz, out of it back.
 template <class From, class To> void copy(const From* from, To* to, std::size_t count, std::size_t stride, bool xyzw, bool in) noexcept {
-  const bool turn = xyzw && stride == 4;
-  for (std::size_t k = 0; k < stride * count; ++k) {
-    const std::size_t group = k & ~std::size_t{3};
-    to[k] = static_cast<To>(from[!turn ? k : in ? group + ((k + 3) & 3) : group + ((k + 1) & 3)]);
+  if (!xyzw || stride != 4) {
+    for (std::size_t k = 0; k < stride * count; ++k) to[k] = static_cast<To>(from[k]);
+  } else if (in) {
+    for (std::size_t i = 0; i < 4 * count; i += 4) {
+      to[i] = static_cast<To>(from[i + 3]);
+      to[i + 1] = static_cast<To>(from[i]);
+      to[i + 2] = static_cast<To>(from[i + 1]);
+      to[i + 3] = static_cast<To>(from[i + 2]);
+    }
+  } else {
+    for (std::size_t i = 0; i < 4 * count; i += 4) {
+      to[i] = static_cast<To>(from[i + 1]);
+      to[i + 1] = static_cast<To>(from[i + 2]);
+      to[i + 2] = static_cast<To>(from[i + 3]);
+      to[i + 3] = static_cast<To>(from[i]);
+    }
   }
 }
 
 /// Kernel k over data of type S (float or double) in order o, chunk by chunk: the inputs copied into
-/// double scratch, the double kernel run, the results copied back (rounded to S), then scanned.  All
-/// of a chunk is read before any of it is written: an output that is exactly an input works.
+/// double scratch, the double kernel run, the results copied back (rounded to S), then scanned (double
+/// wxyz data is the kernel's own: no copy).  All of a chunk is read before any of it is written: an
+/// output that is exactly an input works.
 template <class S> int kernel_array(int k, const S* a, const S* b, S* out, std::size_t n, int o, int c) noexcept {
   if (k < 0 || k >= kernel_count) return 0;
   constexpr std::size_t chunk = 64;  // 8.7 KB of stack
@@ -78,6 +87,9 @@ template <class S> int kernel_array(int k, const S* a, const S* b, S* out, std::
   const std::size_t sa = strides[k][0], sb = strides[k][1], so = strides[k][2];
   const bool xyzw = order_of(o) == component_order::xyzw;
   return scanned(out, n, so, [&](std::size_t first, std::size_t count) {
+    if constexpr (std::is_same_v<S, double>) {
+      if (!xyzw) return run(k, a + sa * first, b + sb * first, out + so * first, count, c);  // already the kernel's data
+    }
     for (std::size_t base = first; base < first + count; base += chunk) {
       const std::size_t m = first + count - base < chunk ? first + count - base : chunk;
       copy(a + sa * base, wa, m, sa, xyzw, true);
