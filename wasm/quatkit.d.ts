@@ -1038,7 +1038,7 @@ export interface Quatkit {
    */
   angularDistancePairs<A extends BatchArray, O extends BatchArray = BatchResult<A>>(a: A, b: BatchArray, options?: BatchOptions<O>): O;
   /**
-   * The quaternion (in `options.order`, w ≥ 0) of each 3×3 rotation matrix, 9 numbers each, column-major as toMat3Array writes them: fromMat3 without its tolerance check (a scaled rotation gives its rotation, another matrix a unit quaternion that means little, the zero matrix the identity).
+   * The quaternion (in `options.order`, w ≥ 0) of each 3×3 rotation matrix, 9 numbers each, column-major as toMat3Array writes them (or `{ layout: 'row-major' }`, numpy's): fromMat3 without its tolerance check (a scaled rotation gives its rotation, another matrix a unit quaternion that means little, the zero matrix the identity).
    * @example
    * ```js
    * const mats = new Float64Array([0, 1, 0, -1, 0, 0, 0, 0, 1]); // a quarter turn about z
@@ -1046,7 +1046,7 @@ export interface Quatkit {
    * // → [ 0, 0, 0.707107, 0.707107 ]
    * ```
    */
-  fromMat3Array<A extends BatchArray, O extends BatchArray = BatchResult<A>>(mats: A, options?: BatchOptions<O>): O;
+  fromMat3Array<A extends BatchArray, O extends BatchArray = BatchResult<A>>(mats: A, options?: BatchOptions<O> & LayoutOptions): O;
   /**
    * The quaternion of each triple of Euler angles (3 numbers each, radians, angle n about axis letter n): fromEuler for each.
    * @example

@@ -109,6 +109,11 @@ for (const [kind, Kind, round] of kinds) {
       const qs = [Q(0, 1, 0, 0), Q(0, 0, 1, 0), Q(0, 0, 0, 1), Q(0, Math.SQRT1_2, Math.SQRT1_2, 0), Q(1, 0, 0, 0), ...Array.from({ length: 200 }, () => rng.unitQuat())];
       const mats = qs.map((q) => Array.from(Kind.from(qk.toMat3(q))));
       same(`fromMat3Array ${tag}`, Kind, (m, out) => qk.fromMat3Array(m, opts(out)), [mats.flat()], mats.flatMap((m) => qk.toArray(qk.fromMat3(m, 1e-6), order).map(round)));
+      // Row-major (numpy's) matrices: each read transposed.
+      const rows = mats.flatMap((m) => [0, 3, 6, 1, 4, 7, 2, 5, 8].map((j) => m[j]));
+      same(`fromMat3Array row-major ${tag}`, Kind, (m, out) => qk.fromMat3Array(m, { order, layout: 'row-major', out }), [rows],
+        mats.flatMap((m) => qk.toArray(qk.fromMat3(m, 1e-6), order).map(round)));
+      assert.throws(() => qk.fromMat3Array(Kind.from(rows), { layout: 'rows' }), /^RangeError: fromMat3Array: `options.layout` must be one of 'column-major', 'row-major'/);
       // Not checked, as from_mat3: a scaled rotation gives its rotation, the zero matrix the identity.
       const r = qk.fromMat3Array(Kind.from([...mats[7].map((x) => 2 * x), ...new Array(9).fill(0)]), { order });
       assert.deepEqual(bits(r), bits([...qk.toArray(qk.fromMat3(mats[7], 1e-6), order).map(round), ...qk.toArray(Q(1, 0, 0, 0), order)]));

@@ -127,7 +127,8 @@ export function batch(bridge, runner, staging) {
       let c = 0;
       if (caller) c = convention(fn, caller, b);
       else if (!sb) options = b;
-      const { order, out } = optionsOf(fn, options);
+      const { order: o, out, rowMajor } = optionsOf(fn, options, sa === 9);
+      const order = o + (rowMajor ? 2 : 0); // fromMat3Array's row-major matrices: transposed by the kernel as it reads them
       const n = heapCount(a, sa, sb ? b : null, sb, out, so);
       if (n >= 0) {
         const status = kernels[fastKind].kernel(k, pointerOf(a), sb ? pointerOf(b) : 0, pointerOf(out), n, order, c);

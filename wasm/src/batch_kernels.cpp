@@ -20,7 +20,6 @@
 #include <emscripten/emscripten.h>
 
 #include <cstddef>
-#include <type_traits>
 
 #include <quatkit/batch_algebra.hpp>
 
@@ -54,61 +53,62 @@ void run(int k, const double* a, const double* b, double* out, std::size_t m, in
   }
 }
 
-/// Copies `count` elements of `stride` scalars from `from` to `to`, converting the type; quaternions
-/// (stride 4) of xyzw data are turned around: into the scratch (`in`) from xyzw to wxyz, out of it back.
-template <class From, class To> void copy(const From* from, To* to, std::size_t count, std::size_t stride, bool xyzw, bool in) noexcept {
-  if (!xyzw || stride != 4) {
-    for (std::size_t k = 0; k < stride * count; ++k) to[k] = static_cast<To>(from[k]);
-  } else if (in) {
-    for (std::size_t i = 0; i < 4 * count; i += 4) {
-      to[i] = static_cast<To>(from[i + 3]);
-      to[i + 1] = static_cast<To>(from[i]);
-      to[i + 2] = static_cast<To>(from[i + 1]);
-      to[i + 3] = static_cast<To>(from[i + 2]);
-    }
-  } else {
-    for (std::size_t i = 0; i < 4 * count; i += 4) {
-      to[i] = static_cast<To>(from[i + 1]);
-      to[i + 1] = static_cast<To>(from[i + 2]);
-      to[i + 2] = static_cast<To>(from[i + 3]);
-      to[i + 3] = static_cast<To>(from[i]);
-    }
+/// Copies `count` elements of `stride` scalars from `from` to `to`; quaternions (stride 4) of xyzw
+/// data are turned around: into the scratch (`in`) from xyzw to wxyz, out of it back; row-major
+/// matrices (stride 9, `rows`) are transposed into the scratch.
+void copy(const double* from, double* to, std::size_t count, std::size_t stride, bool xyzw, bool in, bool rows = false) noexcept {
+  for (std::size_t k = 0; k < stride * count; ++k) {
+    std::size_t j = k;
+    if (rows && stride == 9) j = k - k % 9 + 3 * (k % 3) + k % 9 / 3;
+    if (xyzw && stride == 4) j = k - k % 4 + (in ? (k + 3) % 4 : (k + 1) % 4);
+    to[k] = from[j];
   }
 }
 
-/// Kernel k over data of type S (float or double) in order o, chunk by chunk: the inputs copied into
-/// double scratch, the double kernel run, the results copied back (rounded to S), then scanned (double
-/// wxyz data is the kernel's own: no copy).  All of a chunk is read before any of it is written: an
-/// output that is exactly an input works.
-template <class S> int kernel_array(int k, const S* a, const S* b, S* out, std::size_t n, int o, int c) noexcept {
-  if (k < 0 || k >= kernel_count) return 0;
+/// Kernel k over n elements of double data in order o (+ 2: row-major matrices), chunk by chunk: the
+/// inputs copied into scratch in w x y z order, column-major, the kernel run, the results copied back
+/// (wxyz, column-major data is the kernel's own: no copy).  All of a chunk is read before any of it is
+/// written: an output that is exactly an input works.  Not scanned.
+void kernel_chunks(int k, const double* a, const double* b, double* out, std::size_t n, int o, int c) noexcept {
+  const std::size_t sa = strides[k][0], sb = strides[k][1], so = strides[k][2];
+  const bool xyzw = order_of(o & 1) == component_order::xyzw, rows = (o & 2) != 0;
+  if (!xyzw && !rows) return run(k, a, b, out, n, c);
   constexpr std::size_t chunk = 64;  // 8.7 KB of stack
   double wa[9 * chunk], wb[4 * chunk], wr[4 * chunk];
-  const std::size_t sa = strides[k][0], sb = strides[k][1], so = strides[k][2];
-  const bool xyzw = order_of(o) == component_order::xyzw;
-  return scanned(out, n, so, [&](std::size_t first, std::size_t count) {
-    if constexpr (std::is_same_v<S, double>) {
-      if (!xyzw) return run(k, a + sa * first, b + sb * first, out + so * first, count, c);  // already the kernel's data
-    }
-    for (std::size_t base = first; base < first + count; base += chunk) {
-      const std::size_t m = first + count - base < chunk ? first + count - base : chunk;
-      copy(a + sa * base, wa, m, sa, xyzw, true);
-      copy(b + sb * base, wb, m, sb, xyzw, true);
-      run(k, wa, wb, wr, m, c);
-      copy(wr, out + so * base, m, so, xyzw, false);
-    }
-  });
+  for (std::size_t base = 0; base < n; base += chunk) {
+    const std::size_t m = n - base < chunk ? n - base : chunk;
+    copy(a + sa * base, wa, m, sa, xyzw, true, rows);
+    copy(b + sb * base, wb, m, sb, xyzw, true);
+    run(k, wa, wb, wr, m, c);
+    copy(wr, out + so * base, m, so, xyzw, false);
+  }
 }
 
 }  // namespace
 
 // (kernel, a, b, out, n, o, c): b is read only by rotate_vectors_inverse (the vectors) and the angular
-// distance, c only by the Euler kernels.  Each returns the status of its output (batch_scan.hpp).
+// distance, c only by the Euler kernels; o is the component order, plus 2 for row-major matrices.
+// Each returns the status of its output (batch_scan.hpp).  Float data is widened to double chunk by
+// chunk, and each result rounded back once.
 extern "C" {
 EMSCRIPTEN_KEEPALIVE int qk_batch_kernel_f64(int k, const double* a, const double* b, double* out, std::size_t n, int o, int c) {
-  return kernel_array(k, a, b, out, n, o, c);
+  if (k < 0 || k >= kernel_count) return 0;
+  const std::size_t sa = strides[k][0], sb = strides[k][1], so = strides[k][2];
+  return scanned(out, n, so, [&](std::size_t i, std::size_t m) { kernel_chunks(k, a + sa * i, b + sb * i, out + so * i, m, o, c); });
 }
 EMSCRIPTEN_KEEPALIVE int qk_batch_kernel_f32(int k, const float* a, const float* b, float* out, std::size_t n, int o, int c) {
-  return kernel_array(k, a, b, out, n, o, c);
+  if (k < 0 || k >= kernel_count) return 0;
+  const std::size_t sa = strides[k][0], sb = strides[k][1], so = strides[k][2];
+  return scanned(out, n, so, [&](std::size_t first, std::size_t count) {
+    constexpr std::size_t chunk = 64;  // 8.7 KB of stack
+    double wa[9 * chunk], wb[4 * chunk], wr[4 * chunk];
+    for (std::size_t base = first; base < first + count; base += chunk) {
+      const std::size_t m = first + count - base < chunk ? first + count - base : chunk;
+      for (std::size_t j = 0; j < sa * m; ++j) wa[j] = a[sa * base + j];
+      for (std::size_t j = 0; j < sb * m; ++j) wb[j] = b[sb * base + j];
+      kernel_chunks(k, wa, wb, wr, m, o, c);
+      for (std::size_t j = 0; j < so * m; ++j) out[so * base + j] = static_cast<float>(wr[j]);
+    }
+  });
 }
 }
