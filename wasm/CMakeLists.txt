@@ -20,7 +20,7 @@ set(quatkit_wasm_sources
   src/runtime.cpp
   src/algebra.cpp src/rotation.cpp src/matrices.cpp src/slerp.cpp src/squad.cpp src/exp_log.cpp
   src/euler.cpp src/geometry.cpp src/sets.cpp src/random.cpp src/integration.cpp src/batch.cpp
-  src/batch_slerp.cpp src/batch_kernels.cpp src/batch_conversions.cpp src/surface.cpp)
+  src/batch_slerp.cpp src/batch_kernels.cpp src/surface.cpp)
 set(quatkit_rigid_wasm_sources src/runtime.cpp src/rigid.cpp src/rigid_kernels.cpp src/rigid_text.cpp)
 set(quatkit_motion_wasm_sources src/runtime.cpp src/motion.cpp src/motion_sample.cpp)
 # The hot paths: single operations a frame calls thousands of times, and the
@@ -86,8 +86,7 @@ set_source_files_properties(${quatkit_wasm_hot_sources} PROPERTIES COMPILE_OPTIO
 # unrolled: 2-4x slower without.
 set_source_files_properties(src/batch.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-unroll-loops")
 # The kernels of batch_algebra.hpp and batch_conversions.hpp, one loop through double scratch (see
-# src/batch_kernels.cpp): not vectorized (1 KB gzipped less, and the copies in and out gain little),
-# and those whose time is in libm built for size in src/batch_conversions.cpp (a cold source).
+# src/batch_kernels.cpp): not vectorized (0.5 KB gzipped less; the copies in and out gain little).
 set_source_files_properties(src/batch_kernels.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-unroll-loops;-fno-vectorize;-fno-slp-vectorize")
 set_source_files_properties(${quatkit_wasm_cold_sources} PROPERTIES COMPILE_OPTIONS -Oz)
 

@@ -5,25 +5,28 @@
 // vectors both ways — both component orders (0 = wxyz, 1 = xyzw), through
 // one export per scalar type that takes the kernel's number.
 //
-// Built for the download (these kernels added 7 KB gzipped as batch.cpp's
-// are built, 3.4 KB as -Oz exports of their own; now 1.6 KB): one loop, which
-// copies each chunk of the inputs into double scratch in w x y z order,
-// runs the core's double kernel, copies the results back and scans them
-// (batch_scan.hpp).  So only the wxyz, double instantiations exist, and
+// Built for the download (gzipped, the simd module: these kernels added
+// 7.0 KB built as batch.cpp's are, 3.1 KB as -Oz exports of their own, now
+// 1.9 KB): one loop, which copies each chunk of the inputs into double
+// scratch in w x y z order (column-major; row-major matrices transposed on
+// the way), runs the core's double kernel, copies the results back and scans
+// them (batch_scan.hpp).  So only the wxyz, double instantiations exist, and
 // float data runs the double kernels: element i is the double scalar
 // function's result on the float inputs, rounded to float once (at least as
 // accurate as the float function; the float instantiations and float libm —
-// sinf, cosf, atanf, atan2f — are not in the module).  The copies cost
-// little next to the kernels' libm calls and divisions.  rotate_vectors_inverse
-// by one quaternion is batch.cpp's rotate_vectors by its conjugate, staged by
-// JavaScript (rotate_inverse(q, v) is rotate(conjugate(q), v), bit for bit).
+// sinf, cosf, atanf, atan2f — are not in the module).  Built -O3 without
+// vectorization (wasm/CMakeLists.txt): -Oz made it 0.1 KB smaller and the
+// arithmetic kernels 5-8 times slower (conjugate 40 ns per element).
+// rotate_vectors_inverse by one quaternion is batch.cpp's rotate_vectors by
+// its conjugate, staged by JavaScript (rotate_inverse(q, v) is
+// rotate(conjugate(q), v), bit for bit).
 #include <emscripten/emscripten.h>
 
 #include <cstddef>
 
 #include <quatkit/batch_algebra.hpp>
+#include <quatkit/batch_conversions.hpp>
 
-#include "batch_conversions.hpp"
 #include "batch_scan.hpp"
 
 using namespace quatkit_wasm;
@@ -39,17 +42,22 @@ enum kernel : int {
 constexpr std::size_t strides[kernel_count][3] = {{4, 0, 4}, {4, 0, 4}, {4, 0, 4}, {4, 3, 3}, {4, 4, 1},
                                                   {9, 0, 4}, {3, 0, 4}, {4, 0, 3}, {3, 0, 4}, {4, 0, 3}};
 
-/// One double kernel on m elements, quaternions w x y z; c: the Euler convention's index.  The
-/// arithmetic-only kernels are here, inlined (built -O3: 5 ns per element where -Oz took 40); those
-/// whose time is libm's are batch_conversions.cpp's (-Oz), kernels from angular_distance on.
+/// One double kernel on m elements, quaternions w x y z; c: the Euler convention's index in
+/// quatkit::all_euler_conventions.
 void run(int k, const double* a, const double* b, double* out, std::size_t m, int c) noexcept {
   constexpr component_order wxyz = component_order::wxyz;
+  const quatkit::euler_convention conv = quatkit::all_euler_conventions[static_cast<std::size_t>(c) % 24];
   switch (k) {
     case conjugate: quatkit::conjugate(a, out, m, wxyz); return;
     case inverse: quatkit::inverse(a, out, m, wxyz); return;
     case canonical: quatkit::canonical(a, out, m, wxyz); return;
     case rotate_vectors_inverse: quatkit::rotate_vectors_inverse(a, b, out, m, wxyz); return;
-    default: run_conversion(k - angular_distance, a, b, out, m, c); return;
+    case angular_distance: quatkit::angular_distance_pairs(a, b, out, m, wxyz); return;
+    case from_mat3: quatkit::from_mat3(a, out, m, wxyz); return;
+    case from_euler: quatkit::from_euler(a, conv, out, m, wxyz); return;
+    case to_euler: quatkit::to_euler(a, conv, out, m, wxyz); return;
+    case from_rotation_vector: quatkit::from_rotation_vector(a, out, m, wxyz); return;
+    default: quatkit::to_rotation_vector(a, out, m, wxyz); return;
   }
 }
 
