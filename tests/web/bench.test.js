@@ -12,8 +12,9 @@ test('bench.html at N = 64: every batch and single-op row is timed and matches t
   const { rows, build, userAgent } = await runBenchPage({ sizes: [64], reps: 1 });
   assert.match(userAgent, /Chrome/);
   assert.match(build, /simd|scalar/);
-  // batch: 5 operations × 2 types × 4 (quatkit heap, quatkit typed, gl-matrix, three); single: 8 operations × 3 libraries.
-  assert.equal(rows.filter((r) => r.group === 'batch').length, 40);
+  // batch: 11 operations × 2 types × 4 (quatkit heap, quatkit typed, gl-matrix, three), but toEuler, which gl-matrix
+  // lacks (tests/bench/bench.test.js); single: 8 operations × 3 libraries.
+  assert.equal(rows.filter((r) => r.group === 'batch').length, 86);
   assert.equal(rows.filter((r) => r.group === 'single').length, 24);
   for (const r of rows) {
     const what = `${r.group} ${r.op} ${r.kind} ${r.lib}`;
@@ -39,7 +40,7 @@ test('a visitor presses Run: the tables fill in and every result is within its b
   await page.waitForSelector('body[data-state="done"], body[data-state="wrong"], body[data-state="error"]', { timeout: 60_000 });
   assert.equal(await page.getAttribute('body', 'data-state'), 'done', await page.textContent('#bench-status'));
   // One table row per (type, operation) at one N, one per single operation.
-  assert.equal(await page.$$eval('#bench-batch tbody tr', (trs) => trs.length), 10);
+  assert.equal(await page.$$eval('#bench-batch tbody tr', (trs) => trs.length), 22);
   assert.equal(await page.$$eval('#bench-single tbody tr', (trs) => trs.length), 8);
   assert.deepEqual(seen.errors, []);
   assert.deepEqual(seen.failed, []);
