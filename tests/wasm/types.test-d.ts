@@ -249,6 +249,21 @@ export async function main(): Promise<void> {
   expectType<Float64Array>(qk.normalizeArray(f64));
   expectType<Float32Array>(qk.toMat3Array(f32));
   expectType<HeapArray<'f32'>>(qk.toMat4Array(qk.allocF32(4)));
+  expectType<Float32Array>(qk.rotateVectorsInverse(q, new Float32Array(6)));
+  expectType<HeapArray<'f64'>>(qk.rotateVectorsInverseEach(h64, h64, { out: qk.allocF64(3) }));
+  expectType<Float64Array>(qk.conjugateArray(f64, { order: 'xyzw' }));
+  expectType<Float32Array>(qk.inverseArray(f32));
+  expectType<Float64Array>(qk.canonicalArray(f64));
+  expectType<Float32Array>(qk.angularDistancePairs(f32, f32));
+  expectType<Float64Array>(qk.fromMat3Array(new Float64Array(9), { layout: 'row-major', order: 'xyzw' }));
+  expectType<Float32Array>(qk.fromEulerArray(new Float32Array(3), 'ZYX'));
+  expectType<HeapArray<'f32'>>(qk.toEulerArray(qk.allocF32(4), 'xyz'));
+  expectType<Float64Array>(qk.fromRotationVectorArray(new Float64Array(3)));
+  expectType<Float64Array>(qk.toRotationVectorArray(f64, { out: new Float64Array(3) }));
+  // @ts-expect-error a convention is one of the 24 names
+  qk.toEulerArray(f32, 'xyy');
+  // @ts-expect-error the layout is only for the matrix functions
+  qk.inverseArray(f32, { layout: 'row-major' });
   // @ts-expect-error batches take typed arrays, not number[]
   qk.normalizeArray([1, 0, 0, 0]);
   // @ts-expect-error the order is 'wxyz' or 'xyzw'
