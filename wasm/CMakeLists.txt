@@ -59,22 +59,16 @@ foreach(declarations quatkit.d.ts create.d.ts index.d.cts rigid.d.ts rigid.d.cts
   configure_file(${declarations} "${QUATKIT_WASM_DIST}/${declarations}" COPYONLY)
 endforeach()
 
-# libm's argument reduction for huge angles with the table double needs
-# (src/rem_pio2_large.c: 2.7 KB less), from Emscripten's musl sources where
-# they are (Debian's package and emsdk both ship them).
-set(quatkit_wasm_musl_math "${EMSCRIPTEN_ROOT_PATH}/system/lib/libc/musl/src/math")
-if(EXISTS "${quatkit_wasm_musl_math}/__rem_pio2_large.c")
-  enable_language(C)
-  list(APPEND quatkit_wasm_sources src/rem_pio2_large.c)
-  list(APPEND quatkit_rigid_wasm_sources src/rem_pio2_large.c)
-  list(APPEND quatkit_motion_wasm_sources src/rem_pio2_large.c)
-  # musl's code as the libc builds it: its own warnings are not ours.
-  set_source_files_properties(src/rem_pio2_large.c PROPERTIES
-    COMPILE_OPTIONS "-Oz;-w;-Wno-error"
-    INCLUDE_DIRECTORIES "${quatkit_wasm_musl_math};${quatkit_wasm_musl_math}/../internal")
-else()
-  message(STATUS "quatkit wasm: Emscripten's musl sources not found; libm's __rem_pio2_large keeps its long-double table")
-endif()
+# libm's transcendental functions (sin, cos, atan2, exp, log and their float
+# forms) are the JS engine's Math, imported directly (src/js_math.c, whose
+# imports src/js_math.lib.js maps to the Math functions themselves): musl's
+# code, tables and huge-angle reduction leave the .wasm, and a JS
+# transcription of a core formula calling Math.* gets the wasm's bits.
+enable_language(C)
+list(APPEND quatkit_wasm_sources src/js_math.c)
+list(APPEND quatkit_rigid_wasm_sources src/js_math.c)
+list(APPEND quatkit_motion_wasm_sources src/js_math.c)
+set(quatkit_wasm_math_library "${CMAKE_CURRENT_SOURCE_DIR}/src/js_math.lib.js")
 
 # Per source, after the build type's -O3.  (Not a target-wide -Oz: emcc keeps
 # the size level of any -Oz it sees, so a later -O3 would not undo it.)
@@ -120,13 +114,14 @@ function(quatkit_wasm_module name id)
       -sALLOW_MEMORY_GROWTH=1 -sINITIAL_MEMORY=2097152 -sTOTAL_STACK=65536
       -sFILESYSTEM=0 -sDYNAMIC_EXECUTION=0 -sINCOMING_MODULE_JS_API=instantiateWasm,wasmBinary
       -sEXPORTED_FUNCTIONS=_malloc,_free
-      -sEXPORTED_RUNTIME_METHODS=HEAPF32,HEAPF64,HEAPU8)
+      -sEXPORTED_RUNTIME_METHODS=HEAPF32,HEAPF64,HEAPU8
+      "--js-library=${quatkit_wasm_math_library}")
     set_target_properties(${target} PROPERTIES
       SUFFIX ".mjs"
       RUNTIME_OUTPUT_DIRECTORY "${QUATKIT_WASM_DIST}")
     # Emscripten's loader minified further (see minify_glue.mjs), after each
     # link (and a relink when that script changes).
-    set_property(TARGET ${target} APPEND PROPERTY LINK_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/minify_glue.mjs")
+    set_property(TARGET ${target} APPEND PROPERTY LINK_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/minify_glue.mjs" "${quatkit_wasm_math_library}")
     add_custom_command(TARGET ${target} POST_BUILD
       COMMAND "${QUATKIT_NODE}" "${CMAKE_CURRENT_SOURCE_DIR}/minify_glue.mjs" "${QUATKIT_WASM_DIST}/${target}.mjs"
       VERBATIM)
