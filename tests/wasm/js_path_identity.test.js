@@ -1,10 +1,11 @@
 // The single operations whose common path is the core's formula transcribed
-// into JS (multiply, dot, conjugate, inverse, normalize, rotate: see
-// wasm/js/api.js; fromAxisAngle and slerp stay in wasm, bench/notes.md says
-// why) give the wasm core's results bit
-// for bit, and its errors: each is run on 10⁶ seeded inputs (plus the named
-// edge cases) through the API and through its raw wasm export (reached by
-// the non-enumerable Symbol.for('quatkit.core') hook, no part of the API),
+// into JS (multiply, dot, conjugate, inverse, normalize, rotate,
+// fromAxisAngle: see wasm/js/api.js) give the wasm core's results bit for
+// bit, and its errors.  (fromAxisAngle's sin and cos are the engine's Math
+// in the wasm too, wasm/src/js_math.c: the JS path calls the same functions.)
+// Each is run on 10⁶ seeded inputs (plus the named edge cases) through the
+// API and through its raw wasm export (reached by the non-enumerable
+// Symbol.for('quatkit.core') hook, no part of the API),
 // and the two are compared as bits (BigUint64Array views: −0 ≠ +0) and as
 // errors: the core's error (class, code, message) where the inputs are
 // finite, and where one is NaN or ±Infinity, an argument error from the API
@@ -45,6 +46,10 @@ function quatRef(fn, qs) {
 function pairRef(fn, pairs) {
   const f = core.raw(fn);
   return viaCore(fn, (i) => { const [a, b] = pairs[i]; return f(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z); }, (i) => [...Q(pairs[i][0]), ...Q(pairs[i][1])]);
+}
+function axisAngleRef(cases) {
+  const f = core.raw('from_axis_angle');
+  return viaCore('fromAxisAngle', (i) => { const [v, a] = cases[i]; return f(v.x, v.y, v.z, a); }, (i) => [...V(cases[i][0]), cases[i][1]]);
 }
 function rotateRef(cases) {
   const f = core.raw('rotate');
@@ -96,6 +101,15 @@ function vec() {
   if (r < 0.75) return { x: 0, y: 0, z: 0 };
   const scale = rng.pick([1, 1e-200, 1e200]);
   return { x: component(scale), y: component(scale), z: component(scale) };
+}
+/** An angle: mostly in [−4π, 4π], sometimes huge (2^21 to 2^1023: the reduction of sin and cos), tiny, an edge value, or NaN/±inf. */
+function angle() {
+  const r = rng.float();
+  if (r < 0.7) return rng.range(-4 * Math.PI, 4 * Math.PI);
+  if (r < 0.8) return (rng.float() < 0.5 ? -1 : 1) * 2 ** rng.range(21, 1023);
+  if (r < 0.85) return rng.range(-2, 2) * pow2(rng.int(1100) - 1074);
+  if (r < 0.998) return rng.pick([0, -0, Math.PI, -Math.PI, 2 * Math.PI, Math.PI / 2, 1e22, 1.7976931348623157e308, 5e-324]);
+  return rng.pick(nonFinite);
 }
 /** An error as the comparison sees it: the argument errors as one kind, the core's by class, code and message. */
 const describeError = (e) => (e instanceof TypeError || e instanceof RangeError ? 'an argument error' : `${e.constructor.name} ${e.code} ${e.message}`);
@@ -172,6 +186,12 @@ test('rotate: bit-identical with the core on 10⁶ seeded quaternion–vector pa
   compare('rotate', N, 3, (i) => qk.rotate(cases[i][0], cases[i][1], o), rotateRef(cases));
 });
 
+test('fromAxisAngle: bit-identical with the core on 10⁶ seeded axes and angles', () => {
+  const cases = inputs(N, () => [vec(), angle()]);
+  const r = compare('fromAxisAngle', N, 4, (i) => qk.fromAxisAngle(cases[i][0], cases[i][1]), axisAngleRef(cases));
+  assert.ok(r.errors > 1000, `fromAxisAngle: the inputs reach the zero-axis and non-finite errors (${r.errors})`);
+});
+
 test('named edge cases: 0°, 180°, q and −q, non-unit, zero, subnormal, huge, NaN, Infinity', () => {
   const q90 = { w: Math.SQRT1_2, x: Math.SQRT1_2, y: 0, z: 0 }, q180 = { w: 0, x: 0, y: 1, z: 0 }, id = { w: 1, x: 0, y: 0, z: 0 };
   const named = [id, q90, q180, neg(q90), { w: 2, x: -3, y: 0.5, z: 7 }, { w: 0, x: 0, y: 0, z: 0 }, { w: 5e-324, x: 0, y: -5e-324, z: 0 },
@@ -184,6 +204,13 @@ test('named edge cases: 0°, 180°, q and −q, non-unit, zero, subnormal, huge,
   for (const fn of ['conjugate', 'inverse', 'normalize']) compare(`${fn} (named)`, named.length, 4, (i) => qk[fn](named[i]), quatRef(fn, named));
   const v = { x: 1, y: -2, z: 3 }, withV = named.map((q) => [q, v]);
   compare('rotate (named)', named.length, 3, (i) => qk.rotate(...withV[i]), rotateRef(withV));
+  // fromAxisAngle: 0°, 180°, 360°, huge, tiny and non-finite angles about unit, non-unit, tiny, huge, array and zero axes.
+  const axes = [{ x: 1, y: 0, z: 0 }, { x: 0, y: 0, z: -1 }, { x: 2, y: -3, z: 6 }, { x: 5e-324, y: 0, z: 0 }, { x: 1e-300, y: -1e-300, z: 0 },
+    { x: 1.7976931348623157e308, y: 1.7976931348623157e308, z: 1.7976931348623157e308 }, [0, 1, 0], { x: 0, y: 0, z: 0 }, { x: -0, y: 0, z: -0 }, { x: NaN, y: 0, z: 0 }];
+  const angles = [0, -0, Math.PI, -Math.PI, 2 * Math.PI, 1e-300, 2 ** 30, 1e300, NaN, Infinity, -Infinity];
+  const axisAngles = axes.flatMap((v) => angles.map((a) => [v, a]));
+  const asVec = axisAngles.map(([v, a]) => [Array.isArray(v) ? { x: v[0], y: v[1], z: v[2] } : v, a]);
+  compare('fromAxisAngle (named)', axisAngles.length, 4, (i) => qk.fromAxisAngle(...axisAngles[i]), axisAngleRef(asVec));
 });
 
 test('the hook is no part of the API: a non-enumerable symbol, not in the declarations', async () => {

@@ -1,8 +1,9 @@
 // Native ↔ wasm agreement: the same operations on the same seeded inputs,
 // computed by the npm package (both builds: SIMD and scalar) and by the core
 // compiled natively with g++ (build/native/tests/wasm/native_reference), must
-// give the same doubles bit for bit — or, where the two C libraries' sin, cos,
-// atan2, exp, log or hypot differ (musl in Emscripten, glibc natively), stay
+// give the same doubles bit for bit — or, where the two builds' sin, cos,
+// atan2, exp, log or hypot differ (in the wasm: the JS engine's Math for the
+// first five, wasm/src/js_math.c, and musl's hypot; natively: glibc), stay
 // within a stated ulp bound, measured here and printed per operation.
 //
 // Error paths agree too: an input the core rejects is rejected by both, with
@@ -33,7 +34,8 @@ const CASES = 600; // per operation (the batch operations: per order and precisi
 // libraries) agrees bit for bit.  Only operations that call sin, cos, atan2,
 // exp or log have a bound: twice the worst measured (Emscripten 3.1.6 musl vs
 // Debian 12 glibc 2.36, seeds 0x9a7e, 0x1234, 0x777 of this suite), given
-// after each.  QUATKIT_MEASURE_ULP=1 lifts every bound, to re-measure.
+// after each; with the engine's Math in the wasm (Node 20's V8, 2026-12-17)
+// every worst stayed within its bound (e.g. slerp 3.5, toEuler 8, pow 8).  QUATKIT_MEASURE_ULP=1 lifts every bound, to re-measure.
 const bounds = {
   fromAxisAngle: 2, // measured 1
   toAxisAngle: 2, // 1
@@ -540,9 +542,9 @@ test('batch kernels (Float64Array and Float32Array, wxyz and xyzw): wasm = nativ
   check(t, batchOperations, (op) => sizes.slice(0, BATCH_CASES).map((n) => op.inputs(n)));
 });
 
-// Angles of 2^21 and beyond: sin and cos reduce them with musl's
-// __rem_pio2_large, which the wasm build compiles with the table double
-// needs (wasm/src/rem_pio2_large.c) instead of the libc's long-double one.
+// Angles of 2^21 and beyond: sin and cos reduce them with the full-precision
+// argument reduction (in the wasm the engine's Math.sin and Math.cos, V8's
+// fdlibm port; natively glibc's).
 // (Last, so that the inputs of the tests above stay as they were.)
 test('huge angles (|angle| from 2^21 to 2^1023): fromAxisAngle and exp agree', { skip }, (t) => {
   const huge = () => (rng.float() < 0.5 ? -1 : 1) * 2 ** rng.range(21, 1023);

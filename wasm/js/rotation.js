@@ -29,6 +29,29 @@ export function rotation({ raw, out, coreError, quatResult, vecResult, toRadians
     if (rotate(w, x, y, z, vx, vy, vz) !== 0) throw coreError('rotate');
     return vecResult('rotate', o);
   }
+  /** An angle in `options`' unit, in radians (fromAxisAngle's options read once). */
+  const inRadians = (fn, a, options) => (degreesOption(fn, options) ? toRadians(a) : a);
+  /**
+   * axis_angle.hpp's from_axis_angle in JS, the same operations in the same
+   * order: the axis normalized as vec3's `normalized` does it (divided by its
+   * largest magnitude, then by the norm of that), then [cos h, sin h · u].
+   * sin and cos are Math's in the wasm too (wasm/src/js_math.c).  The zero
+   * axis: the core's error.  Its own function, so that fromAxisAngle stays
+   * small enough to inline (V8's limit: 460 bytes of bytecode).
+   */
+  function axisAngleQuat(x, y, z, angle) {
+    const m = Math.max(Math.abs(x), Math.max(Math.abs(y), Math.abs(z)));
+    if (m === 0) return fromAxisAngleInCore(x, y, z, angle);
+    const ux = x / m, uy = y / m, uz = z / m;
+    const n = Math.sqrt(ux * ux + uy * uy + uz * uz);
+    const h = angle / 2, s = Math.sin(h);
+    return { w: Math.cos(h), x: s * (ux / n), y: s * (uy / n), z: s * (uz / n) };
+  }
+  /** fromAxisAngle by the core: a zero axis (its error). */
+  function fromAxisAngleInCore(x, y, z, angle) {
+    if (fromAxisAngle(x, y, z, angle) !== 0) throw coreError('fromAxisAngle');
+    return quatResult('fromAxisAngle');
+  }
   return {
     // The hot path (bench/): its own function, so its call site sees one wasm function, and its own locals, checked by finite4 (see validate.js).
     rotate(q, v, o) {
@@ -52,13 +75,22 @@ export function rotation({ raw, out, coreError, quatResult, vecResult, toRadians
     },
     rotateSandwich: rotator('rotateSandwich', rotateSandwich),
     rotateInverse: rotator('rotateInverse', rotateInverse),
+    // A hot path: the axis read in place (as rotate's v), the core's formula in JS (axisAngleQuat).
     fromAxisAngle(axis, a, options) {
-      readVec('fromAxisAngle', 'axis', axis);
-      const x = R[0], y = R[1], z = R[2];
-      num('fromAxisAngle', 'angle', a);
-      const angleRadians = degreesOption('fromAxisAngle', options) ? toRadians(a) : a;
-      if (fromAxisAngle(x, y, z, angleRadians) !== 0) throw coreError('fromAxisAngle');
-      return quatResult('fromAxisAngle');
+      if (typeof axis !== 'object' || axis === null) readVec('fromAxisAngle', 'axis', axis);
+      let x = axis.x, y, z;
+      if (typeof x === 'number') {
+        y = axis.y;
+        z = axis.z;
+      }
+      if (!(typeof y === 'number' && typeof z === 'number' && x - x + (y - y) + (z - z) === 0)) {
+        readVecAfterX('fromAxisAngle', 'axis', axis, x, y, z);
+        x = R[0];
+        y = R[1];
+        z = R[2];
+      }
+      if (typeof a !== 'number' || a - a !== 0) num('fromAxisAngle', 'angle', a);
+      return axisAngleQuat(x, y, z, options === undefined ? a : inRadians('fromAxisAngle', a, options));
     },
     toAxisAngle(q, options) {
       readQuat('toAxisAngle', 'q', q);
