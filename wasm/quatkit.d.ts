@@ -427,6 +427,8 @@ export interface Quatkit {
   rotateInverse<O extends Vec3Out = Vec3>(q: Quat, v: Vec3Like, out?: O): O;
   /**
    * The rotation by `angle` radians about `axis` (any non-zero length; right-hand rule); QuatkitError 'zero_norm' for a zero axis.
+   * Its sin and cos are the engine's `Math.sin` / `Math.cos`, as everywhere in the package (docs/conventions.md: the same
+   * bits as the formula written in JavaScript in this engine; a native build may differ in the last bit).
    * @example
    * ```js
    * console.log(fromAxisAngle([0, 0, 2], 90, { degrees: true }));
@@ -578,6 +580,7 @@ export interface Quatkit {
   // ---- interpolation, exp / log / pow ----
   /**
    * Spherical interpolation, constant speed, shortest arc by default; inputs normalized, result unit; t outside [0, 1] extrapolates.
+   * Its atan2, sin and cos are the engine's `Math` functions, as everywhere in the package (docs/conventions.md).
    * @example
    * ```js
    * const a = identity();

@@ -1,8 +1,9 @@
 // The single operations whose common path is the core's formula transcribed
 // into JS (multiply, dot, conjugate, inverse, normalize, rotate,
-// fromAxisAngle: see wasm/js/api.js) give the wasm core's results bit for
-// bit, and its errors.  (fromAxisAngle's sin and cos are the engine's Math
-// in the wasm too, wasm/src/js_math.c: the JS path calls the same functions.)
+// fromAxisAngle, slerp: see wasm/js/api.js) give the wasm core's results bit
+// for bit, and its errors.  (The sin, cos and atan2 of fromAxisAngle and
+// slerp are the engine's Math in the wasm too, wasm/src/js_math.c: the JS
+// paths call the same functions.)
 // Each is run on 10⁶ seeded inputs (plus the named edge cases) through the
 // API and through its raw wasm export (reached by the non-enumerable
 // Symbol.for('quatkit.core') hook, no part of the API),
@@ -50,6 +51,12 @@ function pairRef(fn, pairs) {
 function axisAngleRef(cases) {
   const f = core.raw('from_axis_angle');
   return viaCore('fromAxisAngle', (i) => { const [v, a] = cases[i]; return f(v.x, v.y, v.z, a); }, (i) => [...V(cases[i][0]), cases[i][1]]);
+}
+const arcs = ['shortest', 'longest', 'as_given'];
+/** slerp's reference over [a, b, t, arc] `cases` (arc: an index into arcs). */
+function slerpRef(cases) {
+  const f = core.raw('slerp');
+  return viaCore('slerp', (i) => { const [a, b, t, arc] = cases[i]; return f(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z, t, arc); }, (i) => [...Q(cases[i][0]), ...Q(cases[i][1]), cases[i][2]]);
 }
 function rotateRef(cases) {
   const f = core.raw('rotate');
@@ -109,6 +116,15 @@ function angle() {
   if (r < 0.8) return (rng.float() < 0.5 ? -1 : 1) * 2 ** rng.range(21, 1023);
   if (r < 0.85) return rng.range(-2, 2) * pow2(rng.int(1100) - 1074);
   if (r < 0.998) return rng.pick([0, -0, Math.PI, -Math.PI, 2 * Math.PI, Math.PI / 2, 1e22, 1.7976931348623157e308, 5e-324]);
+  return rng.pick(nonFinite);
+}
+/** slerp's parameter: mostly in [0, 1], sometimes an endpoint, extrapolating, huge (|t|·θ overflows), tiny, or NaN/±inf. */
+function parameter() {
+  const r = rng.float();
+  if (r < 0.75) return rng.float();
+  if (r < 0.85) return rng.pick([0, -0, 1, 0.5, 1 - 2 ** -53, 2 ** -1074]);
+  if (r < 0.95) return rng.range(-3, 4);
+  if (r < 0.998) return rng.pick([1e300, -1e300, 1.7976931348623157e308, 1e17, -1e9]);
   return rng.pick(nonFinite);
 }
 /** An error as the comparison sees it: the argument errors as one kind, the core's by class, code and message. */
@@ -192,6 +208,16 @@ test('fromAxisAngle: bit-identical with the core on 10⁶ seeded axes and angles
   assert.ok(r.errors > 1000, `fromAxisAngle: the inputs reach the zero-axis and non-finite errors (${r.errors})`);
 });
 
+test('slerp: bit-identical with the core on 10⁶ seeded pairs, parameters and arcs', () => {
+  const cases = inputs(N, () => {
+    const a = quat();
+    return [a, partner(a), parameter(), rng.int(3)];
+  });
+  const o = { w: 0, x: 0, y: 0, z: 0 };
+  const r = compare('slerp', N, 4, (i) => qk.slerp(cases[i][0], cases[i][1], cases[i][2], arcs[cases[i][3]], o), slerpRef(cases));
+  assert.ok(r.errors > 1000, `slerp: the inputs reach the zero and non-finite errors (${r.errors})`);
+});
+
 test('named edge cases: 0°, 180°, q and −q, non-unit, zero, subnormal, huge, NaN, Infinity', () => {
   const q90 = { w: Math.SQRT1_2, x: Math.SQRT1_2, y: 0, z: 0 }, q180 = { w: 0, x: 0, y: 1, z: 0 }, id = { w: 1, x: 0, y: 0, z: 0 };
   const named = [id, q90, q180, neg(q90), { w: 2, x: -3, y: 0.5, z: 7 }, { w: 0, x: 0, y: 0, z: 0 }, { w: 5e-324, x: 0, y: -5e-324, z: 0 },
@@ -211,6 +237,10 @@ test('named edge cases: 0°, 180°, q and −q, non-unit, zero, subnormal, huge,
   const axisAngles = axes.flatMap((v) => angles.map((a) => [v, a]));
   const asVec = axisAngles.map(([v, a]) => [Array.isArray(v) ? { x: v[0], y: v[1], z: v[2] } : v, a]);
   compare('fromAxisAngle (named)', axisAngles.length, 4, (i) => qk.fromAxisAngle(...axisAngles[i]), axisAngleRef(asVec));
+  // slerp: every named pair (equal, ±q, antipodal, 0° and 180° apart, tiny, huge, zero, NaN) at the endpoints, inside, outside and far outside, on each arc.
+  const ts = [0, -0, 1, 0.5, 0.25, 1e-9, 1 - 1e-9, -1, 2, 1e300, NaN];
+  const slerpCases = pairs.flatMap(([a, b]) => ts.flatMap((t) => [0, 1, 2].map((arc) => [a, b, t, arc])));
+  compare('slerp (named)', slerpCases.length, 4, (i) => qk.slerp(slerpCases[i][0], slerpCases[i][1], slerpCases[i][2], arcs[slerpCases[i][3]]), slerpRef(slerpCases));
 });
 
 test('the hook is no part of the API: a non-enumerable symbol, not in the declarations', async () => {
