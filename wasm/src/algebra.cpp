@@ -17,19 +17,14 @@ EMSCRIPTEN_KEEPALIVE void qk_negate(QUAT(q)) { store(-Q_(q)); }
 EMSCRIPTEN_KEEPALIVE int qk_scale(QUAT(q), double k) { return store_finite(k * Q_(q), "scale: the result overflows"); }
 EMSCRIPTEN_KEEPALIVE int qk_divide(QUAT(q), double k) { return store_finite(Q_(q) / k, "divide: the result overflows"); }
 /// Non-finite input gives a non-finite product, which the status reports.
-EMSCRIPTEN_KEEPALIVE int qk_multiply(QUAT(a), QUAT(b)) { return store_finite(Q_(a) * Q_(b), "multiply: the result overflows"); }
 EMSCRIPTEN_KEEPALIVE int qk_compose(QUAT(second), QUAT(first)) {
   return store_finite(qk::compose(Q_(second), Q_(first)), "compose: the result overflows");
 }
-EMSCRIPTEN_KEEPALIVE int qk_dot(QUAT(a), QUAT(b)) { return store_finite(qk::dot(Q_(a), Q_(b)), "dot: the result overflows"); }
 EMSCRIPTEN_KEEPALIVE int qk_norm(QUAT(q)) { return store_finite(qk::norm(Q_(q)), "norm: the result overflows"); }
 EMSCRIPTEN_KEEPALIVE int qk_squared_norm(QUAT(q)) {
   return store_finite(qk::squared_norm(Q_(q)), "squared_norm: the result overflows");
 }
 /// Non-finite input gives a non-finite result: the status reports it (the hot path checks only types).
-EMSCRIPTEN_KEEPALIVE int qk_conjugate(QUAT(q)) { return store_finite(qk::conjugate(Q_(q)), "conjugate: q has a NaN or infinite component"); }
-EMSCRIPTEN_KEEPALIVE int qk_inverse(QUAT(q)) { return store_result(qk::try_inverse(Q_(q))); }
-EMSCRIPTEN_KEEPALIVE int qk_normalize(QUAT(q)) { return store_result(qk::try_normalized(Q_(q))); }
 /// tol NaN: the core's default tolerance.
 EMSCRIPTEN_KEEPALIVE int qk_is_unit(QUAT(q), double tol) { return tol == tol ? qk::is_unit(Q_(q), tol) : qk::is_unit(Q_(q)); }
 EMSCRIPTEN_KEEPALIVE int qk_approx_equal(QUAT(a), QUAT(b), double tol) { return qk::approx_equal(Q_(a), Q_(b), tol); }

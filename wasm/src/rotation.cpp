@@ -14,7 +14,6 @@ namespace qk = quatkit;
 extern "C" {
 
 /// A non-finite q gives a non-finite result (every component of q reaches it), which the status reports.
-EMSCRIPTEN_KEEPALIVE int qk_rotate(QUAT(q), VEC(v)) { return store_finite(qk::rotate(Q_(q), V_(v)), "rotate: the result overflows"); }
 EMSCRIPTEN_KEEPALIVE int qk_rotate_sandwich(QUAT(q), VEC(v)) {
   return store_finite(qk::rotate_sandwich(Q_(q), V_(v)), "rotate_sandwich: the result overflows");
 }
@@ -22,9 +21,6 @@ EMSCRIPTEN_KEEPALIVE int qk_rotate_inverse(QUAT(q), VEC(v)) {
   return store_finite(qk::rotate_inverse(Q_(q), V_(v)), "rotate_inverse: the result overflows");
 }
 
-EMSCRIPTEN_KEEPALIVE int qk_from_axis_angle(VEC(axis), double angle) {
-  return store_result(qk::try_from_axis_angle(V_(axis), angle));
-}
 /// out: axis x, y, z, angle.
 EMSCRIPTEN_KEEPALIVE void qk_to_axis_angle(QUAT(q)) {
   const qk::axis_angle<double> aa = qk::to_axis_angle(Q_(q));
