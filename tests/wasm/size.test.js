@@ -6,16 +6,18 @@
 // (dist/rigid.js, quatkit_rigid_*.wasm / .mjs) and `quatkit/motion`
 // (dist/motion.js, quatkit_motion_*.wasm / .mjs), each with its own guard. The SIMD set is
 // what current engines load; the scalar set is the fallback. Both must stay
-// under 69 KB (69,000 bytes): a guard against growth. The issue's target is
-// 60 KB, which this build misses (66.5 KB; 82.0 before the text conversions
-// left the C library): the .wasm is 47 KB — a third of its code the -O3 batch
-// kernels (at -Os they are 3-18x slower) and the single operations (1.4-2.4x
-// slower at -Oz), the rest the core's other functions, libm (sin, cos, exp,
-// atan2 with their tables) and the error messages (9 KB, 2 KB gzipped) — the glue 2.7 KB and
-// our JS 16.9 KB (every argument read once, brand-checked heap arrays,
-// the single operations' arithmetic transcribed for speed,
-// messages naming each argument). `node scripts/wasm-size-report.mjs` lists
-// the .wasm's bytes per function and origin.
+// under 62 KB (62,000 bytes): a guard against growth. The issue's target is
+// 60 KB, which this build meets (59.5 KB; 66.5 before libm's sin, cos, atan2,
+// exp and log became the engine's Math, wasm/src/js_math.c, and the exports
+// behind the JS fast paths were built for size; 82.0 before the text
+// conversions left the C library): the .wasm is 38.9 KB — more than a third
+// of its code the -O3 batch kernels (at -Os they are 3-18x slower) and the
+// single operations still in wasm (1.4-2.4x slower at -Oz), the rest the
+// core's other functions and the error messages (9 KB, 2 KB gzipped) — the
+// glue 2.7 KB and our JS 17.9 KB (every argument read once, brand-checked
+// heap arrays, the single operations' arithmetic and slerp transcribed for
+// speed, messages naming each argument). `node scripts/wasm-size-report.mjs`
+// lists the .wasm's bytes per function and origin.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { existsSync, readdirSync, readFileSync } from 'node:fs';
@@ -24,7 +26,7 @@ import { fileURLToPath } from 'node:url';
 import { gzipSync, constants } from 'node:zlib';
 
 const dist = fileURLToPath(new URL('../../dist/', import.meta.url));
-const limit = 69_000;
+const limit = 62_000;
 
 const gzipped = (file) => gzipSync(readFileSync(path.join(dist, file)), { level: constants.Z_BEST_COMPRESSION }).length;
 const kb = (bytes) => `${(bytes / 1000).toFixed(1)} KB`;
@@ -36,8 +38,8 @@ const kb = (bytes) => `${(bytes / 1000).toFixed(1)} KB`;
  */
 const entries = [
   { entry: 'quatkit', js: ['index.js', 'create.js'], module: 'quatkit', limit },
-  { entry: 'quatkit/rigid', js: ['rigid.js'], module: 'quatkit_rigid', limit: 43_500 },
-  { entry: 'quatkit/motion', js: ['motion.js'], module: 'quatkit_motion', limit: 42_000 },
+  { entry: 'quatkit/rigid', js: ['rigid.js'], module: 'quatkit_rigid', limit: 38_500 },
+  { entry: 'quatkit/motion', js: ['motion.js'], module: 'quatkit_motion', limit: 35_500 },
 ];
 
 /** The gzipped download of one entry's build: [file, raw bytes, gzipped bytes] each, and the total. */
