@@ -1,13 +1,17 @@
 /* libm's transcendental functions of the wasm modules: the JS engine's Math.
  *
  * Each is defined here, so musl's archive members (and their tables, and the
- * argument reduction of huge angles) are not linked, and calls the Math
- * function itself, which js_math.lib.js hands the module as the import: no
- * JS wrapper, so V8 (--wasm-math-intrinsics, on by default) compiles the call
- * to the routine of JS's own Math.sin, with no JS transition (measured, see
- * bench/notes.md), and a JS transcription of a core formula calling Math.*
- * gets the wasm's bits by construction.  The float forms round the double
- * result once: at least as accurate as musl's sinf & co.
+ * argument reduction of huge angles) are not linked: 6.6 KB gzipped less in
+ * the main module, 5.3 and 6.4 in quatkit/rigid's and quatkit/motion's.  Each calls the Math function itself, which js_math.lib.js
+ * hands the module as the import (no JS wrapper), so a JS transcription of a
+ * core formula calling Math.* gets the wasm's bits by construction, in every
+ * engine (wasm/js/rotation.js's fromAxisAngle, slerp_path.js).  Speed
+ * (bench/math_imports, bench/notes.md): Node 20's V8 compiles such a call to
+ * the routine of JS's Math.sin with no JS transition (--wasm-math-intrinsics),
+ * as fast as musl's compiled code or faster; Chromium 156's V8 does not, and
+ * a call there costs about 3x musl's (15-18 ns against 6).
+ * The float forms round the double result once: at least as accurate as
+ * musl's sinf & co.
  *
  * Not here: sqrt, fabs, fma, floor … (wasm instructions or exact), hypot and
  * fmod (arithmetic, musl's), pow (not used).  Native C++ builds use the
