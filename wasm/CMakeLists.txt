@@ -18,7 +18,7 @@ set(QUATKIT_WASM_DIST "${PROJECT_BINARY_DIR}/dist" CACHE PATH "Where the npm pac
 # an array; wasm/js/surface.js converts their strings.
 set(quatkit_wasm_sources
   src/runtime.cpp
-  src/algebra.cpp src/rotation.cpp src/matrices.cpp src/nlerp.cpp src/fast_path_fallbacks.cpp src/squad.cpp src/exp_log.cpp
+  src/algebra.cpp src/rotation.cpp src/axis_angle.cpp src/matrices.cpp src/fast_path_fallbacks.cpp src/squad.cpp src/exp_log.cpp
   src/euler.cpp src/geometry.cpp src/sets.cpp src/random.cpp src/integration.cpp src/batch.cpp
   src/batch_slerp.cpp src/surface.cpp)
 set(quatkit_rigid_wasm_sources src/runtime.cpp src/rigid.cpp src/rigid_kernels.cpp src/rigid_text.cpp)
@@ -27,10 +27,10 @@ set(quatkit_motion_wasm_sources src/runtime.cpp src/motion.cpp src/motion_sample
 # batch kernels.  -O3 there (at -Oz a multiply takes 29 ns instead of 6, a
 # batch multiply 31 ns per element instead of 3); everything else is built
 # for size (-Oz, below), which the download is judged by.  The exports behind the JS
-# layer's fast paths (src/fast_path_fallbacks.cpp: multiply, rotate, slerp …,
+# layer's fast paths (src/fast_path_fallbacks.cpp: multiply, rotate, slerp, nlerp …,
 # whose common path runs in JS) are called only off it: built for size too.  Sampling tracks is
 # a batch kernel too (the block slerp of keyframes_at, motion_sample.cpp).
-set(quatkit_wasm_hot_sources src/algebra.cpp src/rotation.cpp src/batch.cpp src/batch_slerp.cpp src/motion_sample.cpp)
+set(quatkit_wasm_hot_sources src/algebra.cpp src/rotation.cpp src/axis_angle.cpp src/batch.cpp src/batch_slerp.cpp src/motion_sample.cpp)
 set(quatkit_wasm_cold_sources ${quatkit_wasm_sources} src/rigid.cpp src/rigid_text.cpp src/motion.cpp)
 list(REMOVE_ITEM quatkit_wasm_cold_sources ${quatkit_wasm_hot_sources})
 

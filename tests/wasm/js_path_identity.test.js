@@ -1,6 +1,6 @@
 // The single operations whose common path is the core's formula transcribed
 // into JS (multiply, dot, conjugate, inverse, normalize, rotate,
-// fromAxisAngle, slerp: see wasm/js/api.js) give the wasm core's results bit
+// fromAxisAngle, slerp, nlerp: see wasm/js/api.js) give the wasm core's results bit
 // for bit, and its errors.  (The sin, cos and atan2 of fromAxisAngle and
 // slerp are the engine's Math in the wasm too, wasm/src/js_math.c: the JS
 // paths call the same functions.)
@@ -53,10 +53,10 @@ function axisAngleRef(cases) {
   return viaCore('fromAxisAngle', (i) => { const [v, a] = cases[i]; return f(v.x, v.y, v.z, a); }, (i) => [...V(cases[i][0]), cases[i][1]]);
 }
 const arcs = ['shortest', 'longest', 'as_given'];
-/** slerp's reference over [a, b, t, arc] `cases` (arc: an index into arcs). */
-function slerpRef(cases) {
-  const f = core.raw('slerp');
-  return viaCore('slerp', (i) => { const [a, b, t, arc] = cases[i]; return f(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z, t, arc); }, (i) => [...Q(cases[i][0]), ...Q(cases[i][1]), cases[i][2]]);
+/** slerp's (or nlerp's) reference over [a, b, t, arc] `cases` (arc: an index into arcs). */
+function slerpRef(cases, fn = 'slerp') {
+  const f = core.raw(fn);
+  return viaCore(fn, (i) => { const [a, b, t, arc] = cases[i]; return f(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z, t, arc); }, (i) => [...Q(cases[i][0]), ...Q(cases[i][1]), cases[i][2]]);
 }
 function rotateRef(cases) {
   const f = core.raw('rotate');
@@ -208,7 +208,7 @@ test('fromAxisAngle: bit-identical with the core on 10⁶ seeded axes and angles
   assert.ok(r.errors > 1000, `fromAxisAngle: the inputs reach the zero-axis and non-finite errors (${r.errors})`);
 });
 
-test('slerp: bit-identical with the core on 10⁶ seeded pairs, parameters and arcs', () => {
+test('slerp, nlerp: bit-identical with the core on 10⁶ seeded pairs, parameters and arcs', () => {
   const cases = inputs(N, () => {
     const a = quat();
     return [a, partner(a), parameter(), rng.int(3)];
@@ -216,6 +216,7 @@ test('slerp: bit-identical with the core on 10⁶ seeded pairs, parameters and a
   const o = { w: 0, x: 0, y: 0, z: 0 };
   const r = compare('slerp', N, 4, (i) => qk.slerp(cases[i][0], cases[i][1], cases[i][2], arcs[cases[i][3]], o), slerpRef(cases));
   assert.ok(r.errors > 1000, `slerp: the inputs reach the zero and non-finite errors (${r.errors})`);
+  compare('nlerp', N, 4, (i) => qk.nlerp(cases[i][0], cases[i][1], cases[i][2], arcs[cases[i][3]], o), slerpRef(cases, 'nlerp'));
 });
 
 test('named edge cases: 0°, 180°, q and −q, non-unit, zero, subnormal, huge, NaN, Infinity', () => {
@@ -240,7 +241,9 @@ test('named edge cases: 0°, 180°, q and −q, non-unit, zero, subnormal, huge,
   // slerp: every named pair (equal, ±q, antipodal, 0° and 180° apart, tiny, huge, zero, NaN) at the endpoints, inside, outside and far outside, on each arc.
   const ts = [0, -0, 1, 0.5, 0.25, 1e-9, 1 - 1e-9, -1, 2, 1e300, NaN];
   const slerpCases = pairs.flatMap(([a, b]) => ts.flatMap((t) => [0, 1, 2].map((arc) => [a, b, t, arc])));
-  compare('slerp (named)', slerpCases.length, 4, (i) => qk.slerp(slerpCases[i][0], slerpCases[i][1], slerpCases[i][2], arcs[slerpCases[i][3]]), slerpRef(slerpCases));
+  for (const fn of ['slerp', 'nlerp']) {
+    compare(`${fn} (named)`, slerpCases.length, 4, (i) => qk[fn](slerpCases[i][0], slerpCases[i][1], slerpCases[i][2], arcs[slerpCases[i][3]]), slerpRef(slerpCases, fn));
+  }
 });
 
 test('the hook is no part of the API: a non-enumerable symbol, not in the declarations', async () => {

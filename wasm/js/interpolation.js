@@ -1,7 +1,7 @@
 // Interpolation (quatkit/slerp.hpp, squad.hpp) and the exponential,
 // logarithm and real power (exp_log.hpp).
 import { R, readQuat, badQuat, finite4, finite8, num, choice, integer, arrayLength, checkOut } from './validate.js';
-import { slerpInJS, SL } from './slerp_path.js';
+import { slerpInJS, nlerpInJS, SL } from './slerp_path.js';
 
 const arcs = ['shortest', 'longest', 'as_given'];
 /** The error for `a`, `b` (read as aw … bz) when one of them is not a quaternion of finite numbers. */
@@ -15,9 +15,17 @@ export function interpolation({ module, raw, coreError, quatResult, quatOf }, st
   const squadKeys = raw('squad_keys'), makeSignConsistent = raw('make_sign_consistent');
   const exp = raw('exp'), log = raw('log'), pow = raw('pow');
 
-  // slerp(a, b, t, arc?, out?) — or slerp(a, b, t, out).
-  // A hot path: the components read into locals, checked by finite8 (see validate.js).
-  const interpolator = (fn, f) => (a, b, t, arc, o) => {
+  /** slerp or nlerp (`f`, named `fn`) by the core, of the operands in SL: its rare paths (see slerp_path.js) and its errors. */
+  function inCore(fn, f, o, which) {
+    const P = SL, aw = P[0], ax = P[1], ay = P[2], az = P[3], bw = P[4], bx = P[5], by = P[6], bz = P[7], t = P[8];
+    checkOut(fn, o); // (its getters may call quatkit, which reuses SL)
+    if (f(aw, ax, ay, az, bw, bx, by, bz, t, which) !== 0) throw coreError(fn);
+    return quatResult(fn, o);
+  }
+  // slerp(a, b, t, arc?, out?) — or slerp(a, b, t, out) — and nlerp the same (`f` the export, `inJS` the
+  // JS path).  Hot paths: the components read into locals, checked by finite8 (see validate.js), then
+  // the core's formula in JS on them (slerp_path.js, through SL), the rare paths in the core.
+  const interpolator = (fn, f, inJS) => (a, b, t, arc, o) => {
     if (typeof a !== 'object' || a === null) badQuat(fn, 'a', a);
     const aw = a.w, ax = a.x, ay = a.y, az = a.z;
     if (typeof b !== 'object' || b === null) badQuat(fn, 'b', b);
@@ -29,9 +37,17 @@ export function interpolation({ module, raw, coreError, quatResult, quatOf }, st
       if (typeof arc === 'object' && arc !== null && o === undefined) o = arc;
       else which = choice(fn, 'arc', arc, arcs, 0);
     }
-    checkOut(fn, o);
-    if (f(aw, ax, ay, az, bw, bx, by, bz, t, which) !== 0) throw coreError(fn);
-    return quatResult(fn, o);
+    const P = SL;
+    P[0] = aw;
+    P[1] = ax;
+    P[2] = ay;
+    P[3] = az;
+    P[4] = bw;
+    P[5] = bx;
+    P[6] = by;
+    P[7] = bz;
+    P[8] = t;
+    return inJS(which) ? quatOf(fn, o, P[0], P[1], P[2], P[3]) : inCore(fn, f, o, which);
   };
   const unary = (fn, f) => (q) => {
     readQuat(fn, 'q', q);
@@ -45,40 +61,9 @@ export function interpolation({ module, raw, coreError, quatResult, quatOf }, st
     return k;
   };
 
-  /** slerp by the core, of the inputs in SL: its rare paths (see slerp_path.js) and its errors. */
-  function slerpInCore(o, which) {
-    checkOut('slerp', o);
-    if (slerp(SL[0], SL[1], SL[2], SL[3], SL[4], SL[5], SL[6], SL[7], SL[8], which) !== 0) throw coreError('slerp');
-    return quatResult('slerp', o);
-  }
-
   return {
-    // The hot path: read as interpolator's, then the core's formula in JS (slerp_path.js), the rare paths in the core.
-    slerp(a, b, t, arc, o) {
-      if (typeof a !== 'object' || a === null) badQuat('slerp', 'a', a);
-      const aw = a.w, ax = a.x, ay = a.y, az = a.z;
-      if (typeof b !== 'object' || b === null) badQuat('slerp', 'b', b);
-      const bw = b.w, bx = b.x, by = b.y, bz = b.z;
-      if (!finite8(aw, ax, ay, az, bw, bx, by, bz)) badPair('slerp', a, b, aw, ax, ay, az, bw, bx, by, bz);
-      if (typeof t !== 'number' || t - t !== 0) num('slerp', 't', t);
-      let which = 0;
-      if (arc !== undefined) {
-        if (typeof arc === 'object' && arc !== null && o === undefined) o = arc;
-        else which = choice('slerp', 'arc', arc, arcs, 0);
-      }
-      const P = SL;
-      P[0] = aw;
-      P[1] = ax;
-      P[2] = ay;
-      P[3] = az;
-      P[4] = bw;
-      P[5] = bx;
-      P[6] = by;
-      P[7] = bz;
-      P[8] = t;
-      return slerpInJS(which) ? quatOf('slerp', o, P[0], P[1], P[2], P[3]) : slerpInCore(o, which);
-    },
-    nlerp: interpolator('nlerp', nlerp),
+    slerp: interpolator('slerp', slerp, slerpInJS),
+    nlerp: interpolator('nlerp', nlerp, nlerpInJS),
     squad(q1, q2, s1, s2, t) {
       const k = readQuats('squad', ['q1', 'q2', 's1', 's2'], [q1, q2, s1, s2]);
       num('squad', 't', t);

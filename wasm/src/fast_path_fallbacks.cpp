@@ -1,6 +1,6 @@
 // Raw exports behind the JS layer's fast paths: multiply, dot, conjugate,
 // inverse, normalize (wasm/js/algebra.js), rotate, from_axis_angle
-// (rotation.js) and slerp (slerp_path.js) compute their common path in JS,
+// (rotation.js), slerp and nlerp (slerp_path.js) compute their common path in JS,
 // the core's formulas transcribed, and call these only for the rest — a
 // rescaling path, a zero input, an error — and tests/wasm/js_path_identity
 // compares the two on 10⁶ inputs.  Rarely called, so built for size (-Oz,
@@ -34,6 +34,9 @@ EMSCRIPTEN_KEEPALIVE int qk_from_axis_angle(VEC(axis), double angle) {
 /// arc: 0 shortest, 1 longest, 2 as_given (the order of quatkit::arc).
 EMSCRIPTEN_KEEPALIVE int qk_slerp(QUAT(a), QUAT(b), double t, int arc) {
   return store_result(qk::try_slerp(Q_(a), Q_(b), t, static_cast<qk::arc>(arc)));
+}
+EMSCRIPTEN_KEEPALIVE int qk_nlerp(QUAT(a), QUAT(b), double t, int arc) {
+  return store_result(qk::try_nlerp(Q_(a), Q_(b), t, static_cast<qk::arc>(arc)));
 }
 
 }  // extern "C"
