@@ -7,14 +7,14 @@
 // (dist/motion.js, quatkit_motion_*.wasm / .mjs), each with its own guard. The SIMD set is
 // what current engines load; the scalar set is the fallback. Both must stay
 // under 62 KB (62,000 bytes): a guard against growth. The issue's target is
-// 60 KB, which this build meets (59.6 KB; 66.5 before libm's sin, cos, atan2,
+// 60 KB, which this build meets (59.5 KB; 66.5 before libm's sin, cos, atan2,
 // exp and log became the engine's Math, wasm/src/js_math.c, and the exports
 // behind the JS fast paths were built for size; 82.0 before the text
 // conversions left the C library): the .wasm is 38.9 KB — more than a third
 // of its code the -O3 batch kernels (at -Os they are 3-18x slower) and the
 // single operations still in wasm (1.4-2.4x slower at -Oz), the rest the
 // core's other functions and the error messages (9 KB, 2 KB gzipped) — the
-// glue 2.7 KB and our JS 18.0 KB (every argument read once, brand-checked
+// glue 2.7 KB and our JS 17.9 KB (every argument read once, brand-checked
 // heap arrays, the single operations' arithmetic, slerp and nlerp transcribed for
 // speed, messages naming each argument). `node scripts/wasm-size-report.mjs`
 // lists the .wasm's bytes per function and origin.
