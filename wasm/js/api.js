@@ -2,8 +2,9 @@
 // assembled into one frozen object.  Every number comes from the C++ core —
 // in wasm, or, for the common path of a few single operations where the call
 // costs more than the arithmetic, the core's formulas transcribed into JS
-// (multiply, dot, conjugate, inverse, normalize in algebra.js; rotate in
-// rotation.js), proved bit-identical with the
+// (multiply, dot, conjugate, inverse, normalize in algebra.js; rotate and
+// fromAxisAngle in rotation.js; slerp and nlerp in slerp_path.js, whose
+// Math.sin & co. are the wasm's own, wasm/src/js_math.c), proved bit-identical with the
 // wasm exports by tests/wasm/js_path_identity.test.js through the
 // non-enumerable `Symbol.for('quatkit.core')` hook below.
 import { num } from './validate.js';
