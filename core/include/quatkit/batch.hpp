@@ -55,8 +55,12 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
+#include <type_traits>
 
 #include "algebra.hpp"
+#include "detail/lane_sqrt.hpp"
+#include "detail/quaternion_register.hpp"
 #include "detail/slerp_block.hpp"
 #include "matrix.hpp"
 #include "quaternion.hpp"
@@ -128,10 +132,17 @@ template <class T> constexpr void store_vec3(T* p, const vec3<T>& v) noexcept {
 /// @endcode
 template <class T>
 void rotate_vectors(const quaternion<T>& q, const T* vectors_in, T* vectors_out, std::size_t n) noexcept {
-  const quaternion<T> r = q;  // a local copy: no reload of q after each store to vectors_out (which could alias it)
+  // rotate's v + w t + u × t with t = 2 (u × v), as v + (2w) c + (2u) × c
+  // with c = u × v: the same products, rounded alike (doubling is exact, so
+  // (2w) c = w (2c) and (2u) × c = u × (2c) bit for bit), with the doubling
+  // of u and w hoisted out of the loop: 3 multiplies fewer per vector.
+  // (Locals: no reload of q after each store to vectors_out, which could alias it.)
+  const vec3<T> u{q.x, q.y, q.z}, u2 = T(2) * u;
+  const T w2 = T(2) * q.w;
   for (std::size_t i = 0; i < n; ++i) {
     const vec3<T> v = detail::load_vec3(vectors_in + 3 * i);
-    detail::store_vec3(vectors_out + 3 * i, quatkit::rotate(r, v));
+    const vec3<T> c = cross(u, v);
+    detail::store_vec3(vectors_out + 3 * i, v + w2 * c + cross(u2, c));
   }
 }
 
@@ -168,6 +179,19 @@ template <class T>
 void multiply_pairs(const T* a, const T* b, T* out, std::size_t n, component_order order) noexcept {
   detail::with_layout(order, [=](auto lay) noexcept {
     using L = decltype(lay);
+#if defined(QUATKIT_DETAIL_QUATERNION_REGISTER)
+    // Doubles: one product per register, 3 permutes instead of GCC's 9 (see
+    // there); floats are faster left to the vectorizer (measured, bench/notes.md).
+    if constexpr (sizeof(T) == 8) {
+      for (std::size_t i = 0; i < n; ++i) {
+        detail::register4<T> qb, product;
+        detail::load_register4(b + 4 * i, qb);
+        detail::hamilton_product<L>(a + 4 * i, qb, product);
+        detail::store_register4(out + 4 * i, product);
+      }
+      return;
+    }
+#endif
     for (std::size_t i = 0; i < n; ++i) {
       const quaternion<T> qa = L::load(a + 4 * i);
       const quaternion<T> qb = L::load(b + 4 * i);
@@ -193,7 +217,35 @@ template <class T>
 void normalize(const T* in, T* out, std::size_t n, component_order order) noexcept {
   detail::with_layout(order, [=](auto lay) noexcept {
     using L = decltype(lay);
-    for (std::size_t i = 0; i < n; ++i) L::store(out + 4 * i, quatkit::normalized(L::load(in + 4 * i)));
+    std::size_t i = 0;
+#if defined(QUATKIT_DETAIL_LANE_SQRT)
+    // `normalized`'s common path (a sum of squares in the normal range), for
+    // a block of lanes at once: its roots and divisions in one vector
+    // instruction each instead of one per element; a block with any other
+    // element takes `normalized` element by element.
+    if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
+      constexpr std::size_t w = detail::lane_count<T>;
+      for (; i + w <= n; i += w) {
+        detail::lanes<T> s2;
+        for (std::size_t j = 0; j < w; ++j) s2[j] = squared_norm(L::load(in + 4 * (i + j)));
+        bool common = true;
+        for (std::size_t j = 0; j < w; ++j) common &= s2[j] >= std::numeric_limits<T>::min() && s2[j] <= std::numeric_limits<T>::max();
+        if (!common) {
+          for (std::size_t j = 0; j < w; ++j) L::store(out + 4 * (i + j), quatkit::normalized(L::load(in + 4 * (i + j))));
+          continue;
+        }
+        detail::lanes<T> root;
+        detail::lane_sqrt(s2, root);
+        const detail::lanes<T> k = T(1) / root;
+        for (std::size_t j = 0; j < w; ++j) {  // q * k: k times each component, in memory order
+          detail::register4<T> q;
+          detail::load_register4(in + 4 * (i + j), q);
+          detail::store_register4(out + 4 * (i + j), q * k[j]);
+        }
+      }
+    }
+#endif
+    for (; i < n; ++i) L::store(out + 4 * i, quatkit::normalized(L::load(in + 4 * i)));
   });
 }
 
