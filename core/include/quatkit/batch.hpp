@@ -135,7 +135,9 @@ void rotate_vectors(const quaternion<T>& q, const T* vectors_in, T* vectors_out,
   // rotate's v + w t + u × t with t = 2 (u × v), as v + (2w) c + (2u) × c
   // with c = u × v: the same products, rounded alike (doubling is exact, so
   // (2w) c = w (2c) and (2u) × c = u × (2c) bit for bit), with the doubling
-  // of u and w hoisted out of the loop: 3 multiplies fewer per vector.
+  // of u and w hoisted out of the loop: 3 multiplies fewer per vector.  (Past
+  // the raw arithmetic's domain, where 2c overflows, the two may differ in
+  // which entries are infinite or NaN.)
   // (Locals: no reload of q after each store to vectors_out, which could alias it.)
   const vec3<T> u{q.x, q.y, q.z}, u2 = T(2) * u;
   const T w2 = T(2) * q.w;
@@ -225,7 +227,7 @@ void normalize(const T* in, T* out, std::size_t n, component_order order) noexce
     // element takes `normalized` element by element.
     if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
       constexpr std::size_t w = detail::lane_count<T>;
-      for (; i + w <= n; i += w) {
+      for (const std::size_t blocks_end = n - n % w; i < blocks_end; i += w) {
         detail::lanes<T> s2;
         for (std::size_t j = 0; j < w; ++j) s2[j] = squared_norm(L::load(in + 4 * (i + j)));
         bool common = true;
@@ -318,6 +320,12 @@ template <class T>
 void to_mat3(const T* quats, T* mats_out, std::size_t n, component_order order) noexcept {
   detail::with_layout(order, [=](auto lay) noexcept {
     using L = decltype(lay);
+#if defined(QUATKIT_DETAIL_QUATERNION_REGISTER)
+    if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
+      for (std::size_t i = 0; i < n; ++i) detail::rotation_matrix<L>(quats + 4 * i, mats_out + 9 * i);
+      return;
+    }
+#endif
     for (std::size_t i = 0; i < n; ++i) {
       const mat3<T> m = quatkit::to_mat3(L::load(quats + 4 * i));
       for (std::size_t k = 0; k < 9; ++k) mats_out[9 * i + k] = m.m[k];
