@@ -137,6 +137,28 @@ TEMPLATE_TEST_CASE("skinning kernels equal the per-vertex blend and the weighted
   CHECK(checked == out_lbs);
 }
 
+TEMPLATE_TEST_CASE("skin_dual_quaternion over many vertices equals it vertex by vertex, bit for bit", "[skinning]", float, double) {
+  // Batches of 8 vertices are blended one by one and moved together; a
+  // batch holding a vertex off the fast path (all weights zero, weights
+  // summing to 1e-30 or to 1e30) takes the one-vertex path for all eight.
+  using T = TestType;
+  quatkit_test::rng g(1713);
+  const std::size_t n_bones = 5, n = 203;
+  std::vector<dual_quaternion<T>> dq;
+  for (std::size_t b = 0; b < n_bones; ++b) dq.push_back(from_pose(random_pose<T>(g)));
+  mesh<T, std::uint8_t> m(g, n, n_bones);
+  const std::size_t odd[] = {9, 17, 40, 41, 202};
+  const T scales[] = {0, T(1e-30), T(1e30), 0, T(1e-30)};
+  for (std::size_t i = 0; i < 5; ++i)
+    for (int k = 0; k < 4; ++k) m.weights[4 * odd[i] + k] *= scales[i];
+  std::vector<T> all(3 * n), one(3 * n);
+  skin_dual_quaternion(m.positions.data(), m.joints.data(), m.weights.data(), n, dq.data(), all.data());
+  for (std::size_t v = 0; v < n; ++v)
+    skin_dual_quaternion(&m.positions[3 * v], &m.joints[4 * v], &m.weights[4 * v], 1, dq.data(), &one[3 * v]);
+  CHECK(all == one);
+  for (std::size_t k = 0; k < 3; ++k) CHECK(all[3 * 9 + k] == m.positions[3 * 9 + k]);  // no weight: unchanged
+}
+
 TEMPLATE_TEST_CASE("skinning with every influence on the same bone pose is that rigid transform", "[skinning]", float, double) {
   using T = TestType;
   quatkit_test::rng g(1704);

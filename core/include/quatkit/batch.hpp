@@ -321,7 +321,14 @@ void to_mat3(const T* quats, T* mats_out, std::size_t n, component_order order) 
   detail::with_layout(order, [=](auto lay) noexcept {
     using L = decltype(lay);
 #if defined(QUATKIT_DETAIL_QUATERNION_REGISTER)
-    if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
+    // Not doubles in WebAssembly: eight of them are four 128-bit registers
+    // there, and the register form measured no faster than the loop.
+#if defined(__wasm__)
+    constexpr bool in_register = std::is_same_v<T, float>;
+#else
+    constexpr bool in_register = std::is_same_v<T, float> || std::is_same_v<T, double>;
+#endif
+    if constexpr (in_register) {
       for (std::size_t i = 0; i < n; ++i) detail::rotation_matrix<L>(quats + 4 * i, mats_out + 9 * i);
       return;
     }

@@ -94,18 +94,15 @@ result<dual_quaternion<T>> try_blend_dual_quaternions(const dual_quaternion<T>* 
 }
 
 namespace detail {
-/// DLB of one vertex's four influences, aligned to its first non-zero-weight
-/// influence, applied to x with Kavan's formula on the unnormalized blend
-/// (r, d): x' = x + 2 r̂ᵥ × (r̂ᵥ × x + r̂_w x) + 2 (r̂_w d̂ᵥ − d̂_w r̂ᵥ + r̂ᵥ × d̂ᵥ),
-/// r̂ = r/‖r‖, d̂ = d/‖r‖ (d's part along r does not move the point, so the
-/// second constraint need not be enforced).  False when the blend's real
-/// part is zero (x is then left as it is).
+/// The sum Σ sₖ σₖ of one vertex's four influences, each sign-aligned to its
+/// first non-zero-weight influence (r its real part, d its dual part); zero
+/// when every weight is 0.
 template <class T, class J>
-bool skin_one_dq(const T* x, const J* joints, const T* weights, const dual_quaternion<T>* bones, T* out) noexcept {
-  const T px = x[0], py = x[1], pz = x[2];
+void blend_one_dq(const J* joints, const T* weights, const dual_quaternion<T>* bones, quaternion<T>& r, quaternion<T>& d) noexcept {
   int first = 0;
   while (first < 4 && weights[first] == 0) ++first;
-  quaternion<T> r = quaternion<T>::zero(), d = quaternion<T>::zero();
+  r = quaternion<T>::zero();
+  d = quaternion<T>::zero();
   if (first < 4) {
     // Branch-free: a zero-weight slot reads the pivot's bone instead of its
     // own (whose index need not be valid) and adds it with weight 0; the
@@ -120,33 +117,86 @@ bool skin_one_dq(const T* x, const J* joints, const T* weights, const dual_quate
       d += s * b.dual;
     }
   }
-  // With r̂ = r/‖r‖ and d̂ = d/‖r‖ every term of the formula is a product of
-  // two of them: scale once by 1/‖r‖² instead of normalizing (no square
-  // root; as fast as the Eigen loop of bench/native/rigid_bench.cpp).  Blends
-  // of unit bones with weights up to 2³² in sum take that path; tiny or huge
-  // ones (and NaN) are normalized first, so no product under- or overflows.
+}
+
+// With r̂ = r/‖r‖ and d̂ = d/‖r‖ every term of the formula is a product of
+// two of them: scale once by 1/‖r‖² instead of normalizing (no square
+// root; as fast as the Eigen loop of bench/native/rigid_bench.cpp).  Blends
+// of unit bones with weights up to 2³² in sum take that path; tiny or huge
+// ones (and NaN) are normalized first, so no product under- or overflows.
+template <class T> constexpr bool blend_norm_in_range(T n2) noexcept {
+  return n2 >= std::numeric_limits<T>::min() && n2 <= T(4294967296.0);
+}
+
+/// Kavan's formula on the unnormalized blend (r, d), n2 = ‖r‖² (see skin_one_dq).
+template <class T>
+constexpr vec3<T> move_by_blend(const vec3<T>& p, const quaternion<T>& r, const quaternion<T>& d, T n2) noexcept {
+  const T inv2 = T(1) / n2;
+  const vec3<T> rv{r.x, r.y, r.z}, dv{d.x, d.y, d.z};
+  const T rw = r.w, dw = d.w;
+  return p + (T(2) * inv2) * (cross(rv, cross(rv, p) + rw * p) + (rw * dv - dw * rv + cross(rv, dv)));
+}
+
+/// DLB of one vertex's four influences, aligned to its first non-zero-weight
+/// influence, applied to x with Kavan's formula on the unnormalized blend
+/// (r, d): x' = x + 2 r̂ᵥ × (r̂ᵥ × x + r̂_w x) + 2 (r̂_w d̂ᵥ − d̂_w r̂ᵥ + r̂ᵥ × d̂ᵥ),
+/// r̂ = r/‖r‖, d̂ = d/‖r‖ (d's part along r does not move the point, so the
+/// second constraint need not be enforced).  False when the blend's real
+/// part is zero (x is then left as it is).
+template <class T, class J>
+bool skin_one_dq(const T* x, const J* joints, const T* weights, const dual_quaternion<T>* bones, T* out) noexcept {
+  const vec3<T> p{x[0], x[1], x[2]};
+  quaternion<T> r, d;
+  blend_one_dq(joints, weights, bones, r, d);
   T n2 = squared_norm(r);
-  if (!(n2 >= std::numeric_limits<T>::min() && n2 <= T(4294967296.0))) {
+  if (!blend_norm_in_range(n2)) {
     const T n = norm(r);
     if (!(n > 0)) {
-      out[0] = px;
-      out[1] = py;
-      out[2] = pz;
+      out[0] = p.x;
+      out[1] = p.y;
+      out[2] = p.z;
       return false;
     }
     r = r / n;
     d = d / n;
     n2 = 1;
   }
-  const T inv2 = T(1) / n2;
-  const vec3<T> rv{r.x, r.y, r.z}, dv{d.x, d.y, d.z};
-  const T rw = r.w, dw = d.w;
-  const vec3<T> p{px, py, pz};
-  const vec3<T> moved = p + (T(2) * inv2) * (cross(rv, cross(rv, p) + rw * p) + (rw * dv - dw * rv + cross(rv, dv)));
+  const vec3<T> moved = move_by_blend(p, r, d, n2);
   out[0] = moved.x;
   out[1] = moved.y;
   out[2] = moved.z;
   return true;
+}
+
+/// skin_one_dq for `block` vertices at once, bit for bit: the blends one by
+/// one, then Kavan's formula (a division and ~40 operations) over
+/// structure-of-arrays locals, a loop the compiler vectorizes.  A block with
+/// a blend off the fast path takes skin_one_dq vertex by vertex.
+template <class T, class J>
+void skin_block_dq(const T* x, const J* joints, const T* weights, const dual_quaternion<T>* bones, T* out) noexcept {
+  constexpr std::size_t block = 8;
+  T rw[block], rx[block], ry[block], rz[block], dw[block], dx[block], dy[block], dz[block], n2[block];
+  T px[block], py[block], pz[block];
+  bool fast = true;
+  for (std::size_t j = 0; j < block; ++j) {
+    quaternion<T> r, d;
+    blend_one_dq(joints + 4 * j, weights + 4 * j, bones, r, d);
+    rw[j] = r.w, rx[j] = r.x, ry[j] = r.y, rz[j] = r.z;
+    dw[j] = d.w, dx[j] = d.x, dy[j] = d.y, dz[j] = d.z;
+    n2[j] = squared_norm(r);
+    fast &= blend_norm_in_range(n2[j]);
+    px[j] = x[3 * j], py[j] = x[3 * j + 1], pz[j] = x[3 * j + 2];
+  }
+  if (!fast) {
+    for (std::size_t j = 0; j < block; ++j) skin_one_dq(x + 3 * j, joints + 4 * j, weights + 4 * j, bones, out + 3 * j);
+    return;
+  }
+  for (std::size_t j = 0; j < block; ++j) {
+    const vec3<T> m = move_by_blend(vec3<T>{px[j], py[j], pz[j]}, quaternion<T>::from_wxyz(rw[j], rx[j], ry[j], rz[j]),
+                                    quaternion<T>::from_wxyz(dw[j], dx[j], dy[j], dz[j]), n2[j]);
+    px[j] = m.x, py[j] = m.y, pz[j] = m.z;
+  }
+  for (std::size_t j = 0; j < block; ++j) out[3 * j] = px[j], out[3 * j + 1] = py[j], out[3 * j + 2] = pz[j];
 }
 
 template <class T, class J>
@@ -217,7 +267,10 @@ result<std::size_t> check_skinning_input(const T* positions, const J* joints, co
 template <class T, class J>
 void skin_dual_quaternion(const T* positions, const J* joints, const T* weights, std::size_t n_vertices,
                           const dual_quaternion<T>* bones, T* out) noexcept {
-  for (std::size_t v = 0; v < n_vertices; ++v) detail::skin_one_dq(positions + 3 * v, joints + 4 * v, weights + 4 * v, bones, out + 3 * v);
+  std::size_t v = 0;
+  for (const std::size_t blocks_end = n_vertices - n_vertices % 8; v < blocks_end; v += 8)
+    detail::skin_block_dq(positions + 3 * v, joints + 4 * v, weights + 4 * v, bones, out + 3 * v);
+  for (; v < n_vertices; ++v) detail::skin_one_dq(positions + 3 * v, joints + 4 * v, weights + 4 * v, bones, out + 3 * v);
 }
 
 /// Linear blend skinning of n vertices: out[v] = Σ wₖ Mₖ positions[v] / Σ wₖ
