@@ -268,8 +268,10 @@ template <class T, class J>
 void skin_dual_quaternion(const T* positions, const J* joints, const T* weights, std::size_t n_vertices,
                           const dual_quaternion<T>* bones, T* out) noexcept {
   std::size_t v = 0;
+#if !defined(__wasm__)  // (the wasm build of the rigid kernels is not vectorized: there the blocks measured 5 % slower)
   for (const std::size_t blocks_end = n_vertices - n_vertices % 8; v < blocks_end; v += 8)
     detail::skin_block_dq(positions + 3 * v, joints + 4 * v, weights + 4 * v, bones, out + 3 * v);
+#endif
   for (; v < n_vertices; ++v) detail::skin_one_dq(positions + 3 * v, joints + 4 * v, weights + 4 * v, bones, out + 3 * v);
 }
 
