@@ -59,6 +59,7 @@
 #include <type_traits>
 
 #include "algebra.hpp"
+#include "detail/interleaved3.hpp"
 #include "detail/lane_sqrt.hpp"
 #include "detail/quaternion_register.hpp"
 #include "detail/slerp_block.hpp"
@@ -141,7 +142,28 @@ void rotate_vectors(const quaternion<T>& q, const T* vectors_in, T* vectors_out,
   // (Locals: no reload of q after each store to vectors_out, which could alias it.)
   const vec3<T> u{q.x, q.y, q.z}, u2 = T(2) * u;
   const T w2 = T(2) * q.w;
-  for (std::size_t i = 0; i < n; ++i) {
+  std::size_t i = 0;
+#if defined(QUATKIT_DETAIL_INTERLEAVED3)
+  // The same, for a register of vectors at a time (detail/interleaved3.hpp).
+  // Not floats in WebAssembly, where clang's own loop measured faster.
+#if defined(__wasm__)
+  constexpr bool in_registers = std::is_same_v<T, double>;
+#else
+  constexpr bool in_registers = std::is_same_v<T, float> || std::is_same_v<T, double>;
+#endif
+  if constexpr (in_registers) {
+    constexpr std::size_t w = detail::interleaved3_width<T>;
+    for (const std::size_t blocks_end = n - n % w; i < blocks_end; i += w) {
+      detail::lanes3<T> x, y, z;
+      detail::deinterleave3(vectors_in + 3 * i, x, y, z);
+      const detail::lanes3<T> cx = u.y * z - u.z * y, cy = u.z * x - u.x * z, cz = u.x * y - u.y * x;
+      const detail::lanes3<T> ox = x + w2 * cx + (u2.y * cz - u2.z * cy), oy = y + w2 * cy + (u2.z * cx - u2.x * cz),
+                              oz = z + w2 * cz + (u2.x * cy - u2.y * cx);
+      detail::interleave3(ox, oy, oz, vectors_out + 3 * i);
+    }
+  }
+#endif
+  for (; i < n; ++i) {
     const vec3<T> v = detail::load_vec3(vectors_in + 3 * i);
     const vec3<T> c = cross(u, v);
     detail::store_vec3(vectors_out + 3 * i, v + w2 * c + cross(u2, c));
