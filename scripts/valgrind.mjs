@@ -36,7 +36,9 @@ export async function valgrindSuite({ jobs = 2 } = {}) {
     console.error('[quatkit] build/native is missing: run `node scripts/native.mjs` (or npm test) first');
     return 1;
   }
-  const exes = readdirSync(dir).filter((f) => /^test_\w+$/.test(f)).map((f) => path.join(dir, f)).sort();
+  // Not test_batch_native: it is built for this machine (-march=native), and
+  // valgrind does not emulate AVX-512.
+  const exes = readdirSync(dir).filter((f) => /^test_\w+$/.test(f) && !f.endsWith('_native')).map((f) => path.join(dir, f)).sort();
   console.log(`\n[quatkit] valgrind memcheck over ${exes.length} Catch2 executables (${jobs} at a time)`);
   const queue = [...exes];
   const results = [];
