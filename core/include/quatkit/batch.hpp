@@ -51,7 +51,12 @@
 // and a switch picks one.  Loops are plain counted loops over plain arrays,
 // with no virtual calls and no per-element branch on the layout, so the
 // compiler can vectorize them and a later SIMD version can replace a body
-// without touching the interface.
+// without touching the interface.  Where the compiler's own vectorization was
+// measured slower than Eigen's or GLM's loops, a body holds a quaternion, eight
+// matrix entries or a register of vectors in SIMD registers through GCC/Clang
+// vector extensions (detail/quaternion_register.hpp, detail/interleaved3.hpp,
+// detail/lane_sqrt.hpp; no flag needed, as wide as the target allows), still
+// performing the scalar function's operations in its order (bench/notes.md).
 #pragma once
 
 #include <cstddef>
