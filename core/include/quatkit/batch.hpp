@@ -247,7 +247,7 @@ void normalize(const T* in, T* out, std::size_t n, component_order order) noexce
   detail::with_layout(order, [=](auto lay) noexcept {
     using L = decltype(lay);
     std::size_t i = 0;
-#if defined(QUATKIT_DETAIL_LANE_SQRT)
+#if defined(QUATKIT_DETAIL_LANE_SQRT) && defined(QUATKIT_DETAIL_QUATERNION_REGISTER)
     // `normalized`'s common path (a sum of squares in the normal range), for
     // a block of lanes at once: its roots and divisions in one vector
     // instruction each instead of one per element; a block with any other
