@@ -50,7 +50,7 @@ list(TRANSFORM quatkit_wasm_js_outputs PREPEND "${QUATKIT_WASM_DIST}/")
 add_custom_command(
   OUTPUT ${quatkit_wasm_js_outputs}
   COMMAND "${QUATKIT_NODE}" "${CMAKE_CURRENT_SOURCE_DIR}/bundle.mjs" "${CMAKE_CURRENT_SOURCE_DIR}/js" "${QUATKIT_WASM_DIST}"
-  DEPENDS ${quatkit_wasm_js_paths} bundle.mjs
+  DEPENDS ${quatkit_wasm_js_paths} bundle.mjs line_breaks.mjs
   COMMENT "Bundling wasm/js/ into the entries of ${QUATKIT_WASM_DIST}"
   VERBATIM)
 add_custom_target(quatkit_wasm_js ALL DEPENDS ${quatkit_wasm_js_outputs})

@@ -8,8 +8,10 @@
 // and its own copy of the boundary modules (validate.js, heap_arrays.js,
 // errors.js, …: an area entry loads nothing of the main one).  One request per
 // entry instead of twenty in a browser without a bundler.  Minified
-// (compressed, local names shortened, class names kept) but not onto one line: an uncaught error prints
-// its line of the bundle, which stays short; and each file has a source map
+// (compressed, local names shortened, class names kept, no whitespace: 1.8 KB
+// gzipped less) but not onto one line: an uncaught error prints its line of
+// the bundle, so line_breaks.mjs breaks the lines at statements, declarators
+// and properties, where a break cannot change the code; and each file has a source map
 // (with the sources inside) that points the stack at wasm/js/*.js under
 // `node --enable-source-maps` and in browser devtools.  The Emscripten glue
 // (quatkit*_*.mjs) stays a separate file, loaded on demand by the loader.
@@ -21,6 +23,8 @@
 // dist names).
 import { copyFile, readdir, readFile, rm, writeFile } from 'node:fs/promises';
 import path from 'node:path';
+
+import { breakLines } from './line_breaks.mjs';
 
 const [jsDir, distDir] = process.argv.slice(2).map((p) => path.resolve(p));
 
@@ -90,7 +94,7 @@ if (rolldown === null) {
       minify: {
         compress: { keepNames: { function: false, class: true } },
         mangle,
-        codegen: { removeWhitespace: false },
+        codegen: { removeWhitespace: true },
       },
       comments: false,
       sourcemap: true,
@@ -100,7 +104,14 @@ if (rolldown === null) {
     await bundle.close();
     const made = output.filter((o) => o.type === 'chunk');
     if (made.length !== 1) throw new Error(`bundle: expected one chunk for ${source}, got ${made.map((o) => o.fileName).join(', ')}`);
-    for (const item of output) await writeFile(path.join(distDir, item.fileName), item.type === 'chunk' ? item.code : item.source);
+    // One line without whitespace, then a line per statement (line_breaks.mjs).
+    const mapAsset = output.find((o) => o.type === 'asset' && o.fileName === `${file}.map`);
+    if (mapAsset === undefined) throw new Error(`bundle: no source map for ${file}`);
+    const broken = breakLines(made[0].code, JSON.parse(String(mapAsset.source)));
+    for (const item of output) {
+      const text = item === made[0] ? broken.code : item === mapAsset ? JSON.stringify(broken.map) : item.type === 'chunk' ? item.code : item.source;
+      await writeFile(path.join(distDir, item.fileName), text);
+    }
     exportNames.set(file, made[0].exports);
   }
 }

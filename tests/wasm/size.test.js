@@ -7,17 +7,19 @@
 // (dist/motion.js, quatkit_motion_*.wasm / .mjs), each with its own guard. The SIMD set is
 // what current engines load; the scalar set is the fallback. Both must stay
 // under 62 KB (62,000 bytes): a guard against growth. The issue's target is
-// 60 KB, which this build meets (59.5 KB; 66.5 before libm's sin, cos, atan2,
-// exp and log became the engine's Math, wasm/src/js_math.c, and the exports
-// behind the JS fast paths were built for size; 82.0 before the text
-// conversions left the C library): the .wasm is 38.9 KB — more than a third
-// of its code the -O3 batch kernels (at -Os they are 3-18x slower) and the
-// single operations still in wasm (1.4-2.4x slower at -Oz), the rest the
-// core's other functions and the error messages (9 KB, 2 KB gzipped) — the
-// glue 2.7 KB and our JS 17.9 KB (every argument read once, brand-checked
-// heap arrays, the single operations' arithmetic, slerp and nlerp transcribed for
-// speed, messages naming each argument). `node scripts/wasm-size-report.mjs`
-// lists the .wasm's bytes per function and origin.
+// 60 KB, which this build meets (59.7 KB with the batch kernels of
+// batch_algebra.hpp / batch_conversions.hpp, 2.1 KB; 66.5 before libm's sin,
+// cos, atan2, exp and log became the engine's Math, wasm/src/js_math.c, the
+// exports behind the JS fast paths were built for size and the bundles lost
+// their whitespace, wasm/line_breaks.mjs; 82.0 before the text conversions
+// left the C library): the .wasm is 40.1 KB — more than a third of its code
+// the -O3 batch kernels (at -Os they are 3-18x slower) and the single
+// operations still in wasm (1.4-2.4x slower at -Oz), the rest the core's
+// other functions and the error messages (9 KB, 2 KB gzipped) — the glue 2.7
+// KB and our JS 16.8 KB (every argument read once, brand-checked heap arrays,
+// the single operations' arithmetic, slerp and nlerp transcribed for speed,
+// messages naming each argument). `node scripts/wasm-size-report.mjs` lists
+// the .wasm's bytes per function and origin.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { existsSync, readdirSync, readFileSync } from 'node:fs';
@@ -72,11 +74,20 @@ for (const spec of entries) {
   }
 }
 
-// The issue's target for the default (SIMD) download, reported as a TODO while it is missed.
+// The issue's target for the default (SIMD) download: met, and held.
 const target = 60_000;
-const built = existsSync(path.join(dist, 'index.js'));
-const simdTotal = built ? download(entries[0], 'simd').total : Infinity;
-test(`the default download ≤ ${kb(target)} gzipped (the issue's target)`, { todo: built && simdTotal > target ? `missed: ${kb(simdTotal)}` : false }, () => {
+test(`the default download ≤ ${kb(target)} gzipped (the issue's target)`, () => {
   const { total } = download(entries[0], 'simd');
   assert.ok(total <= target, `${kb(total)} > ${kb(target)}`);
+});
+
+test("the README's table of the entries' downloads gives the measured sizes (SIMD build, ±0.3 KB)", () => {
+  const readme = readFileSync(fileURLToPath(new URL('../../README.md', import.meta.url)), 'utf8');
+  for (const spec of entries) {
+    const row = readme.split('\n').find((line) => line.startsWith(`| \`${spec.entry}\` |`));
+    assert.ok(row, `README.md has a row for ${spec.entry}`);
+    const stated = Number(row.match(/\| ([\d.]+) KB \|$/)?.[1]) * 1000;
+    const { total } = download(spec, 'simd');
+    assert.ok(Math.abs(stated - total) <= 300, `README.md says ${kb(stated)} for ${spec.entry}; measured ${kb(total)}`);
+  }
 });
