@@ -172,6 +172,47 @@ TEMPLATE_TEST_CASE("rotate_vectors by one quaternion equals rotate(q, v) for eac
   print_accuracy<T>("rotate_vectors_one_q", cmp.worst);
 }
 
+TEMPLATE_TEST_CASE("rotate_vectors by one quaternion past the raw arithmetic's domain (2w, 2u or 2(u x v) overflowing) is rotate's, infinities and NaN alike",
+                   "[batch][edge]", float, double) {
+  // The kernel once doubled w and u before its loop ((2w) c instead of
+  // w (2c)): the same bits inside the domain, not where a doubling overflows
+  // (found by tests/fuzz/fuzz_batch).  n = 37 covers the register blocks of
+  // every width and a scalar tail.
+  using T = TestType;
+  const T big = std::numeric_limits<T>::max() / T(1.5);  // 2·big overflows, big does not
+  const T tiny = std::numeric_limits<T>::min() * T(1 << 20);
+  struct edge {
+    quaternion<T> q;
+    vec3<T> v;
+  };
+  const edge edges[] = {
+      {quaternion<T>::from_wxyz(big, 0, 0, tiny), {1, 2, 3}},  // 2w overflows
+      {quaternion<T>::from_wxyz(T(0.5), 0, 0, 1), {0, big, 0}},  // 2(u x v) overflows
+      {quaternion<T>::from_wxyz(T(0.5), big, 0, 0), {0, tiny, 1}},  // 2u overflows
+      {quaternion<T>::from_wxyz(0, big, big, 0), {1, -1, tiny}},
+  };
+  const std::size_t n = 37;
+  for (const edge& e : edges) {
+    CAPTURE(e.q.w, e.q.x, e.q.y, e.q.z, e.v.x, e.v.y, e.v.z);
+    std::vector<T> in(3 * n), out(3 * n);
+    for (std::size_t i = 0; i < n; ++i) {
+      in[3 * i] = e.v.x;
+      in[3 * i + 1] = e.v.y;
+      in[3 * i + 2] = e.v.z;
+    }
+    rotate_vectors(e.q, in.data(), out.data(), n);
+    const vec3<T> want = rotate(e.q, e.v);
+    const T w3[3] = {want.x, want.y, want.z};
+    for (std::size_t i = 0; i < 3 * n; ++i) {
+      const T got = out[i], expected = w3[i % 3];
+      CAPTURE(i, got, expected);
+      CHECK(std::isnan(got) == std::isnan(expected));
+      CHECK(std::isinf(got) == std::isinf(expected));
+      if (bit_exact && !std::isnan(got)) CHECK(same_bits(got, expected));
+    }
+  }
+}
+
 TEMPLATE_TEST_CASE("rotate_vectors with one quaternion per vector equals rotate(q_i, v_i)", "[batch]", float, double) {
   using T = TestType;
   quatkit_test::rng r(0xB47C4002);

@@ -138,15 +138,14 @@ template <class T> constexpr void store_vec3(T* p, const vec3<T>& v) noexcept {
 /// @endcode
 template <class T>
 void rotate_vectors(const quaternion<T>& q, const T* vectors_in, T* vectors_out, std::size_t n) noexcept {
-  // rotate's v + w t + u × t with t = 2 (u × v), as v + (2w) c + (2u) × c
-  // with c = u × v: the same products, rounded alike (doubling is exact, so
-  // (2w) c = w (2c) and (2u) × c = u × (2c) bit for bit), with the doubling
-  // of u and w hoisted out of the loop: 3 multiplies fewer per vector.  (Past
-  // the raw arithmetic's domain, where 2c overflows, the two may differ in
-  // which entries are infinite or NaN.)
+  // rotate's v + w t + u × t with t = 2 (u × v), operation for operation
+  // (t as c + c, the same exact doubling).  Not (2w) c + (2u) × c with the
+  // doubling hoisted out of the loop: 3 multiplies fewer, but where 2w, 2u or
+  // 2c overflows it differs from rotate in which entries are infinite or NaN
+  // (found by tests/fuzz/fuzz_batch).
   // (Locals: no reload of q after each store to vectors_out, which could alias it.)
-  const vec3<T> u{q.x, q.y, q.z}, u2 = T(2) * u;
-  const T w2 = T(2) * q.w;
+  const vec3<T> u{q.x, q.y, q.z};
+  const T qw = q.w;
   std::size_t i = 0;
 #if defined(QUATKIT_DETAIL_INTERLEAVED3)
   // The same, for a register of vectors at a time (detail/interleaved3.hpp).
@@ -162,16 +161,17 @@ void rotate_vectors(const quaternion<T>& q, const T* vectors_in, T* vectors_out,
       detail::lanes3<T> x, y, z;
       detail::deinterleave3(vectors_in + 3 * i, x, y, z);
       const detail::lanes3<T> cx = u.y * z - u.z * y, cy = u.z * x - u.x * z, cz = u.x * y - u.y * x;
-      const detail::lanes3<T> ox = x + w2 * cx + (u2.y * cz - u2.z * cy), oy = y + w2 * cy + (u2.z * cx - u2.x * cz),
-                              oz = z + w2 * cz + (u2.x * cy - u2.y * cx);
+      const detail::lanes3<T> tx = cx + cx, ty = cy + cy, tz = cz + cz;
+      const detail::lanes3<T> ox = x + qw * tx + (u.y * tz - u.z * ty), oy = y + qw * ty + (u.z * tx - u.x * tz),
+                              oz = z + qw * tz + (u.x * ty - u.y * tx);
       detail::interleave3(ox, oy, oz, vectors_out + 3 * i);
     }
   }
 #endif
   for (; i < n; ++i) {
     const vec3<T> v = detail::load_vec3(vectors_in + 3 * i);
-    const vec3<T> c = cross(u, v);
-    detail::store_vec3(vectors_out + 3 * i, v + w2 * c + cross(u2, c));
+    const vec3<T> c = cross(u, v), t = c + c;
+    detail::store_vec3(vectors_out + 3 * i, v + qw * t + cross(u, t));
   }
 }
 
