@@ -177,6 +177,29 @@ export function dataset(op, Kind, n) {
   return { op, Kind, n, q, a, b, expected, out: new Kind(so * n) };
 }
 
+/**
+ * toEuler's error, as the rotation its angles give against q (the largest
+ * component difference up to sign): angles compared one by one are
+ * ill-conditioned near gimbal lock (there only a sum or difference is
+ * determined; two correct formulas then differ by ~1e-16 / cos b — 2.5e-13
+ * in Chromium at 10⁶ random inputs, for quatkit and three.js alike), the
+ * rotation they describe is not.
+ */
+function eulerRotationError(angles, quats) {
+  let e = 0;
+  const back = new Float64Array(4);
+  for (let i = 0; 3 * i < angles.length; ++i) {
+    ref.fromEuler(angles, 3 * i, back, 0);
+    const unit = ref.unit(quats, 4 * i);
+    const s = back[3] * unit[3] + back[0] * unit[0] + back[1] * unit[1] + back[2] * unit[2] < 0 ? -1 : 1;
+    for (let m = 0; m < 4; ++m) {
+      const d = Math.abs(back[m] - s * unit[m]);
+      if (!(d <= e)) e = Number.isNaN(d) ? Infinity : d;
+    }
+  }
+  return e;
+}
+
 function maxError(out, expected, anySign = false) {
   let e = 0;
   for (let k = 0; k < expected.length; ++k) {
@@ -539,9 +562,10 @@ export async function runJsBench({
 } = {}) {
   const qk = await createQuatkit();
   const rows = [];
-  const record = async (row, run, result, expected, elements) => {
+  const record = async (row, run, result, expected, elements, inputs) => {
     run();
-    const error = maxError(result(), expected, row.group === 'batch' && signFree.has(row.op));
+    const error = row.group === 'batch' && row.op === 'toEuler' ? eulerRotationError(result(), inputs)
+      : maxError(result(), expected, row.group === 'batch' && signFree.has(row.op));
     const timing = check ? {} : measure(run, elements, reps, clock);
     const r = { ...row, ...timing, error, bound: bound(row.lib, row.kind) };
     rows.push(r);
@@ -559,7 +583,7 @@ export async function runJsBench({
         for (const [lib, make] of libs) {
           const c = make();
           d.out.fill(NaN);
-          await record({ group: 'batch', op, kind, n, lib }, c.run, c.result, d.expected, n);
+          await record({ group: 'batch', op, kind, n, lib }, c.run, c.result, d.expected, n, d.a);
           c.dispose?.();
         }
       }
