@@ -3,6 +3,13 @@
 // loops.c with Math.* imported directly, wrapped in a JS function, and musl's
 // compiled in, and counts where each differs from JS's Math on 10⁶ inputs;
 // jsloops(now) times the same loops in JS.
+/** The median of 9 timings of f(...a), in ns per each of its n iterations (now() in ms). */
+function medianNs(now, n, f, ...a) {
+  const ts = [];
+  for (let r = 0; r < 9; ++r) { const t0 = now(); f(...a); ts.push((now() - t0) * 1e6 / n); }
+  ts.sort((p, q) => p - q);
+  return ts[4].toFixed(2);
+}
 async function microbench(bytes, now) {
   const lines = [];
   const direct = { m_sin: Math.sin, m_cos: Math.cos, m_atan2: Math.atan2, m_exp: Math.exp, m_log: Math.log };
@@ -14,12 +21,7 @@ async function microbench(bytes, now) {
   }
   const D = await inst(direct), W = await inst(wrapped);
   const N = 1e6;
-  function time(f, ...a) {
-    const ts = [];
-    for (let r = 0; r < 9; ++r) { const t0 = now(); f(...a); ts.push((now() - t0) * 1e6 / N); }
-    ts.sort((p, q) => p - q);
-    return ts[4].toFixed(2);
-  }
+  const time = (f, ...a) => medianNs(now, N, f, ...a);
   for (const [name, x0, step] of [['sin', 0.1, 1e-6], ['atan2', 0.1, 1e-6], ['sincos', 0.1, 1e-6], ['sin', 1, 1e-3]]) {
     lines.push(`${name} x0=${x0}: direct import ${time(D['loop_js_' + name], x0, step, N)} ns, wrapped import ${time(W['loop_js_' + name], x0, step, N)} ns, musl in wasm ${time(D['loop_musl_' + name], x0, step, N)} ns`);
   }
@@ -57,12 +59,7 @@ async function microbench(bytes, now) {
 }
 function jsloops(now) {
   const N = 1e6;
-  function time(f, ...a) {
-    const ts = [];
-    for (let r = 0; r < 9; ++r) { const t0 = now(); f(...a); ts.push((now() - t0) * 1e6 / N); }
-    ts.sort((p, q) => p - q);
-    return ts[4].toFixed(2);
-  }
+  const time = (f, ...a) => medianNs(now, N, f, ...a);
   function sinLoop(x, step, n) { let s = 0; for (let i = 0; i < n; ++i) { s += Math.sin(x); x += step; } return s; }
   function atan2Loop(x, step, n) { let s = 0; for (let i = 0; i < n; ++i) { s += Math.atan2(x, 1.5 - x); x += step; } return s; }
   function sincosLoop(x, step, n) { let s = 0; for (let i = 0; i < n; ++i) { s += Math.sin(x) * Math.cos(x); x += step; } return s; }

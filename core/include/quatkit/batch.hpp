@@ -120,6 +120,22 @@ template <class T> constexpr void store_vec3(T* p, const vec3<T>& v) noexcept {
   p[2] = v.z;
 }
 
+/// vectors_out[i] = rotation(quats[i], vectors_in[i]) for i < n, the
+/// quaternions in `order`: the loop of rotate_vectors (per element) and
+/// rotate_vectors_inverse (batch_algebra.hpp).
+template <class T, class Rotation>
+void rotate_each(const T* quats, const T* vectors_in, T* vectors_out, std::size_t n, component_order order,
+                 Rotation rotation) noexcept {
+  with_layout(order, [=](auto lay) noexcept {
+    using L = decltype(lay);
+    for (std::size_t i = 0; i < n; ++i) {
+      const quaternion<T> q = L::load(quats + 4 * i);
+      const vec3<T> v = load_vec3(vectors_in + 3 * i);
+      store_vec3(vectors_out + 3 * i, rotation(q, v));
+    }
+  });
+}
+
 }  // namespace detail
 
 /// Rotates n vectors by one quaternion: vectors_out[i] = rotate(q, vectors_in[i]),
@@ -181,14 +197,8 @@ void rotate_vectors(const quaternion<T>& q, const T* vectors_in, T* vectors_out,
 /// vectors_in is allowed; vectors_out must not overlap quats.
 template <class T>
 void rotate_vectors(const T* quats, const T* vectors_in, T* vectors_out, std::size_t n, component_order order) noexcept {
-  detail::with_layout(order, [=](auto lay) noexcept {
-    using L = decltype(lay);
-    for (std::size_t i = 0; i < n; ++i) {
-      const quaternion<T> q = L::load(quats + 4 * i);
-      const vec3<T> v = detail::load_vec3(vectors_in + 3 * i);
-      detail::store_vec3(vectors_out + 3 * i, quatkit::rotate(q, v));
-    }
-  });
+  detail::rotate_each(quats, vectors_in, vectors_out, n, order,
+                      [](const quaternion<T>& q, const vec3<T>& v) noexcept { return quatkit::rotate(q, v); });
 }
 
 /// The Hamilton products out[i] = a[i] * b[i] (as rotations: b[i] first, then

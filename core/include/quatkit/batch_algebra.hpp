@@ -116,14 +116,8 @@ void rotate_vectors_inverse(const quaternion<T>& q, const T* vectors_in, T* vect
 /// @endcode
 template <class T>
 void rotate_vectors_inverse(const T* quats, const T* vectors_in, T* vectors_out, std::size_t n, component_order order) noexcept {
-  detail::with_layout(order, [=](auto lay) noexcept {
-    using L = decltype(lay);
-    for (std::size_t i = 0; i < n; ++i) {
-      const quaternion<T> q = L::load(quats + 4 * i);
-      const vec3<T> v = detail::load_vec3(vectors_in + 3 * i);
-      detail::store_vec3(vectors_out + 3 * i, quatkit::rotate_inverse(q, v));
-    }
-  });
+  detail::rotate_each(quats, vectors_in, vectors_out, n, order,
+                      [](const quaternion<T>& q, const vec3<T>& v) noexcept { return quatkit::rotate_inverse(q, v); });
 }
 
 /// out[i] = angular_distance(a[i], b[i]): the angle in [0, π] of the
