@@ -76,11 +76,11 @@ set(quatkit_wasm_math_library "${CMAKE_CURRENT_SOURCE_DIR}/src/js_math.lib.js")
 # Per source, after the build type's -O3.  (Not a target-wide -Oz: emcc keeps
 # the size level of any -Oz it sees, so a later -O3 would not undo it.)
 set_source_files_properties(${quatkit_wasm_hot_sources} PROPERTIES COMPILE_OPTIONS -O3)
-# The batch kernels but slerp_pairs: vectorized as well without unrolling
-# (same speed, measured), 1 KB gzipped smaller.  slerp_pairs's polynomial
-# body (src/batch_slerp.cpp) is vectorized only once its short loops are
-# unrolled: 2-4x slower without.
-set_source_files_properties(src/batch.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-unroll-loops")
+# The batch kernels: vectorized as well without unrolling (same speed,
+# measured), 1 KB gzipped smaller.  slerp_pairs's polynomial body (src/batch_slerp.cpp)
+# too: its series and Newton steps are written out (detail/slerp_block.hpp),
+# which the vectorizer needs; unrolling added 2 KB of .wasm for no gain.
+set_source_files_properties(src/batch.cpp src/batch_slerp.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-unroll-loops")
 # The kernels of batch_algebra.hpp and batch_conversions.hpp, one loop through double scratch (see
 # src/batch_kernels.cpp): not vectorized (0.5 KB gzipped less; the copies in and out gain little).
 set_source_files_properties(src/batch_kernels.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-unroll-loops;-fno-vectorize;-fno-slp-vectorize")

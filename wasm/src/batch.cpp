@@ -1,15 +1,14 @@
 // Raw exports: batch kernels over arrays in the wasm heap (pointers from JS), float and
 // double, both component orders (0 = wxyz, 1 = xyzw).  Thin: each export is
 // one call into core/include/quatkit/batch.hpp, then a finiteness scan of its
-// output (batch_scan.hpp).  slerp_pairs is in batch_slerp.cpp: these kernels
-// are built without loop unrolling (wasm/CMakeLists.txt), which its
-// polynomial body needs.
+// output (batch_scan.hpp).  slerp_pairs is in batch_slerp.cpp.
 #include <emscripten/emscripten.h>
 
 #include <cstddef>
 
 #include <quatkit/batch.hpp>
 
+#include "batch_normalize.hpp"
 #include "batch_scan.hpp"
 
 using namespace quatkit_wasm;
@@ -35,7 +34,7 @@ using namespace quatkit_wasm;
   }                                                                                                          \
   EMSCRIPTEN_KEEPALIVE int qk_normalize_##suffix(const T* in, T* out, std::size_t n, int o) {                \
     return scanned(out, n, 4, [&](std::size_t i, std::size_t m) {                                            \
-      quatkit::normalize(in + 4 * i, out + 4 * i, m, order_of(o));                                           \
+      normalize_kernel(in + 4 * i, out + 4 * i, m, order_of(o));                                             \
     });                                                                                                      \
   }                                                                                                          \
   EMSCRIPTEN_KEEPALIVE int qk_to_mat3_##suffix(const T* q, T* out, std::size_t n, int o) {                   \

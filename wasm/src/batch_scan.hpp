@@ -42,7 +42,9 @@ template <class T> quatkit::quaternion<T> load(const T* q, int order) noexcept {
 /// without a branch or a float compare: ((bits & e) ^ e) − 1 has its top bit
 /// set exactly when the field is all ones), then the exact search only where
 /// that found something.
-template <class T> long first_non_finite(const T* p, std::size_t n, std::size_t stride) noexcept {
+/// Out of line: one copy per type for all the batch exports (inlined into
+/// each, the copies were 1.3 KB of the gzipped .wasm).
+template <class T> __attribute__((noinline)) long first_non_finite(const T* p, std::size_t n, std::size_t stride) noexcept {
   using U = std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>;
   constexpr U exponent = sizeof(T) == 4 ? U(0x7F800000u) : U(0x7FF0000000000000ull);
   constexpr int top = 8 * sizeof(T) - 1;

@@ -1,8 +1,7 @@
 // Raw exports: slerp_pairs over arrays in the wasm heap (pointers from JS),
 // float and double, both component orders (0 = wxyz, 1 = xyzw), one t or
-// one per pair.  As batch.cpp (one core call, then the output scan), in a
-// file of its own: its polynomial body is vectorized only once its short
-// constant loops are unrolled, which the other kernels are built without.
+// one per pair.  As batch.cpp (one core call, then the output scan), and
+// built as it is (wasm/CMakeLists.txt).
 #include <emscripten/emscripten.h>
 
 #include <cstddef>

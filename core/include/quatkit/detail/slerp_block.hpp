@@ -66,12 +66,17 @@ template <class T, slerp_block_kind S, int K> struct slerp_block_coefficients {
   }
 };
 
-/// Σ_{k<K} c_k x^k by Horner, with constant coefficients.
-template <class T, slerp_block_kind S, int K> inline T slerp_block_series(T x) noexcept {
+/// Σ_{k<K} c_k x^k by Horner, with constant coefficients:
+/// (…(c_{K−1} x + c_{K−2}) x + …) x + c_0, written out by the template (so the
+/// loop over elements around it is straight-line code that vectorizes with
+/// loop unrolling off, as the WebAssembly build compiles it).
+template <class T, slerp_block_kind S, int K, int k = 0> inline T slerp_block_series(T x) noexcept {
   static constexpr slerp_block_coefficients<T, S, K> p{};
-  T acc = p.c[K - 1];
-  for (int k = K - 2; k >= 0; --k) acc = acc * x + p.c[k];
-  return acc;
+  if constexpr (k == K - 1) {
+    return p.c[K - 1];
+  } else {
+    return slerp_block_series<T, S, K, k + 1>(x) * x + p.c[k];
+  }
 }
 
 /// atan(u)/u for |u| ≤ tan(π/16), in u².
@@ -91,18 +96,21 @@ template <class T> T slerp_block_cos(T x2) noexcept {
 /// loop scalar wherever errno is on (GCC's and Clang's default on Linux), as
 /// it may call libm to set errno.  The classic bit-level first guess (within
 /// 3.5 %), then Newton steps, each squaring the relative error (3 steps for
-/// float, 4 for double).  x = 0 gives a large finite value, so 0 · (1/√0) = 0.
+/// float, 4 for double; written out, as the series above).  x = 0 gives a
+/// large finite value, so 0 · (1/√0) = 0.
 template <class T> T slerp_block_rsqrt(T x) noexcept {
   using U = std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>;
   constexpr U magic = sizeof(T) == 4 ? U(0x5F375A86u) : U(0x5FE6EB50C7B537A9ull);
-  constexpr int steps = sizeof(T) == 4 ? 3 : 4;
   U bits;
   std::memcpy(&bits, &x, sizeof bits);
   bits = magic - (bits >> 1);
   T y;
   std::memcpy(&y, &bits, sizeof y);
   const T half_x = T(0.5) * x;
-  for (int k = 0; k < steps; ++k) y = y * (T(1.5) - half_x * y * y);
+  y = y * (T(1.5) - half_x * y * y);
+  y = y * (T(1.5) - half_x * y * y);
+  y = y * (T(1.5) - half_x * y * y);
+  if constexpr (sizeof(T) == 8) y = y * (T(1.5) - half_x * y * y);
   return y;
 }
 
@@ -121,6 +129,7 @@ template <class T> struct slerp_block_data {
   T bw[slerp_block_size], bx[slerp_block_size], by[slerp_block_size], bz[slerp_block_size];
   T tt[slerp_block_size];
   T ow[slerp_block_size], ox[slerp_block_size], oy[slerp_block_size], oz[slerp_block_size];
+  T kd0[slerp_block_size];  // an intermediate of slerp_block_compute
   flag bad[slerp_block_size];
 };
 
@@ -128,6 +137,17 @@ template <class T> struct slerp_block_data {
 /// block; returns non-zero if some element is flagged for the scalar slerp.
 /// Independent of the component order, so one copy serves both orders and
 /// both forms of t (the gathers and scatters around it are the small part).
+///
+/// In four loops over the block, each a stage of the one formula: per
+/// element it is one long chain of dependent operations (four Newton roots,
+/// three Horner series: in WebAssembly ~450 cycles of latency for ~130 of
+/// arithmetic per vector), which the processor overlaps across elements only
+/// as far as its reorder window reaches — one iteration of a single loop
+/// filled it.  Short stages overlap several elements each (in wasm 1.8x
+/// faster, bench/notes.md).  The stages pass their intermediates through the
+/// output arrays and `kd0`, and recompute the cheap normalized inputs and
+/// their sum and difference where needed: each value is computed by the same
+/// operations as in one loop, so the results are unchanged.
 template <class T> typename slerp_block_data<T>::flag slerp_block_compute(slerp_block_data<T>& s, std::size_t m) noexcept {
   using flag = typename slerp_block_data<T>::flag;
   constexpr T tiny = std::numeric_limits<T>::min(), huge = std::numeric_limits<T>::max();
@@ -135,6 +155,7 @@ template <class T> typename slerp_block_data<T>::flag slerp_block_compute(slerp_
   constexpr T switch1 = T(0.19891236737965800691), switch2 = T(0.66817863791929891999);
   constexpr T tan_pi8 = T(0.41421356237309504880), pi8 = T(0.39269908169872415481), pi4 = T(0.78539816339744830962);
   flag any_bad = 0;
+  // 1: the inputs' normalizing factors, ka into ow and kb (with the shortest arc's sign) into ox.
   for (std::size_t i = 0; i < m; ++i) {
     const T t = s.tt[i];
     const T aw = s.aw[i], ax = s.ax[i], ay = s.ay[i], az = s.az[i];
@@ -143,25 +164,53 @@ template <class T> typename slerp_block_data<T>::flag slerp_block_compute(slerp_
     const T sb = bw * bw + bx * bx + by * by + bz * bz;
     const T ka = slerp_block_rsqrt(sa), kb0 = slerp_block_rsqrt(sb);
     const T a0 = aw * ka, a1 = ax * ka, a2 = ay * ka, a3 = az * ka;
-    const T kb = a0 * bw + a1 * bx + a2 * by + a3 * bz < 0 ? -kb0 : kb0;  // the shortest arc
-    const T b0 = bw * kb, b1 = bx * kb, b2 = by * kb, b3 = bz * kb;
+    s.ow[i] = ka;
+    s.ox[i] = a0 * bw + a1 * bx + a2 * by + a3 * bz < 0 ? -kb0 : kb0;  // the shortest arc
+    // Strictly inside (0, 1): the endpoints go to the scalar path, which returns them bitwise.
+    const bool fast = (sa >= tiny) & (sa <= huge) & (sb >= tiny) & (sb <= huge) & (t > 0) & (t < 1);
+    s.bad[i] = fast ? flag(0) : flag(1);
+    any_bad |= s.bad[i];
+  }
+  // 2: 1/‖a+b‖ into oy, r = tan(θ/2) ∈ [0, 1] into oz.
+  for (std::size_t i = 0; i < m; ++i) {
+    const T ka = s.ow[i], kb = s.ox[i];
+    const T a0 = s.aw[i] * ka, a1 = s.ax[i] * ka, a2 = s.ay[i] * ka, a3 = s.az[i] * ka;
+    const T b0 = s.bw[i] * kb, b1 = s.bx[i] * kb, b2 = s.by[i] * kb, b3 = s.bz[i] * kb;
     const T s0 = a0 + b0, s1 = a1 + b1, s2 = a2 + b2, s3 = a3 + b3;
     const T d0 = b0 - a0, d1 = b1 - a1, d2 = b2 - a2, d3 = b3 - a3;
     const T ss = s0 * s0 + s1 * s1 + s2 * s2 + s3 * s3;  // ‖a+b‖² ∈ [2, 4] on the shortest arc
     const T dd = d0 * d0 + d1 * d1 + d2 * d2 + d3 * d3;  // ‖b−a‖² ∈ [0, 2]
     const T inv_ns = slerp_block_rsqrt(ss);
-    const T r = dd * slerp_block_rsqrt(dd) * inv_ns;  // tan(θ/2) ∈ [0, 1]; dd = 0 gives 0
+    s.oy[i] = inv_ns;
+    s.oz[i] = dd * slerp_block_rsqrt(dd) * inv_ns;  // dd = 0 gives 0
+  }
+  // 3: φ = (t − ½)θ into oz, (2t − 1)·atan(r)/r into kd0.
+  for (std::size_t i = 0; i < m; ++i) {
+    const T r = s.oz[i];
     const T tc = r > switch2 ? T(1) : r > switch1 ? tan_pi8 : T(0);
     const T c = r > switch2 ? pi4 : r > switch1 ? pi8 : T(0);
     const T u = (r - tc) / (T(1) + r * tc);
     const T pu = slerp_block_atanc(u * u);
     const T h = c + u * pu;                       // θ/2
     const T h_over_r = r > switch1 ? h / r : pu;  // atan(r)/r (below switch1, u = r): no 0/0 at r = 0
-    const T tau = 2 * t - 1;
-    const T phi = tau * h;  // (t − ½)θ, |φ| ≤ π/4
+    const T tau = 2 * s.tt[i] - 1;
+    s.oz[i] = tau * h;  // |φ| ≤ π/4
+    s.kd0[i] = tau * h_over_r;
+  }
+  // 4: the factors of a+b (cos φ/‖a+b‖, into oy) and of b−a (sin φ/‖b−a‖, into oz).
+  for (std::size_t i = 0; i < m; ++i) {
+    const T inv_ns = s.oy[i], phi = s.oz[i];
     const T phi2 = phi * phi;
-    const T km = slerp_block_cos(phi2) * inv_ns;
-    const T kd = tau * h_over_r * slerp_block_sinc(phi2) * inv_ns;  // sin φ/‖b−a‖
+    s.oy[i] = slerp_block_cos(phi2) * inv_ns;
+    s.oz[i] = s.kd0[i] * slerp_block_sinc(phi2) * inv_ns;
+  }
+  // 5: q = km (a+b) + kd (b−a), normalized.
+  for (std::size_t i = 0; i < m; ++i) {
+    const T ka = s.ow[i], kb = s.ox[i], km = s.oy[i], kd = s.oz[i];
+    const T a0 = s.aw[i] * ka, a1 = s.ax[i] * ka, a2 = s.ay[i] * ka, a3 = s.az[i] * ka;
+    const T b0 = s.bw[i] * kb, b1 = s.bx[i] * kb, b2 = s.by[i] * kb, b3 = s.bz[i] * kb;
+    const T s0 = a0 + b0, s1 = a1 + b1, s2 = a2 + b2, s3 = a3 + b3;
+    const T d0 = b0 - a0, d1 = b1 - a1, d2 = b2 - a2, d3 = b3 - a3;
     const T q0 = km * s0 + kd * d0, q1 = km * s1 + kd * d1, q2 = km * s2 + kd * d2, q3 = km * s3 + kd * d3;
     // ‖q‖² = 1 + ε with |ε| a few ulp: one Newton step from 1, (3 − ‖q‖²)/2, is
     // 1/‖q‖ to O(ε²), so the result is unit to ~1 ulp.
@@ -170,10 +219,6 @@ template <class T> typename slerp_block_data<T>::flag slerp_block_compute(slerp_
     s.ox[i] = q1 * kq;
     s.oy[i] = q2 * kq;
     s.oz[i] = q3 * kq;
-    // Strictly inside (0, 1): the endpoints go to the scalar path, which returns them bitwise.
-    const bool fast = (sa >= tiny) & (sa <= huge) & (sb >= tiny) & (sb <= huge) & (t > 0) & (t < 1);
-    s.bad[i] = fast ? flag(0) : flag(1);
-    any_bad |= s.bad[i];
   }
   return any_bad;
 }
