@@ -14,7 +14,9 @@
 //    for double, 5 / 6 for float), no range reduction;
 //  - sin φ/‖b−a‖ = (2t−1)·(atan r / r)·(sin φ / φ)/‖a+b‖, so θ → 0 divides by
 //    nothing small: identical and nearly identical pairs need no branch;
-//  - square roots are Newton reciprocal square roots (slerp_block_rsqrt);
+//  - square roots are Newton reciprocal square roots (slerp_block_rsqrt),
+//    except in WebAssembly, which has no errno: there the root instruction
+//    and a division, 1.2x faster (bench/notes.md), correctly rounded;
 //  - the shortest-arc flip of b is a select of ±1/‖b‖.
 // Elements outside that domain — t outside (0, 1) or NaN, an input whose
 // squared norm is zero, subnormal, huge or not finite — are recomputed with
@@ -99,6 +101,9 @@ template <class T> T slerp_block_cos(T x2) noexcept {
 /// float, 4 for double; written out, as the series above).  x = 0 gives a
 /// large finite value, so 0 · (1/√0) = 0.
 template <class T> T slerp_block_rsqrt(T x) noexcept {
+#if defined(__wasm__)
+  return T(1) / std::sqrt(x);  // x = 0 gives inf, only for elements flagged for the scalar slerp
+#else
   using U = std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>;
   constexpr U magic = sizeof(T) == 4 ? U(0x5F375A86u) : U(0x5FE6EB50C7B537A9ull);
   U bits;
@@ -112,6 +117,15 @@ template <class T> T slerp_block_rsqrt(T x) noexcept {
   y = y * (T(1.5) - half_x * y * y);
   if constexpr (sizeof(T) == 8) y = y * (T(1.5) - half_x * y * y);
   return y;
+#endif
+}
+/// √x for x ≥ 0: x · (1/√x), which is 0 for x = 0; in WebAssembly the root itself.
+template <class T> T slerp_block_sqrt(T x) noexcept {
+#if defined(__wasm__)
+  return std::sqrt(x);
+#else
+  return x * slerp_block_rsqrt(x);
+#endif
 }
 
 /// Elements per block: the structure-of-arrays scratch of one block (14
@@ -182,7 +196,7 @@ template <class T> typename slerp_block_data<T>::flag slerp_block_compute(slerp_
     const T dd = d0 * d0 + d1 * d1 + d2 * d2 + d3 * d3;  // ‖b−a‖² ∈ [0, 2]
     const T inv_ns = slerp_block_rsqrt(ss);
     s.oy[i] = inv_ns;
-    s.oz[i] = dd * slerp_block_rsqrt(dd) * inv_ns;  // dd = 0 gives 0
+    s.oz[i] = slerp_block_sqrt(dd) * inv_ns;  // dd = 0 gives 0
   }
   // 3: φ = (t − ½)θ into oz, (2t − 1)·atan(r)/r into kd0.
   for (std::size_t i = 0; i < m; ++i) {
