@@ -2,13 +2,13 @@
 // batch.cpp runs.  In the simd build, written with wasm SIMD: the core's
 // vector path is x86's (detail/lane_sqrt.hpp), and clang's own loop stays
 // scalar, one root and one division per element (normalized's branch to its
-// rare path), which bound it: 6.1 ns per double in Node, 4.3 ns per float.
+// rare path), which bound it: 6.1 ns per double in the package in Node.
 // Here two doubles' (four floats') squared norms sit side by side in one
 // register — the components transposed by shuffles and summed in
 // squared_norm's order w, x, y, z — for one root and one division, then each
 // quaternion is multiplied by its own factor: `normalized`'s common path
 // operation for operation, so the results are the core's bit for bit
-// (tests/wasm/native_agreement.test.js, batch_kernels.test.js: the SIMD
+// (tests/wasm/native_agreement.test.js; batch_simd.test.js: the SIMD
 // build equals the scalar build).  A group with a squared norm outside the
 // normal range (zero, tiny, huge, NaN, inf) takes `normalized` element by
 // element.  Every load of a group comes before its stores, so in place works.

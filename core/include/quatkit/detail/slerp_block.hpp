@@ -152,12 +152,12 @@ template <class T> struct slerp_block_data {
 /// Independent of the component order, so one copy serves both orders and
 /// both forms of t (the gathers and scatters around it are the small part).
 ///
-/// In four loops over the block, each a stage of the one formula: per
-/// element it is one long chain of dependent operations (four Newton roots,
+/// In five loops over the block, each a stage of the one formula: per
+/// element it is one long chain of dependent operations (four roots,
 /// three Horner series: in WebAssembly ~450 cycles of latency for ~130 of
 /// arithmetic per vector), which the processor overlaps across elements only
 /// as far as its reorder window reaches — one iteration of a single loop
-/// filled it.  Short stages overlap several elements each (in wasm 1.8x
+/// filled it.  Short stages overlap several elements each (in wasm 1.6x
 /// faster, bench/notes.md).  The stages pass their intermediates through the
 /// output arrays and `kd0`, and recompute the cheap normalized inputs and
 /// their sum and difference where needed: each value is computed by the same
