@@ -63,18 +63,17 @@ foreach(area IN LISTS quatkit_core_test_areas)
 endforeach()
 
 # The batch kernels' wide paths (AVX and AVX-512 registers where this machine
-# has them; the suites above are built for x86-64's baseline, SSE2), held to
-# the same bit-for-bit identity: the batch suite built for this machine, with
-# FMA off so that no fused multiply-add can make the kernel and the scalar
-# function round differently.
+# has them; the suites above are built for x86-64's baseline, SSE2): the batch
+# suite built for this machine, with FMA off.  Where the machine has AVX-512,
+# -mno-fma does not turn fused multiply-adds off (AVX-512F has its own, and
+# defines __FP_FAST_FMA), and GCC 12's vectorizer forms vfmaddsub in the
+# quaternion product even under -ffp-contract=off; test_batch.cpp then holds
+# the kernels to 8 ulp of the scalar functions instead of the same bits.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   add_executable(test_batch_native test_batch.cpp)
   target_link_libraries(test_batch_native PRIVATE quatkit_catch_main)
   target_compile_options(test_batch_native PRIVATE -march=native -mno-fma)
-  # Without the slerp_pairs fallback's bitwise case: built for this machine it
-  # fails on main as well (t = 0 is not bitwise normalized(a); not the
-  # kernels this variant is for).
-  add_test(NAME core.batch_native COMMAND test_batch_native "~slerp_pairs outside its polynomial domain*")
+  add_test(NAME core.batch_native COMMAND test_batch_native)
 endif()
 
 # The Eigen and GLM adapters (quatkit/interop/), against the real libraries

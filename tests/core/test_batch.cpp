@@ -88,9 +88,11 @@ template <class T> class buffer {
   std::size_t offset_, count_;
 };
 
-// Same bits, or within tol where bit_exact is off.
+// Same bits, or within tol where bit_exact is off.  Equal values match
+// there too: ±inf − ±inf is NaN, never ≤ tol (the scalar path's (0, inf, 0, 0)
+// normalizes to (NaN, inf, NaN, NaN) in both, and failed here).
 template <class T> bool matches(T got, T want, T tol) {
-  return bit_exact ? same_bits(got, want) : std::fabs(got - want) <= tol;
+  return bit_exact ? same_bits(got, want) : got == want || std::fabs(got - want) <= tol;
 }
 
 // Element-by-element comparison with the scalar reference: counts the
