@@ -66,6 +66,7 @@
 #include "algebra.hpp"
 #include "detail/interleaved3.hpp"
 #include "detail/lane_sqrt.hpp"
+#include "detail/prefetch.hpp"
 #include "detail/quaternion_register.hpp"
 #include "detail/slerp_block.hpp"
 #include "matrix.hpp"
@@ -221,13 +222,25 @@ void multiply_pairs(const T* a, const T* b, T* out, std::size_t n, component_ord
 #if defined(QUATKIT_DETAIL_QUATERNION_REGISTER)
     // Doubles: one product per register, 3 permutes instead of GCC's 9 (see
     // there); floats are faster left to the vectorizer (measured, bench/notes.md).
+    // Two records (one 64-byte line of each array) per step, each line asked
+    // for 2 KiB ahead (detail/prefetch.hpp); the last records without.
     if constexpr (sizeof(T) == 8) {
-      for (std::size_t i = 0; i < n; ++i) {
-        detail::register4<T> qb, product;
+      const auto product = [=](std::size_t i) noexcept {
+        detail::register4<T> qb, q;
         detail::load_register4(b + 4 * i, qb);
-        detail::hamilton_product<L>(a + 4 * i, qb, product);
-        detail::store_register4(out + 4 * i, product);
+        detail::hamilton_product<L>(a + 4 * i, qb, q);
+        detail::store_register4(out + 4 * i, q);
+      };
+      constexpr std::size_t ahead = detail::prefetch_records_ahead;
+      std::size_t i = 0;
+      for (; n >= ahead + 2 && i <= n - (ahead + 2); i += 2) {
+        detail::prefetch_read(a + 4 * (i + ahead));
+        detail::prefetch_read(b + 4 * (i + ahead));
+        detail::prefetch_write(out + 4 * (i + ahead));
+        product(i);
+        product(i + 1);
       }
+      for (; i < n; ++i) product(i);
       return;
     }
 #endif
