@@ -234,9 +234,9 @@ void multiply_pairs(const T* a, const T* b, T* out, std::size_t n, component_ord
       constexpr std::size_t ahead = detail::prefetch_records_ahead;
       std::size_t i = 0;
       for (; n >= ahead + 2 && i <= n - (ahead + 2); i += 2) {
-        detail::prefetch_read(a + 4 * (i + ahead));
-        detail::prefetch_read(b + 4 * (i + ahead));
-        detail::prefetch_write(out + 4 * (i + ahead));
+        detail::prefetch<detail::prefetch_for::read>(a + 4 * (i + ahead));
+        detail::prefetch<detail::prefetch_for::read>(b + 4 * (i + ahead));
+        detail::prefetch<detail::prefetch_for::write>(out + 4 * (i + ahead));
         product(i);
         product(i + 1);
       }

@@ -17,18 +17,15 @@ namespace quatkit::detail {
 /// 10⁶, and no slower at 1,000, where every line is already in L1).
 constexpr std::size_t prefetch_records_ahead = 64;
 
-/// The cache line at p, to be read (prefetch_read) or written (prefetch_write).
-/// p must point into an object (the hint itself would not fault past it).
-inline void prefetch_read(const void* p) noexcept {
+/// What the line will be used for: a write asks for it in the exclusive state
+/// (x86 prefetchw where the target has it), saving the later upgrade.
+enum class prefetch_for { read, write };
+
+/// Asks for the cache line at p.  p must point into an object (the hint
+/// itself would not fault past it, but the pointer arithmetic would be undefined).
+template <prefetch_for use> inline void prefetch(const void* p) noexcept {
 #if defined(__GNUC__) || defined(__clang__)
-  __builtin_prefetch(p, 0, 3);
-#else
-  (void)p;
-#endif
-}
-inline void prefetch_write(const void* p) noexcept {
-#if defined(__GNUC__) || defined(__clang__)
-  __builtin_prefetch(p, 1, 3);
+  __builtin_prefetch(p, use == prefetch_for::write ? 1 : 0, 3);
 #else
   (void)p;
 #endif

@@ -54,38 +54,30 @@ inline void permute_negate(const register4<T>& v, register4<T>& out) noexcept {
   out = reinterpret_cast<register4<T>>(reinterpret_cast<bits>(p) ^ mask);
 }
 
-/// Where the Hamilton product in layout L (detail::layout) finds its terms:
-/// for each component c of the result, a.w·b₁ + a.x·b₂ + a.y·b₃ + a.z·b₄ with
-/// the signs and factors of `operator*` (algebra.hpp).
-template <class L> struct hamilton_terms {
-  /// Slot of component c (0 w, 1 x, 2 y, 3 z) in memory, and component at slot k.
-  static constexpr int slot(int c) { return static_cast<int>(c == 0 ? L::iw : c == 1 ? L::ix : c == 2 ? L::iy : L::iz); }
-  static constexpr int at(int k) {
+/// The Hamilton product of a and b, both in layout L (detail::layout): for
+/// each component, a.w·b₁ + a.x·b₂ + a.y·b₃ + a.z·b₄ with the signs and
+/// factors of `operator*` (algebra.hpp), summed left to right as it does.
+template <class L, class T> inline void hamilton_product(const T* a, const register4<T>& b, register4<T>& out) noexcept {
+  // Slot of component c (0 w, 1 x, 2 y, 3 z) in memory, and component at slot k.
+  constexpr auto slot = [](int c) { return static_cast<int>(c == 0 ? L::iw : c == 1 ? L::ix : c == 2 ? L::iy : L::iz); };
+  constexpr auto at = [](int k) {
     return k == static_cast<int>(L::iw) ? 0 : k == static_cast<int>(L::ix) ? 1 : k == static_cast<int>(L::iy) ? 2 : 3;
-  }
-  /// The term of a's component ca in output component c: b's component
-  /// (ca xor c: the table of i, j, k) and whether it is subtracted.
-  static constexpr bool minus(int ca, int c) {
+  };
+  // The term of a's component ca in output component c: b's component
+  // (ca xor c: the table of i, j, k) and whether it is subtracted.
+  constexpr auto factor = [](int ca, int c) { return ca ^ c; };
+  constexpr auto minus = [](int ca, int c) {
     return ca != 0 && (c == 0 || (ca == 1 && c == 2) || (ca == 2 && c == 3) || (ca == 3 && c == 1));
-  }
-  /// The slot of b multiplied by a's component ca in result slot k, and the
-  /// lanes (bit k) where that term is subtracted.
-  static constexpr int index(int ca, int k) { return slot(ca ^ at(k)); }
-  static constexpr unsigned mask(int ca) {
+  };
+  constexpr auto index = [=](int ca, int k) { return slot(factor(ca, at(k))); };
+  constexpr auto mask = [=](int ca) {
     return unsigned(minus(ca, at(0))) | unsigned(minus(ca, at(1))) << 1 | unsigned(minus(ca, at(2))) << 2 |
            unsigned(minus(ca, at(3))) << 3;
-  }
-};
-
-/// The Hamilton product of a and b, both in layout L: each component of a
-/// broadcast and multiplied by a permuted, sign-flipped b, summed left to
-/// right as `operator*` does.
-template <class L, class T> inline void hamilton_product(const T* a, const register4<T>& b, register4<T>& out) noexcept {
-  using H = hamilton_terms<L>;
+  };
   register4<T> t1, t2, t3;
-  permute_negate<H::index(1, 0), H::index(1, 1), H::index(1, 2), H::index(1, 3), H::mask(1), T>(b, t1);
-  permute_negate<H::index(2, 0), H::index(2, 1), H::index(2, 2), H::index(2, 3), H::mask(2), T>(b, t2);
-  permute_negate<H::index(3, 0), H::index(3, 1), H::index(3, 2), H::index(3, 3), H::mask(3), T>(b, t3);
+  permute_negate<index(1, 0), index(1, 1), index(1, 2), index(1, 3), mask(1), T>(b, t1);
+  permute_negate<index(2, 0), index(2, 1), index(2, 2), index(2, 3), mask(2), T>(b, t2);
+  permute_negate<index(3, 0), index(3, 1), index(3, 2), index(3, 3), mask(3), T>(b, t3);
   out = a[L::iw] * b + a[L::ix] * t1 + a[L::iy] * t2 + a[L::iz] * t3;
 }
 
