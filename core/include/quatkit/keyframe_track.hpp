@@ -276,7 +276,7 @@ template <class T> struct keyframe_slerp_block {
 /// The samples of one run from its segment's constants: polynomials only.
 template <class T>
 void keyframe_slerp_run(keyframe_slerp_block<T>& s, const keyframe_segment_slerp<T>& c, std::size_t begin, std::size_t end) noexcept {
-  const T mw = c.m[0], mx = c.m[1], my = c.m[2], mz = c.m[3], dw = c.d[0], dx = c.d[1], dy = c.d[2], dz = c.d[3];
+  const slerp_block_four<T> m{c.m[0], c.m[1], c.m[2], c.m[3]}, d{c.d[0], c.d[1], c.d[2], c.d[3]};
   const T h = c.h, hd = c.h_over_nd;
   for (std::size_t k = begin; k < end; ++k) {
     const T tau = s.tau[k];
@@ -284,13 +284,11 @@ void keyframe_slerp_run(keyframe_slerp_block<T>& s, const keyframe_segment_slerp
     const T phi2 = phi * phi;
     const T km = slerp_block_cos(phi2);
     const T kd = tau * hd * slerp_block_sinc(phi2);  // sin φ/‖d‖
-    const T q0 = km * mw + kd * dw, q1 = km * mx + kd * dx, q2 = km * my + kd * dy, q3 = km * mz + kd * dz;
-    // ‖q‖² = 1 + ε, |ε| a few ulp: (3 − ‖q‖²)/2 is 1/‖q‖ to O(ε²)
-    const T kq = (T(3) - (q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3)) * T(0.5);
-    s.ow[k] = q0 * kq;
-    s.ox[k] = q1 * kq;
-    s.oy[k] = q2 * kq;
-    s.oz[k] = q3 * kq;
+    const slerp_block_four<T> q = slerp_block_combine(km, m, kd, d);
+    s.ow[k] = q.w;
+    s.ox[k] = q.x;
+    s.oy[k] = q.y;
+    s.oz[k] = q.z;
   }
 }
 

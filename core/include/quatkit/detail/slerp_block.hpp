@@ -106,6 +106,22 @@ template <class T> T slerp_block_rsqrt(T x) noexcept {
   return y;
 }
 
+/// Four components (w, x, y, z) of one lane of a block loop.
+template <class T> struct slerp_block_four {
+  T w, x, y, z;
+};
+
+/// The end of every polynomial slerp (slerp_block_compute here, the keyframe
+/// track's samples in keyframe_track.hpp): q = km·m + kd·d, renormalized.
+/// ‖q‖² = 1 + ε with |ε| a few ulp: one Newton step from 1, (3 − ‖q‖²)/2, is
+/// 1/‖q‖ to O(ε²), so the result is unit to ~1 ulp.
+template <class T>
+inline slerp_block_four<T> slerp_block_combine(T km, const slerp_block_four<T>& m, T kd, const slerp_block_four<T>& d) noexcept {
+  const T q0 = km * m.w + kd * d.w, q1 = km * m.x + kd * d.x, q2 = km * m.y + kd * d.y, q3 = km * m.z + kd * d.z;
+  const T kq = (T(3) - (q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3)) * T(0.5);
+  return {q0 * kq, q1 * kq, q2 * kq, q3 * kq};
+}
+
 /// Elements per block: the structure-of-arrays scratch of one block (14
 /// arrays) stays in L1, and the loop over it is long enough to vectorize.
 constexpr std::size_t slerp_block_size = 256;
@@ -162,14 +178,11 @@ template <class T> typename slerp_block_data<T>::flag slerp_block_compute(slerp_
     const T phi2 = phi * phi;
     const T km = slerp_block_cos(phi2) * inv_ns;
     const T kd = tau * h_over_r * slerp_block_sinc(phi2) * inv_ns;  // sin φ/‖b−a‖
-    const T q0 = km * s0 + kd * d0, q1 = km * s1 + kd * d1, q2 = km * s2 + kd * d2, q3 = km * s3 + kd * d3;
-    // ‖q‖² = 1 + ε with |ε| a few ulp: one Newton step from 1, (3 − ‖q‖²)/2, is
-    // 1/‖q‖ to O(ε²), so the result is unit to ~1 ulp.
-    const T kq = (T(3) - (q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3)) * T(0.5);
-    s.ow[i] = q0 * kq;
-    s.ox[i] = q1 * kq;
-    s.oy[i] = q2 * kq;
-    s.oz[i] = q3 * kq;
+    const slerp_block_four<T> q = slerp_block_combine(km, {s0, s1, s2, s3}, kd, {d0, d1, d2, d3});
+    s.ow[i] = q.w;
+    s.ox[i] = q.x;
+    s.oy[i] = q.y;
+    s.oz[i] = q.z;
     // Strictly inside (0, 1): the endpoints go to the scalar path, which returns them bitwise.
     const bool fast = (sa >= tiny) & (sa <= huge) & (sb >= tiny) & (sb <= huge) & (t > 0) & (t < 1);
     s.bad[i] = fast ? flag(0) : flag(1);
