@@ -223,7 +223,7 @@ void multiply_pairs(const T* a, const T* b, T* out, std::size_t n, component_ord
     // Doubles: one product per register, 3 permutes instead of GCC's 9 (see
     // there); floats are faster left to the vectorizer (measured, bench/notes.md).
     // Two records (one 64-byte line of each array) per step, each line asked
-    // for 2 KiB ahead (detail/prefetch.hpp); the last records without.
+    // for 2 KiB ahead (detail/prefetch.hpp; not in wasm); the last records without.
     if constexpr (sizeof(T) == 8) {
       const auto product = [=](std::size_t i) noexcept {
         detail::register4<T> qb, q;
@@ -233,13 +233,14 @@ void multiply_pairs(const T* a, const T* b, T* out, std::size_t n, component_ord
       };
       constexpr std::size_t ahead = detail::prefetch_records_ahead;
       std::size_t i = 0;
-      for (; n >= ahead + 2 && i <= n - (ahead + 2); i += 2) {
-        detail::prefetch<detail::prefetch_for::read>(a + 4 * (i + ahead));
-        detail::prefetch<detail::prefetch_for::read>(b + 4 * (i + ahead));
-        detail::prefetch<detail::prefetch_for::write>(out + 4 * (i + ahead));
-        product(i);
-        product(i + 1);
-      }
+      if constexpr (detail::prefetch_available)
+        for (; n >= ahead + 2 && i <= n - (ahead + 2); i += 2) {
+          detail::prefetch<detail::prefetch_for::read>(a + 4 * (i + ahead));
+          detail::prefetch<detail::prefetch_for::read>(b + 4 * (i + ahead));
+          detail::prefetch<detail::prefetch_for::write>(out + 4 * (i + ahead));
+          product(i);
+          product(i + 1);
+        }
       for (; i < n; ++i) product(i);
       return;
     }

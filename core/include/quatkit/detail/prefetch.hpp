@@ -12,6 +12,15 @@
 
 namespace quatkit::detail {
 
+/// Whether the target has prefetch instructions: not WebAssembly, where the
+/// builtin compiles to nothing and the loop around it would only add bytes
+/// to the download.
+#if (defined(__GNUC__) || defined(__clang__)) && !defined(__wasm__)
+constexpr bool prefetch_available = true;
+#else
+constexpr bool prefetch_available = false;
+#endif
+
 /// How far ahead a streaming loop over 32-byte records asks for its lines: 64
 /// records, 2 KiB of each array (measured best of 32, 64 and 128 elements at
 /// 10⁶, and no slower at 1,000, where every line is already in L1).

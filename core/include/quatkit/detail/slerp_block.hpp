@@ -114,8 +114,13 @@ template <class T> struct slerp_block_four {
 /// The end of every polynomial slerp (slerp_block_compute here, the keyframe
 /// track's samples in keyframe_track.hpp): q = km·m + kd·d, renormalized.
 /// ‖q‖² = 1 + ε with |ε| a few ulp: one Newton step from 1, (3 − ‖q‖²)/2, is
-/// 1/‖q‖ to O(ε²), so the result is unit to ~1 ulp.
+/// 1/‖q‖ to O(ε²), so the result is unit to ~1 ulp.  Always inlined under
+/// Clang: at -Oz it would otherwise call it from the loops (0.7 KB more in a
+/// wasm object, measured); GCC inlines it by itself.
 template <class T>
+#if defined(__clang__)
+__attribute__((always_inline))
+#endif
 inline slerp_block_four<T> slerp_block_combine(T km, const slerp_block_four<T>& m, T kd, const slerp_block_four<T>& d) noexcept {
   const T q0 = km * m.w + kd * d.w, q1 = km * m.x + kd * d.x, q2 = km * m.y + kd * d.y, q3 = km * m.z + kd * d.z;
   const T kq = (T(3) - (q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3)) * T(0.5);
