@@ -20,7 +20,10 @@
 // Every row checks its output against a double-precision reference from the
 // same inputs and reports the max absolute component error.  Times: the
 // median, min and max of `reps` samples, each long enough (≥ 10 ms) that the
-// clock does not matter.
+// clock does not matter.  The single operations (a few ns a call, where a
+// page's wall clock is at the mercy of the scheduler) time the three
+// libraries in turn within each repetition, and each repetition is the
+// fastest of 4 runs of ≥ 2.5 ms (measureInterleaved).
 import { createQuatkit } from 'quatkit';
 import { quat, vec3, mat3, glMatrix } from 'gl-matrix';
 import * as THREE from 'three';
@@ -518,24 +521,50 @@ export const defaultClock =
 
 /** ns per element: median, min and max of `reps` samples of ≥ `sampleNs` each. */
 function measure(run, elements, reps, now, sampleNs = 10e6) {
-  // Warm-up: the JIT optimizes each library's loop before anything counts.
+  const iters = calibrate(run, now, sampleNs);
+  const samples = [];
+  for (let r = 0; r < reps; ++r) samples.push(sample(run, iters, now) / (iters * elements));
+  return summary(samples, reps);
+}
+/** Warms `run` up (the JIT optimizes each library's loop before anything counts); the runs per sample of ≥ `sampleNs`. */
+function calibrate(run, now, sampleNs) {
   for (let k = 0, t0 = now(); k < 5 || now() - t0 < 50e6; ++k) run();
   let iters = 1;
   for (;;) {
     const t0 = now();
     for (let k = 0; k < iters; ++k) run();
     const dt = now() - t0;
-    if (dt >= sampleNs) break;
+    if (dt >= sampleNs) return iters;
     iters = dt > 0 ? Math.max(iters * 2, Math.ceil((iters * sampleNs * 1.2) / dt)) : iters * 8;
   }
-  const samples = [];
-  for (let r = 0; r < reps; ++r) {
-    const t0 = now();
-    for (let k = 0; k < iters; ++k) run();
-    samples.push((now() - t0) / (iters * elements));
-  }
+}
+/** ns of `iters` runs. */
+function sample(run, iters, now) {
+  const t0 = now();
+  for (let k = 0; k < iters; ++k) run();
+  return now() - t0;
+}
+function summary(samples, reps) {
   samples.sort((x, y) => x - y);
   return { median: samples[samples.length >> 1], min: samples[0], max: samples[samples.length - 1], reps };
+}
+/**
+ * The single-op rows of one operation, the libraries timed in turn within
+ * each repetition (a change of load in the run falls on all of them alike),
+ * each repetition the fastest of `parts` short runs: a page's clock is wall
+ * time, and being descheduled only ever adds to it.  ns per call.
+ */
+function measureInterleaved(runs, elements, reps, now, sampleNs = 10e6, parts = 4) {
+  const iters = runs.map((run) => calibrate(run, now, sampleNs / parts));
+  const samples = runs.map(() => []);
+  for (let r = 0; r < reps; ++r) {
+    runs.forEach((run, l) => {
+      let best = Infinity;
+      for (let p = 0; p < parts; ++p) best = Math.min(best, sample(run, iters[l], now));
+      samples[l].push(best / (iters[l] * elements));
+    });
+  }
+  return samples.map((s) => summary(s, reps));
 }
 
 /** Error bounds: quatkit's stated accuracy, looser for the peers (they still catch a wrong layout). */
@@ -595,19 +624,21 @@ export async function runJsBench({
   const normInputs = new Float64Array(4 * M);
   { const u = rng(0x52), g = gaussian(u); for (let i = 0; i < M; ++i) randomQuat(g, normInputs, 4 * i, 0.5 + 1.5 * u()); }
   const expected = singleExpected(s, normInputs);
-  for (const lib of ['quatkit', 'gl-matrix', 'three']) {
-    const cases = singleCases(lib, qk, s, normInputs);
-    for (const op of singleOps) {
-      const c = cases[op];
-      const width = op === 'rotate' ? 3 : op === 'dot' ? 1 : 4;
+  const libs = ['quatkit', 'gl-matrix', 'three'];
+  const cases = libs.map((lib) => singleCases(lib, qk, s, normInputs));
+  for (const op of singleOps) {
+    const width = op === 'rotate' ? 3 : op === 'dot' ? 1 : 4;
+    const timings = check ? libs.map(() => ({})) : measureInterleaved(cases.map((c) => c[op].run), M, reps, clock);
+    for (const [l, lib] of libs.entries()) {
+      const c = cases[l][op];
       const got = new Float64Array(width * M);
-      const result = () => {
-        for (let i = 0; i < M; ++i) got.set(c.one(i), width * i);
-        return got;
-      };
+      for (let i = 0; i < M; ++i) got.set(c.one(i), width * i);
       // gl-matrix's single-op rows store Float32Array quats (its default): judged by the float bound.
       const kind = lib === 'gl-matrix' ? 'f32' : 'f64';
-      await record({ group: 'single', op, kind, n: 1, lib }, c.run, result, expected[op], M);
+      const r = { group: 'single', op, kind, n: 1, lib, ...timings[l], error: maxError(got, expected[op], false), bound: bound(lib, kind) };
+      rows.push(r);
+      log(r);
+      await yieldEvery();
     }
   }
   return { rows, build: qk.build };
