@@ -23,7 +23,7 @@
 // clock does not matter.  The single operations (a few ns a call, where a
 // page's wall clock is at the mercy of the scheduler) time the three
 // libraries in turn within each repetition, and each repetition is the
-// fastest of 4 runs of ≥ 2.5 ms (measureInterleaved).
+// fastest of 4 runs of ≥ 5 ms (measureInterleaved).
 import { createQuatkit } from 'quatkit';
 import { quat, vec3, mat3, glMatrix } from 'gl-matrix';
 import * as THREE from 'three';
@@ -554,7 +554,7 @@ function summary(samples, reps) {
  * each repetition the fastest of `parts` short runs: a page's clock is wall
  * time, and being descheduled only ever adds to it.  ns per call.
  */
-function measureInterleaved(runs, elements, reps, now, sampleNs = 10e6, parts = 4) {
+function measureInterleaved(runs, elements, reps, now, sampleNs = 20e6, parts = 4) {
   const iters = runs.map((run) => calibrate(run, now, sampleNs / parts));
   const samples = runs.map(() => []);
   for (let r = 0; r < reps; ++r) {

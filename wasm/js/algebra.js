@@ -1,7 +1,7 @@
 // Construction, component order, and the algebra of the sheet's sections
 // 3–4 (quatkit/algebra.hpp): sums, products, norms, conjugate, inverse,
 // normalization, comparisons, canonical form.
-import { R, readQuat, badQuat, finite4, numbers4, isObject, readVec, readNumbers, num, choice, tolerance, checkOut } from './validate.js';
+import { R, readQuat, badQuat, badSecond, finite4, numbers4, isObject, readVec, readNumbers, num, choice, tolerance, checkOut } from './validate.js';
 
 const orders = ['wxyz', 'xyzw'];
 
@@ -28,6 +28,24 @@ export function algebra({ raw, out, coreError, quatResult, quatOf }) {
       throw coreError('multiply');
     }
     return quatResult('multiply', o);
+  }
+  /** dot whose sum is not finite: a NaN or infinite component (named), or an overflow (the core's error). */
+  function dotInCore(a, b, aw, ax, ay, az, bw, bx, by, bz) {
+    if (!finite4(aw, ax, ay, az)) badQuat('dot', 'a', a, aw, ax, ay, az);
+    if (!finite4(bw, bx, by, bz)) badQuat('dot', 'b', b, bw, bx, by, bz);
+    if (dot(aw, ax, ay, az, bw, bx, by, bz) !== 0) throw coreError('dot');
+    return out()[0];
+  }
+  /**
+   * inverse or normalize of a q whose sum of squares s2 is out of the JS
+   * path's range: a NaN or infinite component (named; it makes s2 NaN or
+   * infinite), or a tiny, huge or zero q (the core's rescaling, or its error).
+   */
+  function unitInCore(fn, f, q, o, w, x, y, z) {
+    if (!finite4(w, x, y, z)) badQuat(fn, 'q', q, w, x, y, z);
+    checkOut(fn, o);
+    if (f(w, x, y, z) !== 0) throw coreError(fn);
+    return quatResult(fn, o);
   }
   /**
    * One-quaternion export with a quaternion result, written into `o` when
@@ -118,14 +136,14 @@ export function algebra({ raw, out, coreError, quatResult, quatOf }) {
     dot(a, b) {
       if (typeof a !== 'object' || a === null) badQuat('dot', 'a', a);
       const aw = a.w, ax = a.x, ay = a.y, az = a.z;
-      if (!finite4(aw, ax, ay, az)) badQuat('dot', 'a', a, aw, ax, ay, az);
-      if (typeof b !== 'object' || b === null) badQuat('dot', 'b', b);
+      if (!numbers4(aw, ax, ay, az)) badQuat('dot', 'a', a, aw, ax, ay, az);
+      if (typeof b !== 'object' || b === null) badSecond('dot', a, aw, ax, ay, az, 'b', b);
       const bw = b.w, bx = b.x, by = b.y, bz = b.z;
-      if (!finite4(bw, bx, by, bz)) badQuat('dot', 'b', b, bw, bx, by, bz);
+      if (!numbers4(bw, bx, by, bz)) badSecond('dot', a, aw, ax, ay, az, 'b', b, bw, bx, by, bz);
       const d = aw * bw + ax * bx + ay * by + az * bz;
+      // A NaN or infinite component makes d NaN or infinite (∞ · 0 is NaN): d finite, the operands were.
       if (d - d === 0) return d;
-      if (dot(aw, ax, ay, az, bw, bx, by, bz) !== 0) throw coreError('dot'); // it overflowed
-      return out()[0];
+      return dotInCore(a, b, aw, ax, ay, az, bw, bx, by, bz);
     },
     norm: measure('norm', norm),
     squaredNorm: measure('squaredNorm', squaredNorm),
@@ -133,36 +151,31 @@ export function algebra({ raw, out, coreError, quatResult, quatOf }) {
       if (typeof q !== 'object' || q === null) badQuat('conjugate', 'q', q);
       const w = q.w, x = q.x, y = q.y, z = q.z;
       if (!finite4(w, x, y, z)) badQuat('conjugate', 'q', q, w, x, y, z);
-      checkOut('conjugate', o);
       return quatOf('conjugate', o, w, -x, -y, -z);
     },
     inverse(q, o) {
       if (typeof q !== 'object' || q === null) badQuat('inverse', 'q', q);
       const w = q.w, x = q.x, y = q.y, z = q.z;
-      if (!finite4(w, x, y, z)) badQuat('inverse', 'q', q, w, x, y, z);
-      checkOut('inverse', o);
+      if (!numbers4(w, x, y, z)) badQuat('inverse', 'q', q, w, x, y, z);
       const s2 = w * w + x * x + y * y + z * z;
-      // detail::square_sum_in_range: conjugate(q) · (1/s2); tiny, huge or zero q go to the core (rescaled, or the error).
+      // detail::square_sum_in_range: conjugate(q) · (1/s2); tiny, huge, zero or non-finite q go to unitInCore.
       if (s2 >= 2 ** -1020 && s2 <= 2 ** 1020) {
         const k = 1 / s2;
         return quatOf('inverse', o, w * k, -x * k, -y * k, -z * k);
       }
-      if (inverse(w, x, y, z) !== 0) throw coreError('inverse');
-      return quatResult('inverse', o);
+      return unitInCore('inverse', inverse, q, o, w, x, y, z);
     },
     normalize(q, o) {
       if (typeof q !== 'object' || q === null) badQuat('normalize', 'q', q);
       const w = q.w, x = q.x, y = q.y, z = q.z;
-      if (!finite4(w, x, y, z)) badQuat('normalize', 'q', q, w, x, y, z);
-      checkOut('normalize', o);
+      if (!numbers4(w, x, y, z)) badQuat('normalize', 'q', q, w, x, y, z);
       const s2 = w * w + x * x + y * y + z * z;
       if (isNormalSquare(s2)) {
-        // try_normalized's common path: q · (1/√s2); the rescaling and the zero error are the core's.
+        // try_normalized's common path: q · (1/√s2); the rest (rescaling, zero, non-finite) is unitInCore's.
         const k = 1 / Math.sqrt(s2);
         return quatOf('normalize', o, k * w, k * x, k * y, k * z);
       }
-      if (normalize(w, x, y, z) !== 0) throw coreError('normalize');
-      return quatResult('normalize', o);
+      return unitInCore('normalize', normalize, q, o, w, x, y, z);
     },
     isUnit(q, tol) {
       readQuat('isUnit', 'q', q);

@@ -1,6 +1,6 @@
 // Rotating vectors (quatkit/rotate.hpp), axis–angle (axis_angle.hpp) and the
 // rotation vector (rotation_vector.hpp).
-import { R, readQuat, badQuat, finite4, readVec, readVecAfterX, num, checkVecOut, degreesOption, writeVec } from './validate.js';
+import { R, readQuat, badQuat, finite4, numbers4, readVec, readVecAfterX, num, checkVecOut, degreesOption, vecOf } from './validate.js';
 
 export function rotation({ raw, out, coreError, quatResult, vecResult, toRadians, toDegrees }) {
   const rotate = raw('rotate'), rotateSandwich = raw('rotate_sandwich'), rotateInverse = raw('rotate_inverse');
@@ -19,13 +19,32 @@ export function rotation({ raw, out, coreError, quatResult, vecResult, toRadians
   /**
    * rotate of the values read: rotate.hpp's t = 2 (u × v), v' = v + s t + u × t
    * in JS, the same operations in the same order, or the core (an overflow:
-   * its error).  Its own function, so that rotate stays small enough to inline.
+   * its error).  Its own function, so that rotate stays small enough to inline;
+   * `out` checked by vecOf, or first thing on the way to the core.
    */
-  function rotated(o, w, x, y, z, vx, vy, vz) {
+  function rotated(q, v, o, w, x, y, z, vx, vy, vz) {
     const tx = 2 * (y * vz - z * vy), ty = 2 * (z * vx - x * vz), tz = 2 * (x * vy - y * vx);
     const rx = vx + w * tx + (y * tz - z * ty), ry = vy + w * ty + (z * tx - x * tz), rz = vz + w * tz + (x * ty - y * tx);
+    if (rx - rx + (ry - ry) + (rz - rz) === 0) return vecOf('rotate', o, rx, ry, rz);
+    return rotateInCore(q, v, o, w, x, y, z, vx, vy, vz);
+  }
+  /**
+   * rotate's v when it is not {x, y, z} of numbers (read as vx, vy, vz): a
+   * list into R[0..2], or the error — q's first, if it has one.
+   */
+  function readV(q, v, w, x, y, z, vx, vy, vz) {
+    if (!finite4(w, x, y, z)) badQuat('rotate', 'q', q, w, x, y, z);
+    if (typeof v !== 'object' || v === null) readVec('rotate', 'v', v);
+    readVecAfterX('rotate', 'v', v, vx, vy, vz);
+  }
+  /**
+   * rotate whose result is not finite: a NaN or infinite component of q or v
+   * (each reaches the result: ∞ · 0 is NaN), named, or an overflow (the core's error).
+   */
+  function rotateInCore(q, v, o, w, x, y, z, vx, vy, vz) {
+    if (!finite4(w, x, y, z)) badQuat('rotate', 'q', q, w, x, y, z);
+    readVecAfterX('rotate', 'v', v, vx, vy, vz);
     checkVecOut('rotate', o);
-    if (rx - rx + (ry - ry) + (rz - rz) === 0) return o === undefined ? { x: rx, y: ry, z: rz } : writeVec('rotate', o, rx, ry, rz);
     if (rotate(w, x, y, z, vx, vy, vz) !== 0) throw coreError('rotate');
     return vecResult('rotate', o);
   }
@@ -57,21 +76,22 @@ export function rotation({ raw, out, coreError, quatResult, vecResult, toRadians
     rotate(q, v, o) {
       if (typeof q !== 'object' || q === null) badQuat('rotate', 'q', q);
       const w = q.w, x = q.x, y = q.y, z = q.z;
-      if (!finite4(w, x, y, z)) badQuat('rotate', 'q', q, w, x, y, z);
+      if (!numbers4(w, x, y, z)) badQuat('rotate', 'q', q, w, x, y, z);
       // v = {x, y, z} read in place too; anything else (an array, an error) by readVecAfterX.
-      if (typeof v !== 'object' || v === null) readVec('rotate', 'v', v);
+      if (typeof v !== 'object' || v === null) readV(q, v, w, x, y, z);
       let vx = v.x, vy, vz;
       if (typeof vx === 'number') {
         vy = v.y;
         vz = v.z;
       }
-      if (!(typeof vy === 'number' && typeof vz === 'number' && vx - vx + (vy - vy) + (vz - vz) === 0)) {
-        readVecAfterX('rotate', 'v', v, vx, vy, vz);
+      // Numbers are enough here: a NaN or infinite component of q or v makes the result not finite (rotated).
+      if (!(typeof vy === 'number' && typeof vz === 'number')) {
+        readV(q, v, w, x, y, z, vx, vy, vz);
         vx = R[0];
         vy = R[1];
         vz = R[2];
       }
-      return rotated(o, w, x, y, z, vx, vy, vz);
+      return rotated(q, v, o, w, x, y, z, vx, vy, vz);
     },
     rotateSandwich: rotator('rotateSandwich', rotateSandwich),
     rotateInverse: rotator('rotateInverse', rotateInverse),

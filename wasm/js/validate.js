@@ -97,6 +97,16 @@ export function badQuat(fn, name, q, w, x, y, z) {
 }
 
 /**
+ * The error of a hot path that checked its first quaternion `a` for numbers
+ * only (its finiteness is the result's) and whose second argument `b`
+ * (`name`) is bad: `a`'s error first if it has one, as readQuat would have.
+ */
+export function badSecond(fn, a, aw, ax, ay, az, name, b, bw, bx, by, bz) {
+  if (!finite4(aw, ax, ay, az)) badQuat(fn, 'a', a, aw, ax, ay, az);
+  badQuat(fn, name, b, bw, bx, by, bz);
+}
+
+/**
  * Reads a quaternion {w, x, y, z} of finite numbers — each component once —
  * into T[at .. at + 4) (default: R[0..3]); throws naming `name` otherwise.
  */
@@ -350,7 +360,22 @@ export function writeQuat(fn, o, w, x, y, z) {
 }
 /** Writes a vector result into `out` (an object, or a list of 3 written by index), like writeQuat. */
 export function writeVec(fn, o, x, y, z) {
-  if (typeof o.length === 'number') return writeVecList(fn, o, x, y, z);
+  return typeof o.length === 'number' ? writeVecList(fn, o, x, y, z) : writeVecObject(fn, o, x, y, z);
+}
+/**
+ * A vector result computed in JS (rotate): a new {x, y, z}, or written into
+ * `o`, checked here — the quatOf of vectors (its fallback to the core calls
+ * checkVecOut first).  One small tree for the hot path: V8 inlines a callee
+ * only while its bytecode and that of what its own optimized code inlined
+ * fit its budget (bench/notes.md).
+ */
+export function vecOf(fn, o, x, y, z) {
+  if (o === undefined) return { x, y, z };
+  if (isOut(o)) return writeVecObject(fn, o, x, y, z);
+  if (isVecListSafe(o)) return writeVecList(fn, o, x, y, z);
+  return badOut(fn, o, true);
+}
+function writeVecObject(fn, o, x, y, z) {
   if (!('x' in o && 'y' in o && 'z' in o)) refuseIfClosed(fn, o);
   try {
     o.x = x;
