@@ -369,9 +369,9 @@ export function writeVec(fn, o, x, y, z) {
  * only while its bytecode and that of what its own optimized code inlined
  * fit its budget (bench/notes.md).
  */
-export function vecOf(fn, o, x, y, z) {
-  if (o === undefined) return { x, y, z };
-  if (isOut(o)) return writeVecObject(fn, o, x, y, z);
+export const vecOf = (fn, o, x, y, z) => (o === undefined ? { x, y, z } : isOut(o) ? writeVecObject(fn, o, x, y, z) : vecIntoList(fn, o, x, y, z));
+/** vecOf's `out` that is not an object: a list of 3, or the error. */
+function vecIntoList(fn, o, x, y, z) {
   if (isVecListSafe(o)) return writeVecList(fn, o, x, y, z);
   return badOut(fn, o, true);
 }
