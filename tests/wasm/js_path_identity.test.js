@@ -246,6 +246,60 @@ test('named edge cases: 0°, 180°, q and −q, non-unit, zero, subnormal, huge,
   }
 });
 
+// multiply, dot, rotate, inverse and normalize check their operands for numbers only and take
+// finiteness from the result (a NaN or ±∞ component always reaches it: ∞ · 0 is NaN, ∞ − ∞ too):
+// every position of each made non-finite, the other components every mix of 0, −0, ±1 and huge.
+test('a NaN or infinite component in any position is refused, whatever the other components', () => {
+  const others = [0, -0, 1, -1, 1e300];
+  /** Every list of `n` numbers with one of nonFinite at one position and `others` elsewhere. */
+  const grid = (n) => {
+    const lists = [];
+    const rest = (k, prefix) => (k === 0 ? [prefix] : others.flatMap((x) => rest(k - 1, [...prefix, x])));
+    for (let at = 0; at < n; ++at) for (const bad of nonFinite) for (const r of rest(n - 1, [])) lists.push([...r.slice(0, at), bad, ...r.slice(at)]);
+    return lists;
+  };
+  const q = (c, at = 0) => ({ w: c[at], x: c[at + 1], y: c[at + 2], z: c[at + 3] });
+  const pairs = grid(8).map((c) => [q(c), q(c, 4)]);
+  compare('multiply (non-finite grid)', pairs.length, 4, (i) => qk.multiply(...pairs[i]), pairRef('multiply', pairs));
+  compare('dot (non-finite grid)', pairs.length, 1, (i) => qk.dot(...pairs[i]), pairRef('dot', pairs));
+  const qs = grid(4).map((c) => q(c));
+  for (const fn of ['inverse', 'normalize']) compare(`${fn} (non-finite grid)`, qs.length, 4, (i) => qk[fn](qs[i]), quatRef(fn, qs));
+  const withV = grid(7).map((c) => [q(c), { x: c[4], y: c[5], z: c[6] }]);
+  compare('rotate (non-finite grid)', withV.length, 3, (i) => qk.rotate(...withV[i]), rotateRef(withV));
+});
+
+test('an argument error names the first bad argument, as reading each in turn would', () => {
+  const bad = { w: NaN, x: 0, y: 0, z: 0 }, good = { w: 1, x: 0, y: 0, z: 0 };
+  const message = (f) => {
+    try {
+      f();
+    } catch (error) {
+      return error.message;
+    }
+    return 'no error';
+  };
+  // The first argument's non-finite component is reported before a second argument that is not even a quaternion.
+  for (const second of [null, 'b', { w: 1, x: '0', y: 0, z: 0 }]) {
+    assert.match(message(() => qk.dot(bad, second)), /^dot: `a\.w` must be finite, got NaN/);
+    assert.match(message(() => qk.multiply(bad, second)), /^multiply: `a\.w` must be finite, got NaN/);
+    assert.match(message(() => qk.rotate(bad, second)), /^rotate: `q\.w` must be finite, got NaN/);
+  }
+  assert.match(message(() => qk.rotate(bad, [1, 2])), /^rotate: `q\.w` must be finite/);
+  assert.match(message(() => qk.dot(good, { w: 1, x: 0, y: Infinity, z: 0 })), /^dot: `b\.y` must be finite, got Infinity/);
+  assert.match(message(() => qk.rotate(good, { x: 1, y: 0, z: -Infinity })), /^rotate: `v\.z` must be finite, got -Infinity/);
+  assert.match(message(() => qk.rotate(good, [1, NaN, 0])), /^rotate: `v\[1\]` must be finite, got NaN/);
+  assert.match(message(() => qk.rotate(good, 5)), /^rotate: `v` must be a vector/);
+  for (const fn of ['inverse', 'normalize']) assert.match(message(() => qk[fn]({ w: 1, x: 0, y: -Infinity, z: 0 })), new RegExp(`^${fn}: \`q\\.y\` must be finite`));
+  // A bad `out` is reported after the operands, on the JS path and on the way to the core alike.
+  assert.match(message(() => qk.multiply(bad, good, 7)), /^multiply: `a\.w` must be finite/);
+  assert.match(message(() => qk.dot(good, bad)), /^dot: `b\.w` must be finite/);
+  assert.match(message(() => qk.multiply({ w: 1e300, x: 0, y: 0, z: 0 }, { w: 1e300, x: 0, y: 0, z: 0 }, 7)), /^multiply: `out` must be/);
+  assert.match(message(() => qk.rotate(good, { x: 1, y: 0, z: 0 }, 7)), /^rotate: `out` must be/);
+  assert.match(message(() => qk.rotate(good, { x: 1e300, y: 1e300, z: 1e300 }, 7)), /^rotate: `out` must be/);
+  assert.match(message(() => qk.normalize({ w: 0, x: 0, y: 0, z: 0 }, 7)), /^normalize: `out` must be/);
+  assert.match(message(() => qk.inverse({ w: 1e-200, x: 0, y: 0, z: 0 }, 7)), /^inverse: `out` must be/);
+});
+
 test('the hook is no part of the API: a non-enumerable symbol, not in the declarations', async () => {
   assert.equal(Object.getOwnPropertyDescriptor(qk, Symbol.for('quatkit.core')).enumerable, false);
   const { readFile } = await import('node:fs/promises');

@@ -1,7 +1,7 @@
 // Construction, component order, and the algebra of the sheet's sections
 // 3–4 (quatkit/algebra.hpp): sums, products, norms, conjugate, inverse,
 // normalization, comparisons, canonical form.
-import { R, readQuat, badQuat, badSecond, finite4, numbers4, isObject, readVec, readNumbers, num, choice, tolerance, checkOut } from './validate.js';
+import { R, readQuat, badQuat, badPair, finite4, finite8, numbers4, isObject, readVec, readNumbers, num, choice, tolerance, checkOut } from './validate.js';
 
 const orders = ['wxyz', 'xyzw'];
 
@@ -18,21 +18,16 @@ export function algebra({ raw, out, coreError, quatResult, quatOf }) {
   const normalize = raw('normalize'), isUnit = raw('is_unit'), approxEqual = raw('approx_equal');
   const sameRotation = raw('same_rotation'), canonical = raw('canonical');
 
-  /** multiply by the core: a NaN or infinity (or an overflow) reaches the product, and the core says so. */
+  /** multiply whose product is not finite: a NaN or infinite component (named; it reaches the product), or an overflow (the core's error). */
   function multiplyInCore(a, b, o, aw, ax, ay, az, bw, bx, by, bz) {
+    if (!finite8(aw, ax, ay, az, bw, bx, by, bz)) badPair('multiply', a, b, aw, ax, ay, az, bw, bx, by, bz);
     checkOut('multiply', o);
-    if (multiply(aw, ax, ay, az, bw, bx, by, bz) !== 0) {
-      // Name the argument from the values read.
-      if (!finite4(aw, ax, ay, az)) badQuat('multiply', 'a', a, aw, ax, ay, az);
-      if (!finite4(bw, bx, by, bz)) badQuat('multiply', 'b', b, bw, bx, by, bz);
-      throw coreError('multiply');
-    }
+    if (multiply(aw, ax, ay, az, bw, bx, by, bz) !== 0) throw coreError('multiply');
     return quatResult('multiply', o);
   }
   /** dot whose sum is not finite: a NaN or infinite component (named), or an overflow (the core's error). */
   function dotInCore(a, b, aw, ax, ay, az, bw, bx, by, bz) {
-    if (!finite4(aw, ax, ay, az)) badQuat('dot', 'a', a, aw, ax, ay, az);
-    if (!finite4(bw, bx, by, bz)) badQuat('dot', 'b', b, bw, bx, by, bz);
+    if (!finite8(aw, ax, ay, az, bw, bx, by, bz)) badPair('dot', a, b, aw, ax, ay, az, bw, bx, by, bz);
     if (dot(aw, ax, ay, az, bw, bx, by, bz) !== 0) throw coreError('dot');
     return out()[0];
   }
@@ -123,9 +118,9 @@ export function algebra({ raw, out, coreError, quatResult, quatOf }) {
       if (typeof a !== 'object' || a === null) badQuat('multiply', 'a', a);
       const aw = a.w, ax = a.x, ay = a.y, az = a.z;
       if (!numbers4(aw, ax, ay, az)) badQuat('multiply', 'a', a, aw, ax, ay, az);
-      if (typeof b !== 'object' || b === null) badQuat('multiply', 'b', b);
+      if (typeof b !== 'object' || b === null) badPair('multiply', a, b, aw, ax, ay, az);
       const bw = b.w, bx = b.x, by = b.y, bz = b.z;
-      if (!numbers4(bw, bx, by, bz)) badQuat('multiply', 'b', b, bw, bx, by, bz);
+      if (!numbers4(bw, bx, by, bz)) badPair('multiply', a, b, aw, ax, ay, az, bw, bx, by, bz);
       // The core's Hamilton product (algebra.hpp), the same operations in the same order.
       const w = aw * bw - ax * bx - ay * by - az * bz, x = aw * bx + ax * bw + ay * bz - az * by;
       const y = aw * by - ax * bz + ay * bw + az * bx, z = aw * bz + ax * by - ay * bx + az * bw;
@@ -137,9 +132,9 @@ export function algebra({ raw, out, coreError, quatResult, quatOf }) {
       if (typeof a !== 'object' || a === null) badQuat('dot', 'a', a);
       const aw = a.w, ax = a.x, ay = a.y, az = a.z;
       if (!numbers4(aw, ax, ay, az)) badQuat('dot', 'a', a, aw, ax, ay, az);
-      if (typeof b !== 'object' || b === null) badSecond('dot', a, aw, ax, ay, az, 'b', b);
+      if (typeof b !== 'object' || b === null) badPair('dot', a, b, aw, ax, ay, az);
       const bw = b.w, bx = b.x, by = b.y, bz = b.z;
-      if (!numbers4(bw, bx, by, bz)) badSecond('dot', a, aw, ax, ay, az, 'b', b, bw, bx, by, bz);
+      if (!numbers4(bw, bx, by, bz)) badPair('dot', a, b, aw, ax, ay, az, bw, bx, by, bz);
       const d = aw * bw + ax * bx + ay * by + az * bz;
       // A NaN or infinite component makes d NaN or infinite (∞ · 0 is NaN): d finite, the operands were.
       if (d - d === 0) return d;

@@ -1,14 +1,9 @@
 // Interpolation (quatkit/slerp.hpp, squad.hpp) and the exponential,
 // logarithm and real power (exp_log.hpp).
-import { R, readQuat, badQuat, finite4, finite8, num, choice, integer, arrayLength, checkOut } from './validate.js';
+import { R, readQuat, badQuat, badPair, finite8, num, choice, integer, arrayLength, checkOut } from './validate.js';
 import { slerpInJS, nlerpInJS, SL } from './slerp_path.js';
 
 const arcs = ['shortest', 'longest', 'as_given'];
-/** The error for `a`, `b` (read as aw … bz) when one of them is not a quaternion of finite numbers. */
-function badPair(fn, a, b, aw, ax, ay, az, bw, bx, by, bz) {
-  if (!finite4(aw, ax, ay, az)) badQuat(fn, 'a', a, aw, ax, ay, az);
-  badQuat(fn, 'b', b, bw, bx, by, bz);
-}
 
 export function interpolation({ module, raw, coreError, quatResult, quatOf }, staging) {
   const slerp = raw('slerp'), nlerp = raw('nlerp'), squad = raw('squad'), squadControlPoint = raw('squad_control_point');

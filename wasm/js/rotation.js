@@ -42,8 +42,7 @@ export function rotation({ raw, out, coreError, quatResult, vecResult, toRadians
    * (each reaches the result: ∞ · 0 is NaN), named, or an overflow (the core's error).
    */
   function rotateInCore(q, v, o, w, x, y, z, vx, vy, vz) {
-    if (!finite4(w, x, y, z)) badQuat('rotate', 'q', q, w, x, y, z);
-    readVecAfterX('rotate', 'v', v, vx, vy, vz);
+    readV(q, v, w, x, y, z, vx, vy, vz);
     checkVecOut('rotate', o);
     if (rotate(w, x, y, z, vx, vy, vz) !== 0) throw coreError('rotate');
     return vecResult('rotate', o);

@@ -97,13 +97,13 @@ export function badQuat(fn, name, q, w, x, y, z) {
 }
 
 /**
- * The error of a hot path that checked its first quaternion `a` for numbers
- * only (its finiteness is the result's) and whose second argument `b`
- * (`name`) is bad: `a`'s error first if it has one, as readQuat would have.
+ * The error of a hot path whose operands `a`, `b` were read as aw … bz, one
+ * of them bad (`b` when a's components are finite): a's error first, as
+ * reading each in turn would give.
  */
-export function badSecond(fn, a, aw, ax, ay, az, name, b, bw, bx, by, bz) {
+export function badPair(fn, a, b, aw, ax, ay, az, bw, bx, by, bz) {
   if (!finite4(aw, ax, ay, az)) badQuat(fn, 'a', a, aw, ax, ay, az);
-  badQuat(fn, name, b, bw, bx, by, bz);
+  badQuat(fn, 'b', b, bw, bx, by, bz);
 }
 
 /**
