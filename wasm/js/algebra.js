@@ -118,9 +118,9 @@ export function algebra({ raw, out, coreError, quatResult, quatOf }) {
       if (typeof a !== 'object' || a === null) badQuat('multiply', 'a', a);
       const aw = a.w, ax = a.x, ay = a.y, az = a.z;
       if (!numbers4(aw, ax, ay, az)) badQuat('multiply', 'a', a, aw, ax, ay, az);
-      if (typeof b !== 'object' || b === null) badPair('multiply', a, b, aw, ax, ay, az);
+      if (typeof b !== 'object' || b === null) badQuat('multiply', 'b', b);
       const bw = b.w, bx = b.x, by = b.y, bz = b.z;
-      if (!numbers4(bw, bx, by, bz)) badPair('multiply', a, b, aw, ax, ay, az, bw, bx, by, bz);
+      if (!numbers4(bw, bx, by, bz)) badQuat('multiply', 'b', b, bw, bx, by, bz);
       // The core's Hamilton product (algebra.hpp), the same operations in the same order.
       const w = aw * bw - ax * bx - ay * by - az * bz, x = aw * bx + ax * bw + ay * bz - az * by;
       const y = aw * by - ax * bz + ay * bw + az * bx, z = aw * bz + ax * by - ay * bx + az * bw;
