@@ -555,13 +555,21 @@ function summary(samples, reps) {
  * time, and being descheduled only ever adds to it.  ns per call.
  */
 function measureInterleaved(runs, elements, reps, now, sampleNs = 20e6, parts = 4) {
-  const iters = runs.map((run) => calibrate(run, now, sampleNs / parts));
+  const partNs = sampleNs / parts;
+  const iters = runs.map((run) => calibrate(run, now, partNs));
   const samples = runs.map(() => []);
   for (let r = 0; r < reps; ++r) {
     runs.forEach((run, l) => {
-      let best = Infinity;
-      for (let p = 0; p < parts; ++p) best = Math.min(best, sample(run, iters[l], now));
-      samples[l].push(best / (iters[l] * elements));
+      for (;;) {
+        let best = Infinity;
+        for (let p = 0; p < parts; ++p) best = Math.min(best, sample(run, iters[l], now));
+        // Calibrated while descheduled, a part can be too short for the clock (a page's ticks are 0.1 ms): longer, and again.
+        if (best >= partNs / 2) {
+          samples[l].push(best / (iters[l] * elements));
+          break;
+        }
+        iters[l] *= 2;
+      }
     });
   }
   return samples.map((s) => summary(s, reps));
