@@ -9,10 +9,14 @@
 // Readers store into a Float64Array, by default the shared scratch `R`; the
 // export copies R into locals before it reads the next argument, whose
 // getters may call quatkit (reactive stores, observables) and so read into R
-// themselves.  The four hot paths (multiply, rotate, normalize, slerp/nlerp)
-// read a quaternion's components straight into their own locals and check
-// them with finite4 / finite8 — the same reads and checks, with badQuat for
-// the message — which saves the 2 ns a call of the round trip through R.  Everything that can run user code — getters, Proxy traps,
+// themselves.  The hot paths (multiply, dot, conjugate, inverse, normalize,
+// rotate, fromAxisAngle, slerp/nlerp) read a quaternion's components straight
+// into their own locals and check them with finite4 / finite8 — the same
+// reads and checks, with badQuat / badPair for the message — which saves the
+// 2 ns a call of the round trip through R.  Those whose arithmetic every
+// component reaches (multiply, dot, inverse, normalize, rotate) check types
+// only (numbers4) and take finiteness from the result: a NaN or ±∞ component
+// makes it NaN or infinite, and its way to the core names the argument.  Everything that can run user code — getters, Proxy traps,
 // `next()` — runs before the core is called; results are read out of the
 // output area into locals before any `out` setter runs (writeQuat, writeVec).
 import { typedArrayName, typedLength, isList, unusable } from './intrinsics.js';
