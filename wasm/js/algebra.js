@@ -112,8 +112,9 @@ export function algebra({ raw, out, coreError, quatResult, quatOf }) {
     scale: scaled('scale', scale, false),
     divide: scaled('divide', divide, true),
     // The hot paths (bench/): their own functions, so each call site in them sees one wasm function,
-    // and their own locals, checked by finite4 — multiply's types checked in place (through finite4 TurboFan
-    // made it 6 ns slower, bench/, Node 20), their finiteness by the core's status, as before.
+    // and their own locals.  multiply, dot, inverse and normalize check types in place (numbers4) and take
+    // finiteness from their result, which every NaN or ±∞ component reaches; the way to the core
+    // (multiplyInCore, dotInCore, unitInCore) names the argument.  conjugate computes nothing: finite4.
     multiply(a, b, o) {
       if (typeof a !== 'object' || a === null) badQuat('multiply', 'a', a);
       const aw = a.w, ax = a.x, ay = a.y, az = a.z;
