@@ -1,7 +1,7 @@
 // Construction, component order, and the algebra of the sheet's sections
 // 3–4 (quatkit/algebra.hpp): sums, products, norms, conjugate, inverse,
 // normalization, comparisons, canonical form.
-import { R, readQuat, badQuat, finite4, numbers4, isObject, readVec, readNumbers, num, choice, tolerance, checkOut } from './validate.js';
+import { R, readQuat, badQuat, badPair, finite4, finite8, numbers4, isObject, readVec, readNumbers, num, choice, tolerance, checkOut } from './validate.js';
 
 const orders = ['wxyz', 'xyzw'];
 
@@ -18,16 +18,29 @@ export function algebra({ raw, out, coreError, quatResult, quatOf }) {
   const normalize = raw('normalize'), isUnit = raw('is_unit'), approxEqual = raw('approx_equal');
   const sameRotation = raw('same_rotation'), canonical = raw('canonical');
 
-  /** multiply by the core: a NaN or infinity (or an overflow) reaches the product, and the core says so. */
+  /** multiply whose product is not finite: a NaN or infinite component (named; it reaches the product), or an overflow (the core's error). */
   function multiplyInCore(a, b, o, aw, ax, ay, az, bw, bx, by, bz) {
+    if (!finite8(aw, ax, ay, az, bw, bx, by, bz)) badPair('multiply', a, b, aw, ax, ay, az, bw, bx, by, bz);
     checkOut('multiply', o);
-    if (multiply(aw, ax, ay, az, bw, bx, by, bz) !== 0) {
-      // Name the argument from the values read.
-      if (!finite4(aw, ax, ay, az)) badQuat('multiply', 'a', a, aw, ax, ay, az);
-      if (!finite4(bw, bx, by, bz)) badQuat('multiply', 'b', b, bw, bx, by, bz);
-      throw coreError('multiply');
-    }
+    if (multiply(aw, ax, ay, az, bw, bx, by, bz) !== 0) throw coreError('multiply');
     return quatResult('multiply', o);
+  }
+  /** dot whose sum is not finite: a NaN or infinite component (named), or an overflow (the core's error). */
+  function dotInCore(a, b, aw, ax, ay, az, bw, bx, by, bz) {
+    if (!finite8(aw, ax, ay, az, bw, bx, by, bz)) badPair('dot', a, b, aw, ax, ay, az, bw, bx, by, bz);
+    if (dot(aw, ax, ay, az, bw, bx, by, bz) !== 0) throw coreError('dot');
+    return out()[0];
+  }
+  /**
+   * inverse or normalize of a q whose sum of squares s2 is out of the JS
+   * path's range: a NaN or infinite component (named; it makes s2 NaN or
+   * infinite), or a tiny, huge or zero q (the core's rescaling, or its error).
+   */
+  function unitInCore(fn, f, q, o, w, x, y, z) {
+    if (!finite4(w, x, y, z)) badQuat(fn, 'q', q, w, x, y, z);
+    checkOut(fn, o);
+    if (f(w, x, y, z) !== 0) throw coreError(fn);
+    return quatResult(fn, o);
   }
   /**
    * One-quaternion export with a quaternion result, written into `o` when
@@ -99,8 +112,9 @@ export function algebra({ raw, out, coreError, quatResult, quatOf }) {
     scale: scaled('scale', scale, false),
     divide: scaled('divide', divide, true),
     // The hot paths (bench/): their own functions, so each call site in them sees one wasm function,
-    // and their own locals, checked by finite4 — multiply's types checked in place (through finite4 TurboFan
-    // made it 6 ns slower, bench/, Node 20), their finiteness by the core's status, as before.
+    // and their own locals.  multiply, dot, inverse and normalize check types in place (numbers4) and take
+    // finiteness from their result, which every NaN or ±∞ component reaches; the way to the core
+    // (multiplyInCore, dotInCore, unitInCore) names the argument.  conjugate computes nothing: finite4.
     multiply(a, b, o) {
       if (typeof a !== 'object' || a === null) badQuat('multiply', 'a', a);
       const aw = a.w, ax = a.x, ay = a.y, az = a.z;
@@ -118,14 +132,14 @@ export function algebra({ raw, out, coreError, quatResult, quatOf }) {
     dot(a, b) {
       if (typeof a !== 'object' || a === null) badQuat('dot', 'a', a);
       const aw = a.w, ax = a.x, ay = a.y, az = a.z;
-      if (!finite4(aw, ax, ay, az)) badQuat('dot', 'a', a, aw, ax, ay, az);
-      if (typeof b !== 'object' || b === null) badQuat('dot', 'b', b);
+      if (!numbers4(aw, ax, ay, az)) badQuat('dot', 'a', a, aw, ax, ay, az);
+      if (typeof b !== 'object' || b === null) badPair('dot', a, b, aw, ax, ay, az);
       const bw = b.w, bx = b.x, by = b.y, bz = b.z;
-      if (!finite4(bw, bx, by, bz)) badQuat('dot', 'b', b, bw, bx, by, bz);
+      if (!numbers4(bw, bx, by, bz)) badPair('dot', a, b, aw, ax, ay, az, bw, bx, by, bz);
       const d = aw * bw + ax * bx + ay * by + az * bz;
+      // A NaN or infinite component makes d NaN or infinite (∞ · 0 is NaN): d finite, the operands were.
       if (d - d === 0) return d;
-      if (dot(aw, ax, ay, az, bw, bx, by, bz) !== 0) throw coreError('dot'); // it overflowed
-      return out()[0];
+      return dotInCore(a, b, aw, ax, ay, az, bw, bx, by, bz);
     },
     norm: measure('norm', norm),
     squaredNorm: measure('squaredNorm', squaredNorm),
@@ -133,36 +147,31 @@ export function algebra({ raw, out, coreError, quatResult, quatOf }) {
       if (typeof q !== 'object' || q === null) badQuat('conjugate', 'q', q);
       const w = q.w, x = q.x, y = q.y, z = q.z;
       if (!finite4(w, x, y, z)) badQuat('conjugate', 'q', q, w, x, y, z);
-      checkOut('conjugate', o);
       return quatOf('conjugate', o, w, -x, -y, -z);
     },
     inverse(q, o) {
       if (typeof q !== 'object' || q === null) badQuat('inverse', 'q', q);
       const w = q.w, x = q.x, y = q.y, z = q.z;
-      if (!finite4(w, x, y, z)) badQuat('inverse', 'q', q, w, x, y, z);
-      checkOut('inverse', o);
+      if (!numbers4(w, x, y, z)) badQuat('inverse', 'q', q, w, x, y, z);
       const s2 = w * w + x * x + y * y + z * z;
-      // detail::square_sum_in_range: conjugate(q) · (1/s2); tiny, huge or zero q go to the core (rescaled, or the error).
+      // detail::square_sum_in_range: conjugate(q) · (1/s2); tiny, huge, zero or non-finite q go to unitInCore.
       if (s2 >= 2 ** -1020 && s2 <= 2 ** 1020) {
         const k = 1 / s2;
         return quatOf('inverse', o, w * k, -x * k, -y * k, -z * k);
       }
-      if (inverse(w, x, y, z) !== 0) throw coreError('inverse');
-      return quatResult('inverse', o);
+      return unitInCore('inverse', inverse, q, o, w, x, y, z);
     },
     normalize(q, o) {
       if (typeof q !== 'object' || q === null) badQuat('normalize', 'q', q);
       const w = q.w, x = q.x, y = q.y, z = q.z;
-      if (!finite4(w, x, y, z)) badQuat('normalize', 'q', q, w, x, y, z);
-      checkOut('normalize', o);
+      if (!numbers4(w, x, y, z)) badQuat('normalize', 'q', q, w, x, y, z);
       const s2 = w * w + x * x + y * y + z * z;
       if (isNormalSquare(s2)) {
-        // try_normalized's common path: q · (1/√s2); the rescaling and the zero error are the core's.
+        // try_normalized's common path: q · (1/√s2); the rest (rescaling, zero, non-finite) is unitInCore's.
         const k = 1 / Math.sqrt(s2);
         return quatOf('normalize', o, k * w, k * x, k * y, k * z);
       }
-      if (normalize(w, x, y, z) !== 0) throw coreError('normalize');
-      return quatResult('normalize', o);
+      return unitInCore('normalize', normalize, q, o, w, x, y, z);
     },
     isUnit(q, tol) {
       readQuat('isUnit', 'q', q);

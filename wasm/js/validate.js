@@ -9,10 +9,14 @@
 // Readers store into a Float64Array, by default the shared scratch `R`; the
 // export copies R into locals before it reads the next argument, whose
 // getters may call quatkit (reactive stores, observables) and so read into R
-// themselves.  The four hot paths (multiply, rotate, normalize, slerp/nlerp)
-// read a quaternion's components straight into their own locals and check
-// them with finite4 / finite8 — the same reads and checks, with badQuat for
-// the message — which saves the 2 ns a call of the round trip through R.  Everything that can run user code — getters, Proxy traps,
+// themselves.  The hot paths (multiply, dot, conjugate, inverse, normalize,
+// rotate, fromAxisAngle, slerp/nlerp) read a quaternion's components straight
+// into their own locals and check them with finite4 / finite8 — the same
+// reads and checks, with badQuat / badPair for the message — which saves the
+// 2 ns a call of the round trip through R.  Those whose arithmetic every
+// component reaches (multiply, dot, inverse, normalize, rotate) check types
+// only (numbers4) and take finiteness from the result: a NaN or ±∞ component
+// makes it NaN or infinite, and its way to the core names the argument.  Everything that can run user code — getters, Proxy traps,
 // `next()` — runs before the core is called; results are read out of the
 // output area into locals before any `out` setter runs (writeQuat, writeVec).
 import { typedArrayName, typedLength, isList, unusable } from './intrinsics.js';
@@ -94,6 +98,16 @@ export function badQuat(fn, name, q, w, x, y, z) {
       (list ? ' (for arrays, name the order: fromWXYZ or fromXYZW)' : '') +
       `, got ${describe(q)}`,
   );
+}
+
+/**
+ * The error of a hot path whose operands `a`, `b` were read as aw … bz, one
+ * of them bad (`b` when a's components are finite): a's error first, as
+ * reading each in turn would give.
+ */
+export function badPair(fn, a, b, aw, ax, ay, az, bw, bx, by, bz) {
+  if (!finite4(aw, ax, ay, az)) badQuat(fn, 'a', a, aw, ax, ay, az);
+  badQuat(fn, 'b', b, bw, bx, by, bz);
 }
 
 /**
@@ -350,7 +364,22 @@ export function writeQuat(fn, o, w, x, y, z) {
 }
 /** Writes a vector result into `out` (an object, or a list of 3 written by index), like writeQuat. */
 export function writeVec(fn, o, x, y, z) {
-  if (typeof o.length === 'number') return writeVecList(fn, o, x, y, z);
+  return typeof o.length === 'number' ? writeVecList(fn, o, x, y, z) : writeVecObject(fn, o, x, y, z);
+}
+/**
+ * A vector result computed in JS (rotate): a new {x, y, z}, or written into
+ * `o`, checked here — the quatOf of vectors (its fallback to the core calls
+ * checkVecOut first).  One small tree for the hot path: V8 inlines a callee
+ * only while its bytecode and that of what its own optimized code inlined
+ * fit its budget (bench/notes.md).
+ */
+export const vecOf = (fn, o, x, y, z) => (o === undefined ? { x, y, z } : isOut(o) ? writeVecObject(fn, o, x, y, z) : vecIntoList(fn, o, x, y, z));
+/** vecOf's `out` that is not an object: a list of 3, or the error. */
+function vecIntoList(fn, o, x, y, z) {
+  if (isVecListSafe(o)) return writeVecList(fn, o, x, y, z);
+  return badOut(fn, o, true);
+}
+function writeVecObject(fn, o, x, y, z) {
   if (!('x' in o && 'y' in o && 'z' in o)) refuseIfClosed(fn, o);
   try {
     o.x = x;
