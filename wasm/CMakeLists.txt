@@ -69,6 +69,10 @@ endforeach()
 # transcription of a core formula calling Math.* gets the wasm's bits.
 enable_language(C)
 list(APPEND quatkit_wasm_sources src/js_math.c)
+# memcpy: an -Oz link takes libc's byte-by-byte loop; src/word_memcpy.c copies 8 bytes at a time
+# (-fno-builtin: its loops must not become memcpy calls).
+list(APPEND quatkit_wasm_sources src/word_memcpy.c)
+set_source_files_properties(src/word_memcpy.c PROPERTIES COMPILE_OPTIONS "-O3;-fno-builtin;-fno-vectorize")
 list(APPEND quatkit_rigid_wasm_sources src/js_math.c)
 list(APPEND quatkit_motion_wasm_sources src/js_math.c)
 set(quatkit_wasm_math_library "${CMAKE_CURRENT_SOURCE_DIR}/src/js_math.lib.js")
@@ -81,8 +85,8 @@ set_source_files_properties(${quatkit_wasm_hot_sources} PROPERTIES COMPILE_OPTIO
 # body (src/batch_slerp.cpp) is vectorized only once its short loops are
 # unrolled: 2-4x slower without.
 set_source_files_properties(src/batch.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-unroll-loops")
-# The kernels of batch_algebra.hpp and batch_conversions.hpp, one loop through double scratch (see
-# src/batch_kernels.cpp): not vectorized (0.5 KB gzipped less; the copies in and out gain little).
+# The kernels of batch_algebra.hpp and batch_conversions.hpp, one loop per kernel over float or
+# double data (see src/batch_kernels.cpp): not vectorized (0.5 KB gzipped less).
 set_source_files_properties(src/batch_kernels.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-unroll-loops;-fno-vectorize;-fno-slp-vectorize")
 set_source_files_properties(${quatkit_wasm_cold_sources} PROPERTIES COMPILE_OPTIONS -Oz)
 

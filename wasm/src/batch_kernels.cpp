@@ -7,25 +7,43 @@
 //
 // Built for the download (gzipped, the simd module: these kernels added
 // 7.0 KB built as batch.cpp's are, 3.1 KB as -Oz exports of their own, now
-// 1.9 KB): one loop, which copies each chunk of the inputs into double
-// scratch in w x y z order (column-major; row-major matrices transposed on
-// the way), runs the core's double kernel, copies the results back and scans
-// them (batch_scan.hpp).  So only the wxyz, double instantiations exist, and
-// float data runs the double kernels: element i is the double scalar
-// function's result on the float inputs, rounded to float once (at least as
-// accurate as the float function; the float instantiations and float libm —
-// sinf, cosf, atanf, atan2f — are not in the module).  Built -O3 without
+// 1.9 KB): one loop per kernel, compiled once for both element types, which
+// loads each element straight from the heap (widened to double; the loads
+// and stores branch on float or double, the same way for every element),
+// calls the core's double scalar function and stores the result (rounded to
+// float once for float data).  So float data runs the double functions:
+// element i is the double scalar function's result on the float inputs,
+// rounded to float once (at least as accurate as the float function; the
+// float instantiations and float libm — sinf, cosf, atanf, atan2f — are not
+// in the module).  An earlier design copied each 64-element chunk into
+// double scratch in w x y z order and ran the core's batch kernels there:
+// the copies (an index computed with % per scalar) cost as much as
+// conjugate itself, 6-20 ns per element (bench/notes.md).  Built -O3 without
 // vectorization (wasm/CMakeLists.txt): -Oz made it 0.1 KB smaller and the
-// arithmetic kernels 5-8 times slower (conjugate 40 ns per element).
+// arithmetic kernels 5-8 times slower (conjugate 40 ns per element); a copy
+// of each loop per element type (a template on it) was 0.65 KB larger and
+// about 3 ns per element faster for the arithmetic kernels.
+//
+// The scalar functions these loops call but do not inline (from_mat3,
+// angular_distance, the Euler and rotation-vector conversions) are linked
+// once, from the first object that instantiates them: the -Oz copy of the
+// single-operation exports (matrices.cpp, geometry.cpp, euler.cpp …).
+// Linking this file first made that the -O3 copy (fromMat3Array 110 -> 37 ns
+// per element, angularDistancePairs 86 -> 45) for 0.6 KB gzipped, which the
+// download's budget did not have (bench/notes.md).
 // rotate_vectors_inverse by one quaternion is batch.cpp's rotate_vectors by
 // its conjugate, staged by JavaScript (rotate_inverse(q, v) is
 // rotate(conjugate(q), v), bit for bit).
 #include <emscripten/emscripten.h>
 
+#include <array>
 #include <cstddef>
 
-#include <quatkit/batch_algebra.hpp>
-#include <quatkit/batch_conversions.hpp>
+#include <quatkit/angular_distance.hpp>
+#include <quatkit/euler.hpp>
+#include <quatkit/from_matrix.hpp>
+#include <quatkit/rotate.hpp>
+#include <quatkit/rotation_vector.hpp>
 
 #include "batch_scan.hpp"
 
@@ -42,81 +60,113 @@ enum kernel : int {
 constexpr std::size_t strides[kernel_count][3] = {{4, 0, 4}, {4, 0, 4}, {4, 0, 4}, {4, 3, 3}, {4, 4, 1},
                                                   {9, 0, 4}, {3, 0, 4}, {4, 0, 3}, {3, 0, 4}, {4, 0, 3}};
 
-/// One double kernel on m elements, quaternions w x y z; c: the Euler convention's index in
-/// quatkit::all_euler_conventions.
-void run(int k, const double* a, const double* b, double* out, std::size_t m, int c) noexcept {
-  constexpr component_order wxyz = component_order::wxyz;
+using quatd = quatkit::quaternion<double>;
+using vec3d = quatkit::vec3<double>;
+
+/// An array of the wasm heap, float or double: the element type is chosen at run time, so each kernel
+/// is compiled once (its loads and stores branch on it, the same way for every element).
+struct scalars {
+  const void* p;
+  bool f32;
+  double operator[](std::size_t i) const noexcept { return f32 ? static_cast<const float*>(p)[i] : static_cast<const double*>(p)[i]; }
+  /// v at i, rounded to float once for float data.
+  void set(std::size_t i, double v) const noexcept {
+    if (f32) static_cast<float*>(const_cast<void*>(p))[i] = static_cast<float>(v);
+    else static_cast<double*>(const_cast<void*>(p))[i] = v;
+  }
+};
+
+/// Quaternion i of p in xyzw (else wxyz) order, widened to double.
+quatd load_q(const scalars& p, std::size_t i, bool xyzw) noexcept {
+  const std::size_t j = 4 * i;
+  return xyzw ? quatd::from_xyzw(p[j], p[j + 1], p[j + 2], p[j + 3]) : quatd::from_wxyz(p[j], p[j + 1], p[j + 2], p[j + 3]);
+}
+void store_q(const scalars& p, std::size_t i, const quatd& q, bool xyzw) noexcept {
+  const std::size_t j = 4 * i;
+  p.set(j + (xyzw ? 3 : 0), q.w);
+  p.set(j + (xyzw ? 0 : 1), q.x);
+  p.set(j + (xyzw ? 1 : 2), q.y);
+  p.set(j + (xyzw ? 2 : 3), q.z);
+}
+vec3d load_v(const scalars& p, std::size_t i) noexcept { return {p[3 * i], p[3 * i + 1], p[3 * i + 2]}; }
+void store_v(const scalars& p, std::size_t i, double x, double y, double z) noexcept {
+  p.set(3 * i, x);
+  p.set(3 * i + 1, y);
+  p.set(3 * i + 2, z);
+}
+
+/// Kernel k on n elements, element by element: each input widened to double, the core's double
+/// scalar function, each result rounded once (exact for double data).  Quaternions in xyzw order when
+/// o & 1, else wxyz; matrices row-major when o & 2, else column-major.  Element i is read whole
+/// before its result is written: an output that is exactly an input works.  Not scanned.
+void run(int k, scalars a, scalars b, scalars out, std::size_t n, int o, int c) noexcept {
+  const bool xyzw = (o & 1) != 0, rows = (o & 2) != 0;
   const quatkit::euler_convention conv = quatkit::all_euler_conventions[static_cast<std::size_t>(c) % 24];
   switch (k) {
-    case conjugate: quatkit::conjugate(a, out, m, wxyz); return;
-    case inverse: quatkit::inverse(a, out, m, wxyz); return;
-    case canonical: quatkit::canonical(a, out, m, wxyz); return;
-    case rotate_vectors_inverse: quatkit::rotate_vectors_inverse(a, b, out, m, wxyz); return;
-    case angular_distance: quatkit::angular_distance_pairs(a, b, out, m, wxyz); return;
-    case from_mat3: quatkit::from_mat3(a, out, m, wxyz); return;
-    case from_euler: quatkit::from_euler(a, conv, out, m, wxyz); return;
-    case to_euler: quatkit::to_euler(a, conv, out, m, wxyz); return;
-    case from_rotation_vector: quatkit::from_rotation_vector(a, out, m, wxyz); return;
-    default: quatkit::to_rotation_vector(a, out, m, wxyz); return;
+    case conjugate:
+      for (std::size_t i = 0; i < n; ++i) store_q(out, i, quatkit::conjugate(load_q(a, i, xyzw)), xyzw);
+      return;
+    case inverse:
+      for (std::size_t i = 0; i < n; ++i) store_q(out, i, quatkit::inverse(load_q(a, i, xyzw)), xyzw);
+      return;
+    case canonical:
+      for (std::size_t i = 0; i < n; ++i) store_q(out, i, quatkit::canonical(load_q(a, i, xyzw)), xyzw);
+      return;
+    case rotate_vectors_inverse:
+      for (std::size_t i = 0; i < n; ++i) {
+        const vec3d v = quatkit::rotate_inverse(load_q(a, i, xyzw), load_v(b, i));
+        store_v(out, i, v.x, v.y, v.z);
+      }
+      return;
+    case angular_distance:
+      for (std::size_t i = 0; i < n; ++i) out.set(i, quatkit::angular_distance(load_q(a, i, xyzw), load_q(b, i, xyzw)));
+      return;
+    case from_mat3:
+      for (std::size_t i = 0; i < n; ++i) {
+        quatkit::mat3<double> m;
+        for (std::size_t j = 0; j < 9; ++j) m.m[j] = a[9 * i + (rows ? 3 * (j % 3) + j / 3 : j)];  // column-major m[j]
+        store_q(out, i, quatkit::from_mat3(m), xyzw);
+      }
+      return;
+    case from_euler:
+      for (std::size_t i = 0; i < n; ++i) store_q(out, i, quatkit::from_euler(std::array<double, 3>{a[3 * i], a[3 * i + 1], a[3 * i + 2]}, conv), xyzw);
+      return;
+    case to_euler:
+      for (std::size_t i = 0; i < n; ++i) {
+        const std::array<double, 3> e = quatkit::to_euler(load_q(a, i, xyzw), conv).angles;
+        store_v(out, i, e[0], e[1], e[2]);
+      }
+      return;
+    case from_rotation_vector:
+      for (std::size_t i = 0; i < n; ++i) store_q(out, i, quatkit::from_rotation_vector(load_v(a, i)), xyzw);
+      return;
+    default:
+      for (std::size_t i = 0; i < n; ++i) {
+        const vec3d r = quatkit::to_rotation_vector(load_q(a, i, xyzw));
+        store_v(out, i, r.x, r.y, r.z);
+      }
+      return;
   }
 }
 
-/// Copies `count` elements of `stride` scalars from `from` to `to`; quaternions (stride 4) of xyzw
-/// data are turned around: into the scratch (`in`) from xyzw to wxyz, out of it back; row-major
-/// matrices (stride 9, `rows`) are transposed into the scratch.
-void copy(const double* from, double* to, std::size_t count, std::size_t stride, bool xyzw, bool in, bool rows = false) noexcept {
-  for (std::size_t k = 0; k < stride * count; ++k) {
-    std::size_t j = k;
-    if (rows && stride == 9) j = k - k % 9 + 3 * (k % 3) + k % 9 / 3;
-    if (xyzw && stride == 4) j = k - k % 4 + (in ? (k + 3) % 4 : (k + 1) % 4);
-    to[k] = from[j];
-  }
-}
-
-/// Kernel k over n elements of double data in order o (+ 2: row-major matrices), chunk by chunk: the
-/// inputs copied into scratch in w x y z order, column-major, the kernel run, the results copied back
-/// (wxyz, column-major data is the kernel's own: no copy).  All of a chunk is read before any of it is
-/// written: an output that is exactly an input works.  Not scanned.
-void kernel_chunks(int k, const double* a, const double* b, double* out, std::size_t n, int o, int c) noexcept {
+/// The export of S data: kernel k chunk by chunk, each chunk's output scanned (batch_scan.hpp).
+template <class S> int exported(int k, const S* a, const S* b, S* out, std::size_t n, int o, int c) noexcept {
+  if (k < 0 || k >= kernel_count) return 0;
   const std::size_t sa = strides[k][0], sb = strides[k][1], so = strides[k][2];
-  const bool xyzw = order_of(o & 1) == component_order::xyzw, rows = (o & 2) != 0;
-  if (!xyzw && !rows) return run(k, a, b, out, n, c);
-  constexpr std::size_t chunk = 64;  // 8.7 KB of stack
-  double wa[9 * chunk], wb[4 * chunk], wr[4 * chunk];
-  for (std::size_t base = 0; base < n; base += chunk) {
-    const std::size_t m = n - base < chunk ? n - base : chunk;
-    copy(a + sa * base, wa, m, sa, xyzw, true, rows);
-    copy(b + sb * base, wb, m, sb, xyzw, true);
-    run(k, wa, wb, wr, m, c);
-    copy(wr, out + so * base, m, so, xyzw, false);
-  }
+  constexpr bool f32 = sizeof(S) == 4;
+  return scanned(out, n, so, [&](std::size_t i, std::size_t m) { run(k, {a + sa * i, f32}, {b + sb * i, f32}, {out + so * i, f32}, m, o, c); });
 }
 
 }  // namespace
 
 // (kernel, a, b, out, n, o, c): b is read only by rotate_vectors_inverse (the vectors) and the angular
 // distance, c only by the Euler kernels; o is the component order, plus 2 for row-major matrices.
-// Each returns the status of its output (batch_scan.hpp).  Float data is widened to double chunk by
-// chunk, and each result rounded back once.
+// Each returns the status of its output (batch_scan.hpp).
 extern "C" {
 EMSCRIPTEN_KEEPALIVE int qk_batch_kernel_f64(int k, const double* a, const double* b, double* out, std::size_t n, int o, int c) {
-  if (k < 0 || k >= kernel_count) return 0;
-  const std::size_t sa = strides[k][0], sb = strides[k][1], so = strides[k][2];
-  return scanned(out, n, so, [&](std::size_t i, std::size_t m) { kernel_chunks(k, a + sa * i, b + sb * i, out + so * i, m, o, c); });
+  return exported(k, a, b, out, n, o, c);
 }
 EMSCRIPTEN_KEEPALIVE int qk_batch_kernel_f32(int k, const float* a, const float* b, float* out, std::size_t n, int o, int c) {
-  if (k < 0 || k >= kernel_count) return 0;
-  const std::size_t sa = strides[k][0], sb = strides[k][1], so = strides[k][2];
-  return scanned(out, n, so, [&](std::size_t first, std::size_t count) {
-    constexpr std::size_t chunk = 64;  // 8.7 KB of stack
-    double wa[9 * chunk], wb[4 * chunk], wr[4 * chunk];
-    for (std::size_t base = first; base < first + count; base += chunk) {
-      const std::size_t m = first + count - base < chunk ? first + count - base : chunk;
-      for (std::size_t j = 0; j < sa * m; ++j) wa[j] = a[sa * base + j];
-      for (std::size_t j = 0; j < sb * m; ++j) wb[j] = b[sb * base + j];
-      kernel_chunks(k, wa, wb, wr, m, o, c);
-      for (std::size_t j = 0; j < so * m; ++j) out[so * base + j] = static_cast<float>(wr[j]);
-    }
-  });
+  return exported(k, a, b, out, n, o, c);
 }
 }
