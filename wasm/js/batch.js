@@ -127,8 +127,10 @@ export function batch(bridge, runner, staging) {
       let c = 0;
       if (caller) c = convention(fn, caller, b);
       else if (!sb) options = b;
-      const { order: o, out, rowMajor } = optionsOf(fn, options, sa === 9);
-      const order = o + (rowMajor ? 2 : 0); // fromMat3Array's row-major matrices: transposed by the kernel as it reads them
+      // Angles (in or out) in degrees with { degrees: true }: angularDistancePairs (4) and the kernels after fromMat3Array (5).
+      const { order: o, out, rowMajor, degrees } = optionsOf(fn, options, sa === 9, k === 4 || k > 5);
+      // fromMat3Array's row-major matrices: transposed by the kernel as it reads them; degrees: converted as it reads or writes the angles
+      const order = o + (rowMajor ? 2 : 0) + (degrees ? 4 : 0);
       const n = heapCount(a, sa, sb ? b : null, sb, out, so);
       if (n >= 0) {
         const status = kernels[fastKind].kernel(k, pointerOf(a), sb ? pointerOf(b) : 0, pointerOf(out), n, order, c);

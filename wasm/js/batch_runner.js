@@ -11,7 +11,7 @@
 // entry is refused with a message that says so (each module has its own heap).
 // The result goes to `options.out` when given, else to a new array of the
 // input's kind — a HeapArray when any operand is one.
-import { choice, describe, rowMajorOption, transpose } from './validate.js';
+import { choice, describe, rowMajorOption, degreesOption, transpose } from './validate.js';
 import { typedArrayName, typedLength, typedByteOffset, typedBuffer, typedSet, unusable } from './intrinsics.js';
 import { anyHeapArray, lenderOf, heapArrayEntry } from './heap_arrays.js';
 import { maxHeapBytes } from './staging.js';
@@ -114,23 +114,24 @@ export function createBatchRunner({ module, out: bridgeOut }, staging, { HeapArr
 
   /**
    * `options.order` and `options.out` — and `options.layout` for the matrix
-   * kernels (`matrices`) — each read once: their getters run here, before
-   * anything is measured.
+   * kernels (`matrices`), `options.degrees` for those of angles (`angles`) —
+   * each read once: their getters run here, before anything is measured.
    */
-  function optionsOf(fn, options, matrices = false) {
-    if (options === undefined) return set(orderValue[0], undefined, false);
+  function optionsOf(fn, options, matrices = false, angles = false) {
+    if (options === undefined) return set(orderValue[0], undefined, false, false);
     if (typeof options !== 'object' || options === null) {
-      throw new TypeError(`${fn}: \`options\` must be an object {order?, out?${matrices ? ', layout?' : ''}}, got ${describe(options)}`);
+      throw new TypeError(`${fn}: \`options\` must be an object {order?, out?${matrices ? ', layout?' : ''}${angles ? ', degrees?' : ''}}, got ${describe(options)}`);
     }
     const order = options.order;
     const out = options.out;
     const rowMajor = matrices && rowMajorOption(fn, options);
-    return set(orderValue[choice(fn, 'options.order', order, orders, 0)], out, rowMajor);
+    const degrees = angles && degreesOption(fn, options);
+    return set(orderValue[choice(fn, 'options.order', order, orders, 0)], out, rowMajor, degrees);
   }
   // optionsOf's result, one object reused (no garbage per call): read it into locals at once, before
   // anything can call quatkit again.  Written after the getters ran, so a nested call cannot leave its own.
-  const opts = { order: 0, out: undefined, rowMajor: false };
-  const set = (order, out, rowMajor) => ((opts.order = order), (opts.out = out), (opts.rowMajor = rowMajor), opts);
+  const opts = { order: 0, out: undefined, rowMajor: false, degrees: false };
+  const set = (order, out, rowMajor, degrees) => ((opts.order = order), (opts.out = out), (opts.rowMajor = rowMajor), (opts.degrees = degrees), opts);
 
   /** The output HeapArray of a call, named after `fn` when the heap cannot hold it. */
   function allocateResult(fn, kind, length) {

@@ -40,6 +40,7 @@
 #include <cstddef>
 
 #include <quatkit/angular_distance.hpp>
+#include <quatkit/axis_angle.hpp>
 #include <quatkit/euler.hpp>
 #include <quatkit/from_matrix.hpp>
 #include <quatkit/rotate.hpp>
@@ -97,10 +98,15 @@ void store_v(const scalars& p, std::size_t i, double x, double y, double z) noex
 
 /// Kernel k on n elements, element by element: each input widened to double, the core's double
 /// scalar function, each result rounded once (exact for double data).  Quaternions in xyzw order when
-/// o & 1, else wxyz; matrices row-major when o & 2, else column-major.  Element i is read whole
-/// before its result is written: an output that is exactly an input works.  Not scanned.
+/// o & 1, else wxyz; matrices row-major when o & 2, else column-major; angles in degrees when o & 4
+/// (the input angles of from_euler and from_rotation_vector, the output angles of angular_distance,
+/// to_euler and to_rotation_vector; converted in double by the core's radians_from_degrees /
+/// degrees_from_radians, as the single functions convert).  Element i is read whole before its
+/// result is written: an output that is exactly an input works.  Not scanned.
 void run(int k, scalars a, scalars b, scalars out, std::size_t n, int o, int c) noexcept {
   const bool xyzw = (o & 1) != 0, rows = (o & 2) != 0;
+  const double to_rad = (o & 4) != 0 ? quatkit::radians_from_degrees(1.0) : 1.0;  // x·1 is x: radians pass unchanged
+  const double to_deg = (o & 4) != 0 ? quatkit::degrees_from_radians(1.0) : 1.0;
   const quatkit::euler_convention conv = quatkit::all_euler_conventions[static_cast<std::size_t>(c) % 24];
   switch (k) {
     case conjugate:
@@ -119,7 +125,7 @@ void run(int k, scalars a, scalars b, scalars out, std::size_t n, int o, int c) 
       }
       return;
     case angular_distance:
-      for (std::size_t i = 0; i < n; ++i) out.set(i, quatkit::angular_distance(load_q(a, i, xyzw), load_q(b, i, xyzw)));
+      for (std::size_t i = 0; i < n; ++i) out.set(i, quatkit::angular_distance(load_q(a, i, xyzw), load_q(b, i, xyzw)) * to_deg);
       return;
     case from_mat3:
       for (std::size_t i = 0; i < n; ++i) {
@@ -129,21 +135,21 @@ void run(int k, scalars a, scalars b, scalars out, std::size_t n, int o, int c) 
       }
       return;
     case from_euler:
-      for (std::size_t i = 0; i < n; ++i) store_q(out, i, quatkit::from_euler(std::array<double, 3>{a[3 * i], a[3 * i + 1], a[3 * i + 2]}, conv), xyzw);
+      for (std::size_t i = 0; i < n; ++i) store_q(out, i, quatkit::from_euler(std::array<double, 3>{a[3 * i] * to_rad, a[3 * i + 1] * to_rad, a[3 * i + 2] * to_rad}, conv), xyzw);
       return;
     case to_euler:
       for (std::size_t i = 0; i < n; ++i) {
         const std::array<double, 3> e = quatkit::to_euler(load_q(a, i, xyzw), conv).angles;
-        store_v(out, i, e[0], e[1], e[2]);
+        store_v(out, i, e[0] * to_deg, e[1] * to_deg, e[2] * to_deg);
       }
       return;
     case from_rotation_vector:
-      for (std::size_t i = 0; i < n; ++i) store_q(out, i, quatkit::from_rotation_vector(load_v(a, i)), xyzw);
+      for (std::size_t i = 0; i < n; ++i) store_q(out, i, quatkit::from_rotation_vector(vec3d{a[3 * i] * to_rad, a[3 * i + 1] * to_rad, a[3 * i + 2] * to_rad}), xyzw);
       return;
     default:
       for (std::size_t i = 0; i < n; ++i) {
         const vec3d r = quatkit::to_rotation_vector(load_q(a, i, xyzw));
-        store_v(out, i, r.x, r.y, r.z);
+        store_v(out, i, r.x * to_deg, r.y * to_deg, r.z * to_deg);
       }
       return;
   }
@@ -160,7 +166,8 @@ template <class S> int exported(int k, const S* a, const S* b, S* out, std::size
 }  // namespace
 
 // (kernel, a, b, out, n, o, c): b is read only by rotate_vectors_inverse (the vectors) and the angular
-// distance, c only by the Euler kernels; o is the component order, plus 2 for row-major matrices.
+// distance, c only by the Euler kernels; o is the component order, plus 2 for row-major matrices,
+// plus 4 for angles in degrees.
 // Each returns the status of its output (batch_scan.hpp).
 extern "C" {
 EMSCRIPTEN_KEEPALIVE int qk_batch_kernel_f64(int k, const double* a, const double* b, double* out, std::size_t n, int o, int c) {
