@@ -969,7 +969,11 @@ export interface Quatkit {
   // throws on an input that has a documented fallback, they take the fallback: the inverse of zero is
   // zero, a zero quaternion counts as the identity in angularDistancePairs and toEulerArray and gives
   // r = 0 in toRotationVectorArray.  A NaN or ±Infinity input, or an inverse that overflows, is
-  // QuatkitError 'non_finite' as above.
+  // QuatkitError 'non_finite' as above.  With `{ degrees: true }` the angles of angularDistancePairs,
+  // fromEulerArray, toEulerArray, fromRotationVectorArray and toRotationVectorArray (given or returned)
+  // are in degrees: each converted in double by the kernel as the single functions convert it
+  // (radiansFromDegrees / degreesFromRadians), so element i is the single function's result with
+  // `{ degrees: true }` (for Float32Array data rounded to float once).
   /**
    * Rotates every vector (x y z …) by the inverse of one unit quaternion: q⁻¹ v q, rotateInverse for each.
    * @example
@@ -1029,17 +1033,17 @@ export interface Quatkit {
    */
   canonicalArray<A extends BatchArray, O extends BatchArray = BatchResult<A>>(quats: A, options?: BatchOptions<O>): O;
   /**
-   * out[i] = angularDistance(a[i], b[i]), radians in [0, π]: one number per pair (q and −q are the same rotation).
+   * out[i] = angularDistance(a[i], b[i]), radians in [0, π] (degrees with `{ degrees: true }`): one number per pair (q and −q are the same rotation).
    * @example
    * ```js
    * const a = new Float64Array([...toArray(identity()), ...toArray(identity())]);
    * const q = fromAxisAngle([0, 0, 1], Math.PI / 2);
    * const b = new Float64Array([...toArray(q), ...toArray(q).map((c) => -c)]);
-   * console.log(Array.from(angularDistancePairs(a, b), (r) => (r * 180) / Math.PI));
+   * console.log(Array.from(angularDistancePairs(a, b, { degrees: true })));
    * // → [ 90, 90 ]
    * ```
    */
-  angularDistancePairs<A extends BatchArray, O extends BatchArray = BatchResult<A>>(a: A, b: BatchArray, options?: BatchOptions<O>): O;
+  angularDistancePairs<A extends BatchArray, O extends BatchArray = BatchResult<A>>(a: A, b: BatchArray, options?: BatchOptions<O> & AngleOptions): O;
   /**
    * The quaternion (in `options.order`, w ≥ 0) of each 3×3 rotation matrix, 9 numbers each, column-major as toMat3Array writes them (or `{ layout: 'row-major' }`, numpy's): fromMat3 without its tolerance check (a scaled rotation gives its rotation, another matrix a unit quaternion that means little, the zero matrix the identity).
    * @example
@@ -1051,7 +1055,7 @@ export interface Quatkit {
    */
   fromMat3Array<A extends BatchArray, O extends BatchArray = BatchResult<A>>(mats: A, options?: BatchOptions<O> & LayoutOptions): O;
   /**
-   * The quaternion of each triple of Euler angles (3 numbers each, radians, angle n about axis letter n): fromEuler for each.
+   * The quaternion of each triple of Euler angles (3 numbers each, radians or with `{ degrees: true }` degrees, angle n about axis letter n): fromEuler for each.
    * @example
    * ```js
    * const quats = fromEulerArray(new Float64Array([0.3, 0.2, 0.1, Math.PI / 2, 0, 0]), 'ZYX');
@@ -1059,19 +1063,21 @@ export interface Quatkit {
    * // → [ 0.983347, 0.034271, 0.106021, 0.143572 ] [ 0.707107, 0, 0, 0.707107 ]
    * ```
    */
-  fromEulerArray<A extends BatchArray, O extends BatchArray = BatchResult<A>>(angles: A, seq: EulerSequence, options?: BatchOptions<O>): O;
+  fromEulerArray<A extends BatchArray, O extends BatchArray = BatchResult<A>>(angles: A, seq: EulerSequence, options?: BatchOptions<O> & AngleOptions): O;
   /**
-   * The Euler angles of each quaternion (3 numbers each, radians): toEuler(q, seq).angles for each — at gimbal lock the third angle is 0 (the flag itself is toEuler's).
+   * The Euler angles of each quaternion (3 numbers each, radians, or degrees with `{ degrees: true }`): toEuler(q, seq).angles for each — at gimbal lock the third angle is 0 (the flag itself is toEuler's).
    * @example
    * ```js
-   * const quats = new Float64Array([...toArray(fromEuler([0.3, 0.2, 0.1], 'ZYX')), ...toArray(fromEuler([0.5, Math.PI / 2, 0.25], 'ZYX'))]);
+   * const quats = new Float64Array([...toArray(fromEuler([0.3, 0.2, 0.1], 'ZYX')), ...toArray(fromEuler([30, 90, 15], 'ZYX', { degrees: true }))]);
    * console.log(Array.from(toEulerArray(quats, 'ZYX'), (v) => +v.toFixed(6)));
-   * // → [ 0.3, 0.2, 0.1, 0.25, 1.570796, 0 ]
+   * console.log(Array.from(toEulerArray(quats, 'ZYX', { degrees: true }).subarray(3), (v) => +v.toFixed(6)));
+   * // → [ 0.3, 0.2, 0.1, 0.261799, 1.570796, 0 ]
+   * // → [ 15, 90, 0 ]
    * ```
    */
-  toEulerArray<A extends BatchArray, O extends BatchArray = BatchResult<A>>(quats: A, seq: EulerSequence, options?: BatchOptions<O>): O;
+  toEulerArray<A extends BatchArray, O extends BatchArray = BatchResult<A>>(quats: A, seq: EulerSequence, options?: BatchOptions<O> & AngleOptions): O;
   /**
-   * The quaternion of each rotation vector (x y z, radians: the angle ‖r‖ about r/‖r‖): fromRotationVector for each.
+   * The quaternion of each rotation vector (x y z, radians — or degrees with `{ degrees: true }`, each component converted: the angle ‖r‖ about r/‖r‖): fromRotationVector for each.
    * @example
    * ```js
    * const q = fromRotationVectorArray(new Float64Array([0, Math.PI / 2, 0]), { order: 'xyzw' });
@@ -1079,9 +1085,9 @@ export interface Quatkit {
    * // → [ 0, 0.707107, 0, 0.707107 ]
    * ```
    */
-  fromRotationVectorArray<A extends BatchArray, O extends BatchArray = BatchResult<A>>(vectors: A, options?: BatchOptions<O>): O;
+  fromRotationVectorArray<A extends BatchArray, O extends BatchArray = BatchResult<A>>(vectors: A, options?: BatchOptions<O> & AngleOptions): O;
   /**
-   * The rotation vector of each quaternion (x y z, radians, ‖r‖ ∈ [0, π]; q and −q give the same): toRotationVector for each.
+   * The rotation vector of each quaternion (x y z, radians, ‖r‖ ∈ [0, π], or degrees with `{ degrees: true }`; q and −q give the same): toRotationVector for each.
    * @example
    * ```js
    * const q = fromAxisAngle([0, 1, 0], 0.5);
@@ -1090,7 +1096,7 @@ export interface Quatkit {
    * // → [ 0, 0.5, 0, 0, 0.5, 0 ]
    * ```
    */
-  toRotationVectorArray<A extends BatchArray, O extends BatchArray = BatchResult<A>>(quats: A, options?: BatchOptions<O>): O;
+  toRotationVectorArray<A extends BatchArray, O extends BatchArray = BatchResult<A>>(quats: A, options?: BatchOptions<O> & AngleOptions): O;
 
   // ---- heap arrays ----
   /**

@@ -5,7 +5,8 @@
 // float once, as wasm/src/batch_kernels.cpp computes it — in both component
 // orders, on seeded random inputs and the named edge cases (identity, 180°,
 // −q, non-unit, tiny, huge, zero; gimbal lock in all 24 Euler conventions),
-// through typed arrays and through HeapArrays.  NaN, bad conventions, bad
+// through typed arrays and through HeapArrays; with { degrees: true } the
+// single functions with { degrees: true }.  NaN, bad conventions, bad
 // lengths and kinds are refused as the other batch functions refuse them.
 import { test, before } from 'node:test';
 import assert from 'node:assert/strict';
@@ -132,8 +133,45 @@ for (const [kind, Kind, round] of kinds) {
         same(`toEulerArray ${seq} ${tag}`, Kind, (x, out) => qk.toEulerArray(x, seq, opts(out)), [flatQ(qs, order)], want);
       }
     });
+
+    test(`${tag}: { degrees: true } = the single functions with { degrees: true } for each element (fromEuler, toEuler, angularDistance, rotation vectors)`, () => {
+      const deg = (out) => ({ order, out, degrees: true });
+      const D = { degrees: true };
+      // Degrees as given (whole, large, tiny, ±180, the gimbal-lock 90), converted per element as the single functions convert.
+      const angles = [[0, 0, 0], [90, 0, 0], [30, 45, 60], [180, -180, 90], [-90, 90, 720], [1e-20, -3600, 1e5],
+        ...Array.from({ length: 60 }, () => [rng.range(-400, 400), rng.range(-200, 200), rng.range(-400, 400)])].map((a) => vecAs(Kind, a));
+      const qs = quaternions(200).map((q) => asKind(Kind, q));
+      const safe = (q) => (isZero(q) ? Q(1, 0, 0, 0) : q);
+      for (const seq of ['ZYX', 'xyz', 'ZXZ']) {
+        same(`fromEulerArray degrees ${seq} ${tag}`, Kind, (x, out) => qk.fromEulerArray(x, seq, deg(out)), [angles.flat()],
+          angles.flatMap((a) => qk.toArray(qk.fromEuler(a, seq, D), order).map(round)));
+        same(`toEulerArray degrees ${seq} ${tag}`, Kind, (x, out) => qk.toEulerArray(x, seq, deg(out)), [flatQ(qs, order)],
+          qs.flatMap((q) => qk.toEuler(safe(q), seq, D).angles.map(round)));
+      }
+      same(`fromRotationVectorArray degrees ${tag}`, Kind, (v, out) => qk.fromRotationVectorArray(v, deg(out)), [angles.flat()],
+        angles.flatMap((r) => qk.toArray(qk.fromRotationVector(r, D), order).map(round)));
+      same(`toRotationVectorArray degrees ${tag}`, Kind, (x, out) => qk.toRotationVectorArray(x, deg(out)), [flatQ(qs, order)],
+        qs.flatMap((q) => (isZero(q) ? [0, 0, 0] : Object.values(qk.toRotationVector(q, D)).map(round))));
+      const b = [...qs.slice(5), ...qs.slice(0, 5)];
+      same(`angularDistancePairs degrees ${tag}`, Kind, (x, y, out) => qk.angularDistancePairs(x, y, deg(out)), [flatQ(qs, order), flatQ(b, order)],
+        qs.map((p, i) => round(qk.angularDistance(safe(p), safe(b[i]), D))));
+      // { degrees: false } is radians, as no option.
+      assert.deepEqual(bits(qk.toEulerArray(Kind.from(flatQ(qs, order)), 'ZYX', { order, degrees: false })), bits(qk.toEulerArray(Kind.from(flatQ(qs, order)), 'ZYX', { order })));
+    });
   }
 }
+
+test('{ degrees } must be a boolean; the kernels without angles do not read it', () => {
+  const f64 = Float64Array.of(1, 0, 0, 0);
+  assert.throws(() => qk.toEulerArray(f64, 'ZYX', { degrees: 1 }), /^TypeError: toEulerArray: `options.degrees` must be a boolean, got 1/);
+  assert.throws(() => qk.angularDistancePairs(f64, f64, { degrees: 'yes' }), /^TypeError: angularDistancePairs: `options.degrees` must be a boolean/);
+  assert.throws(() => qk.fromRotationVectorArray(new Float64Array(3), 7), /^TypeError: fromRotationVectorArray: `options` must be an object \{order\?, out\?, degrees\?\}, got 7/);
+  let reads = 0;
+  const counted = { get degrees() { reads += 1; return true; } };
+  qk.fromEulerArray(new Float64Array(3), 'xyz', counted);
+  qk.conjugateArray(f64, counted); // no angles: not read (and not refused)
+  assert.equal(reads, 1);
+});
 
 test('NaN or infinite elements, overflow: QuatkitError non_finite naming the array and the element', () => {
   const fails = (f, name, i) =>

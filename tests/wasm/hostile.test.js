@@ -256,10 +256,11 @@ function specs(qk) {
     rotateVectorsInverse: { ...batch([[1, 3]], 3, ['q', 'vectors']), quat: 0 },
     rotateVectorsInverseEach: batch([[0, 4], [1, 3]], 3, ['quats', 'vectors']),
     conjugateArray: batch([[0, 4]], 4, ['quats']), inverseArray: batch([[0, 4]], 4, ['quats']), canonicalArray: batch([[0, 4]], 4, ['quats']),
-    angularDistancePairs: batch([[0, 4], [1, 4]], 1, ['a', 'b']),
+    angularDistancePairs: { ...batch([[0, 4], [1, 4]], 1, ['a', 'b']), angles: true },
     fromMat3Array: batch([[0, 9]], 4, ['mats']),
-    fromEulerArray: { ...batch([[0, 3]], 4, ['angles', 'seq']), seq: 1 }, toEulerArray: { ...batch([[0, 4]], 3, ['quats', 'seq']), seq: 1 },
-    fromRotationVectorArray: batch([[0, 3]], 4, ['vectors']), toRotationVectorArray: batch([[0, 4]], 3, ['quats']),
+    // angles: options.degrees (a boolean) is read too.
+    fromEulerArray: { ...batch([[0, 3]], 4, ['angles', 'seq']), seq: 1, angles: true }, toEulerArray: { ...batch([[0, 4]], 3, ['quats', 'seq']), seq: 1, angles: true },
+    fromRotationVectorArray: { ...batch([[0, 3]], 4, ['vectors']), angles: true }, toRotationVectorArray: { ...batch([[0, 4]], 3, ['quats']), angles: true },
     ...heapSpecs,
     radiansFromDegrees: [num('degrees')], degreesFromRadians: [param('radians', (r) => finite(r) && Number.isFinite(r * (180 / Math.PI)))],
   };
@@ -389,6 +390,7 @@ function batchAcceptable(qk, spec, args, owned) {
   if (inputs.some(([x, s]) => x.length / s !== n)) return false;
   if (options === undefined) return true;
   if (typeof options !== 'object' || options === null || !['wxyz', 'xyzw', undefined].includes(options.order)) return false;
+  if (spec.angles && ![true, false, undefined].includes(options.degrees)) return false;
   const o = options.out;
   if (o === undefined) return true;
   if (!usable(o) || kindOf(o) !== kind || o.length !== n * spec.outStride) return false;
@@ -466,7 +468,7 @@ function makeCase(qk, rng, pool, heap, name, spec, replace = true) {
     names = spec.filter((p, i) => verdicts[i] !== true).flatMap((p) => (p.name === 'arc' ? ['arc', 'out'] : p.name === 'u1' ? ['u1', 'next'] : [p.name]));
   }
   const plainArgs = () => {
-    if (spec.batch) return args.map((x, i) => (i === arity - 1 ? (typeof x === 'object' && x !== null ? { order: x.order } : x) : plainBatch(qk, x)));
+    if (spec.batch) return args.map((x, i) => (i === arity - 1 ? (typeof x === 'object' && x !== null ? { order: x.order, degrees: x.degrees } : x) : plainBatch(qk, x)));
     if (custom) return args.map((x, i) => (i === arityOf - 1 ? (typeof x === 'object' && x !== null ? { order: x.order } : x) : i === 0 && isPoseValue(x) ? pose('pose').plain(x) : plainBatch(qk, x)));
     return args.slice(0, spec.length).map((x, i) => spec[i].plain(x));
   };

@@ -7,30 +7,32 @@
 //
 // Built for the download (gzipped, the simd module: these kernels added
 // 7.0 KB built as batch.cpp's are, 3.1 KB as -Oz exports of their own, now
-// 1.9 KB): one loop per kernel, compiled once for both element types, which
-// loads each element straight from the heap (widened to double; the loads
-// and stores branch on float or double, the same way for every element),
-// calls the core's double scalar function and stores the result (rounded to
-// float once for float data).  So float data runs the double functions:
-// element i is the double scalar function's result on the float inputs,
-// rounded to float once (at least as accurate as the float function; the
-// float instantiations and float libm — sinf, cosf, atanf, atan2f — are not
-// in the module).  An earlier design copied each 64-element chunk into
-// double scratch in w x y z order and ran the core's batch kernels there:
-// the copies (an index computed with % per scalar) cost as much as
-// conjugate itself, 6-20 ns per element (bench/notes.md).  Built -O3 without
-// vectorization (wasm/CMakeLists.txt): -Oz made it 0.1 KB smaller and the
-// arithmetic kernels 5-8 times slower (conjugate 40 ns per element); a copy
-// of each loop per element type (a template on it) was 0.65 KB larger and
-// about 3 ns per element faster for the arithmetic kernels.
+// 1.9 KB): one loop per kernel over double data, which loads each element
+// straight from the heap in its order (xyzw or wxyz; row- or column-major
+// matrices), calls the core's double scalar function and stores the result.
+// Float data goes through double scratch, 64 elements at a time: each input
+// widened once, each result rounded to float once.  So float data runs the
+// double functions: element i is the double scalar function's result on the
+// float inputs, rounded to float once (at least as accurate as the float
+// function; the float instantiations and float libm — sinf, cosf, atanf,
+// atan2f — are not in the module).  The design before this one copied every
+// chunk, double data too, into scratch in w x y z order with an index
+// computed by % per scalar, and ran the core's batch kernels there: the
+// copies cost as much as conjugate itself, 6-20 ns per element
+// (bench/notes.md).  Built -O3 without vectorization (wasm/CMakeLists.txt):
+// -Oz made it 0.1 KB smaller and the arithmetic kernels 5-8 times slower
+// (conjugate 40 ns per element).  Loads that branch on float or double (no
+// scratch) were 0.1 KB larger, a copy of each loop per element type 0.65 KB.
 //
 // The scalar functions these loops call but do not inline (from_mat3,
 // angular_distance, the Euler and rotation-vector conversions) are linked
 // once, from the first object that instantiates them: the -Oz copy of the
 // single-operation exports (matrices.cpp, geometry.cpp, euler.cpp …).
-// Linking this file first made that the -O3 copy (fromMat3Array 110 -> 37 ns
-// per element, angularDistancePairs 86 -> 45) for 0.6 KB gzipped, which the
+// Their -O3 copies (an explicit instantiation in an object linked first)
+// would be faster — from_mat3 110 -> 37 ns per element for 0.2 KB gzipped,
+// angular_distance 86 -> 45 for 0.2 KB, all six 0.55 KB — which the
 // download's budget did not have (bench/notes.md).
+//
 // rotate_vectors_inverse by one quaternion is batch.cpp's rotate_vectors by
 // its conjugate, staged by JavaScript (rotate_inverse(q, v) is
 // rotate(conjugate(q), v), bit for bit).
@@ -64,46 +66,33 @@ constexpr std::size_t strides[kernel_count][3] = {{4, 0, 4}, {4, 0, 4}, {4, 0, 4
 using quatd = quatkit::quaternion<double>;
 using vec3d = quatkit::vec3<double>;
 
-/// An array of the wasm heap, float or double: the element type is chosen at run time, so each kernel
-/// is compiled once (its loads and stores branch on it, the same way for every element).
-struct scalars {
-  const void* p;
-  bool f32;
-  double operator[](std::size_t i) const noexcept { return f32 ? static_cast<const float*>(p)[i] : static_cast<const double*>(p)[i]; }
-  /// v at i, rounded to float once for float data.
-  void set(std::size_t i, double v) const noexcept {
-    if (f32) static_cast<float*>(const_cast<void*>(p))[i] = static_cast<float>(v);
-    else static_cast<double*>(const_cast<void*>(p))[i] = v;
-  }
-};
-
-/// Quaternion i of p in xyzw (else wxyz) order, widened to double.
-quatd load_q(const scalars& p, std::size_t i, bool xyzw) noexcept {
+/// Quaternion i of p in xyzw (else wxyz) order.
+quatd load_q(const double* p, std::size_t i, bool xyzw) noexcept {
   const std::size_t j = 4 * i;
   return xyzw ? quatd::from_xyzw(p[j], p[j + 1], p[j + 2], p[j + 3]) : quatd::from_wxyz(p[j], p[j + 1], p[j + 2], p[j + 3]);
 }
-void store_q(const scalars& p, std::size_t i, const quatd& q, bool xyzw) noexcept {
-  const std::size_t j = 4 * i;
-  p.set(j + (xyzw ? 3 : 0), q.w);
-  p.set(j + (xyzw ? 0 : 1), q.x);
-  p.set(j + (xyzw ? 1 : 2), q.y);
-  p.set(j + (xyzw ? 2 : 3), q.z);
+void store_q(double* p, std::size_t i, const quatd& q, bool xyzw) noexcept {
+  p += 4 * i;
+  p[xyzw ? 3 : 0] = q.w;
+  p[xyzw ? 0 : 1] = q.x;
+  p[xyzw ? 1 : 2] = q.y;
+  p[xyzw ? 2 : 3] = q.z;
 }
-vec3d load_v(const scalars& p, std::size_t i) noexcept { return {p[3 * i], p[3 * i + 1], p[3 * i + 2]}; }
-void store_v(const scalars& p, std::size_t i, double x, double y, double z) noexcept {
-  p.set(3 * i, x);
-  p.set(3 * i + 1, y);
-  p.set(3 * i + 2, z);
+vec3d load_v(const double* p, std::size_t i) noexcept { return {p[3 * i], p[3 * i + 1], p[3 * i + 2]}; }
+void store_v(double* p, std::size_t i, double x, double y, double z) noexcept {
+  p[3 * i] = x;
+  p[3 * i + 1] = y;
+  p[3 * i + 2] = z;
 }
 
-/// Kernel k on n elements, element by element: each input widened to double, the core's double
-/// scalar function, each result rounded once (exact for double data).  Quaternions in xyzw order when
+/// Kernel k on n elements of double data, element by element: the core's double scalar function on
+/// each, read and written in the data's own layout.  Quaternions in xyzw order when
 /// o & 1, else wxyz; matrices row-major when o & 2, else column-major; angles in degrees when o & 4
 /// (the input angles of from_euler and from_rotation_vector, the output angles of angular_distance,
 /// to_euler and to_rotation_vector; converted in double by the core's radians_from_degrees /
 /// degrees_from_radians, as the single functions convert).  Element i is read whole before its
 /// result is written: an output that is exactly an input works.  Not scanned.
-void run(int k, scalars a, scalars b, scalars out, std::size_t n, int o, int c) noexcept {
+void run(int k, const double* a, const double* b, double* out, std::size_t n, int o, int c) noexcept {
   const bool xyzw = (o & 1) != 0, rows = (o & 2) != 0;
   const double to_rad = (o & 4) != 0 ? quatkit::radians_from_degrees(1.0) : 1.0;  // x·1 is x: radians pass unchanged
   const double to_deg = (o & 4) != 0 ? quatkit::degrees_from_radians(1.0) : 1.0;
@@ -125,7 +114,7 @@ void run(int k, scalars a, scalars b, scalars out, std::size_t n, int o, int c) 
       }
       return;
     case angular_distance:
-      for (std::size_t i = 0; i < n; ++i) out.set(i, quatkit::angular_distance(load_q(a, i, xyzw), load_q(b, i, xyzw)) * to_deg);
+      for (std::size_t i = 0; i < n; ++i) out[i] = quatkit::angular_distance(load_q(a, i, xyzw), load_q(b, i, xyzw)) * to_deg;
       return;
     case from_mat3:
       for (std::size_t i = 0; i < n; ++i) {
@@ -155,25 +144,35 @@ void run(int k, scalars a, scalars b, scalars out, std::size_t n, int o, int c) 
   }
 }
 
-/// The export of S data: kernel k chunk by chunk, each chunk's output scanned (batch_scan.hpp).
-template <class S> int exported(int k, const S* a, const S* b, S* out, std::size_t n, int o, int c) noexcept {
-  if (k < 0 || k >= kernel_count) return 0;
+/// Float data: kernel k chunk by chunk through double scratch, each input widened once and each
+/// result rounded once.
+void run_f32(int k, const float* a, const float* b, float* out, std::size_t n, int o, int c) noexcept {
   const std::size_t sa = strides[k][0], sb = strides[k][1], so = strides[k][2];
-  constexpr bool f32 = sizeof(S) == 4;
-  return scanned(out, n, so, [&](std::size_t i, std::size_t m) { run(k, {a + sa * i, f32}, {b + sb * i, f32}, {out + so * i, f32}, m, o, c); });
+  constexpr std::size_t chunk = 64;  // 8.7 KB of stack
+  double wa[9 * chunk], wb[4 * chunk], wr[4 * chunk];
+  for (std::size_t base = 0; base < n; base += chunk) {
+    const std::size_t m = n - base < chunk ? n - base : chunk;
+    for (std::size_t j = 0; j < sa * m; ++j) wa[j] = a[sa * base + j];
+    for (std::size_t j = 0; j < sb * m; ++j) wb[j] = b[sb * base + j];
+    run(k, wa, wb, wr, m, o, c);
+    for (std::size_t j = 0; j < so * m; ++j) out[so * base + j] = static_cast<float>(wr[j]);
+  }
 }
 
 }  // namespace
 
 // (kernel, a, b, out, n, o, c): b is read only by rotate_vectors_inverse (the vectors) and the angular
 // distance, c only by the Euler kernels; o is the component order, plus 2 for row-major matrices,
-// plus 4 for angles in degrees.
-// Each returns the status of its output (batch_scan.hpp).
+// plus 4 for angles in degrees.  Each returns the status of its output (batch_scan.hpp).
 extern "C" {
 EMSCRIPTEN_KEEPALIVE int qk_batch_kernel_f64(int k, const double* a, const double* b, double* out, std::size_t n, int o, int c) {
-  return exported(k, a, b, out, n, o, c);
+  if (k < 0 || k >= kernel_count) return 0;
+  const std::size_t sa = strides[k][0], sb = strides[k][1], so = strides[k][2];
+  return scanned(out, n, so, [&](std::size_t i, std::size_t m) { run(k, a + sa * i, b + sb * i, out + so * i, m, o, c); });
 }
 EMSCRIPTEN_KEEPALIVE int qk_batch_kernel_f32(int k, const float* a, const float* b, float* out, std::size_t n, int o, int c) {
-  return exported(k, a, b, out, n, o, c);
+  if (k < 0 || k >= kernel_count) return 0;
+  const std::size_t sa = strides[k][0], sb = strides[k][1], so = strides[k][2];
+  return scanned(out, n, so, [&](std::size_t i, std::size_t m) { run_f32(k, a + sa * i, b + sb * i, out + so * i, m, o, c); });
 }
 }

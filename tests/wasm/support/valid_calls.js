@@ -29,7 +29,7 @@ export function validArgs(name, rng) {
     toMat4Array: [rng.unitQuats(2), { order: 'xyzw' }],
     rotateVectorsInverse: [u(), f64(6)], rotateVectorsInverseEach: [rng.unitQuats(2), f64(6)], conjugateArray: [f64(8)], inverseArray: [rng.unitQuats(2)],
     canonicalArray: [f64(8), { order: 'xyzw' }], angularDistancePairs: [rng.unitQuats(2), rng.unitQuats(2)], fromMat3Array: [Float64Array.from([...rz(n()), ...rz(n())])],
-    fromEulerArray: [f64(6), 'ZYX'], toEulerArray: [rng.unitQuats(2), 'xzx'], fromRotationVectorArray: [f64(6)], toRotationVectorArray: [rng.unitQuats(2)],
+    fromEulerArray: [f64(6), 'ZYX', { degrees: true }], toEulerArray: [rng.unitQuats(2), 'xzx', { degrees: true }], fromRotationVectorArray: [f64(6)], toRotationVectorArray: [rng.unitQuats(2), { degrees: true }],
     radiansFromDegrees: [rng.range(-720, 720)], degreesFromRadians: [n()], allocF32: [3], allocF64: [4], HeapArray: ['f64', 2], heapBytes: [],
     ...rigidValidArgs(rng),
     ...motionValidArgs(rng),
