@@ -54,8 +54,8 @@ using namespace quatkit_wasm;
 
 namespace {
 
-/// The kernels, by number (wasm/js/batch.js's `kernelOf`), and their strides: scalars per element of
-/// a, of b (0: no b) and of the output.  A stride of 4 is a quaternion.
+/// The kernels, by number (the rows of wasm/js/batch.js's `kernelTable`), and their strides: scalars
+/// per element of a, of b (0: no b) and of the output.  A stride of 4 is a quaternion.
 enum kernel : int {
   conjugate, inverse, canonical, rotate_vectors_inverse, angular_distance, from_mat3, from_euler, to_euler,
   from_rotation_vector, to_rotation_vector, kernel_count
@@ -124,7 +124,10 @@ void run(int k, const double* a, const double* b, double* out, std::size_t n, in
       }
       return;
     case from_euler:
-      for (std::size_t i = 0; i < n; ++i) store_q(out, i, quatkit::from_euler(std::array<double, 3>{a[3 * i] * to_rad, a[3 * i + 1] * to_rad, a[3 * i + 2] * to_rad}, conv), xyzw);
+      for (std::size_t i = 0; i < n; ++i) {
+        const std::array<double, 3> e{a[3 * i] * to_rad, a[3 * i + 1] * to_rad, a[3 * i + 2] * to_rad};
+        store_q(out, i, quatkit::from_euler(e, conv), xyzw);
+      }
       return;
     case to_euler:
       for (std::size_t i = 0; i < n; ++i) {
@@ -133,7 +136,10 @@ void run(int k, const double* a, const double* b, double* out, std::size_t n, in
       }
       return;
     case from_rotation_vector:
-      for (std::size_t i = 0; i < n; ++i) store_q(out, i, quatkit::from_rotation_vector(vec3d{a[3 * i] * to_rad, a[3 * i + 1] * to_rad, a[3 * i + 2] * to_rad}), xyzw);
+      for (std::size_t i = 0; i < n; ++i) {
+        const vec3d r{a[3 * i] * to_rad, a[3 * i + 1] * to_rad, a[3 * i + 2] * to_rad};
+        store_q(out, i, quatkit::from_rotation_vector(r), xyzw);
+      }
       return;
     default:
       for (std::size_t i = 0; i < n; ++i) {
