@@ -17,7 +17,7 @@ set(QUATKIT_WASM_DIST "${PROJECT_BINARY_DIR}/dist" CACHE PATH "Where the npm pac
 # take or return text (format, parse, Euler convention names) and the mean of
 # an array; wasm/js/surface.js converts their strings.
 set(quatkit_wasm_sources
-  src/runtime.cpp
+  src/runtime.cpp src/scalar_functions_o3.cpp
   src/algebra.cpp src/rotation.cpp src/axis_angle.cpp src/matrices.cpp src/fast_path_fallbacks.cpp src/squad.cpp src/exp_log.cpp
   src/euler.cpp src/geometry.cpp src/sets.cpp src/random.cpp src/integration.cpp src/batch.cpp
   src/batch_slerp.cpp src/batch_kernels.cpp src/surface.cpp)
@@ -30,7 +30,11 @@ set(quatkit_motion_wasm_sources src/runtime.cpp src/motion.cpp src/motion_sample
 # layer's fast paths (src/fast_path_fallbacks.cpp: multiply, rotate, slerp, nlerp …,
 # whose common path runs in JS) are called only off it: built for size too.  Sampling tracks is
 # a batch kernel too (the block slerp of keyframes_at, motion_sample.cpp).
-set(quatkit_wasm_hot_sources src/algebra.cpp src/rotation.cpp src/axis_angle.cpp src/batch.cpp src/batch_slerp.cpp src/batch_kernels.cpp
+# src/scalar_functions_o3.cpp: the -O3 copies of the scalar functions the
+# batch kernels call (from_mat3, angular_distance, the Euler and
+# rotation-vector conversions), listed second so the linker keeps them rather
+# than the -Oz objects' copies (it keeps the first object's).
+set(quatkit_wasm_hot_sources src/scalar_functions_o3.cpp src/algebra.cpp src/rotation.cpp src/axis_angle.cpp src/batch.cpp src/batch_slerp.cpp src/batch_kernels.cpp
   src/motion_sample.cpp)
 set(quatkit_wasm_cold_sources ${quatkit_wasm_sources} src/rigid.cpp src/rigid_text.cpp src/motion.cpp)
 list(REMOVE_ITEM quatkit_wasm_cold_sources ${quatkit_wasm_hot_sources})
@@ -88,6 +92,9 @@ set_source_files_properties(src/batch.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-u
 # The kernels of batch_algebra.hpp and batch_conversions.hpp, one loop per kernel over float or
 # double data (see src/batch_kernels.cpp): not vectorized (0.5 KB gzipped less).
 set_source_files_properties(src/batch_kernels.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-unroll-loops;-fno-vectorize;-fno-slp-vectorize")
+# Without unrolling or vectorization: 194 B gzipped less than plain -O3, the
+# same speed but for fromMat3Array (31 -> 35-39 ns per element).
+set_source_files_properties(src/scalar_functions_o3.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-unroll-loops;-fno-vectorize;-fno-slp-vectorize")
 set_source_files_properties(${quatkit_wasm_cold_sources} PROPERTIES COMPILE_OPTIONS -Oz)
 
 # The rigid-motion kernels: optimized for speed but not auto-vectorized — the

@@ -26,12 +26,11 @@
 //
 // The scalar functions these loops call but do not inline (from_mat3,
 // angular_distance, the Euler and rotation-vector conversions) are linked
-// once, from the first object that instantiates them: the -Oz copy of the
-// single-operation exports (matrices.cpp, geometry.cpp, euler.cpp …).
-// Their -O3 copies (an explicit instantiation in an object linked first)
-// would be faster — from_mat3 110 -> 37 ns per element for 0.2 KB gzipped,
-// angular_distance 86 -> 45 for 0.2 KB, all six 0.55 KB — which the
-// download's budget did not have (bench/notes.md).
+// once, from the first object that instantiates them: src/scalar_functions_o3.cpp,
+// their -O3 copies, linked before the -Oz single-operation exports
+// (matrices.cpp, geometry.cpp, euler.cpp …) whose copies would win otherwise
+// (fromMat3Array 110 -> 35-39 ns per element, angularDistancePairs 84 -> 43,
+// 0.5 KB gzipped for the six; bench/notes.md).
 //
 // rotate_vectors_inverse by one quaternion is batch.cpp's rotate_vectors by
 // its conjugate, staged by JavaScript (rotate_inverse(q, v) is
