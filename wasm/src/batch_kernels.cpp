@@ -7,25 +7,45 @@
 //
 // Built for the download (gzipped, the simd module: these kernels added
 // 7.0 KB built as batch.cpp's are, 3.1 KB as -Oz exports of their own, now
-// 1.9 KB): one loop, which copies each chunk of the inputs into double
-// scratch in w x y z order (column-major; row-major matrices transposed on
-// the way), runs the core's double kernel, copies the results back and scans
-// them (batch_scan.hpp).  So only the wxyz, double instantiations exist, and
-// float data runs the double kernels: element i is the double scalar
-// function's result on the float inputs, rounded to float once (at least as
-// accurate as the float function; the float instantiations and float libm —
-// sinf, cosf, atanf, atan2f — are not in the module).  Built -O3 without
-// vectorization (wasm/CMakeLists.txt): -Oz made it 0.1 KB smaller and the
-// arithmetic kernels 5-8 times slower (conjugate 40 ns per element).
+// 1.9 KB): one loop per kernel over double data, which loads each element
+// straight from the heap in its order (xyzw or wxyz; row- or column-major
+// matrices), calls the core's double scalar function and stores the result.
+// Float data goes through double scratch, 64 elements at a time: each input
+// widened once, each result rounded to float once.  So float data runs the
+// double functions: element i is the double scalar function's result on the
+// float inputs, rounded to float once (at least as accurate as the float
+// function; the float instantiations and float libm — sinf, cosf, atanf,
+// atan2f — are not in the module).  The design before this one copied every
+// chunk, double data too, into scratch in w x y z order with an index
+// computed by % per scalar, and ran the core's batch kernels there: the
+// copies cost as much as conjugate itself, 6-20 ns per element
+// (bench/notes.md).  Built -O3 without vectorization (wasm/CMakeLists.txt):
+// -Oz made it 0.1 KB smaller and the arithmetic kernels 5-8 times slower
+// (conjugate 40 ns per element).  Loads that branch on float or double (no
+// scratch) were 0.1 KB larger, a copy of each loop per element type 0.65 KB.
+//
+// The scalar functions these loops call but do not inline (from_mat3,
+// angular_distance, the Euler and rotation-vector conversions) are linked
+// once, from the first object that instantiates them: src/scalar_functions_o3.cpp,
+// their -O3 copies, linked before the -Oz single-operation exports
+// (matrices.cpp, geometry.cpp, euler.cpp …) whose copies would win otherwise
+// (fromMat3Array 110 -> 35-39 ns per element, angularDistancePairs 84 -> 43,
+// 0.5 KB gzipped for the six; bench/notes.md).
+//
 // rotate_vectors_inverse by one quaternion is batch.cpp's rotate_vectors by
 // its conjugate, staged by JavaScript (rotate_inverse(q, v) is
 // rotate(conjugate(q), v), bit for bit).
 #include <emscripten/emscripten.h>
 
+#include <array>
 #include <cstddef>
 
-#include <quatkit/batch_algebra.hpp>
-#include <quatkit/batch_conversions.hpp>
+#include <quatkit/angular_distance.hpp>
+#include <quatkit/axis_angle.hpp>
+#include <quatkit/euler.hpp>
+#include <quatkit/from_matrix.hpp>
+#include <quatkit/rotate.hpp>
+#include <quatkit/rotation_vector.hpp>
 
 #include "batch_scan.hpp"
 
@@ -33,8 +53,8 @@ using namespace quatkit_wasm;
 
 namespace {
 
-/// The kernels, by number (wasm/js/batch.js's `kernelOf`), and their strides: scalars per element of
-/// a, of b (0: no b) and of the output.  A stride of 4 is a quaternion.
+/// The kernels, by number (the rows of wasm/js/batch.js's `kernelTable`), and their strides: scalars
+/// per element of a, of b (0: no b) and of the output.  A stride of 4 is a quaternion.
 enum kernel : int {
   conjugate, inverse, canonical, rotate_vectors_inverse, angular_distance, from_mat3, from_euler, to_euler,
   from_rotation_vector, to_rotation_vector, kernel_count
@@ -42,81 +62,122 @@ enum kernel : int {
 constexpr std::size_t strides[kernel_count][3] = {{4, 0, 4}, {4, 0, 4}, {4, 0, 4}, {4, 3, 3}, {4, 4, 1},
                                                   {9, 0, 4}, {3, 0, 4}, {4, 0, 3}, {3, 0, 4}, {4, 0, 3}};
 
-/// One double kernel on m elements, quaternions w x y z; c: the Euler convention's index in
-/// quatkit::all_euler_conventions.
-void run(int k, const double* a, const double* b, double* out, std::size_t m, int c) noexcept {
-  constexpr component_order wxyz = component_order::wxyz;
+using quatd = quatkit::quaternion<double>;
+using vec3d = quatkit::vec3<double>;
+
+/// Quaternion i of p in xyzw (else wxyz) order.
+quatd load_q(const double* p, std::size_t i, bool xyzw) noexcept {
+  const std::size_t j = 4 * i;
+  return xyzw ? quatd::from_xyzw(p[j], p[j + 1], p[j + 2], p[j + 3]) : quatd::from_wxyz(p[j], p[j + 1], p[j + 2], p[j + 3]);
+}
+void store_q(double* p, std::size_t i, const quatd& q, bool xyzw) noexcept {
+  p += 4 * i;
+  p[xyzw ? 3 : 0] = q.w;
+  p[xyzw ? 0 : 1] = q.x;
+  p[xyzw ? 1 : 2] = q.y;
+  p[xyzw ? 2 : 3] = q.z;
+}
+vec3d load_v(const double* p, std::size_t i) noexcept { return {p[3 * i], p[3 * i + 1], p[3 * i + 2]}; }
+void store_v(double* p, std::size_t i, double x, double y, double z) noexcept {
+  p[3 * i] = x;
+  p[3 * i + 1] = y;
+  p[3 * i + 2] = z;
+}
+
+/// Kernel k on n elements of double data, element by element: the core's double scalar function on
+/// each, read and written in the data's own layout.  Quaternions in xyzw order when
+/// o & 1, else wxyz; matrices row-major when o & 2, else column-major; angles in degrees when o & 4
+/// (the input angles of from_euler and from_rotation_vector, the output angles of angular_distance,
+/// to_euler and to_rotation_vector; converted in double by the core's radians_from_degrees /
+/// degrees_from_radians, as the single functions convert).  Element i is read whole before its
+/// result is written: an output that is exactly an input works.  Not scanned.
+void run(int k, const double* a, const double* b, double* out, std::size_t n, int o, int c) noexcept {
+  const bool xyzw = (o & 1) != 0, rows = (o & 2) != 0;
+  const double to_rad = (o & 4) != 0 ? quatkit::radians_from_degrees(1.0) : 1.0;  // x·1 is x: radians pass unchanged
+  const double to_deg = (o & 4) != 0 ? quatkit::degrees_from_radians(1.0) : 1.0;
   const quatkit::euler_convention conv = quatkit::all_euler_conventions[static_cast<std::size_t>(c) % 24];
   switch (k) {
-    case conjugate: quatkit::conjugate(a, out, m, wxyz); return;
-    case inverse: quatkit::inverse(a, out, m, wxyz); return;
-    case canonical: quatkit::canonical(a, out, m, wxyz); return;
-    case rotate_vectors_inverse: quatkit::rotate_vectors_inverse(a, b, out, m, wxyz); return;
-    case angular_distance: quatkit::angular_distance_pairs(a, b, out, m, wxyz); return;
-    case from_mat3: quatkit::from_mat3(a, out, m, wxyz); return;
-    case from_euler: quatkit::from_euler(a, conv, out, m, wxyz); return;
-    case to_euler: quatkit::to_euler(a, conv, out, m, wxyz); return;
-    case from_rotation_vector: quatkit::from_rotation_vector(a, out, m, wxyz); return;
-    default: quatkit::to_rotation_vector(a, out, m, wxyz); return;
+    case conjugate:
+      for (std::size_t i = 0; i < n; ++i) store_q(out, i, quatkit::conjugate(load_q(a, i, xyzw)), xyzw);
+      return;
+    case inverse:
+      for (std::size_t i = 0; i < n; ++i) store_q(out, i, quatkit::inverse(load_q(a, i, xyzw)), xyzw);
+      return;
+    case canonical:
+      for (std::size_t i = 0; i < n; ++i) store_q(out, i, quatkit::canonical(load_q(a, i, xyzw)), xyzw);
+      return;
+    case rotate_vectors_inverse:
+      for (std::size_t i = 0; i < n; ++i) {
+        const vec3d v = quatkit::rotate_inverse(load_q(a, i, xyzw), load_v(b, i));
+        store_v(out, i, v.x, v.y, v.z);
+      }
+      return;
+    case angular_distance:
+      for (std::size_t i = 0; i < n; ++i) out[i] = quatkit::angular_distance(load_q(a, i, xyzw), load_q(b, i, xyzw)) * to_deg;
+      return;
+    case from_mat3:
+      for (std::size_t i = 0; i < n; ++i) {
+        quatkit::mat3<double> m;
+        for (std::size_t j = 0; j < 9; ++j) m.m[j] = a[9 * i + (rows ? 3 * (j % 3) + j / 3 : j)];  // column-major m[j]
+        store_q(out, i, quatkit::from_mat3(m), xyzw);
+      }
+      return;
+    case from_euler:
+      for (std::size_t i = 0; i < n; ++i) {
+        const std::array<double, 3> e{a[3 * i] * to_rad, a[3 * i + 1] * to_rad, a[3 * i + 2] * to_rad};
+        store_q(out, i, quatkit::from_euler(e, conv), xyzw);
+      }
+      return;
+    case to_euler:
+      for (std::size_t i = 0; i < n; ++i) {
+        const std::array<double, 3> e = quatkit::to_euler(load_q(a, i, xyzw), conv).angles;
+        store_v(out, i, e[0] * to_deg, e[1] * to_deg, e[2] * to_deg);
+      }
+      return;
+    case from_rotation_vector:
+      for (std::size_t i = 0; i < n; ++i) {
+        const vec3d r{a[3 * i] * to_rad, a[3 * i + 1] * to_rad, a[3 * i + 2] * to_rad};
+        store_q(out, i, quatkit::from_rotation_vector(r), xyzw);
+      }
+      return;
+    default:
+      for (std::size_t i = 0; i < n; ++i) {
+        const vec3d r = quatkit::to_rotation_vector(load_q(a, i, xyzw));
+        store_v(out, i, r.x * to_deg, r.y * to_deg, r.z * to_deg);
+      }
+      return;
   }
 }
 
-/// Copies `count` elements of `stride` scalars from `from` to `to`; quaternions (stride 4) of xyzw
-/// data are turned around: into the scratch (`in`) from xyzw to wxyz, out of it back; row-major
-/// matrices (stride 9, `rows`) are transposed into the scratch.
-void copy(const double* from, double* to, std::size_t count, std::size_t stride, bool xyzw, bool in, bool rows = false) noexcept {
-  for (std::size_t k = 0; k < stride * count; ++k) {
-    std::size_t j = k;
-    if (rows && stride == 9) j = k - k % 9 + 3 * (k % 3) + k % 9 / 3;
-    if (xyzw && stride == 4) j = k - k % 4 + (in ? (k + 3) % 4 : (k + 1) % 4);
-    to[k] = from[j];
-  }
-}
-
-/// Kernel k over n elements of double data in order o (+ 2: row-major matrices), chunk by chunk: the
-/// inputs copied into scratch in w x y z order, column-major, the kernel run, the results copied back
-/// (wxyz, column-major data is the kernel's own: no copy).  All of a chunk is read before any of it is
-/// written: an output that is exactly an input works.  Not scanned.
-void kernel_chunks(int k, const double* a, const double* b, double* out, std::size_t n, int o, int c) noexcept {
+/// Float data: kernel k chunk by chunk through double scratch, each input widened once and each
+/// result rounded once.
+void run_f32(int k, const float* a, const float* b, float* out, std::size_t n, int o, int c) noexcept {
   const std::size_t sa = strides[k][0], sb = strides[k][1], so = strides[k][2];
-  const bool xyzw = order_of(o & 1) == component_order::xyzw, rows = (o & 2) != 0;
-  if (!xyzw && !rows) return run(k, a, b, out, n, c);
   constexpr std::size_t chunk = 64;  // 8.7 KB of stack
   double wa[9 * chunk], wb[4 * chunk], wr[4 * chunk];
   for (std::size_t base = 0; base < n; base += chunk) {
     const std::size_t m = n - base < chunk ? n - base : chunk;
-    copy(a + sa * base, wa, m, sa, xyzw, true, rows);
-    copy(b + sb * base, wb, m, sb, xyzw, true);
-    run(k, wa, wb, wr, m, c);
-    copy(wr, out + so * base, m, so, xyzw, false);
+    for (std::size_t j = 0; j < sa * m; ++j) wa[j] = a[sa * base + j];
+    for (std::size_t j = 0; j < sb * m; ++j) wb[j] = b[sb * base + j];
+    run(k, wa, wb, wr, m, o, c);
+    for (std::size_t j = 0; j < so * m; ++j) out[so * base + j] = static_cast<float>(wr[j]);
   }
 }
 
 }  // namespace
 
 // (kernel, a, b, out, n, o, c): b is read only by rotate_vectors_inverse (the vectors) and the angular
-// distance, c only by the Euler kernels; o is the component order, plus 2 for row-major matrices.
-// Each returns the status of its output (batch_scan.hpp).  Float data is widened to double chunk by
-// chunk, and each result rounded back once.
+// distance, c only by the Euler kernels; o is the component order, plus 2 for row-major matrices,
+// plus 4 for angles in degrees.  Each returns the status of its output (batch_scan.hpp).
 extern "C" {
 EMSCRIPTEN_KEEPALIVE int qk_batch_kernel_f64(int k, const double* a, const double* b, double* out, std::size_t n, int o, int c) {
   if (k < 0 || k >= kernel_count) return 0;
   const std::size_t sa = strides[k][0], sb = strides[k][1], so = strides[k][2];
-  return scanned(out, n, so, [&](std::size_t i, std::size_t m) { kernel_chunks(k, a + sa * i, b + sb * i, out + so * i, m, o, c); });
+  return scanned(out, n, so, [&](std::size_t i, std::size_t m) { run(k, a + sa * i, b + sb * i, out + so * i, m, o, c); });
 }
 EMSCRIPTEN_KEEPALIVE int qk_batch_kernel_f32(int k, const float* a, const float* b, float* out, std::size_t n, int o, int c) {
   if (k < 0 || k >= kernel_count) return 0;
   const std::size_t sa = strides[k][0], sb = strides[k][1], so = strides[k][2];
-  return scanned(out, n, so, [&](std::size_t first, std::size_t count) {
-    constexpr std::size_t chunk = 64;  // 8.7 KB of stack
-    double wa[9 * chunk], wb[4 * chunk], wr[4 * chunk];
-    for (std::size_t base = first; base < first + count; base += chunk) {
-      const std::size_t m = first + count - base < chunk ? first + count - base : chunk;
-      for (std::size_t j = 0; j < sa * m; ++j) wa[j] = a[sa * base + j];
-      for (std::size_t j = 0; j < sb * m; ++j) wb[j] = b[sb * base + j];
-      kernel_chunks(k, wa, wb, wr, m, o, c);
-      for (std::size_t j = 0; j < so * m; ++j) out[so * base + j] = static_cast<float>(wr[j]);
-    }
-  });
+  return scanned(out, n, so, [&](std::size_t i, std::size_t m) { run_f32(k, a + sa * i, b + sb * i, out + so * i, m, o, c); });
 }
 }
