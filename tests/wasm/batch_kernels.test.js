@@ -190,6 +190,61 @@ test('NaN or infinite elements, overflow: QuatkitError non_finite naming the arr
   fails(() => qk.inverseArray(Float32Array.of(1e-39, 0, 0, 0)), 'overflows', 0);
 });
 
+// wasm/src/batch_kernels.cpp runs conjugate, inverse, canonical and rotateVectorsInverseEach on
+// float data without its double scratch (64 elements at a time): the same bits, in place too,
+// across the output scan's 512-element chunks, and the first non-finite element found in a later chunk.
+test('conjugateArray, inverseArray, canonicalArray, rotateVectorsInverseEach: 1,100 elements, in place, both kinds and orders; NaN, ∞ and overflow past the first chunk', () => {
+  const fails = (f, i) => assert.throws(f, (e) => e instanceof QuatkitError && e.code === 'non_finite' && e.position === i);
+  for (const [kind, Kind, round] of kinds) {
+    const alloc = Kind === Float32Array ? qk.allocF32 : qk.allocF64;
+    const qs = quaternions(1100).map((q) => asKind(Kind, q)).filter((q) => kind === 'f64' || (Math.abs(q.w) < 1e30 && Math.abs(q.w) > 1e-30) || isZero(q));
+    const vs = qs.map(() => vecAs(Kind, Object.values(rng.vec3(3))));
+    for (const order of ['wxyz', 'xyzw']) {
+      const tag = `${kind} ${order}`;
+      const input = flatQ(qs, order);
+      const cases = [
+        ['conjugateArray', (q) => qk.toArray(qk.conjugate(q), order)],
+        ['inverseArray', (q) => (isZero(q) ? [0, 0, 0, 0] : qk.toArray(qk.inverse(q), order))],
+        ['canonicalArray', (q) => qk.toArray(qk.canonical(q), order)],
+      ];
+      for (const [name, single] of cases) {
+        const want = bits(qs.flatMap((q) => single(q).map(round)));
+        const io = Kind.from(input);
+        assert.equal(qk[name](io, { order, out: io }), io);
+        assert.deepEqual(bits(io), want, `${name} ${tag}: typed array in place`);
+        const h = alloc(input.length);
+        try {
+          h.array.set(input);
+          assert.equal(qk[name](h, { order, out: h }), h);
+          assert.deepEqual(bits(h.array), want, `${name} ${tag}: HeapArray in place`);
+        } finally {
+          h.dispose();
+        }
+        for (const [at, value] of [[700, NaN], [1000, -Infinity]]) {
+          const bad = Kind.from(input);
+          bad[4 * at + (order === 'xyzw' ? 3 : 0)] = value;
+          fails(() => qk[name](bad, { order }), at);
+        }
+      }
+      // Rotations: the huge quaternions (whose rotation overflows) replaced by the identity.
+      const rs = qs.map((q) => ([q.w, q.x, q.y, q.z].every((c) => Math.abs(c) <= 10) ? q : Q(1, 0, 0, 0)));
+      const vectors = Kind.from(vs.flat());
+      assert.equal(qk.rotateVectorsInverseEach(Kind.from(flatQ(rs, order)), vectors, { order, out: vectors }), vectors);
+      assert.deepEqual(bits(vectors), bits(rs.flatMap((q, i) => Object.values(qk.rotateInverse(q, vs[i])).map(round))),
+        `rotateVectorsInverseEach ${tag}: in place`);
+      const bad = Kind.from(flatQ(rs, order));
+      bad[4 * 900 + 2] = Infinity;
+      fails(() => qk.rotateVectorsInverseEach(bad, Kind.from(vs.flat()), { order }), 900);
+      // A finite float element whose inverse is beyond the float range, in the second chunk.
+      if (kind === 'f32') {
+        const tiny = Kind.from(input);
+        tiny.set(qk.toArray(Q(1e-39, 0, 0, 0), order), 4 * 800);
+        fails(() => qk.inverseArray(tiny, { order }), 800);
+      }
+    }
+  }
+});
+
 test('bad arguments are refused as by the other batch functions', () => {
   const f64 = new Float64Array(8);
   assert.throws(() => qk.toEulerArray(f64, 'xyy'), /^RangeError: toEulerArray: `seq` /);

@@ -7,14 +7,16 @@
 // (dist/motion.js, quatkit_motion_*.wasm / .mjs), each with its own guard. The SIMD set is
 // what current engines load; the scalar set is the fallback. Both must stay
 // under 62 KB (62,000 bytes): a guard against growth. The issue's target is
-// 60 KB, which main meets: 59.4 KB (the batch kernels' -O3 copies of their
+// 60 KB, which main meets: 59.8 KB (the float loops of conjugate, inverse,
+// canonical and rotate_vectors_inverse in src/batch_kernels.cpp, 0.4 KB;
+// 59.4 KB before; the batch kernels' -O3 copies of their
 // scalar functions, src/scalar_functions_o3.cpp, 0.5 KB, and the SIMD
 // normalize and staged slerp kernels, 1 KB, paid for by the batch
 // exports' one out-of-line finiteness scan, −1.3 KB; 59.7 KB before; 66.5 before libm's sin,
 // cos, atan2, exp and log became the engine's Math, wasm/src/js_math.c, the
 // exports behind the JS fast paths were built for size and the bundles lost
 // their whitespace, wasm/line_breaks.mjs; 82.0 before the text conversions
-// left the C library): the .wasm is 39.7 KB — more than a third of its code
+// left the C library): the .wasm is 40.1 KB — more than a third of its code
 // the -O3 batch kernels (at -Os they are 3-18x slower) and the single
 // operations still in wasm (1.4-2.4x slower at -Oz), the rest the core's
 // other functions and the error messages (9 KB, 2 KB gzipped) — the glue 2.7

@@ -10,19 +10,21 @@
 // 1.9 KB): one loop per kernel over double data, which loads each element
 // straight from the heap in its order (xyzw or wxyz; row- or column-major
 // matrices), calls the core's double scalar function and stores the result.
-// Float data goes through double scratch, 64 elements at a time: each input
-// widened once, each result rounded to float once.  So float data runs the
-// double functions: element i is the double scalar function's result on the
-// float inputs, rounded to float once (at least as accurate as the float
-// function; the float instantiations and float libm — sinf, cosf, atanf,
-// atan2f — are not in the module).  The design before this one copied every
-// chunk, double data too, into scratch in w x y z order with an index
-// computed by % per scalar, and ran the core's batch kernels there: the
-// copies cost as much as conjugate itself, 6-20 ns per element
-// (bench/notes.md).  Built -O3 without vectorization (wasm/CMakeLists.txt):
+// Float data runs the double functions: element i is the double scalar
+// function's result on the float inputs, rounded to float once (at least as
+// accurate as the float function; the float instantiations and float libm —
+// sinf, cosf, atanf, atan2f — are not in the module).  conjugate, inverse,
+// canonical and rotate_vectors_inverse widen and round in registers, in a
+// float copy of their loops (0.35 KB gzipped; f32 conjugate 8.7 -> 3.9 ns
+// per element, inverse 11.5 -> 6.4); the others go through double scratch,
+// 64 elements at a time: each input widened once, each result rounded once.
+// The design before this one copied every chunk, double data too, into
+// scratch in w x y z order with an index computed by % per scalar, and ran
+// the core's batch kernels there: the copies cost as much as conjugate
+// itself, 6-20 ns per element (bench/notes.md).  Built -O3 without vectorization (wasm/CMakeLists.txt):
 // -Oz made it 0.1 KB smaller and the arithmetic kernels 5-8 times slower
 // (conjugate 40 ns per element).  Loads that branch on float or double (no
-// scratch) were 0.1 KB larger, a copy of each loop per element type 0.65 KB.
+// scratch) were 0.1 KB larger, a copy of every loop per element type 0.65 KB.
 //
 // The scalar functions these loops call but do not inline (from_mat3,
 // angular_distance, the Euler and rotation-vector conversions) are linked
@@ -65,23 +67,45 @@ constexpr std::size_t strides[kernel_count][3] = {{4, 0, 4}, {4, 0, 4}, {4, 0, 4
 using quatd = quatkit::quaternion<double>;
 using vec3d = quatkit::vec3<double>;
 
-/// Quaternion i of p in xyzw (else wxyz) order.
-quatd load_q(const double* p, std::size_t i, bool xyzw) noexcept {
-  const std::size_t j = 4 * i;
-  return xyzw ? quatd::from_xyzw(p[j], p[j + 1], p[j + 2], p[j + 3]) : quatd::from_wxyz(p[j], p[j + 1], p[j + 2], p[j + 3]);
-}
-void store_q(double* p, std::size_t i, const quatd& q, bool xyzw) noexcept {
+/// Quaternion i of p (float or double data) in xyzw (else wxyz) order, widened to double.  The
+/// order picks the offsets once per loop (a branch per component made the loops larger and slower).
+template <class T> quatd load_q(const T* p, std::size_t i, bool xyzw) noexcept {
   p += 4 * i;
-  p[xyzw ? 3 : 0] = q.w;
-  p[xyzw ? 0 : 1] = q.x;
-  p[xyzw ? 1 : 2] = q.y;
-  p[xyzw ? 2 : 3] = q.z;
+  const std::size_t w = xyzw ? 3 : 0, x = xyzw ? 0 : 1;
+  return quatd::from_wxyz(p[w], p[x], p[x + 1], p[x + 2]);
 }
-vec3d load_v(const double* p, std::size_t i) noexcept { return {p[3 * i], p[3 * i + 1], p[3 * i + 2]}; }
-void store_v(double* p, std::size_t i, double x, double y, double z) noexcept {
-  p[3 * i] = x;
-  p[3 * i + 1] = y;
-  p[3 * i + 2] = z;
+/// Stores q as quaternion i of p, each component rounded to T once.
+template <class T> void store_q(T* p, std::size_t i, const quatd& q, bool xyzw) noexcept {
+  p += 4 * i;
+  const std::size_t w = xyzw ? 3 : 0, x = xyzw ? 0 : 1;
+  p[w] = static_cast<T>(q.w);
+  p[x] = static_cast<T>(q.x);
+  p[x + 1] = static_cast<T>(q.y);
+  p[x + 2] = static_cast<T>(q.z);
+}
+template <class T> void store_v(T* p, std::size_t i, double x, double y, double z) noexcept {
+  p[3 * i] = static_cast<T>(x);
+  p[3 * i + 1] = static_cast<T>(y);
+  p[3 * i + 2] = static_cast<T>(z);
+}
+
+/// conjugate, inverse or canonical (k), and rotate_vectors_inverse, on n elements of T data:
+/// each component widened to double in its register, the core's double function, each result
+/// rounded to T once.  For float data that is the arithmetic of run_f32's scratch without its two
+/// passes (f32 conjugate 8.7 -> 3.9 ns per element, bench/notes.md); conjugate and canonical only
+/// change signs, so their float results are the float inputs' exactly.  Element i is read whole
+/// before its result is written (in place works).
+template <class T> void run_quaternions(int k, const T* a, T* out, std::size_t n, bool xyzw) noexcept {
+  for (std::size_t i = 0; i < n; ++i) {
+    const quatd q = load_q(a, i, xyzw);
+    store_q(out, i, k == conjugate ? quatkit::conjugate(q) : k == inverse ? quatkit::inverse(q) : quatkit::canonical(q), xyzw);
+  }
+}
+template <class T> void run_rotate_inverse(const T* q, const T* v, T* out, std::size_t n, bool xyzw) noexcept {
+  for (std::size_t i = 0; i < n; ++i) {
+    const vec3d r = quatkit::rotate_inverse(load_q(q, i, xyzw), vec3d{v[3 * i], v[3 * i + 1], v[3 * i + 2]});
+    store_v(out, i, r.x, r.y, r.z);
+  }
 }
 
 /// Kernel k on n elements of double data, element by element: the core's double scalar function on
@@ -98,20 +122,11 @@ void run(int k, const double* a, const double* b, double* out, std::size_t n, in
   const quatkit::euler_convention conv = quatkit::all_euler_conventions[static_cast<std::size_t>(c) % 24];
   switch (k) {
     case conjugate:
-      for (std::size_t i = 0; i < n; ++i) store_q(out, i, quatkit::conjugate(load_q(a, i, xyzw)), xyzw);
-      return;
     case inverse:
-      for (std::size_t i = 0; i < n; ++i) store_q(out, i, quatkit::inverse(load_q(a, i, xyzw)), xyzw);
-      return;
     case canonical:
-      for (std::size_t i = 0; i < n; ++i) store_q(out, i, quatkit::canonical(load_q(a, i, xyzw)), xyzw);
-      return;
+      return run_quaternions(k, a, out, n, xyzw);
     case rotate_vectors_inverse:
-      for (std::size_t i = 0; i < n; ++i) {
-        const vec3d v = quatkit::rotate_inverse(load_q(a, i, xyzw), load_v(b, i));
-        store_v(out, i, v.x, v.y, v.z);
-      }
-      return;
+      return run_rotate_inverse(a, b, out, n, xyzw);
     case angular_distance:
       for (std::size_t i = 0; i < n; ++i) out[i] = quatkit::angular_distance(load_q(a, i, xyzw), load_q(b, i, xyzw)) * to_deg;
       return;
@@ -152,6 +167,8 @@ void run(int k, const double* a, const double* b, double* out, std::size_t n, in
 /// Float data: kernel k chunk by chunk through double scratch, each input widened once and each
 /// result rounded once.
 void run_f32(int k, const float* a, const float* b, float* out, std::size_t n, int o, int c) noexcept {
+  if (k <= canonical) return run_quaternions(k, a, out, n, (o & 1) != 0);
+  if (k == rotate_vectors_inverse) return run_rotate_inverse(a, b, out, n, (o & 1) != 0);
   const std::size_t sa = strides[k][0], sb = strides[k][1], so = strides[k][2];
   constexpr std::size_t chunk = 64;  // 8.7 KB of stack
   double wa[9 * chunk], wb[4 * chunk], wr[4 * chunk];
