@@ -174,15 +174,27 @@ void rotate_vectors(const quaternion<T>& q, const T* vectors_in, T* vectors_out,
 #endif
   if constexpr (in_registers) {
     constexpr std::size_t w = detail::interleaved3_width<T>;
-    for (const std::size_t blocks_end = n - n % w; i < blocks_end; i += w) {
+    const auto block = [=](std::size_t j) noexcept {
       detail::lanes3<T> x, y, z;
-      detail::deinterleave3(vectors_in + 3 * i, x, y, z);
+      detail::deinterleave3(vectors_in + 3 * j, x, y, z);
       const detail::lanes3<T> cx = u.y * z - u.z * y, cy = u.z * x - u.x * z, cz = u.x * y - u.y * x;
       const detail::lanes3<T> tx = cx + cx, ty = cy + cy, tz = cz + cz;
       const detail::lanes3<T> ox = x + qw * tx + (u.y * tz - u.z * ty), oy = y + qw * ty + (u.z * tx - u.x * tz),
                               oz = z + qw * tz + (u.x * ty - u.y * tx);
-      detail::interleave3(ox, oy, oz, vectors_out + 3 * i);
-    }
+      detail::interleave3(ox, oy, oz, vectors_out + 3 * j);
+    };
+    // Three lines of each array (64 / sizeof(T) vectors, whole blocks) per
+    // step, asked for 2 KiB ahead (detail/prefetch.hpp; not in wasm).
+    constexpr std::size_t step = 64 / sizeof(T), ahead = detail::prefetch_bytes_ahead / (3 * sizeof(T));
+    static_assert(step % w == 0, "a step is whole blocks");
+    using detail::prefetch_for, detail::stream_of;
+    i = detail::prefetching_steps<step, ahead>(
+        n,
+        [=](std::size_t j) noexcept {
+          for (std::size_t k = 0; k < step; k += w) block(j + k);
+        },
+        stream_of<prefetch_for::read>(vectors_in, 3), stream_of<prefetch_for::write>(vectors_out, 3));
+    for (const std::size_t blocks_end = n - n % w; i < blocks_end; i += w) block(i);
   }
 #endif
   for (; i < n; ++i) {
@@ -217,7 +229,9 @@ void rotate_vectors(const T* quats, const T* vectors_in, T* vectors_out, std::si
 /// @endcode
 template <class T>
 void multiply_pairs(const T* a, const T* b, T* out, std::size_t n, component_order order) noexcept {
-  detail::with_layout(order, [=](auto lay) noexcept {
+  detail::with_layout(order, [n, a, b, out](auto lay) noexcept {
+    // (Captures listed in the order the old loop first used them: the closure's
+    // layout, and so the WebAssembly object, stay as they were.)
     using L = decltype(lay);
 #if defined(QUATKIT_DETAIL_QUATERNION_REGISTER)
     // Doubles: one product per register, 3 permutes instead of GCC's 9 (see
@@ -231,25 +245,37 @@ void multiply_pairs(const T* a, const T* b, T* out, std::size_t n, component_ord
         detail::hamilton_product<L>(a + 4 * i, qb, q);
         detail::store_register4(out + 4 * i, q);
       };
-      constexpr std::size_t ahead = detail::prefetch_records_ahead;
-      std::size_t i = 0;
-      if constexpr (detail::prefetch_available)
-        for (; n >= ahead + 2 && i <= n - (ahead + 2); i += 2) {
-          detail::prefetch<detail::prefetch_for::read>(a + 4 * (i + ahead));
-          detail::prefetch<detail::prefetch_for::read>(b + 4 * (i + ahead));
-          detail::prefetch<detail::prefetch_for::write>(out + 4 * (i + ahead));
-          product(i);
-          product(i + 1);
-        }
+      using detail::prefetch_for, detail::stream_of;
+      std::size_t i = detail::prefetching_steps<2>(
+          n,
+          [=](std::size_t j) noexcept {
+            product(j);
+            product(j + 1);
+          },
+          stream_of<prefetch_for::read>(a, 4), stream_of<prefetch_for::read>(b, 4), stream_of<prefetch_for::write>(out, 4));
       for (; i < n; ++i) product(i);
       return;
     }
 #endif
-    for (std::size_t i = 0; i < n; ++i) {
+    const auto product = [=](std::size_t i) noexcept {
       const quaternion<T> qa = L::load(a + 4 * i);
       const quaternion<T> qb = L::load(b + 4 * i);
       L::store(out + 4 * i, qa * qb);
+    };
+    // Floats: sixteen records (four lines of each array) per step, asked for
+    // ahead (detail/prefetch.hpp; not in wasm); a step of sixteen keeps the
+    // vectorizer's loop (a step of four measured 2.4x slower at N = 1,000).
+    std::size_t i = 0;
+    if constexpr (std::is_same_v<T, float> && detail::prefetch_available) {
+      using detail::prefetch_for, detail::stream_of;
+      i = detail::prefetching_steps<16>(
+          n,
+          [=](std::size_t j) noexcept {
+            for (std::size_t k = 0; k < 16; ++k) product(j + k);
+          },
+          stream_of<prefetch_for::read>(a, 4), stream_of<prefetch_for::read>(b, 4), stream_of<prefetch_for::write>(out, 4));
     }
+    for (; i < n; ++i) product(i);
   });
 }
 
@@ -380,7 +406,12 @@ void to_mat3(const T* quats, T* mats_out, std::size_t n, component_order order) 
     constexpr bool in_register = std::is_same_v<T, float> || std::is_same_v<T, double>;
 #endif
     if constexpr (in_register) {
-      for (std::size_t i = 0; i < n; ++i) detail::rotation_matrix<L>(quats + 4 * i, mats_out + 9 * i);
+      // Each record's lines asked for ahead (detail/prefetch.hpp; not in wasm).
+      const auto matrix = [=](std::size_t j) noexcept { detail::rotation_matrix<L>(quats + 4 * j, mats_out + 9 * j); };
+      using detail::prefetch_for, detail::stream_of;
+      std::size_t i = detail::prefetching_steps<1>(n, matrix, stream_of<prefetch_for::read>(quats, 4),
+                                                   stream_of<prefetch_for::write>(mats_out, 9));
+      for (; i < n; ++i) matrix(i);
       return;
     }
 #endif

@@ -21,10 +21,12 @@ constexpr bool prefetch_available = true;
 constexpr bool prefetch_available = false;
 #endif
 
-/// How far ahead a streaming loop over 32-byte records asks for its lines: 64
-/// records, 2 KiB of each array (measured best of 32, 64 and 128 elements at
-/// 10⁶, and no slower at 1,000, where every line is already in L1).
-constexpr std::size_t prefetch_records_ahead = 64;
+/// How far ahead a streaming loop asks for its lines: 2 KiB of its first
+/// array, 64 records of 32 bytes (for multiply_pairs over doubles, measured
+/// best of 32, 64 and 128 elements at 10⁶, and no slower at 1,000, where
+/// every line is already in L1).
+constexpr std::size_t prefetch_bytes_ahead = 2048;
+constexpr std::size_t prefetch_records_ahead = prefetch_bytes_ahead / 32;
 
 /// What the line will be used for: a write asks for it in the exclusive state
 /// (x86 prefetchw where the target has it), saving the later upgrade.
@@ -38,6 +40,42 @@ template <prefetch_for use> inline void prefetch(const void* p) noexcept {
 #else
   (void)p;
 #endif
+}
+
+/// One array a streaming loop walks: record i starts record_bytes * i bytes
+/// after base, and is read or written.
+template <prefetch_for use> struct prefetch_stream {
+  const void* base;
+  std::size_t record_bytes;
+};
+template <prefetch_for use, class T>
+constexpr prefetch_stream<use> stream_of(const T* base, std::size_t scalars_per_record) noexcept {
+  return {base, scalars_per_record * sizeof(T)};
+}
+
+/// Asks for every line of records [first, first + count) of s (one hint per
+/// 64 bytes: consecutive calls leave no line out).
+template <prefetch_for use>
+inline void prefetch_records(const prefetch_stream<use>& s, std::size_t first, std::size_t count) noexcept {
+  const char* p = static_cast<const char*>(s.base) + s.record_bytes * first;
+  for (std::size_t offset = 0; offset < s.record_bytes * count; offset += 64) prefetch<use>(p + offset);
+}
+
+/// The prefetching part of a streaming loop: calls step_body(i) for i = 0,
+/// step, 2 step, … (step_body does records [i, i + step)) while records
+/// [i + ahead, i + ahead + step) of every stream still exist, asking for
+/// those first, and returns the first index it left undone, for the caller's
+/// own loop to finish without hints, so no pointer leaves the arrays.  Off
+/// (returns 0) where the target has no prefetch.
+template <std::size_t step, std::size_t ahead = prefetch_records_ahead, class StepBody, class... Streams>
+inline std::size_t prefetching_steps(std::size_t n, StepBody step_body, const Streams&... streams) noexcept {
+  std::size_t i = 0;
+  if constexpr (prefetch_available)
+    for (; n >= ahead + step && i <= n - (ahead + step); i += step) {
+      (prefetch_records(streams, i + ahead, step), ...);
+      step_body(i);
+    }
+  return i;
 }
 
 }  // namespace quatkit::detail
