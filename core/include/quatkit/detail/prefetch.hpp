@@ -4,6 +4,8 @@
 // bytes per element each, with little arithmetic between; at 10⁶ elements
 // (96 MB, beyond the private caches) the hardware prefetchers alone left it
 // waiting on memory (5.3 ns per element against GLM's 4.5, bench/notes.md).
+// The streaming kernels of batch.hpp (multiply_pairs, rotate_vectors by one
+// quaternion, to_mat3) run their loops through prefetching_steps below.
 // A prefetch is only a hint: it never faults, changes no value, and is one
 // instruction per cache line.  Elsewhere than GCC and Clang it does nothing.
 #pragma once
