@@ -264,7 +264,7 @@ void multiply_pairs(const T* a, const T* b, T* out, std::size_t n, component_ord
     };
     // Floats: sixteen records (four lines of each array) per step, asked for
     // ahead (detail/prefetch.hpp; not in wasm); a step of sixteen keeps the
-    // vectorizer's loop (a step of four measured 2.4x slower at N = 1,000).
+    // vectorizer's loop (a step of four: 1.8-2.7 of GLM at N = 1,000, not 0.7-0.8).
     std::size_t i = 0;
     if constexpr (std::is_same_v<T, float> && detail::prefetch_available) {
       using detail::prefetch_for, detail::stream_of;
