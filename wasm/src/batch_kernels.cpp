@@ -1,38 +1,24 @@
-// Raw exports: the kernels of quatkit/batch_algebra.hpp and
-// quatkit/batch_conversions.hpp over arrays in the wasm heap — conjugate,
-// inverse, canonical, rotate_vectors_inverse (one quaternion per vector),
-// angular_distance_pairs, from_mat3, from_euler, to_euler and the rotation
-// vectors both ways — both component orders (0 = wxyz, 1 = xyzw), through
-// one export per scalar type that takes the kernel's number.
+// Raw exports: the batch forms of conjugate, inverse, canonical,
+// rotate_inverse (one quaternion per vector), angular_distance, from_mat3,
+// from_euler, to_euler and the rotation vectors both ways over arrays in the
+// wasm heap, through one export per scalar type that takes the kernel's
+// number — element i is the core's double scalar function on element i, as
+// quatkit/batch_algebra.hpp and batch_conversions.hpp define their kernels.
 //
-// Built for the download (gzipped, the simd module: these kernels added
-// 7.0 KB built as batch.cpp's are, 3.1 KB as -Oz exports of their own, now
-// 1.9 KB): one loop per kernel over double data, which loads each element
-// straight from the heap in its order (xyzw or wxyz; row- or column-major
-// matrices), calls the core's double scalar function and stores the result.
-// Float data runs the double functions: element i is the double scalar
-// function's result on the float inputs, rounded to float once (at least as
-// accurate as the float function; the float instantiations and float libm —
-// sinf, cosf, atanf, atan2f — are not in the module).  conjugate, inverse,
-// canonical and rotate_vectors_inverse widen and round in registers, in a
-// float copy of their loops (0.35 KB gzipped; f32 conjugate 8.7 -> 3.9 ns
-// per element, inverse 11.5 -> 6.4); the others go through double scratch,
-// 64 elements at a time: each input widened once, each result rounded once.
-// The design before this one copied every chunk, double data too, into
-// scratch in w x y z order with an index computed by % per scalar, and ran
-// the core's batch kernels there: the copies cost as much as conjugate
-// itself, 6-20 ns per element (bench/notes.md).  Built -O3 without vectorization (wasm/CMakeLists.txt):
-// -Oz made it 0.1 KB smaller and the arithmetic kernels 5-8 times slower
-// (conjugate 40 ns per element).  Loads that branch on float or double (no
-// scratch) were 0.1 KB larger, a copy of every loop per element type 0.65 KB.
-//
-// The scalar functions these loops call but do not inline (from_mat3,
-// angular_distance, the Euler and rotation-vector conversions) are linked
-// once, from the first object that instantiates them: src/scalar_functions_o3.cpp,
-// their -O3 copies, linked before the -Oz single-operation exports
-// (matrices.cpp, geometry.cpp, euler.cpp …) whose copies would win otherwise
-// (fromMat3Array 110 -> 35-39 ns per element, angularDistancePairs 84 -> 43,
-// 0.5 KB gzipped for the six; bench/notes.md).
+// Why loops of their own rather than those core kernels: the core's take
+// radians and column-major matrices, and their float forms compute in float;
+// these loops read each element in place in the data's own layout (xyzw or
+// wxyz, row- or column-major, radians or degrees) and run float data through
+// the double function, rounding each result once (at least as accurate as
+// the float function, and the float instantiations and float libm — sinf,
+// cosf, atan2f — stay out of the download).  conjugate, inverse, canonical
+// and rotate_inverse widen and round in registers; the others, whose
+// functions are not inlined, widen a float chunk of 64 elements into double
+// scratch.  Built -O3 without vectorization (wasm/CMakeLists.txt): at -Oz
+// the arithmetic kernels were 5-8 times slower, vectorized 0.25 KB gzipped
+// larger for 2-3 ns per element.  The scalar functions they call are the -O3
+// copies of src/scalar_functions_o3.cpp.  Figures and the designs measured
+// before this one: bench/notes.md.
 //
 // rotate_vectors_inverse by one quaternion is batch.cpp's rotate_vectors by
 // its conjugate, staged by JavaScript (rotate_inverse(q, v) is
